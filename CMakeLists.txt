@@ -1,0 +1,84 @@
+cmake_minimum_required(VERSION 3.25)
+project(needlesteer VERSION 0.1.0 DESCRIPTION "Robotic flexible-needle steering simulator" LANGUAGES CXX)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+option(NEEDLESTEER_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(NEEDLESTEER_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(NEEDLESTEER_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Dependencies, one namespaced target each (Debian 12 packages; see cmake/setup.sh).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)          # Eigen3::Eigen
+find_package(CHOLMOD REQUIRED)                       # CHOLMOD::CHOLMOD   (cmake/FindCHOLMOD.cmake)
+find_package(yaml-cpp REQUIRED)                      # yaml-cpp::yaml-cpp (aliased below)
+find_package(TBB REQUIRED)                           # TBB::tbb
+find_package(SQLite3 REQUIRED)                       # SQLite::SQLite3
+find_package(CLI11 REQUIRED)                         # CLI11::CLI11
+find_package(OpenCVModules REQUIRED)                 # OpenCV::core/imgproc/imgcodecs
+find_package(Gmsh REQUIRED)                          # Gmsh::Gmsh
+find_package(Threads REQUIRED)
+if(TARGET yaml-cpp AND NOT TARGET yaml-cpp::yaml-cpp)
+  add_library(yaml-cpp::yaml-cpp INTERFACE IMPORTED)
+  target_link_libraries(yaml-cpp::yaml-cpp INTERFACE yaml-cpp)
+endif()
+# Room for libtorch (the learning issue): find_package(Torch) behind an option.
+
+# Warnings and sanitizers for our own code only.
+add_library(needlesteer_options INTERFACE)
+target_compile_features(needlesteer_options INTERFACE cxx_std_20)
+target_compile_options(needlesteer_options INTERFACE -Wall -Wextra -Wpedantic)
+if(NEEDLESTEER_SANITIZE)
+  target_compile_options(needlesteer_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(needlesteer_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Version and git revision, baked in at configure time.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
+                OUTPUT_VARIABLE NEEDLESTEER_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE _git_rc)
+if(NOT _git_rc EQUAL 0 OR NEEDLESTEER_GIT_REVISION STREQUAL "")
+  set(NEEDLESTEER_GIT_REVISION "unknown")
+endif()
+configure_file(src/core/version.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/needlesteer/version.hpp" @ONLY)
+
+# ns_add_layer(<layer> DEPS <targets...>): one static library per folder of src/, named
+# needlesteer::<layer>; includes are rooted at src/ ("fem/tet_fem.hpp").
+function(ns_add_layer layer)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+  if(_sources)
+    add_library(ns_${layer} STATIC ${_sources})
+    set(_scope PUBLIC)
+  else()  # header-only so far
+    add_library(ns_${layer} INTERFACE)
+    set(_scope INTERFACE)
+  endif()
+  add_library(needlesteer::${layer} ALIAS ns_${layer})
+  target_include_directories(ns_${layer} ${_scope} "${PROJECT_SOURCE_DIR}/src" "${PROJECT_BINARY_DIR}/generated")
+  target_link_libraries(ns_${layer} ${_scope} needlesteer_options ${ARG_DEPS})
+endfunction()
+
+# Layers, bottom to top (a layer may only use the ones above it in this list).
+foreach(layer core mesh fem sim robot scene control store study report cli)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/CMakeLists.txt")
+    add_subdirectory(src/${layer})
+  endif()
+endforeach()
+
+if(NEEDLESTEER_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(NEEDLESTEER_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# One-step set-up for a fresh Debian 12 machine (idempotent).
+#   cmake/setup.sh deps   install the Debian packages the build needs (nothing else)
+#   cmake/setup.sh run    deps + Release build + the default study into results/
+#   cmake/setup.sh test   deps + Release build + the whole test suite (ctest)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+action=${1:-test}
+
+# Exactly what the build uses; the module -dev packages of OpenCV, never the 1.4 GB metapackage.
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev libsuitesparse-dev libopenblas-dev libyaml-cpp-dev libtbb-dev
+  libsqlite3-dev sqlite3 libcli11-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+  libgmsh-dev libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+install_deps() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  echo "setup: installing ${missing[*]}" >&2
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -q
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+build() {
+  cmake --preset release >/dev/null
+  cmake --build --preset release -j "$(nproc)"
+}
+
+case "$action" in
+  deps) install_deps ;;
+  run)
+    install_deps; build
+    ./build/release/needlesteer study studies/gel_straight.yaml
+    ./build/release/needlesteer results results/gel_straight.sqlite ;;
+  test)
+    install_deps; build
+    ctest --preset release ;;
+  *) echo "usage: cmake/setup.sh deps|run|test" >&2; exit 64 ;;
+esac

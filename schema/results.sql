@@ -1,0 +1,115 @@
+-- needlesteer results database, schema version 1.
+-- PRAGMA application_id = 0x4E53544B ('NSTK') marks the file as needlesteer's;
+-- PRAGMA user_version carries the schema version below. The store refuses a foreign file
+-- (another application_id) or a newer schema. All quantities SI (m, rad, s) unless the column
+-- name ends in _ms (milliseconds). Tables are STRICT; foreign keys are enforced.
+
+PRAGMA application_id = 1314018379;
+PRAGMA user_version = 1;
+
+-- One row: the study this database holds (one study per database; shards of one study share
+-- content_hash and are merged with `needlesteer merge`).
+CREATE TABLE study (
+  id            INTEGER PRIMARY KEY,
+  name          TEXT NOT NULL,
+  source_path   TEXT NOT NULL,          -- the study file as given on the command line
+  yaml          TEXT NOT NULL,          -- the study file's text, verbatim
+  resolved_yaml TEXT NOT NULL,          -- every default filled in, --set overrides applied
+  content_hash  TEXT NOT NULL,          -- hash of resolved_yaml (+ --trials): resume key
+  trials        INTEGER NOT NULL,       -- trials per variant
+  seed          INTEGER NOT NULL,
+  program_version TEXT NOT NULL,
+  git_revision  TEXT NOT NULL,
+  host          TEXT NOT NULL,
+  threads       INTEGER NOT NULL,       -- worker threads of the latest run
+  shard         TEXT,                   -- 'I/N' when this database holds one shard, NULL when whole
+  created_at    TEXT NOT NULL,          -- ISO 8601 UTC
+  started_at    TEXT,                   -- latest run
+  finished_at   TEXT
+) STRICT;
+
+-- Compared configurations (controllers or other overrides) run on identical trials.
+CREATE TABLE variant (
+  id            INTEGER PRIMARY KEY,
+  study_id      INTEGER NOT NULL REFERENCES study(id) ON DELETE CASCADE,
+  idx           INTEGER NOT NULL,       -- order in the study file
+  name          TEXT NOT NULL,
+  controller    TEXT NOT NULL,          -- controller.kind
+  overrides_yaml TEXT NOT NULL,         -- this variant's overrides of the base study
+  resolved_yaml TEXT NOT NULL,          -- the variant's full trial configuration
+  UNIQUE (study_id, idx),
+  UNIQUE (study_id, name)
+) STRICT;
+
+CREATE TABLE trial (
+  id            INTEGER PRIMARY KEY,
+  variant_id    INTEGER NOT NULL REFERENCES variant(id) ON DELETE CASCADE,
+  trial_index   INTEGER NOT NULL,
+  seed          INTEGER NOT NULL,       -- per-trial seed (from study seed and trial index)
+  status        TEXT NOT NULL CHECK (status IN ('pending','running','done','failed','diverged','interrupted')),
+  reason        TEXT,                   -- why it failed, diverged or was interrupted
+  target_x REAL, target_y REAL, target_z REAL,   -- final target at t = 0 (m)
+  n_steps       INTEGER,
+  end_tip_error REAL,                   -- end-of-insertion |q_target - q_tip| (m)
+  end_theta1    REAL,                   -- rad
+  end_theta2    REAL,                   -- rad
+  end_rcm_error REAL,                   -- m
+  mean_tip_error REAL, max_tip_error REAL,
+  mean_theta1   REAL, mean_theta2 REAL, mean_rcm_error REAL,
+  end_depth     REAL,                   -- inserted length at the end (m)
+  end_mm_ms     REAL, end_inv_ms REAL, end_fe_ms REAL,  -- medians over the last 10% of steps
+  mean_step_ms  REAL,
+  wall_s        REAL,
+  finished_at   TEXT,
+  UNIQUE (variant_id, trial_index)
+) STRICT;
+
+-- Per-step time series (decimated by record.every; the last step is always stored).
+CREATE TABLE step (
+  trial_id   INTEGER NOT NULL REFERENCES trial(id) ON DELETE CASCADE,
+  step       INTEGER NOT NULL,
+  t          REAL NOT NULL,
+  tip_x REAL, tip_y REAL, tip_z REAL,
+  target_x REAL, target_y REAL, target_z REAL,
+  tip_error REAL, theta1 REAL, theta2 REAL, rcm_error REAL, depth REAL,
+  cmd_x REAL, cmd_y REAL, cmd_z REAL, cmd_rx REAL, cmd_ry REAL, cmd_rz REAL,
+  eef_x REAL, eef_y REAL, eef_z REAL, eef_rx REAL, eef_ry REAL, eef_rz REAL,
+  dx_x REAL, dx_y REAL, dx_z REAL, dx_rx REAL, dx_ry REAL, dx_rz REAL,
+  force_x REAL, force_y REAL, force_z REAL,
+  q1 REAL, q2 REAL, q3 REAL, q4 REAL, q5 REAL, q6 REAL,
+  mm_ms REAL, inv_ms REAL, fe_ms REAL,
+  n_constraints INTEGER, solver_iterations INTEGER, solver_residual REAL,
+  PRIMARY KEY (trial_id, step)
+) STRICT, WITHOUT ROWID;
+
+-- Needle shapes at some instants (record.shape_every): little-endian float64 x,y,z per node,
+-- base first.
+CREATE TABLE shape (
+  trial_id INTEGER NOT NULL REFERENCES trial(id) ON DELETE CASCADE,
+  step     INTEGER NOT NULL,
+  t        REAL NOT NULL,
+  n_nodes  INTEGER NOT NULL,
+  nodes    BLOB NOT NULL,
+  PRIMARY KEY (trial_id, step)
+) STRICT, WITHOUT ROWID;
+
+-- Per-variant summary of finished trials (end-of-insertion errors in mm and rad).
+CREATE VIEW variant_summary AS
+SELECT v.name AS variant, v.controller AS controller,
+       COUNT(t.id) AS trials,
+       SUM(t.status = 'done') AS done,
+       SUM(t.status = 'failed') AS failed,
+       SUM(t.status = 'diverged') AS diverged,
+       SUM(t.status = 'interrupted') AS interrupted,
+       AVG(CASE WHEN t.status = 'done' THEN t.end_tip_error END) * 1e3 AS end_error_mean_mm,
+       SQRT(MAX(0, AVG(CASE WHEN t.status = 'done' THEN t.end_tip_error * t.end_tip_error END)
+              - AVG(CASE WHEN t.status = 'done' THEN t.end_tip_error END)
+              * AVG(CASE WHEN t.status = 'done' THEN t.end_tip_error END))) * 1e3 AS end_error_std_mm,
+       MAX(CASE WHEN t.status = 'done' THEN t.end_tip_error END) * 1e3 AS end_error_max_mm,
+       AVG(CASE WHEN t.status = 'done' THEN t.end_theta1 END) AS end_theta1_mean_rad,
+       AVG(CASE WHEN t.status = 'done' THEN t.end_theta2 END) AS end_theta2_mean_rad,
+       AVG(CASE WHEN t.status = 'done' THEN t.end_mm_ms END) AS end_mm_ms,
+       AVG(CASE WHEN t.status = 'done' THEN t.end_inv_ms END) AS end_inv_ms,
+       AVG(CASE WHEN t.status = 'done' THEN t.end_fe_ms END) AS end_fe_ms
+FROM variant v LEFT JOIN trial t ON t.variant_id = v.id
+GROUP BY v.id ORDER BY v.idx;

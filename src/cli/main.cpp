@@ -1,0 +1,29 @@
+// needlesteer: the command-line front end. Data goes to stdout, messages and progress to stderr.
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "core/error.hpp"
+#include "needlesteer/version.hpp"
+
+int main(int argc, char** argv) {
+  using namespace needlesteer;
+  CLI::App app{"needlesteer: robotic flexible-needle steering in deformable, moving tissue"};
+  app.set_version_flag("--version", std::string("needlesteer ") + kVersion + " (git " + kGitRevision + ")");
+  app.require_subcommand(1);
+  int result = exit_code::kOk;
+  // Each subcommand file registers itself here (see commands.hpp).
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? exit_code::kOk : exit_code::kUsage;
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_code::kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return exit_code::kRuntimeFailure;
+  }
+  return result;
+}

@@ -1,0 +1,1 @@
+ns_add_layer(control DEPS needlesteer::scene needlesteer::robot)

@@ -1,0 +1,1 @@
+ns_add_layer(core DEPS Eigen3::Eigen)

@@ -1,0 +1,72 @@
+#pragma once
+// Typed configuration, described once. Every config struct of every layer has a member
+//   void visit_fields(ConfigVisitor& v);
+// that names each field with its key, unit, bounds, and documentation (meaning + where the
+// default comes from). The same description drives the YAML parser (study/), the resolved-study
+// printer, `--set` overrides, and the generated study reference in schema/ — so the documented
+// keys and the parsed keys cannot drift apart. Lower layers know nothing of YAML.
+#include <functional>
+#include <initializer_list>
+#include <limits>
+#include <string>
+#include <string_view>
+
+#include "core/pose.hpp"
+#include "core/units.hpp"
+
+namespace needlesteer {
+
+/// Allowed range of a number; checked NaN-safe by the parser.
+struct Bounds {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  bool hi_open = false;
+
+  static Bounds any() { return {}; }
+  static Bounds positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
+  static Bounds non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+  static Bounds closed(double lo, double hi) { return {lo, hi, false, false}; }
+  static Bounds open(double lo, double hi) { return {lo, hi, true, true}; }
+  static Bounds at_least(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, false}; }
+
+  bool contains(double x) const {
+    if (!(x == x)) return false;  // NaN
+    const bool above = lo_open ? x > lo : x >= lo;
+    const bool below = hi_open ? x < hi : x <= hi;
+    return above && below;
+  }
+};
+
+/// What a key means and where its default comes from ("paper IV.B", "REFERENCES.md: UR3e", ...).
+struct Doc {
+  std::string_view text;
+  std::string_view source = "";
+};
+
+class ConfigVisitor {
+ public:
+  virtual ~ConfigVisitor() = default;
+  /// A physical quantity in SI (YAML: number, or string with a unit of dimension `dim`).
+  virtual void quantity(std::string_view key, double& value, Dimension dim, Bounds bounds, Doc doc) = 0;
+  /// Three quantities of one dimension (YAML: [x, y, z], each a number or a string with unit).
+  virtual void vector3(std::string_view key, Vec3& value, Dimension dim, Doc doc) = 0;
+  virtual void integer(std::string_view key, int& value, Bounds bounds, Doc doc) = 0;
+  /// 64-bit unsigned (seeds).
+  virtual void seed(std::string_view key, unsigned long long& value, Doc doc) = 0;
+  virtual void flag(std::string_view key, bool& value, Doc doc) = 0;
+  virtual void text(std::string_view key, std::string& value, Doc doc) = 0;
+  /// A string that must be one of `options`.
+  virtual void choice(std::string_view key, std::string& value,
+                      std::initializer_list<std::string_view> options, Doc doc) = 0;
+  /// A nested mapping; `body` visits its fields.
+  virtual void section(std::string_view key, Doc doc, const std::function<void(ConfigVisitor&)>& body) = 0;
+};
+
+/// Convenience: visit a sub-struct that has visit_fields() as a section.
+template <class T>
+void visit_section(ConfigVisitor& v, std::string_view key, T& sub, Doc doc) {
+  v.section(key, doc, [&sub](ConfigVisitor& inner) { sub.visit_fields(inner); });
+}
+
+}  // namespace needlesteer

@@ -1,0 +1,1 @@
+ns_add_layer(fem DEPS needlesteer::mesh CHOLMOD::CHOLMOD)

@@ -1,0 +1,27 @@
+#pragma once
+// Tissue material: isotropic linear elasticity (co-rotational), lumped mass, Rayleigh damping.
+#include "core/config.hpp"
+
+namespace needlesteer {
+
+struct TissueMaterial {
+  double young_modulus = 15e3;      // Pa
+  double poisson_ratio = 0.45;      // -
+  double density = 1000.0;          // kg/m^3
+  double rayleigh_mass = 0.1;       // alpha (1/s): damping = alpha M + beta K
+  double rayleigh_stiffness = 0.1;  // beta (s)
+
+  void visit_fields(ConfigVisitor& v) {
+    v.quantity("young_modulus", young_modulus, Dimension::kPressure, Bounds::positive(),
+               {"Young's modulus E", "chosen: soft gelatin phantom (10-50 kPa); liver 8 kPa, skin 20 kPa (paper IV.D)"});
+    v.quantity("poisson_ratio", poisson_ratio, Dimension::kDimensionless, Bounds::open(-1.0, 0.5),
+               {"Poisson ratio nu, in (-1, 0.5)", "SOFA needle demo: 0.45"});
+    v.quantity("density", density, Dimension::kDensity, Bounds::positive(), {"mass density", "water-like tissue"});
+    v.quantity("rayleigh_mass", rayleigh_mass, Dimension::kFrequency, Bounds::non_negative(),
+               {"Rayleigh mass damping alpha (1/s)", "SOFA default 0.1"});
+    v.quantity("rayleigh_stiffness", rayleigh_stiffness, Dimension::kTime, Bounds::non_negative(),
+               {"Rayleigh stiffness damping beta (s)", "SOFA default 0.1"});
+  }
+};
+
+}  // namespace needlesteer

@@ -1,0 +1,1 @@
+ns_add_layer(mesh DEPS needlesteer::core Gmsh::Gmsh)

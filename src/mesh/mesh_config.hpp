@@ -1,0 +1,32 @@
+#pragma once
+// Where a tissue mesh comes from: the structured box generator (the gel) or a Gmsh .msh file.
+#include <string>
+
+#include "core/config.hpp"
+
+namespace needlesteer {
+
+struct MeshConfig {
+  std::string source = "box";      // box | gmsh
+  Vec3 size{0.12, 0.08, 0.08};     // box edge lengths along x, y, z (m)
+  Vec3 origin{0.0, -0.04, -0.04};  // box corner with the smallest coordinates (m)
+  int cells_x = 8, cells_y = 5, cells_z = 5;  // hexahedral cells, 6 tetrahedra each
+  std::string file;                // .msh path (source: gmsh), relative to the study file
+  double scale = 1.0;              // multiplies file coordinates into metres
+
+  void visit_fields(ConfigVisitor& v) {
+    v.choice("source", source, {"box", "gmsh"},
+             {"mesh origin: the structured box generator, or a Gmsh .msh file"});
+    v.vector3("size", size, Dimension::kLength,
+              {"box edge lengths (x: insertion axis, y: up, z)", "chosen: 12 x 8 x 8 cm gel, targets 10 cm deep fit inside"});
+    v.vector3("origin", origin, Dimension::kLength, {"box corner with the smallest coordinates; the default puts the entry face x = 0 centred on the axis"});
+    v.integer("cells_x", cells_x, Bounds::at_least(1), {"box cells along x (6 tetrahedra per cell)", "8x5x5 = 1200 tets, Table II's ~1000-element gel"});
+    v.integer("cells_y", cells_y, Bounds::at_least(1), {"box cells along y"});
+    v.integer("cells_z", cells_z, Bounds::at_least(1), {"box cells along z"});
+    v.text("file", file, {"Gmsh .msh file (source: gmsh), relative to the study file"});
+    v.quantity("scale", scale, Dimension::kDimensionless, Bounds::positive(),
+               {"factor from file coordinates to metres (0.001 for a mesh in mm)"});
+  }
+};
+
+}  // namespace needlesteer

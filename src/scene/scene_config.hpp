@@ -1,0 +1,89 @@
+#pragma once
+// Scenario description: the tissue body, its boundary conditions and motion, where the needle
+// starts, the trajectory and how targets are sampled (DESIGN.md 5.4). Owned by the scene layer.
+#include <string>
+
+#include "core/config.hpp"
+#include "fem/material.hpp"
+#include "mesh/mesh_config.hpp"
+
+namespace needlesteer {
+
+/// Prescribed periodic motion of the clamped nodes (the moving gel; respiration later).
+struct MotionConfig {
+  std::string waveform = "none";   // none | sine | lujan
+  double amplitude = 0.0;          // m (peak-to-peak for lujan, peak for sine)
+  double period = 4.0;             // s
+  Vec3 direction{0.0, 0.0, 1.0};   // unit axis of the motion
+  int lujan_exponent = 2;          // n of cos^{2n}
+
+  void visit_fields(ConfigVisitor& v) {
+    v.choice("waveform", waveform, {"none", "sine", "lujan"},
+             {"motion of the clamped face: none, a sine, or Lujan's cos^2n breathing"});
+    v.quantity("amplitude", amplitude, Dimension::kLength, Bounds::non_negative(), {"motion amplitude"});
+    v.quantity("period", period, Dimension::kTime, Bounds::positive(), {"motion period", "REFERENCES.md: about 4 s"});
+    v.vector3("direction", direction, Dimension::kDimensionless, {"motion direction (normalized)"});
+    v.integer("lujan_exponent", lujan_exponent, Bounds::closed(1, 3), {"n of Lujan's cos^2n model", "REFERENCES.md"});
+  }
+};
+
+struct TissueConfig {
+  MeshConfig mesh;
+  TissueMaterial material;
+  std::string clamp = "y-";        // tagged boundary face held by Dirichlet conditions
+  MotionConfig motion;
+
+  void visit_fields(ConfigVisitor& v) {
+    visit_section(v, "mesh", mesh, {"tissue mesh"});
+    visit_section(v, "material", material, {"tissue material"});
+    v.text("clamp", clamp, {"clamped boundary face: box faces are x-, x+, y-, y+, z-, z+; Gmsh meshes use their physical group names"});
+    visit_section(v, "motion", motion, {"prescribed motion of the clamped face"});
+  }
+};
+
+struct NeedleStartConfig {
+  Vec3 entry_point{0.0, 0.0, 0.0};   // m, on the tissue surface
+  Vec3 direction{1.0, 0.0, 0.0};     // initial needle axis (base -> tip), used by `normal`
+  std::string orientation = "normal"; // normal | trajectory (aligned with the trajectory)
+  double tip_offset = 0.0;           // m: tip starts this far before the entry point
+
+  void visit_fields(ConfigVisitor& v) {
+    v.vector3("entry_point", entry_point, Dimension::kLength, {"entry point on the tissue surface"});
+    v.vector3("direction", direction, Dimension::kDimensionless, {"needle axis (base to tip) when orientation is normal"});
+    v.choice("orientation", orientation, {"normal", "trajectory"},
+             {"start pose: normal to the entry face (bending needed) or aligned with the trajectory", "paper III.A.1"});
+    v.quantity("tip_offset", tip_offset, Dimension::kLength, Bounds::non_negative(),
+               {"the tip starts this far before the entry point, outside the tissue"});
+  }
+};
+
+struct TrajectoryConfig {
+  std::string shape = "straight";  // straight | arc
+  double length = 0.10;            // m along the path (paper IV.B: 10 cm)
+  double target_speed = 2e-3;      // m/s: the virtual target slides along the path
+  double min_curvature = 2.0;      // 1/m (arc radius 0.5 m)
+  double max_curvature = 5.0;      // 1/m (arc radius 0.2 m)
+
+  void visit_fields(ConfigVisitor& v) {
+    v.choice("shape", shape, {"straight", "arc"}, {"trajectory from the entry point to the target"});
+    v.quantity("length", length, Dimension::kLength, Bounds::positive(),
+               {"path length from the entry point to the target", "paper IV.B: 10 cm"});
+    v.quantity("target_speed", target_speed, Dimension::kVelocity, Bounds::positive(),
+               {"speed of the virtual target along the path", "paper IV.B: 2 mm/s"});
+    v.quantity("min_curvature", min_curvature, Dimension::kDimensionless, Bounds::non_negative(),
+               {"smallest arc curvature sampled (1/m)"});
+    v.quantity("max_curvature", max_curvature, Dimension::kDimensionless, Bounds::non_negative(),
+               {"largest arc curvature sampled (1/m)"});
+  }
+};
+
+struct TargetConfig {
+  double max_angle = 0.35;  // rad: half-angle of the cone around the entry direction
+
+  void visit_fields(ConfigVisitor& v) {
+    v.quantity("max_angle", max_angle, Dimension::kAngle, Bounds::closed(0.0, 1.2),
+               {"targets (or arc start directions) lie within this angle of the entry direction", "paper Fig. 4: far part of the gel"});
+  }
+};
+
+}  // namespace needlesteer

@@ -1,0 +1,1 @@
+ns_add_layer(sim DEPS needlesteer::fem)

@@ -1,0 +1,33 @@
+#pragma once
+// The needle-tissue insertion model (DESIGN.md 5.3): puncture, tip constraint, shaft points,
+// axial friction. Owned by the sim layer.
+#include <string>
+
+#include "core/config.hpp"
+
+namespace needlesteer {
+
+struct InsertionConfig {
+  double constraint_spacing = 0.01;  // m between shaft constraint points (paper IV.C: 10 mm)
+  double puncture_force = 0.5;       // N: tip contact force that punctures the surface
+  double cutting_force = 0.3;        // N: axial resistance at the tip once inside
+  std::string friction = "coulomb";  // none | coulomb | viscous
+  double friction_coefficient = 0.3; // Coulomb mu
+  double viscous_friction = 0.0;     // N s/m^2 (force per unit length per unit sliding speed)
+
+  void visit_fields(ConfigVisitor& v) {
+    v.quantity("constraint_spacing", constraint_spacing, Dimension::kLength, Bounds::positive(),
+               {"distance along the path between shaft constraint points", "paper IV.C: 10 mm"});
+    v.quantity("puncture_force", puncture_force, Dimension::kForce, Bounds::non_negative(),
+               {"tip contact force at which the needle punctures the tissue surface"});
+    v.quantity("cutting_force", cutting_force, Dimension::kForce, Bounds::non_negative(),
+               {"axial cutting resistance at the tip after puncture"});
+    v.choice("friction", friction, {"none", "coulomb", "viscous"}, {"axial shaft friction model"});
+    v.quantity("friction_coefficient", friction_coefficient, Dimension::kDimensionless, Bounds::non_negative(),
+               {"Coulomb friction coefficient mu"});
+    v.quantity("viscous_friction", viscous_friction, Dimension::kViscosity, Bounds::non_negative(),
+               {"viscous friction: axial force per unit inserted length per unit sliding speed"});
+  }
+};
+
+}  // namespace needlesteer

@@ -1,0 +1,32 @@
+#pragma once
+// Time stepping, linear solvers and the constraint solver (paper II, DESIGN.md 5.2).
+// Owned by the sim layer: add fields here (with visit_fields entries) as the solver grows.
+#include <string>
+
+#include "core/config.hpp"
+
+namespace needlesteer {
+
+struct SimConfig {
+  double dt = 0.02;                 // s (50 Hz, paper IV.B; "0.02 ms" in the paper is a typo)
+  int newton_iterations = 1;        // linearized implicit Euler = 1
+  Vec3 gravity{0.0, 0.0, 0.0};      // m/s^2
+  std::string linear_solver = "auto";  // auto | eigen-ldlt | cholmod-simplicial | cholmod-supernodal
+  int gs_max_iterations = 1000;     // projected Gauss-Seidel cap (SOFA default)
+  double gs_tolerance = 1e-8;       // PGS convergence on the largest force change (N)
+
+  void visit_fields(ConfigVisitor& v) {
+    v.quantity("dt", dt, Dimension::kTime, Bounds::positive(), {"time step = control period", "paper IV.B: 50 Hz"});
+    v.integer("newton_iterations", newton_iterations, Bounds::at_least(1),
+              {"Newton iterations per step (1: SOFA's linearized implicit Euler)", "SOFA EulerImplicitSolver"});
+    v.vector3("gravity", gravity, Dimension::kAcceleration, {"gravity (off by default: the tissue starts at rest, undeformed)"});
+    v.choice("linear_solver", linear_solver, {"auto", "eigen-ldlt", "cholmod-simplicial", "cholmod-supernodal"},
+             {"sparse direct solver of the tissue systems (auto: chosen by size, see bench/)"});
+    v.integer("gs_max_iterations", gs_max_iterations, Bounds::at_least(1),
+              {"projected Gauss-Seidel iteration cap", "SOFA GenericConstraintSolver: 1000"});
+    v.quantity("gs_tolerance", gs_tolerance, Dimension::kDimensionless, Bounds::positive(),
+               {"projected Gauss-Seidel tolerance on the largest relative force change"});
+  }
+};
+
+}  // namespace needlesteer

@@ -1,0 +1,1 @@
+ns_add_tests(core DEPS needlesteer::core)

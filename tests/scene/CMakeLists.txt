@@ -1,0 +1,1 @@
+ns_add_tests(scene DEPS needlesteer::scene)

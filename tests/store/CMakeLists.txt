@@ -1,0 +1,1 @@
+ns_add_tests(store DEPS needlesteer::store)
