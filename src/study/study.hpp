@@ -1,0 +1,49 @@
+#pragma once
+// A loaded, resolved study: the unit of reproducibility (DESIGN.md 1, 8).
+// Contract between the YAML loader (study/study_loader.*) and the runner/store/CLI.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/trial_config.hpp"
+
+namespace needlesteer {
+
+/// One compared configuration, run on the same trials (same targets and seeds) as the others.
+struct VariantSpec {
+  std::string name;            // unique in the study (default: the controller kind)
+  std::string controller;      // config.controller.kind
+  std::string overrides_yaml;  // this variant's overrides of the base study, as YAML
+  std::string resolved_yaml;   // the variant's full TrialConfig as YAML (every default filled in)
+  TrialConfig config;
+};
+
+struct Study {
+  std::string name;            // study.name (default: the file's stem)
+  std::string description;
+  std::string source_path;     // as given
+  std::string yaml_text;       // the file, verbatim
+  std::string resolved_yaml;   // the whole resolved study (study settings + base + variants), with --set applied
+  std::string content_hash;    // stable hash of resolved_yaml: equal for equal studies
+  std::uint64_t seed = 1;
+  int trials = 1;              // trials per variant
+  std::vector<VariantSpec> variants;
+};
+
+/// Overrides from the command line: "--set key.path=value" items and "--trials N".
+struct StudyOverrides {
+  std::vector<std::string> set;    // "tissue.material.young_modulus=8 kPa", ...
+  std::optional<int> trials;
+};
+
+/// Reads, validates and resolves a study file. Throws InputError (file:line:column, key,
+/// expected) on bad input.
+Study load_study(const std::filesystem::path& file, const StudyOverrides& overrides = {});
+
+/// The seed of trial `trial_index`: depends only on the study seed and the index, so every
+/// variant runs the same trial with the same seed (identical targets).
+std::uint64_t trial_seed(std::uint64_t study_seed, int trial_index);
+
+}  // namespace needlesteer
