@@ -1,17 +1,27 @@
-# ns_add_tests(<layer> DEPS <targets...>): tests/<layer>/*_test.cpp -> <layer>_tests, discovered by ctest.
-# Verification cases (analytic references) carry the ctest label "verification".
+# ns_add_tests(<layer> DEPS <targets...>): tests/<layer>/*_test.cpp -> <layer>_tests and
+# tests/<layer>/*_verification_test.cpp -> <layer>_verification_tests (analytic references,
+# ctest label "verification": `ctest --preset release -L verification`).
+function(ns_add_test_exe name labels deps)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ${deps} GTest::gtest_main GTest::gmock)
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+  target_compile_definitions(${name} PRIVATE
+    NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NEEDLESTEER_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
+endfunction()
+
 function(ns_add_tests layer)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
-  file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
-  if(NOT _sources)
-    return()
+  file(GLOB _all CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
+  file(GLOB _verification CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_verification_test.cpp")
+  set(_unit ${_all})
+  if(_verification)
+    list(REMOVE_ITEM _unit ${_verification})
+    ns_add_test_exe(${layer}_verification_tests "${layer};verification" "${ARG_DEPS}" ${_verification})
   endif()
-  add_executable(${layer}_tests ${_sources})
-  target_link_libraries(${layer}_tests PRIVATE ${ARG_DEPS} GTest::gtest_main GTest::gmock)
-  target_include_directories(${layer}_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests")
-  target_compile_definitions(${layer}_tests PRIVATE
-    NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NEEDLESTEER_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${layer}")
+  if(_unit)
+    ns_add_test_exe(${layer}_tests "${layer}" "${ARG_DEPS}" ${_unit})
+  endif()
 endfunction()
 
 foreach(layer core mesh fem sim robot scene control store study report cli)
