@@ -1,16 +1,34 @@
 #pragma once
-// One function per subcommand; each lives in its own cmd_<name>.cpp and registers itself on the
-// app. The callbacks return their exit code through `result`.
+// Subcommand registry. Each subcommand lives in its own cmd_<name>.cpp and registers itself
+// with a file-scope registrar (the CLI sources are linked straight into the executable, so
+// every registrar runs):
+//
+//   static const needlesteer::cli::Registrar kRegister{"results", 30,
+//       [](CLI::App& app, int& result) { auto* cmd = app.add_subcommand("results", "..."); ... }};
+//
+// `order` sorts the subcommands in --help. A callback reports its exit code through `result`
+// (exceptions: InputError -> exit 3, anything else -> exit 1; see exit_codes.hpp).
 #include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
 
 namespace needlesteer::cli {
 
-void register_study(CLI::App& app, int& result);     // cmd_study.cpp
-void register_validate(CLI::App& app, int& result);  // cmd_validate.cpp
-void register_results(CLI::App& app, int& result);   // cmd_results.cpp
-void register_merge(CLI::App& app, int& result);     // cmd_merge.cpp
-void register_verify(CLI::App& app, int& result);    // cmd_verify.cpp
-void register_figures(CLI::App& app, int& result);   // cmd_figures.cpp
-void register_render(CLI::App& app, int& result);    // cmd_render.cpp
+using RegisterFn = std::function<void(CLI::App& app, int& result)>;
+
+struct Registration {
+  std::string name;
+  int order;
+  RegisterFn fn;
+};
+
+std::vector<Registration>& registry();
+
+struct Registrar {
+  Registrar(std::string name, int order, RegisterFn fn) {
+    registry().push_back({std::move(name), order, std::move(fn)});
+  }
+};
 
 }  // namespace needlesteer::cli

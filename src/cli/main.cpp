@@ -1,4 +1,5 @@
 // needlesteer: the command-line front end. Data goes to stdout, messages and progress to stderr.
+#include <algorithm>
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -6,13 +7,23 @@
 #include "core/error.hpp"
 #include "needlesteer/version.hpp"
 
+namespace needlesteer::cli {
+std::vector<Registration>& registry() {
+  static std::vector<Registration> r;
+  return r;
+}
+}  // namespace needlesteer::cli
+
 int main(int argc, char** argv) {
   using namespace needlesteer;
   CLI::App app{"needlesteer: robotic flexible-needle steering in deformable, moving tissue"};
   app.set_version_flag("--version", std::string("needlesteer ") + kVersion + " (git " + kGitRevision + ")");
   app.require_subcommand(1);
   int result = exit_code::kOk;
-  // Each subcommand file registers itself here (see commands.hpp).
+  auto& commands = cli::registry();
+  std::stable_sort(commands.begin(), commands.end(),
+                   [](const auto& a, const auto& b) { return a.order < b.order; });
+  for (const auto& c : commands) c.fn(app, result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
