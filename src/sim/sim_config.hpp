@@ -14,6 +14,11 @@ struct SimConfig {
   std::string linear_solver = "auto";  // auto | eigen-ldlt | cholmod-simplicial | cholmod-supernodal
   int gs_max_iterations = 1000;     // projected Gauss-Seidel cap (SOFA default)
   double gs_tolerance = 1e-8;       // PGS convergence on the largest force change (N)
+  // Tissue factorization reuse (fem/tissue_system.hpp, TissueSolverOptions).
+  int refactor_every = 50;                    // steps between tissue refactorizations (1: exact)
+  double refactor_rotation_threshold = 0.05;  // rad: refactor when an element rotated more since
+  double pcg_tolerance = 1e-10;               // relative residual of the free-motion PCG
+  int pcg_max_iterations = 100;
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("dt", dt, Dimension::kTime, Bounds::positive(), {"time step = control period", "paper IV.B: 50 Hz"});
@@ -26,6 +31,16 @@ struct SimConfig {
               {"projected Gauss-Seidel iteration cap", "SOFA GenericConstraintSolver: 1000"});
     v.quantity("gs_tolerance", gs_tolerance, Dimension::kDimensionless, Bounds::positive(),
                {"projected Gauss-Seidel tolerance on the largest relative force change"});
+    v.integer("refactor_every", refactor_every, Bounds::at_least(1),
+              {"tissue system: steps between numeric refactorizations (1: exact, every step); in between, "
+               "free motion is solved by PCG preconditioned with the last factorization",
+               "measured: bench/tissue_solver_bench.cpp (Zeng 2022 style reuse)"});
+    v.quantity("refactor_rotation_threshold", refactor_rotation_threshold, Dimension::kAngle, Bounds::positive(),
+               {"tissue system: also refactor when an element has rotated by more than this since the last factorization"});
+    v.quantity("pcg_tolerance", pcg_tolerance, Dimension::kDimensionless, Bounds::positive(),
+               {"tissue free motion: PCG relative residual tolerance"});
+    v.integer("pcg_max_iterations", pcg_max_iterations, Bounds::at_least(1),
+              {"tissue free motion: PCG iteration cap (not converging: the trial diverges)"});
   }
 };
 

@@ -1,0 +1,45 @@
+#pragma once
+// One linear tetrahedron, co-rotational linear elasticity.
+//
+// Rotation choice: the polar decomposition F = R S of the deformation gradient
+// F = Ds Dm^-1 (Ds, Dm: edge matrices [x1-x0, x2-x0, x3-x0] deformed / rest), computed by
+// Higham's scaled Newton iteration to machine precision. Unlike SOFA's "large" QR frame it does
+// not depend on the node order, so a homogeneous deformation gives the same rotation in every
+// element: the constant-strain patch test is exact, and rigid motions are reproduced exactly.
+//
+// Element force (12, N) for node positions x_e (12, m):  f_e = -R K0 (R^T x_e - X_e),
+// with K0 = V B^T C B the 12x12 small-strain rest stiffness (N/m). Tangent used everywhere:
+// K_e = R K0 R^T (the usual co-rotational approximation, symmetric positive semi-definite;
+// it neglects dR/dx).
+#include <Eigen/Core>
+#include <array>
+
+#include "core/pose.hpp"
+#include "fem/material.hpp"
+
+namespace needlesteer {
+
+using Mat12 = Eigen::Matrix<double, 12, 12>;
+using Vec12 = Eigen::Matrix<double, 12, 1>;
+
+struct TetRest {
+  Mat3 Dm_inv;                    // inverse rest edge matrix (1/m)
+  std::array<Vec3, 4> grad;       // shape function gradients dN_i/dX (1/m), sum zero
+  double volume = 0;              // m^3
+  Mat12 K0;                       // rest stiffness (N/m), node-major dofs
+};
+
+/// Lame parameters (Pa) of E (Pa), nu.
+double lame_lambda(double E, double nu);
+double lame_mu(double E, double nu);
+
+/// Rest data of the tet X[0..3] (m). Throws NumericalError when its volume is not positive.
+TetRest make_tet_rest(const std::array<Vec3, 4>& X, double young_modulus, double poisson_ratio);
+
+/// Deformation gradient of the element for deformed node positions x[0..3] (m).
+Mat3 deformation_gradient(const TetRest& rest, const std::array<Vec3, 4>& x);
+
+/// Rotation of the polar decomposition of F (det F > 0 required; NumericalError otherwise).
+Mat3 polar_rotation(const Mat3& F);
+
+}  // namespace needlesteer

@@ -1,0 +1,22 @@
+#pragma once
+// Import of Gmsh meshes (.msh) through the Gmsh C++ API. Linear tets (type 4) become the
+// elements; triangles (type 2) in 2D physical groups become tagged boundary faces named by
+// their physical names ("physical <tag>" when unnamed). Gmsh is not thread-safe: every call is
+// serialized by one process-wide mutex, and Gmsh prints nothing (General.Terminal = 0).
+#include <string>
+
+#include "mesh/mesh_config.hpp"
+#include "mesh/tet_mesh.hpp"
+
+namespace needlesteer {
+
+/// Reads `path`; coordinates are multiplied by `scale` (to metres). Node ids are compacted to
+/// the nodes used by tets; tets are reoriented to positive volume. InputError when the file is
+/// missing or unreadable, has no tetrahedra, or has a degenerate element.
+TetMesh import_gmsh(const std::string& path, double scale = 1.0);
+
+/// Mesh from a MeshConfig: the box generator or a Gmsh file (relative paths resolved against
+/// `base_dir`, usually the study file's folder).
+TetMesh load_mesh(const MeshConfig& config, const std::string& base_dir = "");
+
+}  // namespace needlesteer
