@@ -15,6 +15,9 @@ struct NeedleConfig {
   double inner_radius = 0.0;       // m (0: solid; > 0: hollow)
   double density = 7850.0;         // kg/m^3 (steel)
   std::string beam = "euler-bernoulli";  // euler-bernoulli | timoshenko
+  std::string mass = "lumped";     // lumped | consistent
+  double rayleigh_mass = 0.0;      // alpha (1/s): damping = alpha M + beta K
+  double rayleigh_stiffness = 0.0; // beta (s)
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("length", length, Dimension::kLength, Bounds::positive(),
@@ -30,6 +33,12 @@ struct NeedleConfig {
                {"inner radius of a hollow needle (0: solid); must be below outer_radius"});
     v.quantity("density", density, Dimension::kDensity, Bounds::positive(), {"mass density", "stainless steel"});
     v.choice("beam", beam, {"euler-bernoulli", "timoshenko"}, {"beam theory of the elements"});
+    v.choice("mass", mass, {"lumped", "consistent"},
+             {"needle mass matrix: lumped (diagonal, with rotational inertia) or consistent"});
+    v.quantity("rayleigh_mass", rayleigh_mass, Dimension::kFrequency, Bounds::non_negative(),
+               {"needle Rayleigh mass damping alpha (1/s)", "chosen: 0, the tissue damps the needle"});
+    v.quantity("rayleigh_stiffness", rayleigh_stiffness, Dimension::kTime, Bounds::non_negative(),
+               {"needle Rayleigh stiffness damping beta (s)", "chosen: 0, the tissue damps the needle"});
   }
 };
 
