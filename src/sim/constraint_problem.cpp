@@ -1,0 +1,13 @@
+#include "sim/constraint_problem.hpp"
+
+namespace needlesteer {
+
+void ConstraintProblem::resize(int m) {
+  if (W.rows() != m) W.resize(m, m);
+  if (g_free.size() != m) g_free.resize(m);
+  W.setZero();
+  g_free.setZero();
+  blocks.clear();
+}
+
+}  // namespace needlesteer

@@ -1,0 +1,118 @@
+#include "sim/gauss_seidel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+
+namespace needlesteer {
+namespace {
+
+// A 3-point chain: coupled SPD W (m/N) with lateral-friction blocks.
+ConstraintProblem chain_problem(double mu) {
+  ConstraintProblem p;
+  const int m = 9;
+  p.W = Eigen::MatrixXd::Zero(m, m);
+  for (int i = 0; i < m; ++i) {
+    p.W(i, i) = 2e-3;
+    if (i + 1 < m) p.W(i, i + 1) = p.W(i + 1, i) = -0.5e-3;
+  }
+  p.g_free.resize(m);
+  p.g_free << 1e-3, -2e-3, 3e-3, 0.5e-3, 0.0, -1e-3, 2e-3, 1e-3, 0.2e-3;
+  for (int b = 0; b < 3; ++b) p.blocks.push_back({BlockKind::kLateralFriction, 3 * b, 3, 0.0, mu});
+  return p;
+}
+
+TEST(GaussSeidel, FrictionSlidesAndSticksAndRespectsBound) {
+  ConstraintProblem p = chain_problem(0.2);
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(9);
+  GaussSeidelSolver pgs;
+  GaussSeidelSettings s;
+  s.tolerance = 1e-13;
+  const auto rep = pgs.solve(p, lambda, s);
+  EXPECT_TRUE(rep.converged);
+  const Eigen::VectorXd g = p.g_free + p.W * lambda;
+  int sliding = 0;
+  for (int b = 0; b < 3; ++b) {
+    const double bound = 0.2 * lambda.segment<2>(3 * b).norm();
+    ASSERT_GT(bound, 0.01);  // guard: the lateral forces are non-trivial
+    EXPECT_LE(std::abs(lambda[3 * b + 2]), bound * (1 + 1e-12));
+    if (std::abs(lambda[3 * b + 2]) > bound * (1 - 1e-9)) {
+      ++sliding;
+      EXPECT_LE(lambda[3 * b + 2] * g[3 * b + 2], 0.0);  // friction opposes the slip
+    } else {
+      EXPECT_NEAR(g[3 * b + 2], 0.0, 1e-12);
+    }
+    EXPECT_NEAR(g[3 * b], 0.0, 1e-12);
+    EXPECT_NEAR(g[3 * b + 1], 0.0, 1e-12);
+  }
+  EXPECT_GE(sliding, 1);
+}
+
+TEST(GaussSeidel, LargeFrictionSticksEverywhere) {
+  ConstraintProblem p = chain_problem(100.0);
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(9);
+  GaussSeidelSolver pgs;
+  GaussSeidelSettings s;
+  s.tolerance = 1e-13;
+  pgs.solve(p, lambda, s);
+  const Eigen::VectorXd direct = p.W.ldlt().solve(-p.g_free);
+  EXPECT_LT((lambda - direct).norm(), 1e-9 * direct.norm());
+}
+
+TEST(GaussSeidel, WarmStartFromSolutionConvergesImmediately) {
+  ConstraintProblem p = chain_problem(0.2);
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(9);
+  GaussSeidelSolver pgs;
+  GaussSeidelSettings s;
+  s.tolerance = 1e-10;
+  const auto cold = pgs.solve(p, lambda, s);
+  const auto warm = pgs.solve(p, lambda, s);
+  EXPECT_GT(cold.iterations, 3);
+  EXPECT_LE(warm.iterations, 2);
+}
+
+TEST(GaussSeidel, IterationCapIsReported) {
+  ConstraintProblem p = chain_problem(0.2);
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(9);
+  GaussSeidelSolver pgs;
+  GaussSeidelSettings s;
+  s.max_iterations = 2;
+  s.tolerance = 1e-15;
+  const auto rep = pgs.solve(p, lambda, s);
+  EXPECT_EQ(rep.iterations, 2);
+  EXPECT_FALSE(rep.converged);
+  EXPECT_GT(rep.residual, 1e-15);
+}
+
+TEST(GaussSeidel, ContactSeparatesOrPushes) {
+  ConstraintProblem p;
+  p.W = Eigen::MatrixXd::Identity(2, 2) * 1e-3;
+  p.g_free = Eigen::Vector2d(-2e-3, 1e-3);
+  p.blocks = {{BlockKind::kContact, 0, 1}, {BlockKind::kContact, 1, 1}};
+  Eigen::VectorXd lambda = Eigen::VectorXd::Constant(2, 5.0);  // a bad warm start
+  GaussSeidelSolver pgs;
+  pgs.solve(p, lambda, {});
+  EXPECT_NEAR(lambda[0], 2.0, 1e-12);
+  EXPECT_EQ(lambda[1], 0.0);
+}
+
+TEST(GaussSeidel, SingularBlockAndNaNAreNumericalErrors) {
+  ConstraintProblem p;
+  p.W = Eigen::MatrixXd::Zero(3, 3);
+  p.g_free = Eigen::Vector3d(1e-3, 0, 0);
+  p.blocks = {{BlockKind::kBilateral, 0, 3}};
+  Eigen::VectorXd lambda;
+  GaussSeidelSolver pgs;
+  EXPECT_THROW(pgs.solve(p, lambda, {}), NumericalError);
+  p.W = Eigen::MatrixXd::Identity(3, 3);
+  p.g_free[1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(pgs.solve(p, lambda, {}), NumericalError);
+}
+
+}  // namespace
+}  // namespace needlesteer
