@@ -19,6 +19,9 @@ enum class BlockKind {
   /// |lambda_2| <= bound_constant + friction_coefficient * |(lambda_0, lambda_1)|; sticks
   /// (g_2 = 0) inside the bound, slides (lambda_2 on the bound, opposing g_2) otherwise.
   kLateralFriction,
+  /// 1 row: |lambda| <= bound_constant; sticks (g = 0) inside the bound, slides on it otherwise
+  /// (the tip's axial cutting resistance when it has no lateral rows).
+  kBounded,
 };
 
 struct ConstraintBlock {

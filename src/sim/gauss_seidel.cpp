@@ -55,7 +55,8 @@ GaussSeidelReport GaussSeidelSolver::solve(const ConstraintProblem& problem, Eig
   for (std::size_t b = 0; b < nb; ++b) {
     const auto& blk = problem.blocks[b];
     NS_CHECK(blk.size >= 1 && blk.size <= 3 && blk.first_row + blk.size <= m, "constraint solver: bad block");
-    NS_CHECK(blk.kind != BlockKind::kContact || blk.size == 1, "constraint solver: contact blocks have 1 row");
+    NS_CHECK((blk.kind != BlockKind::kContact && blk.kind != BlockKind::kBounded) || blk.size == 1,
+             "constraint solver: contact and bounded blocks have 1 row");
     NS_CHECK(blk.kind != BlockKind::kLateralFriction || blk.size == 3, "constraint solver: friction blocks have 3 rows");
     block_inverse_[b] = invert_block(W, blk.first_row, blk.size, static_cast<int>(b));
     if (blk.kind == BlockKind::kLateralFriction)
@@ -79,6 +80,9 @@ GaussSeidelReport GaussSeidelSolver::solve(const ConstraintProblem& problem, Eig
           break;
         case BlockKind::kContact:
           next[0] = std::max(0.0, next[0]);
+          break;
+        case BlockKind::kBounded:
+          next[0] = std::clamp(next[0], -blk.bound_constant, blk.bound_constant);
           break;
         case BlockKind::kLateralFriction: {
           const double bound = blk.bound_constant + blk.friction_coefficient * next.head<2>().norm();

@@ -1,0 +1,27 @@
+#include "sim/sim_model.hpp"
+
+#include "core/error.hpp"
+
+namespace needlesteer {
+
+std::shared_ptr<const SimModel> SimModel::create(std::shared_ptr<const TissueModel> tissue,
+                                                 std::shared_ptr<const BeamModel> needle, const SimConfig& sim,
+                                                 const InsertionConfig& insertion, const std::string& entry_face) {
+  NS_CHECK(tissue && needle, "SimModel: tissue and needle models are required");
+  if (insertion.friction != "none" && insertion.friction != "coulomb" && insertion.friction != "viscous")
+    throw InputError("insertion.friction", "unknown friction model '" + insertion.friction + "'");
+  std::shared_ptr<SimModel> m(new SimModel());
+  m->tissue_ = std::move(tissue);
+  m->needle_ = std::move(needle);
+  m->sim_ = sim;
+  m->insertion_ = insertion;
+  const TetMesh& mesh = m->tissue_->mesh();
+  const int tag = mesh.tag_id(entry_face);  // InputError naming the known tags
+  for (const auto& f : mesh.faces)
+    if (f.tag == tag) m->entry_triangles_.push_back(f.nodes);
+  if (m->entry_triangles_.empty()) throw InputError("entry face", "face tag '" + entry_face + "' has no triangles");
+  m->locator_ = std::make_unique<TetLocator>(mesh);  // references the model's mesh (kept alive by tissue_)
+  return m;
+}
+
+}  // namespace needlesteer

@@ -1,0 +1,390 @@
+#include "sim/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/stopwatch.hpp"
+#include "fem/beam_interpolation.hpp"
+
+namespace needlesteer {
+namespace {
+
+TissueSolverOptions solver_options(const SimConfig& c) {
+  TissueSolverOptions o;
+  o.backend = c.linear_solver;
+  o.refactor_every = c.refactor_every;
+  o.refactor_rotation_threshold = c.refactor_rotation_threshold;
+  o.pcg_tolerance = c.pcg_tolerance;
+  o.pcg_max_iterations = c.pcg_max_iterations;
+  return o;
+}
+
+/// Two unit vectors completing t (unit) to a right-handed orthonormal frame (t, n1, n2).
+void lateral_frame(const Vec3& t, Vec3& n1, Vec3& n2) {
+  const Vec3 e = std::abs(t.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  n1 = t.cross(e).normalized();
+  n2 = t.cross(n1);
+}
+
+/// 3x3 block P_i C of a (3n x 3) compliance C for the material point `at` (barycentric rows).
+Mat3 interpolate_rows(const std::vector<Tet>& tets, const TetLocation& at,
+                      const Eigen::Matrix<double, Eigen::Dynamic, 3>& C) {
+  Mat3 out = Mat3::Zero();
+  const Tet& tet = tets[at.tet];
+  for (int k = 0; k < 4; ++k) out += at.bary[k] * C.middleRows<3>(3 * tet[k]);
+  return out;
+}
+
+/// The needle's implicit-Euler update (as BeamSystem::apply) with the base landing on `base_end`,
+/// which may differ from the pose the system was assembled for (finish with another pose).
+void advance_needle(const BeamModel& model, double h, BeamState& s, const Eigen::VectorXd& dv_free,
+                    const Pose& base_end) {
+  if (!dv_free.allFinite()) throw NumericalError("needle step: non-finite velocity increment");
+  s.v.head<6>() = Pose::delta(s.base, base_end) / h;
+  s.v.tail(model.free_dofs()) += dv_free;
+  for (int i = 1; i < model.nodes(); ++i) {
+    s.x[i] += h * s.v.segment<3>(6 * i);
+    s.R[i] = so3_exp(h * s.v.segment<3>(6 * i + 3)) * s.R[i];
+  }
+  s.base = base_end;
+  s.x[0] = base_end.p;
+  s.R[0] = base_end.R;
+  update_frames(model, s);
+}
+
+}  // namespace
+
+Simulator::Simulator(std::shared_ptr<const SimModel> model)
+    : model_(std::move(model)),
+      tissue_(model_->tissue_ptr(), solver_options(model_->sim()), model_->sim().dt),
+      needle_(model_->needle()) {}
+
+SimState Simulator::initial_state(const Pose& base) const {
+  SimState s;
+  s.tissue = TissueState::at_rest(model_->tissue());
+  s.needle = make_rest_state(model_->needle(), base);
+  return s;
+}
+
+void Simulator::set_clamp_pose(SimState& state, const Pose& clamp) const {
+  state.tissue.set_fixed_motion(model_->tissue(), clamp);
+}
+
+void Simulator::set_clamp_targets(SimState& state, const Eigen::VectorXd& targets) const {
+  state.tissue.set_fixed_targets(targets);
+}
+
+TetLocation Simulator::locate_material(const SimState& state, const Vec3& y) const {
+  const auto& tets = model_->tissue().mesh().tets;
+  const Eigen::VectorXd& X0 = model_->tissue().rest_positions();
+  const Eigen::VectorXd& x = state.tissue.x;
+  // Rest position estimate: y minus the displacement of a nearby material point, corrected by
+  // the residual of the current map (the displacement field is smooth at this scale).
+  Vec3 rest = y;
+  if (!state.shaft_points.empty()) {
+    const TetLocation& near = state.shaft_points.back().at;
+    rest -= near.point(tets, x) - near.point(tets, X0);
+  }
+  TetLocation at = model_->rest_locator().locate_nearest(rest);
+  for (int it = 0; it < 3; ++it) {
+    const Vec3 miss = y - at.point(tets, x);
+    if (miss.norm() < 1e-12) break;
+    rest += miss;
+    at = model_->rest_locator().locate_nearest(rest);
+  }
+  // Exact weights of y in the current tet when it contains y.
+  const Tet& t = tets[at.tet];
+  const Eigen::Vector4d b = barycentric(y, x.segment<3>(3 * t[0]), x.segment<3>(3 * t[1]),
+                                        x.segment<3>(3 * t[2]), x.segment<3>(3 * t[3]));
+  if (b.allFinite() && b.minCoeff() >= -1e-9) at.bary = b;
+  return at;
+}
+
+int Simulator::tissue_compliance(const TetLocation& at) {
+  const long fc = tissue_.factorization_count();
+  for (std::size_t i = 0; i < cache_.size(); ++i) {
+    auto& e = cache_[i];
+    if (e.factorization == fc && e.at.tet == at.tet && e.at.bary == at.bary) return static_cast<int>(i);
+  }
+  // Reuse a stale entry's storage when there is one.
+  std::size_t slot = cache_.size();
+  for (std::size_t i = 0; i < cache_.size(); ++i)
+    if (cache_[i].factorization != fc) {
+      slot = i;
+      break;
+    }
+  if (slot == cache_.size()) cache_.emplace_back();
+  cache_[slot].at = at;
+  cache_[slot].factorization = fc;
+  cache_[slot].columns = tissue_.point_compliance(at);
+  return static_cast<int>(slot);
+}
+
+void Simulator::build_constraint_set(const SimState& state) {
+  const SimModel& M = *model_;
+  const BeamModel& beam = M.needle();
+  const auto& tets = M.tissue().mesh().tets;
+  const Eigen::VectorXd& x = state.tissue.x;
+  const InsertionConfig& ins = M.insertion();
+  const double h = M.sim().dt, L = beam.length();
+  points_.clear();
+  views_.clear();
+
+  auto add_point = [&](ConstraintPointKind kind, int shaft_index, const TetLocation& at, double s, int rows,
+                       const Mat3& dirs) {
+    Point p;
+    p.kind = kind;
+    p.shaft_index = shaft_index;
+    p.at = at;
+    p.rows = rows;
+    p.dirs = dirs;
+    const Vec3 pt = at.point(tets, x);
+    const BeamPoint bp = beam_point(beam, state.needle, s);
+    p.gap0 = bp.position - pt;
+    p.tissue_free = Vec3::Zero();
+    const Tet& tet = tets[at.tet];
+    for (int k = 0; k < 4; ++k)
+      p.tissue_free += at.bary[k] * h * (state.tissue.v.segment<3>(3 * tet[k]) + tissue_dv_free_.segment<3>(3 * tet[k]));
+    p.jac = beam_point_jacobian(beam, state.needle, s);
+    p.needle_j = beam_point_jacobian_free(beam, state.needle, s);
+    p.needle_c = p.needle_j.transpose();
+    needle_.solve_in_place(Eigen::Ref<Eigen::MatrixXd>(p.needle_c));
+    points_.push_back(std::move(p));
+    views_.push_back({kind, pt, bp.position, rows});
+  };
+
+  if (!state.punctured) {
+    // Unilateral contact of the tip with the entry surface (closest triangle under the tip).
+    const Vec3 tip = state.needle.tip();
+    const double margin = 0.25 * ins.constraint_spacing;
+    double best = margin;
+    Vec3 best_normal = Vec3::Zero(), best_rest = Vec3::Zero();
+    const Eigen::VectorXd& X0 = M.tissue().rest_positions();
+    for (const Tri& tri : M.entry_triangles()) {
+      const Vec3 a = x.segment<3>(3 * tri[0]), b = x.segment<3>(3 * tri[1]), c = x.segment<3>(3 * tri[2]);
+      const Vec3 n = (b - a).cross(c - a).normalized();
+      const double dist = n.dot(tip - a);
+      if (!(std::abs(dist) < best)) continue;
+      // Barycentric coordinates of the tip's projection in the triangle.
+      const Vec3 q = tip - dist * n;
+      const Vec3 e0 = b - a, e1 = c - a, e2 = q - a;
+      const double d00 = e0.dot(e0), d01 = e0.dot(e1), d11 = e1.dot(e1), d20 = e2.dot(e0), d21 = e2.dot(e1);
+      const double den = d00 * d11 - d01 * d01;
+      const double wb = (d11 * d20 - d01 * d21) / den, wc = (d00 * d21 - d01 * d20) / den, wa = 1 - wb - wc;
+      if (std::min({wa, wb, wc}) < -1e-9) continue;
+      best = std::abs(dist);
+      best_normal = n;
+      best_rest = wa * X0.segment<3>(3 * tri[0]) + wb * X0.segment<3>(3 * tri[1]) + wc * X0.segment<3>(3 * tri[2]);
+    }
+    if (best < margin) {
+      Mat3 dirs = Mat3::Zero();
+      dirs.col(0) = best_normal;
+      add_point(ConstraintPointKind::kContact, -1, M.rest_locator().locate_nearest(best_rest), L, 1, dirs);
+    }
+  } else {
+    const bool viscous = ins.friction == "viscous" && ins.viscous_friction > 0;
+    const int shaft_rows = (ins.friction == "coulomb" || viscous) ? 3 : 2;
+    double s_newest = 0.0;
+    for (std::size_t i = 0; i < state.shaft_points.size(); ++i) {
+      const TetLocation& at = state.shaft_points[i].at;
+      const double s = project_onto_beam(beam, state.needle, at.point(tets, x));
+      Mat3 dirs;
+      const Vec3 t = beam_point(beam, state.needle, s).tangent;
+      Vec3 n1, n2;
+      lateral_frame(t, n1, n2);
+      dirs << n1, n2, t;
+      add_point(ConstraintPointKind::kShaft, static_cast<int>(i), at, s, shaft_rows, dirs);
+      s_newest = s;
+    }
+    // The tip: lateral rows keep it cutting along its axis; the axial row carries the cutting
+    // force. Right after a shaft point was created at the tip, its lateral rows would duplicate
+    // that point's, so only the axial row is kept until the tip has moved a quarter spacing on.
+    const Vec3 t = state.needle.tip_direction();
+    Vec3 n1, n2;
+    lateral_frame(t, n1, n2);
+    const bool lateral = state.shaft_points.empty() || L - s_newest > 0.25 * ins.constraint_spacing;
+    Mat3 dirs;
+    if (lateral) dirs << n1, n2, t;
+    else dirs << t, n1, n2;
+    add_point(ConstraintPointKind::kTip, -1, locate_material(state, state.needle.tip()), L, lateral ? 3 : 1, dirs);
+  }
+
+  // Rows, blocks, warm start.
+  int m = 0;
+  for (auto& p : points_) {
+    p.first_row = m;
+    m += p.rows;
+  }
+  problem_.resize(m);
+  lambda_warm_.setZero(m);
+  for (auto& p : points_) {
+    ConstraintBlock blk;
+    blk.first_row = p.first_row;
+    blk.size = p.rows;
+    switch (p.kind) {
+      case ConstraintPointKind::kContact:
+        blk.kind = BlockKind::kContact;
+        lambda_warm_[p.first_row] = state.contact_force;
+        break;
+      case ConstraintPointKind::kTip:
+        blk.kind = p.rows == 3 ? BlockKind::kLateralFriction : BlockKind::kBounded;
+        blk.bound_constant = ins.cutting_force;
+        if (p.rows == 3) lambda_warm_.segment<3>(p.first_row) = state.tip_force;
+        else lambda_warm_[p.first_row] = state.tip_force[2];
+        break;
+      case ConstraintPointKind::kShaft:
+        blk.kind = ins.friction == "coulomb" ? BlockKind::kLateralFriction : BlockKind::kBilateral;
+        blk.friction_coefficient = ins.friction_coefficient;
+        lambda_warm_.segment(p.first_row, p.rows) = state.shaft_points[p.shaft_index].force.head(p.rows);
+        break;
+    }
+    problem_.blocks.push_back(blk);
+  }
+
+  // W = h^2 sum_bodies D_i^T H_i A^-1 H_j^T D_j, from 3 tissue and 3 needle columns per point.
+  for (auto& p : points_) p.cache = tissue_compliance(p.at);
+  const double h2 = h * h;
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    const Point& pi = points_[i];
+    for (std::size_t j = i; j < points_.size(); ++j) {
+      const Point& pj = points_[j];
+      const Mat3 Wn = pi.needle_j * pj.needle_c;
+      const Mat3 Wt = interpolate_rows(tets, pi.at, cache_[pj.cache].columns);
+      const Eigen::MatrixXd block = h2 * pi.dirs.leftCols(pi.rows).transpose() * (Wn + Wt) * pj.dirs.leftCols(pj.rows);
+      problem_.W.block(pi.first_row, pj.first_row, pi.rows, pj.rows) = block;
+      if (j != i) problem_.W.block(pj.first_row, pi.first_row, pj.rows, pi.rows) = block.transpose();
+    }
+  }
+  // Symmetrize the diagonal blocks exactly (round-off of the two bodies' products).
+  for (const auto& p : points_) {
+    auto D = problem_.W.block(p.first_row, p.first_row, p.rows, p.rows);
+    D = (0.5 * (D + D.transpose())).eval();
+  }
+  if (ins.friction == "viscous" && ins.viscous_friction > 0)
+    for (const auto& p : points_)
+      if (p.kind == ConstraintPointKind::kShaft)  // lambda = -(eta L / h) g: compliance h / (eta L)
+        problem_.W(p.first_row + 2, p.first_row + 2) += h / (ins.viscous_friction * ins.constraint_spacing);
+}
+
+void Simulator::prepare(SimState& state, const Pose& base_end) {
+  const SimModel& M = *model_;
+  Stopwatch sw;
+  tissue_.assemble(state.tissue, M.sim().gravity);
+  needle_.assemble(state.needle, M.sim().dt, base_end);
+  mm_ms_ = sw.elapsed_ms();
+  sw.restart();
+  tissue_dv_free_ = tissue_.solve_free_motion();
+  base_end_nominal_ = base_end;
+  build_constraint_set(state);
+  fe_prepare_ms_ = sw.elapsed_ms();
+  prepared_ = true;
+}
+
+StepReport Simulator::finish(const SimState& state, const Pose& base_end, SimState& out) {
+  NS_CHECK(prepared_, "Simulator::finish without prepare");
+  const SimModel& M = *model_;
+  const BeamModel& beam = M.needle();
+  const InsertionConfig& ins = M.insertion();
+  const double h = M.sim().dt, L = beam.length();
+  const int nf = beam.free_dofs();
+  Stopwatch sw;
+  StepReport rep;
+
+  // Needle free motion for this base pose: exact through the base-response columns G.
+  needle_dv_ = needle_.free_dv();
+  const Vec6 d = Pose::delta(state.needle.base, base_end) - Pose::delta(state.needle.base, base_end_nominal_);
+  if (!d.isZero(0.0)) needle_dv_.noalias() += needle_.base_response() * d;
+  full_dq_.resize(beam.dofs());
+  full_dq_.head<6>() = Pose::delta(state.needle.base, base_end);
+  full_dq_.tail(nf) = h * (state.needle.v.tail(nf) + needle_dv_);
+
+  // Free gaps.
+  for (const auto& p : points_) {
+    const Vec3 needle_move = p.jac.J * full_dq_.segment<12>(6 * p.jac.node_a);
+    const Vec3 gap = p.gap0 + needle_move - p.tissue_free;
+    problem_.g_free.segment(p.first_row, p.rows) = p.dirs.leftCols(p.rows).transpose() * gap;
+  }
+  lambda_ = lambda_warm_;
+  GaussSeidelSettings gs;
+  gs.max_iterations = M.sim().gs_max_iterations;
+  gs.tolerance = M.sim().gs_tolerance;
+  const GaussSeidelReport pgs = pgs_.solve(problem_, lambda_, gs);
+
+  // Correction (eq. 4): +F on the needle, -F on the tissue, F = D lambda; dv += h A^-1 F.
+  tissue_dv_ = tissue_dv_free_;
+  Vec3 total = Vec3::Zero();
+  double contact = 0.0;
+  for (const auto& p : points_) {
+    const Vec3 F = p.dirs.leftCols(p.rows) * lambda_.segment(p.first_row, p.rows);
+    total += F;
+    needle_dv_.noalias() += h * (p.needle_c * F);
+    tissue_dv_.noalias() -= h * (cache_[p.cache].columns * F);
+    if (p.kind == ConstraintPointKind::kContact) contact = lambda_[p.first_row];
+  }
+
+  // Integrate into `out` (a copy of `state` unless they are the same object).
+  if (&out != &state) out = state;
+  tissue_.integrate(out.tissue, tissue_dv_);
+  advance_needle(beam, h, out.needle, needle_dv_, base_end);
+  if (!out.tissue.x.allFinite() || !out.tissue.v.allFinite() || !out.needle.v.allFinite())
+    throw NumericalError("step " + std::to_string(state.step) + ": non-finite positions or velocities");
+
+  // Warm starts for the next step.
+  for (const auto& p : points_) {
+    const auto f = lambda_.segment(p.first_row, p.rows);
+    if (p.kind == ConstraintPointKind::kShaft) out.shaft_points[p.shaft_index].force.head(p.rows) = f;
+    if (p.kind == ConstraintPointKind::kTip) {
+      if (p.rows == 3) out.tip_force = f;
+      else out.tip_force = Eigen::Vector3d(0, 0, f[0]);
+    }
+  }
+  out.contact_force = contact;
+
+  // Puncture, depth, shaft points (DESIGN.md 5.3).
+  const auto& tets = M.tissue().mesh().tets;
+  if (!out.punctured && contact > 0.0 && contact >= ins.puncture_force) {
+    for (const auto& p : points_)
+      if (p.kind == ConstraintPointKind::kContact) out.shaft_points.assign(1, ShaftPoint{p.at, 0.0, Eigen::Vector3d::Zero()});
+    out.punctured = true;
+    out.tip_force.setZero();
+    out.contact_force = 0.0;
+    rep.punctured_now = true;
+  }
+  if (out.punctured) {
+    const Vec3 entry = out.shaft_points.front().at.point(tets, out.tissue.x);
+    out.depth = L - project_onto_beam(beam, out.needle, entry);
+    if (out.depth <= 0.0) {  // pulled out completely
+      out.punctured = false;
+      out.shaft_points.clear();
+      out.depth = 0.0;
+    } else {
+      while (out.shaft_points.size() > 1 && out.shaft_points.back().created_at_depth > out.depth)
+        out.shaft_points.pop_back();
+      const double next_depth = static_cast<double>(out.shaft_points.size()) * ins.constraint_spacing;
+      if (out.depth >= next_depth)
+        out.shaft_points.push_back(ShaftPoint{locate_material(out, out.needle.tip()), out.depth, Eigen::Vector3d::Zero()});
+    }
+  }
+  out.t = state.t + h;
+  out.step = state.step + 1;
+
+  rep.mm_ms = mm_ms_;
+  rep.fe_ms = fe_prepare_ms_ + sw.elapsed_ms();
+  rep.n_constraints = problem_.rows();
+  rep.n_points = static_cast<int>(points_.size());
+  rep.solver_iterations = pgs.iterations;
+  rep.solver_residual = pgs.residual;
+  rep.solver_converged = pgs.converged;
+  rep.base_force = total;
+  rep.insertion_force = -total.dot(base_end.R.col(0));
+  rep.contact_force = contact;
+  return rep;
+}
+
+StepReport Simulator::step(SimState& state, const Pose& base_end) {
+  prepare(state, base_end);
+  return finish(state, base_end, state);
+}
+
+}  // namespace needlesteer

@@ -1,0 +1,147 @@
+#pragma once
+// One simulation step of the needle insertion (paper eq. 1-4, DESIGN.md 5.2-5.3), in two calls:
+//
+//   Simulator sim(model);                      // per-trial workspace (systems, caches, scratch)
+//   SimState s = sim.initial_state(base);      // tissue at rest, needle at `base`
+//   sim.set_clamp_pose(s, clamp_pose);         // prescribed motion of the clamped tissue nodes
+//   sim.prepare(s, base_end);                  // MM + the constraint-space operators
+//   StepReport r = sim.finish(s, base_end, next);   // free motion, PGS, correction -> next
+//   // or simply: sim.step(s, base_end) (= prepare + finish in place)
+//
+// finish() may be called many times after one prepare() with different base end poses (the
+// iso-constraint controller's 12 perturbed steps): it only recomputes the needle free motion
+// through its base-response columns G, the free gaps, the PGS and the correction.
+//
+// Scaling: with implicit Euler a constraint force lambda (N) applied over the step enters
+// A dv = b + h H^T lambda, so the position-level Delassus operator is W = h^2 H A^-1 H^T (m/N)
+// and the correction x = x_free + h^2 A^-1 H^T lambda.
+//
+// Sign: each constraint row has a world direction d and gap g = d . (p_needle - p_tissue); its
+// force lambda acts as +lambda d on the needle and -lambda d on the tissue.
+//
+// Divergence (NaN/Inf, inverted element, failed factorization or PCG) throws NumericalError.
+// Save/restore: copy SimState. A continuation from a restored state is bit-identical when the
+// tissue refactorizes every step (refactor_every = 1); with factorization reuse it differs within
+// the PCG tolerance (the reused factorization is workspace, not state).
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "core/pose.hpp"
+#include "fem/beam_interpolation.hpp"
+#include "fem/beam_system.hpp"
+#include "fem/tissue_system.hpp"
+#include "sim/constraint_problem.hpp"
+#include "sim/gauss_seidel.hpp"
+#include "sim/sim_model.hpp"
+#include "sim/sim_state.hpp"
+
+namespace needlesteer {
+
+/// Diagnostics and outputs of one step.
+struct StepReport {
+  double mm_ms = 0.0;              // mechanical matrices: rotations, assembly, factorization
+  double fe_ms = 0.0;              // free motion, constraints and W, PGS, correction
+  int n_constraints = 0;           // constraint rows
+  int n_points = 0;                // constraint points (contact or tip + shaft points)
+  int solver_iterations = 0;
+  double solver_residual = 0.0;
+  bool solver_converged = true;
+  Vec3 base_force = Vec3::Zero();  // N: total force of the tissue on the needle (reaches the base)
+  double insertion_force = 0.0;    // N: -base_force . (base axis): > 0 when the tissue resists
+  double contact_force = 0.0;      // N: tip-surface contact force (before puncture)
+  bool punctured_now = false;      // the surface was punctured in this step
+};
+
+enum class ConstraintPointKind { kContact, kTip, kShaft };
+
+/// A constraint point of the current step, world positions (for VTU export and tests).
+struct ConstraintPointView {
+  ConstraintPointKind kind;
+  Vec3 tissue_point;   // m, material point on the tissue
+  Vec3 needle_point;   // m, its partner on the needle
+  int rows = 0;
+};
+
+class Simulator {
+ public:
+  explicit Simulator(std::shared_ptr<const SimModel> model);
+
+  const SimModel& model() const { return *model_; }
+
+  /// Tissue at rest, needle undeformed with its base at `base`, nothing punctured.
+  SimState initial_state(const Pose& base) const;
+
+  /// End-of-step positions of the clamped tissue nodes: a rigid motion of their rest positions,
+  /// or per node ((3 n_fixed) m, in TissueModel::fixed_nodes() order). Call before prepare().
+  void set_clamp_pose(SimState& state, const Pose& clamp) const;
+  void set_clamp_targets(SimState& state, const Eigen::VectorXd& targets) const;
+
+  /// MM phase and the pose-independent part of FE: rotations, assembly, factorization (or its
+  /// reuse), tissue free motion, the constraint set of `state`, H, and W. `base_end` is the
+  /// nominal needle-base pose at the end of the step. Updates state.tissue.rotations only.
+  void prepare(SimState& state, const Pose& base_end);
+
+  /// FE phase for the base end pose `base_end`: needle free motion, free gaps, PGS, correction,
+  /// integration, puncture / shaft point bookkeeping. `state` must be the one given to prepare();
+  /// `out` receives the next state (may be `state` itself only for the last finish of a step).
+  StepReport finish(const SimState& state, const Pose& base_end, SimState& out);
+
+  /// prepare + finish in place.
+  StepReport step(SimState& state, const Pose& base_end);
+
+  /// The constraint points of the prepared step (world positions at the start of the step).
+  const std::vector<ConstraintPointView>& constraint_points() const { return views_; }
+  /// The last prepared constraint problem (W, free gaps, blocks) and its forces.
+  const ConstraintProblem& problem() const { return problem_; }
+  const Eigen::VectorXd& forces() const { return lambda_; }
+
+ private:
+  /// One constraint point of the prepared step.
+  struct Point {
+    ConstraintPointKind kind = ConstraintPointKind::kShaft;
+    int shaft_index = -1;          // index into SimState::shaft_points (kShaft)
+    TetLocation at;                // tissue material point
+    int rows = 0, first_row = 0;
+    Mat3 dirs = Mat3::Identity();  // world row directions (columns 0..rows-1)
+    Vec3 gap0 = Vec3::Zero();      // p_needle - p_tissue at the start of the step (m)
+    Vec3 tissue_free = Vec3::Zero();  // free displacement of the tissue point over the step (m)
+    BeamPointJacobian jac;         // needle point Jacobian on its element's two nodes
+    Eigen::Matrix<double, 3, Eigen::Dynamic> needle_j;  // J_free (3 x free DOFs)
+    Eigen::Matrix<double, Eigen::Dynamic, 3> needle_c;  // A_n^-1 J_free^T (free DOFs x 3)
+    int cache = -1;                // tissue compliance entry
+  };
+  void build_constraint_set(const SimState& state);
+  int tissue_compliance(const TetLocation& at);
+  /// The tissue material point now at world point y (m), located through the rest mesh.
+  TetLocation locate_material(const SimState& state, const Vec3& y) const;
+
+  std::shared_ptr<const SimModel> model_;
+  TissueSystem tissue_;
+  BeamSystem needle_;
+  GaussSeidelSolver pgs_;
+
+  // Prepared step.
+  bool prepared_ = false;
+  Pose base_end_nominal_;
+  double mm_ms_ = 0.0, fe_prepare_ms_ = 0.0;
+  std::vector<Point> points_;
+  std::vector<ConstraintPointView> views_;
+  ConstraintProblem problem_;
+  Eigen::VectorXd g_static_;     // (m) gap part independent of the base pose (m)
+  Eigen::VectorXd tissue_dv_free_;
+  Eigen::VectorXd lambda_, lambda_warm_;
+
+  // Compliance cache: A0^-1 P^T per material point, valid for one tissue factorization.
+  struct CacheEntry {
+    TetLocation at;
+    long factorization = -1;
+    Eigen::Matrix<double, Eigen::Dynamic, 3> columns;
+  };
+  std::vector<CacheEntry> cache_;
+
+  // finish() scratch.
+  Eigen::VectorXd needle_dv_, tissue_dv_, full_dq_;
+};
+
+}  // namespace needlesteer
