@@ -17,6 +17,8 @@ enum class BeamTangent {
   kConsistent,
 };
 
+/// Elastic energy E = sum_e 1/2 d_e^T K_d d_e (J); f = -dE/dq.
+double beam_elastic_energy(const BeamModel& model, const BeamState& state);
 /// Elastic internal force f(x) (6n): N on translations, N m on rotations, world frame.
 void beam_internal_force(const BeamModel& model, const BeamState& state, Eigen::VectorXd& f);
 /// Tangent stiffness K ~ -df/dq (6n x 6n). `K` is resized if needed and overwritten.
