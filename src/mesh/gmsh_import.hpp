@@ -3,12 +3,30 @@
 // elements; triangles (type 2) in 2D physical groups become tagged boundary faces named by
 // their physical names ("physical <tag>" when unnamed). Gmsh is not thread-safe: every call is
 // serialized by one process-wide mutex, and Gmsh prints nothing (General.Terminal = 0).
+#include <mutex>
 #include <string>
 
 #include "mesh/mesh_config.hpp"
 #include "mesh/tet_mesh.hpp"
 
 namespace needlesteer {
+
+/// Scoped use of the Gmsh API: holds the process-wide Gmsh mutex, initializes Gmsh silently
+/// (General.Terminal = 0, no config files) and finalizes it on destruction. Every use of gmsh::
+/// in the program (import, phantom generation, tests writing .msh files) goes through one.
+class GmshSession {
+ public:
+  GmshSession();
+  ~GmshSession();
+  GmshSession(const GmshSession&) = delete;
+  GmshSession& operator=(const GmshSession&) = delete;
+
+ private:
+  std::unique_lock<std::mutex> lock_;
+};
+
+/// Mesh of the current Gmsh model (inside a GmshSession); `where` names the source in errors.
+TetMesh tet_mesh_from_gmsh_model(const std::string& where, double scale = 1.0);
 
 /// Reads `path`; coordinates are multiplied by `scale` (to metres). Node ids are compacted to
 /// the nodes used by tets; tets are reoriented to positive volume. InputError when the file is

@@ -23,6 +23,7 @@ Eigen::Vector4d barycentric(const Vec3& p, const Vec3& a, const Vec3& b, const V
 
 class TetLocator {
  public:
+  /// `mesh` must outlive the locator (its tets are referenced, positions copied).
   /// Grid over the tets of `mesh` with node positions `positions` ((3n) m, node-major).
   TetLocator(const TetMesh& mesh, const Eigen::VectorXd& positions);
   /// Grid over the rest positions of `mesh`.
@@ -30,8 +31,8 @@ class TetLocator {
 
   /// The tet containing p (barycentric coordinates >= -tol), or nullopt when p is outside.
   std::optional<TetLocation> locate(const Vec3& p, double tol = 1e-10) const;
-  /// The containing tet, or else the tet whose clamped barycentric point is closest to p
-  /// (bary clamped to the tet; for points on or just outside the surface). Never fails.
+  /// The containing tet, or else the closest point of the mesh to p (on its surface; bary >= 0),
+  /// for points on or just outside the surface. O(tets) when p is outside. Never fails.
   TetLocation locate_nearest(const Vec3& p) const;
 
  private:

@@ -41,6 +41,10 @@ struct TetMesh {
   void validate(std::string_view where, double min_volume_ratio = 1e-8) const;
 };
 
+/// Boundary triangles of a tet set (faces belonging to exactly one tet), oriented with the
+/// outward normal, in a deterministic order (by owning tet, then local face).
+std::vector<Tri> boundary_triangles(const std::vector<Tet>& tets);
+
 /// Signed volume of the tet (a, b, c, d): ((b-a) x (c-a)) . (d-a) / 6 (m^3).
 double signed_tet_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 

@@ -1,0 +1,104 @@
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "mesh/box_mesh.hpp"
+
+namespace needlesteer {
+namespace {
+
+MeshConfig small_box() {
+  MeshConfig c;
+  c.size = {0.03, 0.02, 0.04};
+  c.origin = {0.01, -0.01, 0.0};
+  c.cells_x = 3;
+  c.cells_y = 2;
+  c.cells_z = 4;
+  return c;
+}
+
+TEST(BoxMesh, DefaultConfigHas1200Tets) {
+  const TetMesh mesh = make_box_mesh(MeshConfig{});
+  EXPECT_EQ(mesh.num_tets(), 1200);
+  EXPECT_EQ(mesh.num_nodes(), 9 * 6 * 6);
+}
+
+TEST(BoxMesh, VolumesArePositiveAndSumToTheBox) {
+  const MeshConfig c = small_box();
+  const TetMesh mesh = make_box_mesh(c);
+  for (int e = 0; e < mesh.num_tets(); ++e) ASSERT_GT(mesh.tet_volume(e), 0.0) << "tet " << e;
+  EXPECT_NEAR(mesh.total_volume(), c.size.prod(), 1e-15);
+}
+
+TEST(BoxMesh, ConformingBoundaryIsTheBoxSurfaceAndTagged) {
+  const MeshConfig c = small_box();
+  const TetMesh mesh = make_box_mesh(c);
+  // A conforming mesh has no internal unshared faces: boundary triangles = 2 per boundary quad.
+  const int quads = 2 * (c.cells_x * c.cells_y + c.cells_y * c.cells_z + c.cells_x * c.cells_z);
+  EXPECT_EQ(static_cast<int>(boundary_triangles(mesh.tets).size()), 2 * quads);
+  ASSERT_EQ(static_cast<int>(mesh.faces.size()), 2 * quads);
+  const char* names[] = {"x-", "x+", "y-", "y+", "z-", "z+"};
+  const Vec3 lo = c.origin, hi = c.origin + c.size;
+  double area_sum = 0;
+  for (int t = 0; t < 6; ++t) {
+    const int axis = t / 2;
+    const double plane = t % 2 ? hi[axis] : lo[axis];
+    Vec3 normal = Vec3::Zero();
+    normal[axis] = t % 2 ? 1.0 : -1.0;
+    for (const BoundaryFace& f : mesh.faces) {
+      if (f.tag != mesh.tag_id(names[t])) continue;
+      const Vec3 a = mesh.nodes[f.nodes[0]], b = mesh.nodes[f.nodes[1]], d = mesh.nodes[f.nodes[2]];
+      for (int id : f.nodes) EXPECT_NEAR(mesh.nodes[id][axis], plane, 1e-12);
+      const Vec3 n = (b - a).cross(d - a);
+      EXPECT_GT(n.dot(normal), 0.0) << "face of " << names[t] << " not outward";
+      area_sum += 0.5 * n.norm();
+    }
+  }
+  const Vec3 s = c.size;
+  EXPECT_NEAR(area_sum, 2 * (s.x() * s.y() + s.y() * s.z() + s.x() * s.z()), 1e-12);
+  EXPECT_EQ(static_cast<int>(mesh.nodes_with_tag("x-").size()), (c.cells_y + 1) * (c.cells_z + 1));
+}
+
+TEST(TetMesh, UnknownTagNamesTheKnownOnes) {
+  const TetMesh mesh = make_box_mesh(small_box());
+  try {
+    mesh.tag_id("clamp");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("clamp"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("\"x-\""), std::string::npos);
+  }
+}
+
+TEST(TetMesh, InvertedAndDegenerateElementsAreNamed) {
+  TetMesh mesh = make_box_mesh(small_box());
+  std::swap(mesh.tets[7][0], mesh.tets[7][1]);
+  try {
+    mesh.validate("test.msh");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("inverted tetrahedron 7"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("volume -"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("test.msh"), std::string::npos) << msg;
+  }
+  mesh = make_box_mesh(small_box());
+  mesh.tets[3][3] = mesh.tets[3][2];  // zero volume
+  EXPECT_THROW(mesh.validate("m"), InputError);
+  try {
+    mesh.validate("m");
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("degenerate tetrahedron 3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(BoxMesh, RejectsBadConfig) {
+  MeshConfig c = small_box();
+  c.cells_y = 0;
+  EXPECT_THROW(make_box_mesh(c), InputError);
+  c = small_box();
+  c.size.z() = -1;
+  EXPECT_THROW(make_box_mesh(c), InputError);
+}
+
+}  // namespace
+}  // namespace needlesteer
