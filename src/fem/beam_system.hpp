@@ -46,6 +46,9 @@ class BeamSystem {
   /// x <- A_ff^-1 x in place, one or many right-hand sides (free DOFs rows).
   void solve_in_place(Eigen::Ref<Eigen::VectorXd> x) const;
   void solve_in_place(Eigen::Ref<Eigen::MatrixXd> X) const;
+  /// Exact-match overloads, so plain vectors and matrices do not make the Ref overloads ambiguous.
+  void solve_in_place(Eigen::VectorXd& x) const { solve_in_place(Eigen::Ref<Eigen::VectorXd>(x)); }
+  void solve_in_place(Eigen::MatrixXd& X) const { solve_in_place(Eigen::Ref<Eigen::MatrixXd>(X)); }
 
   /// Completes the step: v_f += dv_f, base velocity from the prescribed motion, then positions
   /// and rotations advanced by h v; the base lands exactly on base_end. `dv_free` is the final
