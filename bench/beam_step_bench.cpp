@@ -1,0 +1,48 @@
+// Needle (13-node beam) per-step cost: assemble M, K, f + factorize A_ff + free motion + G,
+// and the solve of one right-hand side alone.
+//   build/<dir>/bench/beam_step_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include "fem/beam_static.hpp"
+#include "fem/beam_system.hpp"
+
+namespace needlesteer {
+namespace {
+
+BeamState bent_state(const BeamModel& m) {
+  BeamState s = make_rest_state(m, Pose{});
+  Eigen::VectorXd load = Eigen::VectorXd::Zero(m.dofs());
+  load(m.dofs() - 5) = m.bending_stiffness() / (m.length() * m.length());
+  solve_static(m, s, load);
+  return s;
+}
+
+void BM_BeamAssembleFactorize(benchmark::State& st) {
+  const BeamModel m{NeedleConfig{}};
+  const BeamState s = bent_state(m);
+  BeamSystem sys(m);
+  const Pose end = s.base.moved_by((Vec6() << 4e-5, 0, 0, 0, 1e-3, 0).finished());
+  for (auto _ : st) {
+    sys.assemble(s, 0.02, end);
+    benchmark::DoNotOptimize(sys.free_dv().data());
+  }
+}
+BENCHMARK(BM_BeamAssembleFactorize)->Unit(benchmark::kMicrosecond);
+
+void BM_BeamSolve(benchmark::State& st) {
+  const BeamModel m{NeedleConfig{}};
+  const BeamState s = bent_state(m);
+  BeamSystem sys(m);
+  sys.assemble(s, 0.02, s.base);
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(m.free_dofs());
+  for (auto _ : st) {
+    sys.solve_in_place(x);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+BENCHMARK(BM_BeamSolve)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace needlesteer
+
+BENCHMARK_MAIN();
