@@ -1,5 +1,5 @@
 -- needlesteer results database, schema version 1.
--- PRAGMA application_id = 0x4E53544B ('NSTK') marks the file as needlesteer's;
+-- PRAGMA application_id = 1314018379 (0x4E52544B) marks the file as needlesteer's;
 -- PRAGMA user_version carries the schema version below. The store refuses a foreign file
 -- (another application_id) or a newer schema. All quantities SI (m, rad, s) unless the column
 -- name ends in _ms (milliseconds). Tables are STRICT; foreign keys are enforced.
@@ -17,7 +17,7 @@ CREATE TABLE study (
   resolved_yaml TEXT NOT NULL,          -- every default filled in, --set overrides applied
   content_hash  TEXT NOT NULL,          -- hash of resolved_yaml (+ --trials): resume key
   trials        INTEGER NOT NULL,       -- trials per variant
-  seed          INTEGER NOT NULL,
+  seed          INTEGER NOT NULL,       -- uint64 study seed, stored as the same 64 bits (signed)
   program_version TEXT NOT NULL,
   git_revision  TEXT NOT NULL,
   host          TEXT NOT NULL,
@@ -45,7 +45,8 @@ CREATE TABLE trial (
   id            INTEGER PRIMARY KEY,
   variant_id    INTEGER NOT NULL REFERENCES variant(id) ON DELETE CASCADE,
   trial_index   INTEGER NOT NULL,
-  seed          INTEGER NOT NULL,       -- per-trial seed (from study seed and trial index)
+  seed          INTEGER NOT NULL,       -- per-trial seed (from study seed and trial index; uint64 as signed 64 bits)
+  -- Resume: done/failed/diverged are results and kept; pending/running/interrupted run again.
   status        TEXT NOT NULL CHECK (status IN ('pending','running','done','failed','diverged','interrupted')),
   reason        TEXT,                   -- why it failed, diverged or was interrupted
   target_x REAL, target_y REAL, target_z REAL,   -- final target at t = 0 (m)

@@ -1,0 +1,32 @@
+#pragma once
+// Per-variant statistics of a results database: what `needlesteer results` and the runner's
+// closing table show. Errors are over trials with status `done`; std is the population standard
+// deviation (as the variant_summary view).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/trial.hpp"
+#include "store/sqlite.hpp"
+
+namespace needlesteer {
+
+struct VariantStats {
+  int idx = 0;
+  std::string name, controller;
+  std::array<int, 6> by_status{};  // trial counts indexed by TrialStatus
+  int total = 0;
+  int n_done = 0;
+  // End-of-insertion tip error over done trials (m).
+  double end_error_mean = kNaN, end_error_std = kNaN, end_error_median = kNaN, end_error_max = kNaN;
+  double end_theta1_mean = kNaN, end_theta2_mean = kNaN;  // rad
+  // Mean over done trials of the end-of-insertion phase timings (ms).
+  double end_mm_ms = kNaN, end_inv_ms = kNaN, end_fe_ms = kNaN, mean_step_ms = kNaN;
+
+  int count(TrialStatus s) const { return by_status[static_cast<size_t>(s)]; }
+};
+
+/// One entry per variant, in study order.
+std::vector<VariantStats> variant_stats(Database& db);
+
+}  // namespace needlesteer

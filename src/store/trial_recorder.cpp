@@ -1,0 +1,111 @@
+#include "store/trial_recorder.hpp"
+
+#include <bit>
+#include <cstring>
+
+namespace needlesteer {
+
+struct TrialRecorder::Statements {
+  explicit Statements(Database& db)
+      : running(db,
+                "INSERT INTO trial (variant_id, trial_index, seed, status) VALUES (?1, ?2, ?3, 'running')"
+                " ON CONFLICT (variant_id, trial_index) DO UPDATE SET status = 'running', reason = NULL"),
+        trial(db,
+              "INSERT INTO trial (variant_id, trial_index, seed, status, reason, target_x, target_y, target_z,"
+              " n_steps, end_tip_error, end_theta1, end_theta2, end_rcm_error, mean_tip_error, max_tip_error,"
+              " mean_theta1, mean_theta2, mean_rcm_error, end_depth, end_mm_ms, end_inv_ms, end_fe_ms,"
+              " mean_step_ms, wall_s, finished_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12,"
+              " ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25)"
+              " ON CONFLICT (variant_id, trial_index) DO UPDATE SET seed = excluded.seed, status = excluded.status,"
+              " reason = excluded.reason, target_x = excluded.target_x, target_y = excluded.target_y,"
+              " target_z = excluded.target_z, n_steps = excluded.n_steps, end_tip_error = excluded.end_tip_error,"
+              " end_theta1 = excluded.end_theta1, end_theta2 = excluded.end_theta2,"
+              " end_rcm_error = excluded.end_rcm_error, mean_tip_error = excluded.mean_tip_error,"
+              " max_tip_error = excluded.max_tip_error, mean_theta1 = excluded.mean_theta1,"
+              " mean_theta2 = excluded.mean_theta2, mean_rcm_error = excluded.mean_rcm_error,"
+              " end_depth = excluded.end_depth, end_mm_ms = excluded.end_mm_ms, end_inv_ms = excluded.end_inv_ms,"
+              " end_fe_ms = excluded.end_fe_ms, mean_step_ms = excluded.mean_step_ms, wall_s = excluded.wall_s,"
+              " finished_at = excluded.finished_at RETURNING id"),
+        clear_steps(db, "DELETE FROM step WHERE trial_id = ?1"),
+        clear_shapes(db, "DELETE FROM shape WHERE trial_id = ?1"),
+        step(db,
+             "INSERT INTO step VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16,"
+             " ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34, ?35,"
+             " ?36, ?37, ?38, ?39, ?40, ?41, ?42, ?43, ?44, ?45, ?46, ?47)"),
+        shape(db, "INSERT INTO shape (trial_id, step, t, n_nodes, nodes) VALUES (?1, ?2, ?3, ?4, ?5)") {}
+  Statement running, trial, clear_steps, clear_shapes, step, shape;
+};
+
+TrialRecorder::TrialRecorder(Database& db) : db_(db), st_(std::make_unique<Statements>(db)) {}
+TrialRecorder::~TrialRecorder() = default;
+
+void TrialRecorder::mark_running(const TrialKey& key, std::uint64_t seed) {
+  st_->running.bind(1, key.variant_id).bind(2, key.trial_index).bind(3, seed_to_db(seed));
+  st_->running.run();
+}
+
+void TrialRecorder::record(const TrialKey& key, std::uint64_t seed, const TrialResult& r) {
+  const TrialSummary s = summarize(r);
+  Transaction tx(db_);
+  Statement& t = st_->trial;
+  t.bind(1, key.variant_id).bind(2, key.trial_index).bind(3, seed_to_db(seed));
+  t.bind(4, to_string(r.status));
+  if (r.reason.empty()) t.bind_null(5); else t.bind(5, r.reason);
+  t.bind(6, r.target.x()).bind(7, r.target.y()).bind(8, r.target.z()).bind(9, r.n_steps);
+  t.bind(10, s.end_tip_error).bind(11, s.end_theta1).bind(12, s.end_theta2).bind(13, s.end_rcm_error);
+  t.bind(14, s.mean_tip_error).bind(15, s.max_tip_error).bind(16, s.mean_theta1).bind(17, s.mean_theta2);
+  t.bind(18, s.mean_rcm_error).bind(19, s.end_depth).bind(20, s.end_mm_ms).bind(21, s.end_inv_ms);
+  t.bind(22, s.end_fe_ms).bind(23, s.mean_step_ms).bind(24, r.wall_s).bind(25, utc_now_iso8601());
+  if (!t.step()) db_.fail(0, "trial upsert returned no id");
+  const std::int64_t trial_id = t.column_int(0);
+  t.reset();
+  st_->clear_steps.bind(1, trial_id);
+  st_->clear_steps.run();
+  st_->clear_shapes.bind(1, trial_id);
+  st_->clear_shapes.run();
+
+  Statement& p = st_->step;
+  for (const StepSample& x : r.steps) {
+    int c = 1;
+    const auto put = [&](auto v) { p.bind(c++, v); };
+    const auto put_n = [&](const auto& vec, int n) {
+      for (int k = 0; k < n; ++k) put(vec[k]);
+    };
+    put(trial_id);
+    put(x.step);
+    put(x.t);
+    put_n(x.tip, 3);
+    put_n(x.target, 3);
+    for (double v : {x.tip_error, x.theta1, x.theta2, x.rcm_error, x.depth}) put(v);
+    put_n(x.cmd_pose, 6);
+    put_n(x.eef_pose, 6);
+    put_n(x.delta_x, 6);
+    put_n(x.base_force, 3);
+    put_n(x.joints, 6);
+    for (double v : {x.mm_ms, x.inv_ms, x.fe_ms}) put(v);
+    put(x.n_constraints);
+    put(x.solver_iterations);
+    put(x.solver_residual);
+    p.run();
+  }
+  for (const NeedleShape& sh : r.shapes) {
+    const std::string blob = encode_shape_nodes(sh);
+    st_->shape.bind(1, trial_id).bind(2, sh.step).bind(3, sh.t).bind(4, static_cast<int>(sh.nodes.size()));
+    st_->shape.bind_blob(5, blob.data(), static_cast<int>(blob.size()));
+    st_->shape.run();
+  }
+  tx.commit();
+}
+
+std::string encode_shape_nodes(const NeedleShape& shape) {
+  std::string out;
+  out.reserve(shape.nodes.size() * 24);
+  for (const Vec3& n : shape.nodes)
+    for (int k = 0; k < 3; ++k) {
+      const auto bits = std::bit_cast<std::uint64_t>(n[k]);
+      for (int b = 0; b < 8; ++b) out.push_back(static_cast<char>((bits >> (8 * b)) & 0xff));
+    }
+  return out;
+}
+
+}  // namespace needlesteer

@@ -1,0 +1,161 @@
+// Opening, ownership and version checks of the results database, and the study records.
+#include "store/results_db.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+
+#include "core/error.hpp"
+#include "needlesteer/results_schema.hpp"
+#include "store/sqlite.hpp"
+#include "store_test_util.hpp"
+
+namespace needlesteer {
+namespace {
+
+using testing::ScratchDir;
+
+StudyRecord sample_study() {
+  StudyRecord s;
+  s.name = "gel";
+  s.source_path = "studies/gel.yaml";
+  s.yaml = "study: {name: gel}\n";
+  s.resolved_yaml = "study: {name: gel, seed: 7}\n";
+  s.content_hash = "abc123";
+  s.trials = 4;
+  s.seed = 0xFFFFFFFFFFFFFFF0ULL;  // above INT64_MAX: checks the bit-exact round trip
+  s.program_version = "0.1.0";
+  s.git_revision = "deadbeef";
+  s.host = "host";
+  s.threads = 2;
+  s.created_at = utc_now_iso8601();
+  return s;
+}
+
+std::string error_of(const std::filesystem::path& p, ResultsDb::Open mode) {
+  try {
+    ResultsDb db(p, mode);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ResultsDb, CreatesSchemaWithOurIdsAndWal) {
+  ScratchDir dir("store");
+  ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kCreate);
+  EXPECT_EQ(db.db().query_int("PRAGMA application_id"), kResultsApplicationId);
+  EXPECT_EQ(db.db().query_int("PRAGMA user_version"), kResultsSchemaVersion);
+  EXPECT_EQ(db.db().query_int("PRAGMA foreign_keys"), 1);
+  Statement jm(db.db(), "PRAGMA journal_mode");
+  ASSERT_TRUE(jm.step());
+  EXPECT_EQ(jm.column_text(0), "wal");
+  EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM sqlite_schema WHERE name IN "
+                              "('study','variant','trial','step','shape','variant_summary')"),
+            6);
+  EXPECT_FALSE(db.study().has_value());
+}
+
+TEST(ResultsDb, SchemaFileDeclaresTheVersionTheCodeChecks) {
+  const std::regex version(R"(PRAGMA user_version\s*=\s*(\d+);)");
+  const std::regex app(R"(PRAGMA application_id\s*=\s*(\d+);)");
+  const std::string sql = kResultsSchemaSql;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(sql, m, version));
+  EXPECT_EQ(std::stoi(m[1]), kResultsSchemaVersion);
+  ASSERT_TRUE(std::regex_search(sql, m, app));
+  EXPECT_EQ(std::stoll(m[1]), kResultsApplicationId);
+}
+
+TEST(ResultsDb, ReopensItsOwnFile) {
+  ScratchDir dir("store");
+  { ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kCreate); }
+  EXPECT_NO_THROW(ResultsDb(dir / "r.sqlite", ResultsDb::Open::kExisting));
+  EXPECT_NO_THROW(ResultsDb(dir / "r.sqlite", ResultsDb::Open::kCreate));
+}
+
+TEST(ResultsDb, RefusesAMissingFileWhenExistingIsRequired) {
+  ScratchDir dir("store");
+  EXPECT_NE(error_of(dir / "nope.sqlite", ResultsDb::Open::kExisting).find("no such results database"),
+            std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir / "nope.sqlite"));
+}
+
+TEST(ResultsDb, RefusesAFileThatIsNotSqlite) {
+  ScratchDir dir("store");
+  { std::ofstream(dir / "notes.sqlite") << "these are my notes, not a database, and they are long enough\n"; }
+  const std::string e = error_of(dir / "notes.sqlite", ResultsDb::Open::kCreate);
+  EXPECT_NE(e.find("not a SQLite database"), std::string::npos) << e;
+  std::ifstream in(dir / "notes.sqlite");
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first, "these are my notes, not a database, and they are long enough");  // untouched
+}
+
+TEST(ResultsDb, RefusesASqliteFileOfAnotherProgram) {
+  ScratchDir dir("store");
+  {
+    Database other(dir / "other.sqlite", Database::Mode::kReadWriteCreate);
+    other.exec("CREATE TABLE t (x INTEGER); PRAGMA application_id = 42;");
+  }
+  const std::string e = error_of(dir / "other.sqlite", ResultsDb::Open::kCreate);
+  EXPECT_NE(e.find("another program"), std::string::npos) << e;
+  EXPECT_NE(e.find("0x0000002A"), std::string::npos) << e;
+  // A foreign file without an application_id but with tables is refused too.
+  {
+    Database plain(dir / "plain.sqlite", Database::Mode::kReadWriteCreate);
+    plain.exec("CREATE TABLE t (x INTEGER)");
+  }
+  EXPECT_NE(error_of(dir / "plain.sqlite", ResultsDb::Open::kCreate).find("another program"), std::string::npos);
+}
+
+TEST(ResultsDb, RefusesANewerSchema) {
+  ScratchDir dir("store");
+  { ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kCreate); }
+  {
+    Database raw(dir / "r.sqlite", Database::Mode::kReadWrite);
+    raw.exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion + 1));
+  }
+  const std::string e = error_of(dir / "r.sqlite", ResultsDb::Open::kExisting);
+  EXPECT_NE(e.find("newer needlesteer"), std::string::npos) << e;
+}
+
+TEST(ResultsDb, StudyAndVariantsRoundTrip) {
+  ScratchDir dir("store");
+  ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kCreate);
+  std::vector<VariantRecord> variants = {{0, 0, "iso", "iso-constraint", "{}", "controller: {kind: iso}\n"},
+                                         {0, 1, "open", "open-loop", "{controller: {kind: open-loop}}", "x"}};
+  const StudyRecord s = sample_study();
+  db.insert_study(s, variants);
+  EXPECT_GT(variants[0].id, 0);
+  EXPECT_NE(variants[0].id, variants[1].id);
+  const auto back = db.study();
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->name, s.name);
+  EXPECT_EQ(back->resolved_yaml, s.resolved_yaml);
+  EXPECT_EQ(back->content_hash, s.content_hash);
+  EXPECT_EQ(back->seed, s.seed);
+  EXPECT_EQ(back->trials, 4);
+  EXPECT_FALSE(back->shard.has_value());
+  const auto vs = db.variants();
+  ASSERT_EQ(vs.size(), 2u);
+  EXPECT_EQ(vs[1].name, "open");
+  EXPECT_EQ(vs[1].overrides_yaml, "{controller: {kind: open-loop}}");
+  EXPECT_THROW(db.insert_study(s, variants), InvariantError);  // one study per database
+}
+
+TEST(ResultsDb, PendingRowsAreAddedOnce) {
+  ScratchDir dir("store");
+  ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kCreate);
+  std::vector<VariantRecord> variants = {{0, 0, "a", "open-loop", "", ""}};
+  db.insert_study(sample_study(), variants);
+  db.add_pending({{{variants[0].id, 0}, 11}, {{variants[0].id, 1}, 12}});
+  db.add_pending({{{variants[0].id, 1}, 12}, {{variants[0].id, 2}, 13}});
+  const auto st = db.trial_statuses();
+  ASSERT_EQ(st.size(), 3u);
+  for (const auto& [key, status] : st) EXPECT_EQ(status, TrialStatus::kPending);
+}
+
+}  // namespace
+}  // namespace needlesteer
