@@ -29,9 +29,10 @@ class SparseBlockPattern {
   /// M must come from make_matrix(). Does nothing when either node is inactive.
   template <class Block>
   void add_block(SparseMatrix& M, int e, int a, int b, const Block& B) const {
-    const int off = offset_[16 * e + 4 * a + b];
+    const int pair = 16 * e + 4 * a + b;
+    const int off = offset_[pair];
     if (off < 0) return;
-    const int col0 = 3 * block_of_[16 * e + 4 * b];
+    const int col0 = 3 * block_of_[pair];
     double* values = M.valuePtr();
     const int* outer = M.outerIndexPtr();
     for (int c = 0; c < 3; ++c) {
@@ -46,6 +47,7 @@ class SparseBlockPattern {
 
  private:
   int num_blocks_ = 0;
+  std::vector<int> adj_start_, adj_;  // CSR: sorted row blocks of each block column
   std::vector<int> offset_;    // (16 * num_tets): offset of row 3*block(a) inside column 3*block(b)'s entries, -1 inactive
   std::vector<int> block_of_;  // (16 * num_tets): block index of node b (column), for the pair (a, b)
   std::vector<int> diag_offset_;  // (num_blocks): offset of the diagonal block's first row inside its column

@@ -39,7 +39,7 @@ class SparseSolver {
   /// x = A^-1 b for one right-hand side (x may alias nothing of b).
   void solve(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x) const;
   /// X = A^-1 B column by column block (many right-hand sides).
-  void solve(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X) const;
+  void solve_many(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X) const;
 
  private:
   struct Impl;

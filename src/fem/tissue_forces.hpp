@@ -24,6 +24,11 @@ void stiffness_multiply(const TissueModel& model, const std::vector<Mat3>& R, co
 /// Fills K ((3n x 3n), from model.full_pattern().make_matrix()) with K(R) in place.
 void assemble_stiffness(const TissueModel& model, const std::vector<Mat3>& R, SparseMatrix& K);
 
+/// Fills A ((3 n_free) square, from model.free_pattern().make_matrix()) with
+/// mass_scale * M + stiffness_scale * K(R) restricted to the free DOFs, in place.
+void assemble_free_system(const TissueModel& model, const std::vector<Mat3>& R, double mass_scale,
+                          double stiffness_scale, SparseMatrix& A);
+
 /// Lumped gravity load M g ((3n) N) for g (m/s^2).
 Eigen::VectorXd gravity_force(const TissueModel& model, const Vec3& g);
 

@@ -1,0 +1,89 @@
+#include "fem/sparse_solver.hpp"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCholesky>
+#include <string>
+#include <type_traits>
+#include <variant>
+
+#include "core/error.hpp"
+
+namespace needlesteer {
+
+// Measured with bench/tissue_solver_bench.cpp on this machine (see the report in
+// sparse_backend_from_name): Eigen's SimplicialLDLT is fastest for the small gel meshes,
+// CHOLMOD supernodal wins once the factor has large dense supernodes.
+constexpr int kSupernodalFromUnknowns = 20000;
+
+SparseBackend sparse_backend_from_name(std::string_view name, int num_unknowns) {
+  if (name == "auto")
+    return num_unknowns >= kSupernodalFromUnknowns ? SparseBackend::kCholmodSupernodal : SparseBackend::kEigenLdlt;
+  if (name == "eigen-ldlt") return SparseBackend::kEigenLdlt;
+  if (name == "cholmod-simplicial") return SparseBackend::kCholmodSimplicial;
+  if (name == "cholmod-supernodal") return SparseBackend::kCholmodSupernodal;
+  throw InputError("linear_solver", "unknown sparse solver \"" + std::string(name) +
+                                        "\" (auto | eigen-ldlt | cholmod-simplicial | cholmod-supernodal)");
+}
+
+std::string_view sparse_backend_name(SparseBackend backend) {
+  switch (backend) {
+    case SparseBackend::kEigenLdlt: return "eigen-ldlt";
+    case SparseBackend::kCholmodSimplicial: return "cholmod-simplicial";
+    case SparseBackend::kCholmodSupernodal: return "cholmod-supernodal";
+  }
+  return "?";
+}
+
+struct SparseSolver::Impl {
+  // All read the lower triangle of the (fully stored) symmetric matrix.
+  // CHOLMOD simplicial runs as LL^T so that an indefinite matrix is reported (CHOLMOD's LDL^T
+  // would not pivot-check); Eigen's LDL^T is checked on its D.
+  using EigenLdlt = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>;
+  std::variant<EigenLdlt, Eigen::CholmodSimplicialLLT<SparseMatrix, Eigen::Lower>,
+               Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>
+      solver;
+};
+
+SparseSolver::SparseSolver(SparseBackend backend) : backend_(backend), impl_(std::make_unique<Impl>()) {
+  switch (backend) {
+    case SparseBackend::kEigenLdlt: impl_->solver.emplace<0>(); break;
+    case SparseBackend::kCholmodSimplicial: impl_->solver.emplace<1>(); break;
+    case SparseBackend::kCholmodSupernodal: impl_->solver.emplace<2>(); break;
+  }
+}
+
+SparseSolver::~SparseSolver() = default;
+SparseSolver::SparseSolver(SparseSolver&&) noexcept = default;
+SparseSolver& SparseSolver::operator=(SparseSolver&&) noexcept = default;
+
+void SparseSolver::analyze(const SparseMatrix& A) {
+  std::visit([&](auto& s) { s.analyzePattern(A); }, impl_->solver);
+  factorized_ = false;
+}
+
+void SparseSolver::factorize(const SparseMatrix& A) {
+  const bool ok = std::visit(
+      [&](auto& s) {
+        s.factorize(A);
+        if (s.info() != Eigen::Success) return false;
+        if constexpr (std::is_same_v<std::decay_t<decltype(s)>, Impl::EigenLdlt>) return s.vectorD().minCoeff() > 0;
+        return true;
+      },
+      impl_->solver);
+  factorized_ = ok;
+  if (!ok)
+    throw NumericalError("sparse factorization failed (" + std::string(sparse_backend_name(backend_)) +
+                         "): matrix not positive definite");
+}
+
+void SparseSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x) const {
+  NS_CHECK(factorized_, "SparseSolver::solve before factorize");
+  std::visit([&](auto& s) { x = s.solve(b); }, impl_->solver);
+}
+
+void SparseSolver::solve_many(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X) const {
+  NS_CHECK(factorized_, "SparseSolver::solve before factorize");
+  std::visit([&](auto& s) { X = s.solve(B); }, impl_->solver);
+}
+
+}  // namespace needlesteer

@@ -1,0 +1,49 @@
+#include "fem/tissue_static.hpp"
+
+#include "core/error.hpp"
+#include "fem/sparse_solver.hpp"
+#include "fem/tissue_forces.hpp"
+
+namespace needlesteer {
+
+StaticResult solve_static(const TissueModel& model, TissueState& state, const Eigen::VectorXd& f_ext,
+                          const StaticOptions& options) {
+  NS_CHECK(f_ext.size() == model.num_dofs(), "solve_static: f_ext size != 3n");
+  const auto& fixed = model.fixed_nodes();
+  for (std::size_t k = 0; k < fixed.size(); ++k) state.x.segment<3>(3 * fixed[k]) = state.fixed_target.segment<3>(3 * k);
+  StaticResult result;
+  const int nf = model.num_free_dofs();
+  if (nf == 0) {
+    update_rotations(model, state.x, state.rotations);
+    result.converged = true;
+    return result;
+  }
+  SparseMatrix K = model.free_pattern().make_matrix();
+  SparseSolver solver(sparse_backend_from_name(options.backend, nf));
+  solver.analyze(K);
+  Eigen::VectorXd f(model.num_dofs()), r(nf), dx(nf), ext(nf), step = Eigen::VectorXd::Zero(model.num_dofs());
+  model.gather_free(f_ext, ext);
+  const double scale = ext.norm() > 0 ? ext.norm() : 1.0;
+  for (int it = 0; it <= options.max_iterations; ++it) {
+    update_rotations(model, state.x, state.rotations);
+    internal_force(model, state.x, state.rotations, f);
+    f += f_ext;
+    model.gather_free(f, r);
+    result.residual = r.norm();
+    result.iterations = it;
+    if (!(result.residual == result.residual)) throw NumericalError("static solve: non-finite residual");
+    if (result.residual <= options.tolerance * scale) {
+      result.converged = true;
+      return result;
+    }
+    if (it == options.max_iterations) break;
+    assemble_free_system(model, state.rotations, 0.0, 1.0, K);
+    solver.factorize(K);
+    solver.solve(r, dx);
+    model.scatter_free(dx, step);
+    state.x += step;
+  }
+  return result;
+}
+
+}  // namespace needlesteer

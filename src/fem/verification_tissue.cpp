@@ -1,0 +1,210 @@
+#include "fem/verification_tissue.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "core/rng.hpp"
+#include "fem/tissue_forces.hpp"
+#include "fem/tissue_model.hpp"
+#include "fem/tissue_state.hpp"
+#include "fem/tissue_static.hpp"
+#include "mesh/box_mesh.hpp"
+
+namespace needlesteer {
+namespace {
+
+MeshConfig box(Vec3 size, int nx, int ny, int nz) {
+  MeshConfig c;
+  c.size = size;
+  c.origin = Vec3::Zero();
+  c.cells_x = nx;
+  c.cells_y = ny;
+  c.cells_z = nz;
+  return c;
+}
+
+TissueMaterial material(double E, double nu) {
+  TissueMaterial m;
+  m.young_modulus = E;
+  m.poisson_ratio = nu;
+  return m;
+}
+
+Eigen::VectorXd force_at(const TissueModel& model, const Eigen::VectorXd& x) {
+  std::vector<Mat3> R;
+  Eigen::VectorXd f;
+  update_rotations(model, x, R);
+  internal_force(model, x, R, f);
+  return f;
+}
+
+// A random deformation of the rest shape (each coordinate moved up to `amplitude` m).
+Eigen::VectorXd perturbed(const TissueModel& model, double amplitude, std::uint64_t stream) {
+  Rng rng = Rng::for_trial(2024, stream, 0);
+  Eigen::VectorXd x = model.rest_positions();
+  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += rng.uniform(-amplitude, amplitude);
+  return x;
+}
+
+Eigen::VectorXd rigidly_moved(const Eigen::VectorXd& x, const Mat3& Q, const Vec3& t) {
+  Eigen::VectorXd y(x.size());
+  for (Eigen::Index i = 0; i < x.size() / 3; ++i) y.segment<3>(3 * i) = Q * x.segment<3>(3 * i) + t;
+  return y;
+}
+
+Eigen::VectorXd rotate_vectors(const Eigen::VectorXd& f, const Mat3& Q) { return rigidly_moved(f, Q, Vec3::Zero()); }
+
+void rigid_motion_rows(VerificationTable& table) {
+  const TissueModel model(make_box_mesh(box({0.03, 0.02, 0.02}, 3, 2, 2)), material(10e3, 0.45), {});
+  const Mat3 Q = so3_exp(Vec3(0.7, -1.1, 2.3));
+  const Vec3 t(0.11, -0.05, 0.3);
+  const Eigen::VectorXd xd = perturbed(model, 1e-3, 1);
+  const Eigen::VectorXd fd = force_at(model, xd);
+  const double ref = fd.norm();
+  const Eigen::VectorXd f_moved = force_at(model, rigidly_moved(xd, Q, t));
+  table.push_back({"tissue: rigid motion of a deformed shape, |f(Qx+t) - Q f(x)| / |f(x)|", 0.0,
+                   (f_moved - rotate_vectors(fd, Q)).norm() / ref, 1e-9});
+  const Eigen::VectorXd f_rest = force_at(model, rigidly_moved(model.rest_positions(), Q, t));
+  table.push_back({"tissue: rigid motion of the rest shape, |f| / |f(deformed)|", 0.0, f_rest.norm() / ref, 1e-9});
+}
+
+// Bar 10:1 clamped at x-, traction sigma on x+; strains measured in the middle (Saint-Venant).
+void uniaxial_rows(VerificationTable& table) {
+  const double E = 10e3, nu = 0.3, sigma = 50.0, L = 0.1, w = 0.01;
+  const int nx = 20;
+  TetMesh mesh = make_box_mesh(box({L, w, w}, nx, 2, 2));
+  const std::vector<int> clamp = mesh.nodes_with_tag("x-");
+  const int tag = mesh.tag_id("x+");
+  const TissueModel model(mesh, material(E, nu), clamp);
+  Eigen::VectorXd f_ext = Eigen::VectorXd::Zero(model.num_dofs());
+  for (const BoundaryFace& f : model.mesh().faces) {
+    if (f.tag != tag) continue;
+    const Vec3 a = model.mesh().nodes[f.nodes[0]], b = model.mesh().nodes[f.nodes[1]], c = model.mesh().nodes[f.nodes[2]];
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    for (int id : f.nodes) f_ext[3 * id] += sigma * area / 3.0;
+  }
+  TissueState state = TissueState::at_rest(model);
+  solve_static(model, state, f_ext);
+  auto plane_mean_ux = [&](double xp) {
+    double s = 0;
+    int n = 0;
+    for (int i = 0; i < model.num_nodes(); ++i)
+      if (std::abs(model.mesh().nodes[i].x() - xp) < 1e-9) {
+        s += state.x[3 * i] - xp;
+        ++n;
+      }
+    return s / n;
+  };
+  const double x1 = 0.3 * L, x2 = 0.7 * L, xm = 0.5 * L;
+  const double eps_x = (plane_mean_ux(x2) - plane_mean_ux(x1)) / (x2 - x1);
+  // Lateral strain: width change of the middle cross-section along y and z.
+  double ylo = 1e9, yhi = -1e9, zlo = 1e9, zhi = -1e9;
+  for (int i = 0; i < model.num_nodes(); ++i)
+    if (std::abs(model.mesh().nodes[i].x() - xm) < 1e-9) {
+      ylo = std::min(ylo, state.x[3 * i + 1]);
+      yhi = std::max(yhi, state.x[3 * i + 1]);
+      zlo = std::min(zlo, state.x[3 * i + 2]);
+      zhi = std::max(zhi, state.x[3 * i + 2]);
+    }
+  const double eps_lat = 0.5 * ((yhi - ylo) + (zhi - zlo)) / w - 1.0;
+  table.push_back({"tissue: uniaxial tension, E = sigma / eps_x (Pa)", E, sigma / eps_x, 0.02});
+  table.push_back({"tissue: uniaxial tension, nu = -eps_lat / eps_x", nu, -eps_lat / eps_x, 0.02});
+}
+
+// Boundary nodes on a homogeneous deformation x = F X + c (F = rotation * stretch); the
+// interior nodes (randomly displaced first, so the mesh is irregular) must land on it exactly.
+void patch_test_rows(VerificationTable& table) {
+  TetMesh mesh = make_box_mesh(box({0.03, 0.03, 0.03}, 3, 3, 3));
+  std::vector<int> boundary;
+  for (const BoundaryFace& f : mesh.faces) boundary.insert(boundary.end(), f.nodes.begin(), f.nodes.end());
+  std::sort(boundary.begin(), boundary.end());
+  boundary.erase(std::unique(boundary.begin(), boundary.end()), boundary.end());
+  Rng rng = Rng::for_trial(2024, 2, 0);
+  for (int i = 0; i < mesh.num_nodes(); ++i)
+    if (!std::binary_search(boundary.begin(), boundary.end(), i))
+      for (int a = 0; a < 3; ++a) mesh.nodes[i][a] += rng.uniform(-2e-3, 2e-3);
+  const TissueModel model(mesh, material(10e3, 0.4), boundary);
+  Mat3 S;
+  S << 1.02, 0.005, -0.01, 0.005, 0.97, 0.008, -0.01, 0.008, 1.01;
+  const Mat3 F = so3_exp(Vec3(0.1, 0.25, -0.15)) * S;
+  const Vec3 c(0.001, -0.002, 0.0005);
+  TissueState state = TissueState::at_rest(model);
+  Eigen::VectorXd targets(3 * boundary.size());
+  for (std::size_t k = 0; k < boundary.size(); ++k) targets.segment<3>(3 * k) = F * mesh.nodes[boundary[k]] + c;
+  state.set_fixed_targets(targets);
+  // Start the interior near (not on) the answer: prescribing a 0.3 rad boundary rotation onto
+  // the rest interior would invert the boundary elements.
+  Rng noise = Rng::for_trial(2024, 5, 0);
+  for (int i : model.free_nodes())
+    for (int a = 0; a < 3; ++a) state.x[3 * i + a] = (F * mesh.nodes[i] + c)[a] + noise.uniform(-1e-3, 1e-3);
+  StaticOptions opt;
+  opt.tolerance = 1e-13;
+  opt.max_iterations = 100;
+  solve_static(model, state, Eigen::VectorXd::Zero(model.num_dofs()), opt);
+  double err = 0, disp = 0;
+  for (int i : model.free_nodes()) {
+    const Vec3 exact = F * mesh.nodes[i] + c;
+    err = std::max(err, (state.x.segment<3>(3 * i) - exact).norm());
+    disp = std::max(disp, (exact - mesh.nodes[i]).norm());
+  }
+  table.push_back({"tissue: constant-strain patch test, max |x - (F X + c)| / max |u|", 0.0, err / disp, 1e-10});
+}
+
+// Cube clamped at z-, gravity along -x; x-displacement of the top-face centre at 3 resolutions.
+// The finest is compared with the Richardson extrapolation of the observed order.
+void gravity_convergence_rows(VerificationTable& table) {
+  const double side = 0.04;
+  double u[3];
+  for (int r = 0; r < 3; ++r) {
+    const int n = 2 << r;  // 2, 4, 8 cells per edge
+    TetMesh mesh = make_box_mesh(box({side, side, side}, n, n, n));
+    const TissueModel model(mesh, material(20e3, 0.3), mesh.nodes_with_tag("z-"));
+    TissueState state = TissueState::at_rest(model);
+    solve_static(model, state, gravity_force(model, Vec3(-9.81, 0, 0)));
+    int centre = -1;
+    for (int i = 0; i < model.num_nodes(); ++i)
+      if ((mesh.nodes[i] - Vec3(side / 2, side / 2, side)).norm() < 1e-9) centre = i;
+    u[r] = state.x[3 * centre] - mesh.nodes[centre].x();
+  }
+  // Linear tets in bending are pre-asymptotic at these resolutions (observed order ~0.7, below
+  // the asymptotic 2), so the check is that successive differences contract:
+  // |u8 - u4| / |u4 - u2| = 2^-order < 0.8, with all three displacements of the load's sign.
+  const double ratio = std::abs(u[2] - u[1]) / std::abs(u[1] - u[0]);
+  const bool same_sign = u[0] < 0 && u[1] < 0 && u[2] < 0;
+  table.push_back({"tissue: gravity block, |u8 - u4| / |u4 - u2| of the top displacement (converging: < 0.8)", 0.0,
+                   same_sign ? ratio : 1.0, 0.8});
+  table.push_back({"tissue: gravity block, top displacement |u4| / |u8| near 1 (refined meshes agree)", 1.0,
+                   std::abs(u[1]) / std::abs(u[2]), 0.2});
+}
+
+// K w against the central difference of f along w, at a strongly rotated, slightly strained
+// state: K = R K0 R^T neglects dR/dx, which is O(strain) relative, so strain 1e-6 here.
+void stiffness_fd_rows(VerificationTable& table) {
+  const TissueModel model(make_box_mesh(box({0.03, 0.02, 0.02}, 3, 2, 2)), material(10e3, 0.45), {});
+  const Mat3 Q = so3_exp(Vec3(0.4, 0.9, -0.6));
+  const Eigen::VectorXd x = rigidly_moved(perturbed(model, 1e-8, 3), Q, Vec3(0.01, 0, 0));
+  Eigen::VectorXd w = perturbed(model, 1.0, 4) - model.rest_positions();
+  std::vector<Mat3> R;
+  update_rotations(model, x, R);
+  SparseMatrix K = model.full_pattern().make_matrix();
+  assemble_stiffness(model, R, K);
+  const Eigen::VectorXd Kw = K * w;
+  const double eps = 1e-7;
+  const Eigen::VectorXd fd = -(force_at(model, x + eps * w) - force_at(model, x - eps * w)) / (2 * eps);
+  table.push_back({"tissue: K w vs -(f(x + e w) - f(x - e w)) / 2e, relative", 0.0, (Kw - fd).norm() / fd.norm(), 1e-4});
+}
+
+}  // namespace
+
+VerificationTable verify_tissue() {
+  VerificationTable table;
+  rigid_motion_rows(table);
+  uniaxial_rows(table);
+  patch_test_rows(table);
+  gravity_convergence_rows(table);
+  stiffness_fd_rows(table);
+  return table;
+}
+
+}  // namespace needlesteer

@@ -1,0 +1,106 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "core/error.hpp"
+#include "core/rng.hpp"
+#include "fem/tissue_forces.hpp"
+#include "mesh/box_mesh.hpp"
+
+namespace needlesteer {
+namespace {
+
+TissueModel small_model(std::vector<int> fixed = {}) {
+  MeshConfig c;
+  c.size = {0.03, 0.02, 0.02};
+  c.origin = Vec3::Zero();
+  c.cells_x = 3;
+  c.cells_y = 2;
+  c.cells_z = 2;
+  return TissueModel(make_box_mesh(c), TissueMaterial{}, fixed);
+}
+
+Eigen::VectorXd deformed(const TissueModel& m, double amp) {
+  Rng rng = Rng::for_trial(7, 7, 7);
+  Eigen::VectorXd x = m.rest_positions();
+  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += rng.uniform(-amp, amp);
+  return x;
+}
+
+TEST(TissueModel, LumpedMassIsTotalMass) {
+  const TissueModel m = small_model();
+  EXPECT_NEAR(m.total_mass(), TissueMaterial{}.density * 0.03 * 0.02 * 0.02, 1e-12);
+  EXPECT_EQ(m.num_free_nodes(), m.num_nodes());
+}
+
+TEST(TissueModel, RejectsBadInput) {
+  MeshConfig c;
+  TissueMaterial bad;
+  bad.poisson_ratio = 0.5;
+  EXPECT_THROW(TissueModel(make_box_mesh(c), bad, {}), InputError);
+  EXPECT_THROW(TissueModel(make_box_mesh(c), TissueMaterial{}, {100000}), InputError);
+}
+
+TEST(TissueForces, ForceIsMinusEnergyGradientAtSmallStrain) {
+  // f = -dE/dx up to the neglected dR/dx terms; at rotation-free small strain both agree.
+  const TissueModel m = small_model();
+  const Eigen::VectorXd x = deformed(m, 1e-6);
+  std::vector<Mat3> R;
+  update_rotations(m, x, R);
+  Eigen::VectorXd f;
+  internal_force(m, x, R, f);
+  ASSERT_GT(f.norm(), 0);
+  const double e = 1e-9;
+  double max_err = 0;
+  for (int i = 0; i < m.num_dofs(); i += 7) {
+    Eigen::VectorXd xp = x, xm = x;
+    xp[i] += e;
+    xm[i] -= e;
+    std::vector<Mat3> Rp, Rm;
+    update_rotations(m, xp, Rp);
+    update_rotations(m, xm, Rm);
+    const double g = (strain_energy(m, xp, Rp) - strain_energy(m, xm, Rm)) / (2 * e);
+    max_err = std::max(max_err, std::abs(-g - f[i]));
+  }
+  EXPECT_LT(max_err, 1e-4 * f.cwiseAbs().maxCoeff());
+}
+
+TEST(TissueForces, AssembledStiffnessMatchesMatrixFreeAndIsPsd) {
+  const TissueModel m = small_model();
+  const Eigen::VectorXd x = deformed(m, 1e-3);
+  std::vector<Mat3> R;
+  update_rotations(m, x, R);
+  SparseMatrix K = m.full_pattern().make_matrix();
+  assemble_stiffness(m, R, K);
+  const Eigen::VectorXd w = deformed(m, 1.0) - m.rest_positions();
+  Eigen::VectorXd y;
+  stiffness_multiply(m, R, w, y);
+  ASSERT_GT(y.norm(), 0);
+  EXPECT_LT((K * w - y).norm(), 1e-12 * y.norm());
+  const Eigen::MatrixXd Kd(K);
+  EXPECT_LT((Kd - Kd.transpose()).norm(), 1e-12 * Kd.norm());
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Kd);
+  EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-10 * eig.eigenvalues().maxCoeff());
+  // Refill in place: same values, no change of the pattern.
+  const int* inner = K.innerIndexPtr();
+  assemble_stiffness(m, R, K);
+  EXPECT_EQ(inner, K.innerIndexPtr());
+  EXPECT_LT((K * w - y).norm(), 1e-12 * y.norm());
+}
+
+TEST(TissueForces, InvertedElementIsNumericalError) {
+  const TissueModel m = small_model();
+  Eigen::VectorXd x = m.rest_positions();
+  const Tet& t = m.mesh().tets[5];
+  x.segment<3>(3 * t[3]) = 2 * x.segment<3>(3 * t[0]) - x.segment<3>(3 * t[3]);  // reflect a node through another
+  std::vector<Mat3> R;
+  try {
+    update_rotations(m, x, R);
+    FAIL();
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("element"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace needlesteer
