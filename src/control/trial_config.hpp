@@ -21,6 +21,7 @@ struct TrialConfig {
   InsertionConfig insertion;
   RobotConfig robot;
   ControllerConfig controller;
+  RunConfig run;
   RecordConfig record;
 
   void visit_fields(ConfigVisitor& v) {
@@ -33,6 +34,7 @@ struct TrialConfig {
     visit_section(v, "insertion", insertion, {"needle-tissue coupling"});
     visit_section(v, "robot", robot, {"the robot holding the needle"});
     visit_section(v, "controller", controller, {"the steering controller"});
+    visit_section(v, "run", run, {"when a trial ends"});
     visit_section(v, "record", record, {"what is stored per step"});
   }
 };

@@ -42,13 +42,15 @@ struct TissueConfig {
 };
 
 struct NeedleStartConfig {
+  std::string entry_face = "x-";     // the entry point is this face's centre ("": use entry_point)
   Vec3 entry_point{0.0, 0.0, 0.0};   // m, on the tissue surface
   Vec3 direction{1.0, 0.0, 0.0};     // initial needle axis (base -> tip), used by `normal`
   std::string orientation = "normal"; // normal | trajectory (aligned with the trajectory)
   double tip_offset = 0.0;           // m: tip starts this far before the entry point
 
   void visit_fields(ConfigVisitor& v) {
-    v.vector3("entry_point", entry_point, Dimension::kLength, {"entry point on the tissue surface"});
+    v.text("entry_face", entry_face, {"tagged boundary face whose centre (area-weighted) is the entry point; empty: use entry_point", "paper IV.B: the face opposite the clamp or a side face"});
+    v.vector3("entry_point", entry_point, Dimension::kLength, {"entry point on the tissue surface (used when entry_face is empty)"});
     v.vector3("direction", direction, Dimension::kDimensionless, {"needle axis (base to tip) when orientation is normal"});
     v.choice("orientation", orientation, {"normal", "trajectory"},
              {"start pose: normal to the entry face (bending needed) or aligned with the trajectory", "paper III.A.1"});
@@ -78,11 +80,17 @@ struct TrajectoryConfig {
 };
 
 struct TargetConfig {
-  double max_angle = 0.35;  // rad: half-angle of the cone around the entry direction
+  double max_angle = 0.35;         // rad: half-angle of the cone around the entry direction
+  double boundary_margin = 5e-3;   // m: targets keep at least this far from the mesh boundary
+  int max_attempts = 1000;         // rejection-sampling draws before giving up
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("max_angle", max_angle, Dimension::kAngle, Bounds::closed(0.0, 1.2),
-               {"targets (or arc start directions) lie within this angle of the entry direction", "paper Fig. 4: far part of the gel"});
+               {"targets (the chord entry -> target for arcs) lie within this angle of the entry direction", "paper Fig. 4: far part of the gel"});
+    v.quantity("boundary_margin", boundary_margin, Dimension::kLength, Bounds::non_negative(),
+               {"smallest distance from a target to the tissue boundary", "chosen: 5 mm"});
+    v.integer("max_attempts", max_attempts, Bounds::at_least(1),
+              {"rejection-sampling draws per trial before the settings are reported as impossible"});
   }
 };
 

@@ -1,0 +1,22 @@
+#include "control/controller.hpp"
+
+#include "control/open_loop_controller.hpp"
+#include "core/error.hpp"
+
+namespace needlesteer {
+
+Vec6 limit_increment(const Vec6& delta, const RobotConfig& robot, double dt) {
+  Vec6 out = delta;
+  const double max_lin = robot.max_linear_speed * dt, max_ang = robot.max_angular_speed * dt;
+  const double lin = out.head<3>().norm(), ang = out.tail<3>().norm();
+  if (lin > max_lin) out.head<3>() *= max_lin / lin;
+  if (ang > max_ang) out.tail<3>() *= max_ang / ang;
+  return out;
+}
+
+std::unique_ptr<Controller> make_controller(const ControllerConfig& config, const ControllerSetup& setup) {
+  if (config.kind == "open-loop") return std::make_unique<OpenLoopController>(setup);
+  throw InputError("controller.kind", "unknown controller '" + config.kind + "' (known: open-loop)");
+}
+
+}  // namespace needlesteer

@@ -1,0 +1,65 @@
+#pragma once
+// The steering controller interface (DESIGN.md 6). Once per control step the trial program
+// hands the controller what it observes and gets back the commanded EEF pose increment
+// Delta X = (dx, dy, dz, rx, ry, rz) (m, rad; world frame, core/pose.hpp's convention); the
+// command becomes cmd_pose.moved_by(Delta X) and goes to the robot.
+//
+// The step is split in two by the simulator (prepare: mechanical matrices; finish: free motion,
+// constraints, correction for a given needle-base pose). The controller runs between the two,
+// so an inverse controller that needs "what would T be if the base were at pose X" (the
+// iso-constraint Jacobian, eq. 10) asks the ObjectiveProbe, which the trial program implements
+// on a copy of this step's prepared state (same matrices, different base pose).
+#include <memory>
+#include <string_view>
+
+#include "control/controller_config.hpp"
+#include "control/objectives.hpp"
+#include "core/pose.hpp"
+#include "robot/robot_config.hpp"
+
+namespace needlesteer {
+
+/// Evaluates the objectives after the current (prepared) step finished with another base pose.
+class ObjectiveProbe {
+ public:
+  virtual ~ObjectiveProbe() = default;
+  virtual Objectives evaluate(const Pose& base_pose) const = 0;
+};
+
+/// What a controller sees at one control step (world frame, SI).
+struct ControlContext {
+  int step = 0;
+  double t = 0.0;                // s, time at the start of the step
+  double dt = 0.02;              // s, control period
+  Pose eef;                      // actual (measured) EEF pose = needle base pose
+  Pose cmd;                      // the previous command
+  Objectives objectives;         // T at the start of the step
+  Vec8 weighted = Vec8::Zero();  // E = diag(w) T
+  const ObjectiveProbe* probe = nullptr;  // null where the program offers none
+};
+
+/// Fixed facts about the trial a controller is built for.
+struct ControllerSetup {
+  Pose start;                    // initial EEF pose (needle base)
+  Vec3 insertion_axis = Vec3::UnitX();  // initial needle axis, base -> tip (unit)
+  double insertion_speed = 2e-3; // m/s, the virtual target's speed (trajectory.target_speed)
+  double dt = 0.02;              // s
+  RobotConfig robot;             // speed limits of the commands
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual std::string_view name() const = 0;
+  /// Delta X for this step (6: m, rad).
+  virtual Vec6 command(const ControlContext& ctx) = 0;
+};
+
+/// Clamps a pose increment to the robot's speed limits over one period: translation to
+/// max_linear_speed * dt, rotation angle to max_angular_speed * dt (directions kept).
+Vec6 limit_increment(const Vec6& delta, const RobotConfig& robot, double dt);
+
+/// The controller named by config.kind. Throws InputError for an unknown kind.
+std::unique_ptr<Controller> make_controller(const ControllerConfig& config, const ControllerSetup& setup);
+
+}  // namespace needlesteer

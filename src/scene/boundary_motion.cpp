@@ -1,0 +1,50 @@
+#include "scene/boundary_motion.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/error.hpp"
+
+namespace needlesteer {
+
+BoundaryMotion::BoundaryMotion(const MotionConfig& c) {
+  if (c.waveform == "none") kind_ = Kind::kNone;
+  else if (c.waveform == "sine") kind_ = Kind::kSine;
+  else if (c.waveform == "lujan") kind_ = Kind::kLujan;
+  else throw InputError("tissue.motion.waveform", "unknown waveform '" + c.waveform + "' (none, sine, lujan)");
+  if (!(c.period > 0.0)) throw InputError("tissue.motion.period", "must be positive");
+  if (!(c.amplitude >= 0.0)) throw InputError("tissue.motion.amplitude", "must be non-negative");
+  if (kind_ != Kind::kNone && !(c.direction.norm() > 0.0))
+    throw InputError("tissue.motion.direction", "must be a non-zero vector");
+  if (c.lujan_exponent < 1) throw InputError("tissue.motion.lujan_exponent", "must be >= 1");
+  amplitude_ = c.amplitude;
+  period_ = c.period;
+  if (c.direction.norm() > 0.0) direction_ = c.direction.normalized();
+  n_ = c.lujan_exponent;
+}
+
+Vec3 BoundaryMotion::displacement(double t) const {
+  using std::numbers::pi;
+  switch (kind_) {
+    case Kind::kNone: return Vec3::Zero();
+    case Kind::kSine: return amplitude_ * std::sin(2.0 * pi * t / period_) * direction_;
+    case Kind::kLujan: return amplitude_ * (1.0 - std::pow(std::cos(pi * t / period_), 2 * n_)) * direction_;
+  }
+  return Vec3::Zero();
+}
+
+Vec3 BoundaryMotion::velocity(double t) const {
+  using std::numbers::pi;
+  switch (kind_) {
+    case Kind::kNone: return Vec3::Zero();
+    case Kind::kSine: return amplitude_ * (2.0 * pi / period_) * std::cos(2.0 * pi * t / period_) * direction_;
+    case Kind::kLujan: {
+      // d/dt [1 - c^{2n}] = 2n c^{2n-1} sin(a) (pi / tau), a = pi t / tau, c = cos(a)
+      const double a = pi * t / period_;
+      return amplitude_ * 2.0 * n_ * std::pow(std::cos(a), 2 * n_ - 1) * std::sin(a) * (pi / period_) * direction_;
+    }
+  }
+  return Vec3::Zero();
+}
+
+}  // namespace needlesteer

@@ -1,0 +1,57 @@
+#pragma once
+// The scenario's immutable part (DESIGN.md 5.4): the tissue body built from TissueConfig (mesh
+// from the box generator or a Gmsh file, clamped face = Dirichlet nodes, its prescribed motion),
+// the rest-frame point locator, the entry point and entry direction. Built once per variant and
+// shared read-only by all trials (the per-trial trajectory is drawn by scene/target_sampler.hpp).
+#include <memory>
+#include <string>
+
+#include "fem/tissue_model.hpp"
+#include "mesh/tet_locator.hpp"
+#include "scene/boundary_clearance.hpp"
+#include "scene/boundary_motion.hpp"
+#include "scene/path_shape.hpp"
+#include "scene/scene_config.hpp"
+
+namespace needlesteer {
+
+class GelScene {
+ public:
+  /// Builds mesh, tissue model and locators. `base_dir` resolves a relative Gmsh file.
+  /// InputError on a bad mesh, an unknown clamp or entry face, or a zero start direction.
+  GelScene(const TissueConfig& tissue, const NeedleStartConfig& start, const std::string& base_dir = "");
+  GelScene(const GelScene&) = delete;
+  GelScene& operator=(const GelScene&) = delete;
+
+  const TissueModel& tissue() const { return *tissue_; }
+  const std::shared_ptr<const TissueModel>& tissue_ptr() const { return tissue_; }
+  const TetMesh& mesh() const { return tissue_->mesh(); }
+  const TetLocator& rest_locator() const { return *locator_; }
+  const BoundaryClearance& clearance() const { return clearance_; }
+  const BoundaryMotion& motion() const { return motion_; }
+  /// Entry point on the tissue surface, rest frame (m).
+  const Vec3& entry_point() const { return entry_; }
+  /// Unit entry direction (start.direction): the needle axis of the `normal` start.
+  const Vec3& entry_direction() const { return direction_; }
+
+  /// Rigid pose of the clamped nodes at time t (translation by the boundary motion).
+  Pose clamp_pose(double t) const { return {motion_.displacement(t), Mat3::Identity()}; }
+
+  /// The needle base (EEF) pose at the start of a trial: the needle axis (the base frame's
+  /// local x, fem/beam_model.hpp) is start.direction (orientation normal) or the trajectory's
+  /// tangent at the entry (orientation trajectory); the tip sits tip_offset before the entry
+  /// point along that axis, the base needle_length behind the tip.
+  Pose needle_start_pose(const NeedleStartConfig& start, double needle_length, const PathShape& path) const;
+
+ private:
+  std::shared_ptr<const TissueModel> tissue_;
+  std::unique_ptr<TetLocator> locator_;
+  BoundaryClearance clearance_;
+  BoundaryMotion motion_;
+  Vec3 entry_ = Vec3::Zero(), direction_ = Vec3::UnitX();
+};
+
+/// Area-weighted centre of the boundary faces tagged `name` (m). InputError for an unknown tag.
+Vec3 face_centre(const TetMesh& mesh, const std::string& name);
+
+}  // namespace needlesteer

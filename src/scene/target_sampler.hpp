@@ -1,0 +1,32 @@
+#pragma once
+// Per-trial trajectory and target sampling (paper Fig. 4, IV.B): the target lies
+// trajectory.length from the entry point (straight: Euclidean; arc: along the arc, so every
+// trial inserts the same length), within targets.max_angle of the entry direction, inside the
+// gel and at least targets.boundary_margin from its boundary. Samples that break a condition are
+// rejected and drawn again (up to targets.max_attempts, then InputError: the settings leave no
+// room for a target).
+//   straight: direction uniform on the spherical cap of half-angle max_angle around the entry
+//             direction (the cone of Fig. 4).
+//   arc:      tangent at the entry = the entry direction (the needle starts along it); curvature
+//             uniform in [min_curvature, max_curvature]; plane through the entry tangent at a
+//             uniform angle around it; the chord entry -> target must lie within the cone.
+#include "core/rng.hpp"
+#include "mesh/tet_locator.hpp"
+#include "scene/boundary_clearance.hpp"
+#include "scene/path_shape.hpp"
+#include "scene/scene_config.hpp"
+
+namespace needlesteer {
+
+/// Draws the rest-frame trajectory of one trial. `direction` is the unit entry direction.
+PathShape sample_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets,
+                            const TetLocator& rest_locator, const BoundaryClearance& clearance,
+                            const Vec3& entry, const Vec3& direction, Rng& rng);
+
+/// The generator of trial `trial_index`'s trajectory from the trial's own seed (the runner's
+/// per-trial seed already depends on study seed and index; the stream keeps it apart from other uses).
+inline Rng trajectory_rng(std::uint64_t trial_seed, int trial_index) {
+  return Rng::for_trial(trial_seed, rng_stream::kTarget, static_cast<std::uint64_t>(trial_index));
+}
+
+}  // namespace needlesteer
