@@ -1,0 +1,34 @@
+#pragma once
+// Fig. 8 / Fig. 11 style: distance error (mm) and angular error theta_1 (rad) against time (s),
+// one line per controller (mean over trials) with a +/- 1 sample-standard-deviation band, one
+// panel column per scenario. Each trial's stored series is resampled by linear interpolation
+// onto a time axis common to all controllers of a scenario; at a time past a trial's end that
+// trial no longer counts (the CSV's n says how many trials each point averages).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "report/figure_inputs.hpp"
+#include "report/series_stats.hpp"
+#include "report/text_table.hpp"
+
+namespace needlesteer::report {
+
+struct ErrorTimeCurve {
+  ScenarioKind scenario = ScenarioKind::kStaticStraight;
+  std::string controller;
+  std::vector<double> t;            // s, the scenario's common axis
+  std::vector<MeanSpread> distance; // mm, per t
+  std::vector<MeanSpread> angle;    // rad (theta_1), per t
+};
+
+/// Curves of `groups`; trials without stored steps are reported in `messages` and left out.
+std::vector<ErrorTimeCurve> error_time_curves(const std::vector<const SeriesGroup*>& groups,
+                                              std::vector<std::string>& messages);
+/// Exactly what is plotted: scenario, controller, t_s, n, distance mean/sd (mm), angle mean/sd (rad).
+TextTable error_time_table(const std::vector<ErrorTimeCurve>& curves);
+/// Draws the figure (1600+ x 1000 px) to `png`.
+void draw_error_time_figure(const FigureInputs& inputs, const std::vector<ErrorTimeCurve>& curves,
+                            const std::string& title, const std::filesystem::path& png);
+
+}  // namespace needlesteer::report

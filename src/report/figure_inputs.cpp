@@ -1,0 +1,119 @@
+#include "report/figure_inputs.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+namespace needlesteer::report {
+namespace {
+
+int controller_rank(const std::string& c) {
+  static const char* kKnown[] = {"fcn", "rfcn", "iso-constraint", "obj-constraint", "open-loop"};
+  for (int i = 0; i < 5; ++i)
+    if (c == kKnown[i]) return i;
+  return 5;
+}
+
+std::string status_counts(const RunDatabase& db) {
+  std::map<std::string, int> counts;
+  for (const auto& v : db.variants())
+    for (const auto& t : v.trials) ++counts[t.status];
+  std::string out;
+  for (const auto& [status, n] : counts) out += (out.empty() ? "" : ", ") + std::to_string(n) + " " + status;
+  return out.empty() ? "no trial rows" : out;
+}
+
+}  // namespace
+
+std::string controller_label(const std::string& c) {
+  if (c == "fcn") return "FCN (MLP)";
+  if (c == "rfcn") return "RFCN";
+  if (c == "iso-constraint") return "Iso-constraint";
+  if (c == "obj-constraint") return "Obj-constraint";
+  if (c == "open-loop") return "Open-loop";
+  return c;
+}
+
+int trial_count(const std::vector<const SeriesGroup*>& groups) {
+  int n = 0;
+  for (const auto* g : groups) n += static_cast<int>(g->trials.size());
+  return n;
+}
+
+FigureInputs::FigureInputs(const std::vector<std::filesystem::path>& files, std::vector<std::string>& messages) {
+  for (const auto& f : files) {
+    std::unique_ptr<RunDatabase> db;
+    try {
+      db = std::make_unique<RunDatabase>(f);
+    } catch (const std::exception& e) {
+      messages.push_back(std::string(e.what()) + " (skipped)");
+      continue;
+    }
+    if (db->empty()) {
+      messages.push_back(f.string() + ": empty database (no study stored; run `needlesteer study` first)");
+      continue;
+    }
+    if (db->done_count() == 0) {
+      messages.push_back(f.string() + ": study '" + db->study_name() + "' has no finished trials (" +
+                         status_counts(*db) + ")");
+      continue;
+    }
+    dbs_.push_back(std::move(db));
+  }
+  std::map<std::pair<int, std::string>, size_t> index;  // (scenario, controller) -> group
+  for (const auto& db : dbs_) {
+    // A study with an rfcn variant is the liver experiment (paper IV.D) even on another mesh.
+    const bool has_rfcn = std::any_of(db->variants().begin(), db->variants().end(),
+                                      [](const VariantRow& v) { return v.controller == "rfcn"; });
+    for (const auto& v : db->variants()) {
+      const ScenarioKind kind = has_rfcn ? ScenarioKind::kLiver : v.scenario.kind;
+      const auto key = std::make_pair(scenario_order(kind), v.controller);
+      auto it = index.find(key);
+      if (it == index.end()) {
+        it = index.emplace(key, groups_.size()).first;
+        groups_.push_back({kind, v.controller, {}});
+      }
+      for (const auto& t : v.trials)
+        if (t.status == "done") groups_[it->second].trials.push_back({db.get(), &t});
+    }
+  }
+  std::erase_if(groups_, [](const SeriesGroup& g) { return g.trials.empty(); });
+  std::stable_sort(groups_.begin(), groups_.end(), [](const SeriesGroup& a, const SeriesGroup& b) {
+    const int sa = scenario_order(a.scenario), sb = scenario_order(b.scenario);
+    if (sa != sb) return sa < sb;
+    const int ra = controller_rank(a.controller), rb = controller_rank(b.controller);
+    return ra != rb ? ra < rb : a.controller < b.controller;
+  });
+  std::set<std::string> seen;
+  for (const auto& g : groups_)
+    if (seen.insert(g.controller).second) controllers_.push_back(g.controller);
+  std::stable_sort(controllers_.begin(), controllers_.end(), [](const std::string& a, const std::string& b) {
+    const int ra = controller_rank(a), rb = controller_rank(b);
+    return ra != rb ? ra < rb : a < b;
+  });
+}
+
+std::vector<const SeriesGroup*> FigureInputs::select(bool liver) const {
+  std::vector<const SeriesGroup*> out;
+  for (const auto& g : groups_)
+    if ((g.scenario == ScenarioKind::kLiver) == liver) out.push_back(&g);
+  return out;
+}
+
+int FigureInputs::controller_index(const std::string& controller) const {
+  const auto it = std::find(controllers_.begin(), controllers_.end(), controller);
+  return static_cast<int>(it - controllers_.begin());
+}
+
+std::string FigureInputs::study_names(const std::vector<const SeriesGroup*>& groups) const {
+  std::vector<std::string> names;
+  for (const auto* g : groups)
+    for (const auto& t : g->trials)
+      if (std::find(names.begin(), names.end(), t.db->study_name()) == names.end()) names.push_back(t.db->study_name());
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+}  // namespace needlesteer::report

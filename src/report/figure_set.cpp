@@ -1,0 +1,103 @@
+#include "report/figure_set.hpp"
+
+#include <algorithm>
+
+#include "core/error.hpp"
+#include "report/fig_end_errors.hpp"
+#include "report/fig_error_time.hpp"
+#include "report/figure_inputs.hpp"
+#include "report/tables.hpp"
+
+namespace needlesteer::report {
+namespace {
+
+std::string title_for(const char* figure, const FigureInputs& in, const std::vector<const SeriesGroup*>& groups) {
+  return std::string(figure) + " - " + in.study_names(groups) + " (" + std::to_string(trial_count(groups)) +
+         " finished trials)";
+}
+
+}  // namespace
+
+const std::vector<std::string>& figure_names() {
+  static const std::vector<std::string> k{"fig8", "fig9", "fig11", "table1", "table2"};
+  return k;
+}
+
+FigureReport make_figures(const std::vector<std::filesystem::path>& databases, const FigureOptions& options) {
+  for (const auto& name : options.only)
+    if (std::find(figure_names().begin(), figure_names().end(), name) == figure_names().end())
+      throw InputError("--only", "unknown figure '" + name + "' (expected fig8, fig9, fig11, table1, table2)");
+  auto wanted = [&](const char* n) { return options.only.empty() || options.only.count(n) > 0; };
+  FigureReport rep;
+  const FigureInputs in(databases, rep.messages);
+  std::filesystem::create_directories(options.out_dir);
+  auto out = [&](const char* file) {
+    rep.written.push_back(options.out_dir / file);
+    return rep.written.back();
+  };
+  const auto gel = in.select(false), liver = in.select(true);
+  auto all = gel;
+  all.insert(all.end(), liver.begin(), liver.end());
+
+  if (wanted("fig8")) {
+    const auto curves = error_time_curves(gel, rep.messages);
+    if (curves.empty()) {
+      rep.messages.push_back("fig8: absent: no finished gel trials with stored steps");
+    } else {
+      draw_error_time_figure(in, curves, title_for("Fig. 8: tracking error during insertion", in, gel),
+                             out("fig8_error_vs_time.png"));
+      write_text_file(out("fig8_error_vs_time.csv"), to_csv(error_time_table(curves)));
+      ++rep.drawn;
+    }
+  }
+  if (wanted("fig9")) {
+    if (gel.empty()) {
+      rep.messages.push_back("fig9: absent: no finished gel trials");
+    } else {
+      const auto boxes = end_error_boxes(gel);
+      draw_end_error_figure(in, boxes, title_for("Fig. 9: error at the end of insertion", in, gel),
+                            out("fig9_end_errors.png"));
+      write_text_file(out("fig9_end_errors.csv"), to_csv(end_error_table(boxes)));
+      ++rep.drawn;
+    }
+  }
+  if (wanted("fig11")) {
+    const auto curves = liver.empty() ? std::vector<ErrorTimeCurve>{} : error_time_curves(liver, rep.messages);
+    if (curves.empty()) {
+      rep.messages.push_back("fig11: absent: no liver runs (a study on a Gmsh/liver mesh or with an rfcn controller)");
+    } else {
+      draw_error_time_figure(in, curves, title_for("Fig. 11: liver with respiration", in, liver),
+                             out("fig11_liver.png"));
+      write_text_file(out("fig11_liver.csv"), to_csv(error_time_table(curves)));
+      ++rep.drawn;
+    }
+  }
+  if (wanted("table1")) {
+    std::string why;
+    if (const auto t = training_table(in, why)) {
+      write_text_file(out("table1_training.md"),
+                      "Table I: training results: initial vs. final loss and best epoch.\n\n" + to_markdown(*t));
+      write_text_file(out("table1_training.csv"), to_csv(*t));
+      ++rep.drawn;
+    } else {
+      rep.messages.push_back("table1: absent: " + why);
+    }
+  }
+  if (wanted("table2")) {
+    const auto timings = phase_timings(in);
+    if (timings.empty()) {
+      rep.messages.push_back("table2: absent: no finished trials with phase timings");
+    } else {
+      write_text_file(out("table2_timings.md"),
+                      "Table II: computation time per step at the end of insertion (mean over " +
+                          std::to_string(trial_count(all)) + " finished trials of " + in.study_names(all) +
+                          "). MM: mechanical matrices, Inv: inverse loop (controller), FE: FE resolution.\n\n" +
+                          to_markdown(phase_timing_table(timings, true)));
+      write_text_file(out("table2_timings.csv"), to_csv(phase_timing_table(timings, false)));
+      ++rep.drawn;
+    }
+  }
+  return rep;
+}
+
+}  // namespace needlesteer::report

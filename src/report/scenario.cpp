@@ -1,0 +1,98 @@
+#include "report/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <stdexcept>
+
+#include "core/error.hpp"
+#include "core/units.hpp"
+#include "mesh/mesh_config.hpp"
+#include "scene/scene_config.hpp"
+
+namespace needlesteer::report {
+namespace {
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return out;
+}
+
+YAML::Node child(const YAML::Node& n, std::initializer_list<const char*> path) {
+  YAML::Node cur = n;
+  for (const char* key : path) {
+    if (!cur.IsMap()) return YAML::Node();
+    YAML::Node next = cur[key];
+    if (!next) return YAML::Node();
+    cur = next;
+  }
+  return cur;
+}
+
+std::string text_or(const YAML::Node& n, std::string fallback) {
+  return n && n.IsScalar() ? n.as<std::string>() : fallback;
+}
+
+// A vector of lengths: numbers are SI, strings may carry a unit ("12 cm").
+Vec3 vec3_or(const YAML::Node& n, const Vec3& fallback) {
+  if (!n || !n.IsSequence() || n.size() != 3) return fallback;
+  Vec3 v;
+  for (int i = 0; i < 3; ++i) {
+    try {
+      v[i] = parse_quantity(n[i].as<std::string>(), Dimension::kLength);
+    } catch (const std::exception& e) {
+      throw InputError("resolved YAML", std::string("bad length in tissue.mesh: ") + e.what());
+    }
+  }
+  return v;
+}
+
+}  // namespace
+
+std::string_view scenario_label(ScenarioKind k) {
+  switch (k) {
+    case ScenarioKind::kStaticStraight: return "static straight";
+    case ScenarioKind::kStaticCurved: return "static curved";
+    case ScenarioKind::kMovingStraight: return "moving straight";
+    case ScenarioKind::kMovingCurved: return "moving curved";
+    case ScenarioKind::kLiver: return "liver";
+  }
+  return "unknown";
+}
+
+int scenario_order(ScenarioKind k) { return static_cast<int>(k); }
+
+ScenarioInfo classify_scenario(std::string_view variant_yaml, std::string_view study_name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(variant_yaml));
+  } catch (const YAML::Exception& e) {
+    throw InputError("variant.resolved_yaml", std::string("does not parse: ") + e.what());
+  }
+  const MeshConfig mesh_defaults;
+  const std::string name = lower(study_name);
+  ScenarioInfo info;
+  info.mesh_source = text_or(child(root, {"tissue", "mesh", "source"}), mesh_defaults.source);
+  info.mesh_file = text_or(child(root, {"tissue", "mesh", "file"}), "");
+  info.has_box = info.mesh_source == "box";
+  info.box_origin = vec3_or(child(root, {"tissue", "mesh", "origin"}), mesh_defaults.origin);
+  info.box_size = vec3_or(child(root, {"tissue", "mesh", "size"}), mesh_defaults.size);
+
+  const std::string waveform = text_or(child(root, {"tissue", "motion", "waveform"}), MotionConfig{}.waveform);
+  const std::string shape = text_or(child(root, {"trajectory", "shape"}), TrajectoryConfig{}.shape);
+  const bool moving = waveform != "none" || (!child(root, {"tissue", "motion", "waveform"}) &&
+                                             name.find("moving") != std::string::npos);
+  const bool curved = shape == "arc" || (!child(root, {"trajectory", "shape"}) &&
+                                         (name.find("curve") != std::string::npos || name.find("arc") != std::string::npos));
+  if (info.mesh_source == "gmsh" || name.find("liver") != std::string::npos)
+    info.kind = ScenarioKind::kLiver;
+  else if (moving)
+    info.kind = curved ? ScenarioKind::kMovingCurved : ScenarioKind::kMovingStraight;
+  else
+    info.kind = curved ? ScenarioKind::kStaticCurved : ScenarioKind::kStaticStraight;
+  return info;
+}
+
+}  // namespace needlesteer::report
