@@ -107,3 +107,4 @@ BENCHMARK(BM_Step)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace needlesteer
+BENCHMARK_MAIN();

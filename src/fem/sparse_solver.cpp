@@ -10,10 +10,12 @@
 
 namespace needlesteer {
 
-// Measured with bench/tissue_solver_bench.cpp on this machine (see the report in
-// sparse_backend_from_name): Eigen's SimplicialLDLT is fastest for the small gel meshes,
-// CHOLMOD supernodal wins once the factor has large dense supernodes.
-constexpr int kSupernodalFromUnknowns = 20000;
+// Measured with bench/tissue_solver_bench.cpp on this 2-core machine (CPU time, OpenBLAS 1
+// thread, gel boxes): numeric factorization eigen-ldlt / cholmod-simplicial / cholmod-supernodal
+// 4.4 / 4.8 / 3.4 ms at 864 unknowns, 63 / 40 / 12 ms at 2.6k, 1400 / 843 / 104 ms at 9.4k;
+// solve 0.14 / 0.07 / 0.07 ms at 864. Supernodal wins from the gel size up; Eigen's LDL^T is
+// kept for tiny systems, where CHOLMOD's per-call overhead dominates.
+constexpr int kSupernodalFromUnknowns = 500;
 
 SparseBackend sparse_backend_from_name(std::string_view name, int num_unknowns) {
   if (name == "auto")
