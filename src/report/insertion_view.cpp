@@ -83,9 +83,18 @@ Figure draw_background(const Scene& s, const Projection& P, const RenderOptions&
   draw_polyline(img, project(P, traj), st.ink, 2, true);
   draw_polyline(img, project(P, tip), okabe_ito::kBluishGreen, 2);
   draw_target(img, P(s.final_target), okabe_ito::kVermillion);
+  // The virtual target at `until`: where the controller was steering the tip then.
+  for (auto it = s.steps.rbegin(); it != s.steps.rend(); ++it)
+    if (it->t <= until && std::isfinite(it->target.x())) {
+      const cv::Point2d c = P(it->target);
+      cv::circle(img, cv::Point(static_cast<int>(std::lround(c.x)), static_cast<int>(std::lround(c.y))), 6,
+                 okabe_ito::kOrange, cv::FILLED, cv::LINE_AA);
+      break;
+    }
   legend.push_back({"virtual target path", st.ink, false});
   legend.push_back({"tip path", okabe_ito::kBluishGreen, false});
   legend.push_back({"target", okabe_ito::kVermillion, false});
+  legend.push_back({"virtual target", okabe_ito::kOrange, false});
   legend.push_back({"needle (light: early, dark: late)", instant_color(1.0), false});
   fig.legend(legend);
 

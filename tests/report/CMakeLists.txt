@@ -1,1 +1,1 @@
-ns_add_tests(report DEPS needlesteer::report)
+ns_add_tests(report DEPS needlesteer::report SQLite::SQLite3)
