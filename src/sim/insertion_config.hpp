@@ -14,6 +14,7 @@ struct InsertionConfig {
   std::string friction = "coulomb";  // none | coulomb | viscous
   double friction_coefficient = 0.3; // Coulomb mu
   double viscous_friction = 0.0;     // N s/m^2 (force per unit length per unit sliding speed)
+  double shaft_grip = 1.0;           // N/m: Coulomb bound part from the tissue's radial pressure
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("constraint_spacing", constraint_spacing, Dimension::kLength, Bounds::positive(),
@@ -27,6 +28,11 @@ struct InsertionConfig {
                {"Coulomb friction coefficient mu"});
     v.quantity("viscous_friction", viscous_friction, Dimension::kViscosity, Bounds::non_negative(),
                {"viscous friction: axial force per unit inserted length per unit sliding speed"});
+    v.quantity("shaft_grip", shaft_grip, Dimension::kStiffness, Bounds::non_negative(),
+               {"coulomb friction: axial force bound per unit inserted length that does not depend on the "
+                "lateral force (the tissue's radial pressure on the shaft; without it a straight insertion "
+                "has no friction). Each shaft point carries shaft_grip * constraint_spacing",
+                "chosen: about 0.1 N at 10 cm, Barnett 2015's friction share (REFERENCES.md)"});
   }
 };
 

@@ -155,31 +155,40 @@ void Simulator::build_constraint_set(const SimState& state) {
   };
 
   if (!state.punctured) {
-    // Unilateral contact of the tip with the entry surface (closest triangle under the tip).
+    // Unilateral contact of the tip with the entry surface: the triangle under the tip (largest
+    // smallest barycentric weight of the tip's projection, so a tip on a shared edge is found
+    // whichever way the surface deformed), within a band around the surface.
     const Vec3 tip = state.needle.tip();
     const double margin = 0.25 * ins.constraint_spacing;
-    double best = margin;
-    Vec3 best_normal = Vec3::Zero(), best_rest = Vec3::Zero();
+    double best_inside = -0.01;  // allowed barycentric overshoot
+    bool found = false;
+    Vec3 best_rest = Vec3::Zero();
     const Eigen::VectorXd& X0 = M.tissue().rest_positions();
     for (const Tri& tri : M.entry_triangles()) {
       const Vec3 a = x.segment<3>(3 * tri[0]), b = x.segment<3>(3 * tri[1]), c = x.segment<3>(3 * tri[2]);
       const Vec3 n = (b - a).cross(c - a).normalized();
       const double dist = n.dot(tip - a);
-      if (!(std::abs(dist) < best)) continue;
-      // Barycentric coordinates of the tip's projection in the triangle.
+      if (!(std::abs(dist) < margin)) continue;
       const Vec3 q = tip - dist * n;
       const Vec3 e0 = b - a, e1 = c - a, e2 = q - a;
       const double d00 = e0.dot(e0), d01 = e0.dot(e1), d11 = e1.dot(e1), d20 = e2.dot(e0), d21 = e2.dot(e1);
       const double den = d00 * d11 - d01 * d01;
-      const double wb = (d11 * d20 - d01 * d21) / den, wc = (d00 * d21 - d01 * d20) / den, wa = 1 - wb - wc;
-      if (std::min({wa, wb, wc}) < -1e-9) continue;
-      best = std::abs(dist);
-      best_normal = n;
-      best_rest = wa * X0.segment<3>(3 * tri[0]) + wb * X0.segment<3>(3 * tri[1]) + wc * X0.segment<3>(3 * tri[2]);
+      Eigen::Vector3d w;
+      w[1] = (d11 * d20 - d01 * d21) / den;
+      w[2] = (d00 * d21 - d01 * d20) / den;
+      w[0] = 1 - w[1] - w[2];
+      if (!(w.minCoeff() > best_inside)) continue;
+      best_inside = w.minCoeff();
+      found = true;
+      w = w.cwiseMax(0.0);
+      w /= w.sum();
+      best_rest = w[0] * X0.segment<3>(3 * tri[0]) + w[1] * X0.segment<3>(3 * tri[1]) + w[2] * X0.segment<3>(3 * tri[2]);
     }
-    if (best < margin) {
+    if (found) {
+      // The contact acts along the needle axis (the sharp tip indents the surface where it
+      // touches rather than sliding over it), pushing the tip back out; g = 0 at first touch.
       Mat3 dirs = Mat3::Zero();
-      dirs.col(0) = best_normal;
+      dirs.col(0) = -state.needle.tip_direction();
       add_point(ConstraintPointKind::kContact, -1, M.rest_locator().locate_nearest(best_rest), L, 1, dirs);
     }
   } else {
@@ -236,6 +245,7 @@ void Simulator::build_constraint_set(const SimState& state) {
       case ConstraintPointKind::kShaft:
         blk.kind = ins.friction == "coulomb" ? BlockKind::kLateralFriction : BlockKind::kBilateral;
         blk.friction_coefficient = ins.friction_coefficient;
+        blk.bound_constant = ins.shaft_grip * ins.constraint_spacing;
         lambda_warm_.segment(p.first_row, p.rows) = state.shaft_points[p.shaft_index].force.head(p.rows);
         break;
     }
@@ -354,7 +364,8 @@ StepReport Simulator::finish(const SimState& state, const Pose& base_end, SimSta
   if (out.punctured) {
     const Vec3 entry = out.shaft_points.front().at.point(tets, out.tissue.x);
     out.depth = L - project_onto_beam(beam, out.needle, entry);
-    if (out.depth <= 0.0) {  // pulled out completely
+    if (rep.punctured_now) out.depth = std::max(out.depth, 0.0);  // the entry point is at the tip
+    if (out.depth < 0.0) {  // pulled out completely
       out.punctured = false;
       out.shaft_points.clear();
       out.depth = 0.0;

@@ -35,6 +35,7 @@
 #include "sim/gauss_seidel.hpp"
 #include "sim/sim_model.hpp"
 #include "sim/sim_state.hpp"
+#include "sim/step_linearization.hpp"
 
 namespace needlesteer {
 
@@ -95,6 +96,11 @@ class Simulator {
   /// The last prepared constraint problem (W, free gaps, blocks) and its forces.
   const ConstraintProblem& problem() const { return problem_; }
   const Eigen::VectorXd& forces() const { return lambda_; }
+  /// Warm-start forces of the prepared step (m) N: what the PGS of finish() starts from.
+  const Eigen::VectorXd& warm_start() const { return lambda_warm_; }
+  /// The prepared step as an affine map of the base increment and the forces (see
+  /// sim/step_linearization.hpp). `state` must be the one given to prepare().
+  void linearize(const SimState& state, StepLinearization& out) const;
 
  private:
   /// One constraint point of the prepared step.

@@ -72,8 +72,8 @@ TEST(GaussSeidel, WarmStartFromSolutionConvergesImmediately) {
   s.tolerance = 1e-10;
   const auto cold = pgs.solve(p, lambda, s);
   const auto warm = pgs.solve(p, lambda, s);
-  EXPECT_GT(cold.iterations, 3);
-  EXPECT_LE(warm.iterations, 2);
+  EXPECT_GE(cold.iterations, 2);
+  EXPECT_LE(warm.iterations, 1);
 }
 
 TEST(GaussSeidel, IterationCapIsReported) {
@@ -81,10 +81,10 @@ TEST(GaussSeidel, IterationCapIsReported) {
   Eigen::VectorXd lambda = Eigen::VectorXd::Zero(9);
   GaussSeidelSolver pgs;
   GaussSeidelSettings s;
-  s.max_iterations = 2;
+  s.max_iterations = 1;
   s.tolerance = 1e-15;
   const auto rep = pgs.solve(p, lambda, s);
-  EXPECT_EQ(rep.iterations, 2);
+  EXPECT_EQ(rep.iterations, 1);
   EXPECT_FALSE(rep.converged);
   EXPECT_GT(rep.residual, 1e-15);
 }

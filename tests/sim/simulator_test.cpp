@@ -1,0 +1,177 @@
+#include "sim/simulator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+#include "sim/sim_fixture.hpp"
+
+namespace needlesteer {
+namespace {
+
+using test::SmallInsertion;
+
+constexpr double kSpeed = 0.01;  // m/s base speed (fast, to keep the tests short)
+
+struct Insertion {
+  SmallInsertion setup;
+  std::shared_ptr<const SimModel> model;
+  std::unique_ptr<Simulator> sim;
+  SimState state;
+
+  explicit Insertion(const SmallInsertion& s = {}) : setup(s), model(s.model()) {
+    sim = std::make_unique<Simulator>(model);
+    state = sim->initial_state(setup.base_for_tip(0.0));
+  }
+  Pose base_at_step(int k) const {
+    return setup.base_for_tip(kSpeed * setup.sim.dt * k);
+  }
+  StepReport advance() { return sim->step(state, base_at_step(state.step + 1)); }
+};
+
+bool same_state(const SimState& a, const SimState& b) {
+  if (a.tissue.x != b.tissue.x || a.tissue.v != b.tissue.v || a.needle.v != b.needle.v) return false;
+  for (std::size_t i = 0; i < a.needle.x.size(); ++i)
+    if (a.needle.x[i] != b.needle.x[i] || a.needle.R[i] != b.needle.R[i]) return false;
+  return a.shaft_points.size() == b.shaft_points.size() && a.punctured == b.punctured && a.depth == b.depth;
+}
+
+TEST(Simulator, StraightInsertionStaysStraightAddsPointsAndForceGrows) {
+  Insertion ins;
+  double force_mid = 0.0, force_end = 0.0;
+  int puncture_step = -1;
+  const int steps = 150;  // 30 mm of base travel
+  for (int k = 0; k < steps; ++k) {
+    const StepReport r = ins.advance();
+    if (r.punctured_now) puncture_step = k;
+    if (k == 100) force_mid = r.insertion_force;
+    force_end = r.insertion_force;
+    EXPECT_TRUE(r.solver_converged) << "step " << k;
+  }
+  ASSERT_GE(puncture_step, 0);
+  const SimState& s = ins.state;
+  ASSERT_TRUE(s.punctured);
+  ASSERT_GT(s.depth, 0.015);  // guard: inserted far enough for two shaft points
+  // Lateral tip deviation: this coarse 5x3x3 Kuhn-split box is not symmetric about the axis (its
+  // compliance couples axial load into the cell diagonal), which drifts the tip by ~0.07 mm over
+  // 30 mm; a symmetric response would stay at round-off. Bound it at 0.1 mm.
+  EXPECT_LT(std::hypot(s.needle.tip().y(), s.needle.tip().z()), 1e-4);
+  // A shaft point every constraint_spacing, created when the depth reached it.
+  const double spacing = ins.setup.insertion.constraint_spacing;
+  ASSERT_EQ(static_cast<int>(s.shaft_points.size()), 1 + static_cast<int>(std::floor(s.depth / spacing)));
+  for (std::size_t i = 1; i < s.shaft_points.size(); ++i)
+    EXPECT_NEAR(s.shaft_points[i].created_at_depth, i * spacing, kSpeed * ins.setup.sim.dt * 1.5);
+  // Friction and cutting resist the insertion, more so deeper in.
+  EXPECT_GT(force_mid, 0.0);
+  EXPECT_GT(force_end, force_mid);
+}
+
+TEST(Simulator, PunctureNeedsTheThresholdForce) {
+  Insertion ins;
+  const double threshold = ins.setup.insertion.puncture_force;
+  double max_before = 0.0;
+  for (int k = 0; k < 150 && !ins.state.punctured; ++k) {
+    const StepReport r = ins.advance();
+    if (r.punctured_now) EXPECT_GE(r.contact_force, threshold);
+    else max_before = std::max(max_before, r.contact_force);
+  }
+  ASSERT_TRUE(ins.state.punctured);
+  EXPECT_GT(max_before, 0.5 * threshold);  // guard: the surface was pressed before it gave way
+  EXPECT_LT(max_before, threshold);
+  EXPECT_EQ(ins.state.shaft_points.size(), 1u);
+}
+
+TEST(Simulator, DelassusOperatorIsSymmetricPositiveDefinite) {
+  Insertion ins;
+  for (int k = 0; k < 120; ++k) ins.advance();
+  ins.sim->prepare(ins.state, ins.base_at_step(ins.state.step + 1));
+  const Eigen::MatrixXd& W = ins.sim->problem().W;
+  ASSERT_GE(W.rows(), 6);  // guard: tip + shaft rows
+  EXPECT_LT((W - W.transpose()).norm(), 1e-12 * W.norm());
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(W);
+  EXPECT_GT(es.eigenvalues().minCoeff(), 0.0);
+}
+
+TEST(Simulator, FinishWithTheSamePoseEqualsTheFullStep) {
+  Insertion ins;
+  for (int k = 0; k < 110; ++k) ins.advance();
+  ASSERT_TRUE(ins.state.punctured);
+  const Pose next = ins.base_at_step(ins.state.step + 1);
+  SimState full = ins.state;
+  ins.sim->step(full, next);
+
+  SimState start = ins.state, out;
+  ins.sim->prepare(start, next);
+  // Perturbed finishes from the same prepared step must not disturb the nominal one.
+  SimState perturbed;
+  const StepReport moved = ins.sim->finish(start, next.moved_by((Vec6() << 0, 1e-4, 0, 0, 0, 0.01).finished()), perturbed);
+  ins.sim->finish(start, next, out);
+  EXPECT_TRUE(same_state(out, full));
+  EXPECT_GT(std::abs(perturbed.needle.tip().y() - out.needle.tip().y()), 1e-7);  // guard: the pose mattered
+  EXPECT_GT(moved.n_constraints, 0);
+}
+
+TEST(Simulator, SaveRestoreGivesABitIdenticalContinuation) {
+  Insertion ins;
+  for (int k = 0; k < 100; ++k) ins.advance();
+  const SimState saved = ins.state;
+  for (int k = 0; k < 15; ++k) ins.advance();
+  const SimState first = ins.state;
+  ins.state = saved;
+  for (int k = 0; k < 15; ++k) ins.advance();
+  EXPECT_TRUE(same_state(ins.state, first));
+  EXPECT_GT((first.tissue.x - saved.tissue.x).norm(), 1e-6);  // guard: it moved
+}
+
+TEST(Simulator, RigidMotionOfClampAndBaseMovesEverythingRigidly) {
+  SmallInsertion setup;
+  setup.material.rayleigh_mass = 0.0;  // mass damping would brake a uniform velocity
+  Insertion ins(setup);
+  const Vec3 vel(0.0, 0.002, -0.001);  // m/s
+  SimState& s = ins.state;
+  for (int i = 0; i < ins.model->tissue().num_nodes(); ++i) s.tissue.v.segment<3>(3 * i) = vel;
+  for (int i = 0; i < ins.model->needle().nodes(); ++i) s.needle.v.segment<3>(6 * i) = vel;
+  const SimState start = s;
+  const double h = setup.sim.dt;
+  const int steps = 20;
+  for (int k = 1; k <= steps; ++k) {
+    ins.sim->set_clamp_pose(s, {vel * h * k, Mat3::Identity()});
+    const Pose base{start.needle.base.p + vel * h * k, Mat3::Identity()};
+    ins.sim->step(s, base);
+  }
+  const Vec3 shift = vel * h * steps;
+  ASSERT_GT(shift.norm(), 1e-4);
+  for (int i = 0; i < ins.model->tissue().num_nodes(); ++i)
+    EXPECT_LT((s.tissue.x.segment<3>(3 * i) - start.tissue.x.segment<3>(3 * i) - shift).norm(), 1e-9);
+  for (std::size_t i = 0; i < s.needle.x.size(); ++i)
+    EXPECT_LT((s.needle.x[i] - start.needle.x[i] - shift).norm(), 1e-9);
+}
+
+TEST(Simulator, NonFiniteInputIsANumericalError) {
+  Insertion ins;
+  for (int k = 0; k < 5; ++k) ins.advance();
+  SimState bad = ins.state;
+  bad.tissue.x[7] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(ins.sim->step(bad, ins.base_at_step(6)), NumericalError);
+  SimState ok = ins.state;
+  Pose nan_pose = ins.base_at_step(6);
+  nan_pose.p.x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(ins.sim->step(ok, nan_pose), NumericalError);
+}
+
+TEST(Simulator, AbsurdStepIsANumericalError) {
+  SmallInsertion setup;
+  Insertion ins(setup);
+  for (int k = 0; k < 80; ++k) ins.advance();  // punctured, inside
+  ASSERT_TRUE(ins.state.punctured);
+  // Yank the base sideways by far more than the gel's size in one step: elements invert.
+  Pose yank = ins.base_at_step(81);
+  yank.p += Vec3(0.0, 0.5, 0.0);
+  EXPECT_THROW(for (int k = 0; k < 5; ++k) ins.sim->step(ins.state, yank), NumericalError);
+}
+
+}  // namespace
+}  // namespace needlesteer
