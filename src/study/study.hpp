@@ -29,6 +29,7 @@ struct Study {
   std::string content_hash;    // stable hash of resolved_yaml: equal for equal studies
   std::uint64_t seed = 1;
   int trials = 1;              // trials per variant
+  std::vector<std::string> overrides;  // the --set items applied, in order (their effect is in resolved_yaml)
   std::vector<VariantSpec> variants;
 };
 

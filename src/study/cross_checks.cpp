@@ -1,0 +1,30 @@
+#include "study/cross_checks.hpp"
+
+#include "core/error.hpp"
+#include "study/value_text.hpp"
+
+namespace needlesteer {
+
+void check_cross_fields(const TrialConfig& c, const std::string& where, const std::string& scope) {
+  const auto fail = [&](const std::string& what) { throw InputError(where, scope + ": " + what); };
+  const auto m = [](double x) { return format_number(x) + " m"; };
+
+  if (!(c.needle.inner_radius < c.needle.outer_radius))
+    fail("needle.inner_radius (" + m(c.needle.inner_radius) + ") must be smaller than needle.outer_radius (" +
+         m(c.needle.outer_radius) + ")");
+  if (!(c.trajectory.min_curvature <= c.trajectory.max_curvature))
+    fail("trajectory.min_curvature (" + format_number(c.trajectory.min_curvature) +
+         " 1/m) must not exceed trajectory.max_curvature (" + format_number(c.trajectory.max_curvature) + " 1/m)");
+  // The robot holds the base outside the tissue: the needle must reach the end of the path.
+  if (!(c.needle.length > c.trajectory.length + c.start.tip_offset))
+    fail("needle.length (" + m(c.needle.length) + ") must exceed trajectory.length + start.tip_offset (" +
+         m(c.trajectory.length + c.start.tip_offset) + ")");
+  if (!(c.start.direction.norm() > 0))
+    fail("start.direction must be a non-zero vector");
+  if (c.tissue.motion.waveform != "none" && !(c.tissue.motion.direction.norm() > 0))
+    fail("tissue.motion.direction must be a non-zero vector when tissue.motion.waveform is " + c.tissue.motion.waveform);
+  if (c.tissue.mesh.source == "gmsh" && c.tissue.mesh.file.empty())
+    fail("tissue.mesh.file must name a .msh file when tissue.mesh.source is gmsh");
+}
+
+}  // namespace needlesteer

@@ -1,0 +1,67 @@
+#include "study/overrides.hpp"
+
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace needlesteer {
+namespace {
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
+}
+
+YAML::Node value_node(const std::string& value) {
+  // A YAML value ("[0, 1, 0]", "8 kPa", "true"); text that is not valid YAML stays a string.
+  try {
+    YAML::Node n = YAML::Load(value);
+    if (n.IsDefined()) return n;
+  } catch (const YAML::Exception&) {
+  }
+  return YAML::Node(value);
+}
+
+}  // namespace
+
+SetItem parse_set_item(const std::string& item) {
+  const std::string where = "--set '" + item + "'";
+  const std::size_t eq = item.find('=');
+  if (eq == std::string::npos) throw InputError(where, "expected key.path=value (e.g. tissue.material.young_modulus=8 kPa)");
+  SetItem s;
+  s.text = item;
+  const std::string path = trim(item.substr(0, eq));
+  std::vector<std::string> parts = split_path(path);
+  for (const auto& p : parts)
+    if (p.empty()) throw InputError(where, "the key path '" + path + "' has an empty part; expected key.path=value");
+  if (parts.front() == "variants") {
+    if (parts.size() < 3) throw InputError(where, "expected variants.<name>.key.path=value");
+    s.variant = parts[1];
+    parts.erase(parts.begin(), parts.begin() + 2);
+  }
+  for (std::size_t i = 0; i < parts.size(); ++i) s.path += (i ? "." : "") + parts[i];
+  YAML::Node leaf = value_node(trim(item.substr(eq + 1)));
+  for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
+    YAML::Node m(YAML::NodeType::Map);
+    m[*it] = leaf;
+    leaf = m;
+  }
+  s.tree = leaf;
+  return s;
+}
+
+}  // namespace needlesteer

@@ -1,0 +1,166 @@
+// load_study: file -> YAML tree -> base TrialConfig (+ --set) -> variants (+ variant --set)
+// -> cross-field checks -> resolved YAML and content hash.
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/rng.hpp"
+#include "study/cross_checks.hpp"
+#include "study/hash.hpp"
+#include "study/key_suggestion.hpp"
+#include "study/overrides.hpp"
+#include "study/study.hpp"
+#include "study/study_document.hpp"
+#include "study/yaml_reader.hpp"
+#include "study/yaml_writer.hpp"
+
+namespace needlesteer {
+namespace {
+
+std::string read_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), "cannot read the study file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
+                     "malformed YAML: " + e.msg);
+  }
+}
+
+// Names appear in `--set variants.<name>.k=v` and in file names: keep them to one safe token.
+bool valid_name(const std::string& s, bool allow_dot) {
+  if (s.empty()) return false;
+  for (const char c : s) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+                    c == '-' || c == '+' || (allow_dot && c == '.');
+    if (!ok) return false;
+  }
+  return true;
+}
+
+struct ParsedVariant {
+  std::string name;
+  TrialConfig config;
+  std::string where;  // for cross-field messages
+};
+
+std::vector<ParsedVariant> read_variants(const YAML::Node& root, const YamlSource& src, const TrialConfig& base) {
+  std::vector<ParsedVariant> out;
+  const YAML::Node list = root["variants"];
+  if (!list.IsDefined() || list.IsNull()) {
+    out.push_back({base.controller.kind, base, src.name});
+    return out;
+  }
+  if (!list.IsSequence() || list.size() == 0)
+    throw InputError(yaml_where(list, src), "variants: expected a non-empty list of mappings, each with a name "
+                                            "and the keys it overrides (e.g. - {name: iso, controller: {kind: "
+                                            "iso-constraint}})");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node item = list[i];
+    const std::string path = "variants[" + std::to_string(i) + "].";
+    ParsedVariant v{"", base, yaml_where(item, src)};
+    if (!item.IsMap())
+      throw InputError(yaml_where(item, src), path.substr(0, path.size() - 1) +
+                                                  ": expected a mapping with a name and the keys it overrides");
+    apply_yaml(item, src, [&](ConfigVisitor& vis) { visit_variant(vis, v.name, v.config); }, path);
+    if (v.name.empty()) v.name = v.config.controller.kind;
+    if (!valid_name(v.name, false))
+      throw InputError(yaml_where(item, src), path + "name: '" + v.name +
+                                                  "' is not a valid variant name; expected letters, digits, '_', '-', '+'");
+    for (const auto& other : out)
+      if (other.name == v.name)
+        throw InputError(yaml_where(item, src), path + "name: duplicate variant name '" + v.name + "' (also at " +
+                                                    other.where + "); give each variant its own name");
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+}  // namespace
+
+Study load_study(const std::filesystem::path& file, const StudyOverrides& overrides) {
+  Study study;
+  study.source_path = file.string();
+  study.yaml_text = read_file(file);
+  const YamlSource src{file.string(), true};
+  const YAML::Node root = parse_yaml(study.yaml_text, src.name);
+  if (root.IsNull())
+    throw InputError(src.name, "the study file is empty; expected a mapping with study, tissue, needle, ... sections");
+
+  // Base: defaults <- the file's top level <- base --set items.
+  StudySettings settings;
+  TrialConfig base;
+  const VisitBody doc = [&](ConfigVisitor& v) { visit_study_document(v, settings, base); };
+  apply_yaml(root, src, doc, "", {"variants"});
+  std::vector<SetItem> items;
+  for (const auto& text : overrides.set) items.push_back(parse_set_item(text));
+  for (const auto& item : items)
+    if (item.variant.empty()) apply_yaml(item.tree, item.source(), doc);
+  if (overrides.trials) {
+    if (*overrides.trials < 1)
+      throw InputError("--trials", std::to_string(*overrides.trials) + " is out of range; expected >= 1");
+    settings.trials = *overrides.trials;
+  }
+  if (settings.name.empty()) settings.name = file.stem().string();
+  if (!valid_name(settings.name, true))
+    throw InputError(src.name, "study.name: '" + settings.name +
+                                   "' is not a valid study name; expected letters, digits, '_', '-', '+', '.'");
+
+  // Variants: base <- the variant's keys <- its --set items.
+  std::vector<ParsedVariant> variants = read_variants(root, src, base);
+  std::vector<std::string> names;
+  for (const auto& v : variants) names.push_back(v.name);
+  for (const auto& item : items) {
+    if (item.variant.empty()) continue;
+    ParsedVariant* target = nullptr;
+    for (auto& v : variants)
+      if (v.name == item.variant) target = &v;
+    if (!target)
+      throw InputError(item.source().name, "unknown variant '" + item.variant + "'" +
+                                               did_you_mean(item.variant, names) + " (variants: " + join(names) + ")");
+    apply_yaml(item.tree, item.source(), [&](ConfigVisitor& v) { target->config.visit_fields(v); },
+               "variants." + item.variant + ".");
+  }
+  for (const auto& v : variants) check_cross_fields(v.config, v.where, "variant '" + v.name + "'");
+
+  // Resolved form: study settings and base in full, each variant as its differences from the base.
+  FlatValues base_flat;
+  study.resolved_yaml = write_yaml(doc, 0, nullptr, nullptr);
+  write_yaml([&](ConfigVisitor& v) { base.visit_fields(v); }, 0, nullptr, &base_flat);
+  study.resolved_yaml += "variants:\n";
+  for (auto& v : variants) {
+    VariantSpec spec;
+    spec.name = v.name;
+    spec.controller = v.config.controller.kind;
+    spec.config = v.config;
+    const VisitBody body = [&](ConfigVisitor& vis) { spec.config.visit_fields(vis); };
+    spec.resolved_yaml = write_yaml(body);
+    spec.overrides_yaml = write_yaml(body, 0, &base_flat);
+    study.resolved_yaml += "  - name: " + v.name + "\n" + write_yaml(body, 4, &base_flat);
+    study.variants.push_back(std::move(spec));
+  }
+  study.name = settings.name;
+  study.description = settings.description;
+  study.seed = settings.seed;
+  study.trials = settings.trials;
+  study.overrides = overrides.set;
+  study.content_hash = content_hash_hex(study.resolved_yaml);
+  return study;
+}
+
+std::uint64_t trial_seed(std::uint64_t study_seed, int trial_index) {
+  NS_CHECK(trial_index >= 0, "trial_seed: negative trial index");
+  // The same mixing as Rng::for_trial: nearby seeds and indices give unrelated streams.
+  std::uint64_t x = study_seed;
+  std::uint64_t a = splitmix64(x) ^ (static_cast<std::uint64_t>(trial_index) * 0x8CB92BA72F3D8DD7ULL);
+  return splitmix64(a);
+}
+
+}  // namespace needlesteer

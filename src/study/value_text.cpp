@@ -1,0 +1,76 @@
+#include "study/value_text.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+namespace needlesteer {
+
+std::string format_number(double x) {
+  std::array<char, 64> buf{};
+  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), x);
+  if (ec != std::errc()) return "nan";
+  std::string s(buf.data(), end);
+  if (s == "-0") s = "0";  // one spelling of zero keeps the resolved text (and hash) canonical
+  return s;
+}
+
+std::string format_bounds(const Bounds& b, std::string_view unit) {
+  const std::string u = unit.empty() ? "" : " " + std::string(unit);
+  const bool has_lo = std::isfinite(b.lo), has_hi = std::isfinite(b.hi);
+  if (has_lo && has_hi)
+    return std::string("in ") + (b.lo_open ? "(" : "[") + format_number(b.lo) + ", " + format_number(b.hi) +
+           (b.hi_open ? ")" : "]") + u;
+  if (has_lo) return std::string(b.lo_open ? "> " : ">= ") + format_number(b.lo) + u;
+  if (has_hi) return std::string(b.hi_open ? "< " : "<= ") + format_number(b.hi) + u;
+  return "any";
+}
+
+namespace {
+bool plain_safe(std::string_view s) {
+  if (s.empty()) return false;
+  const char c0 = s.front();
+  if (!((c0 >= 'a' && c0 <= 'z') || (c0 >= 'A' && c0 <= 'Z'))) return false;
+  for (const char c : s) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+                    c == '-' || c == '.' || c == '/' || c == '+';
+    if (!ok) return false;
+  }
+  // Words other YAML readers turn into booleans or null stay quoted.
+  std::string low;
+  for (const char c : s) low += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  for (const char* w : {"true", "false", "yes", "no", "on", "off", "y", "n", "null"})
+    if (low == w) return false;
+  return true;
+}
+}  // namespace
+
+std::string yaml_string(std::string_view s) {
+  if (plain_safe(s)) return std::string(s);
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char hex[8];
+          std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+          out += hex;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string format_vector3(const Vec3& v) {
+  return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";
+}
+
+}  // namespace needlesteer

@@ -1,0 +1,244 @@
+#include "study/yaml_reader.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "core/error.hpp"
+#include "study/key_suggestion.hpp"
+#include "study/value_text.hpp"
+
+namespace needlesteer {
+namespace {
+
+class KeyLister final : public ConfigVisitor {
+ public:
+  std::vector<std::string> keys;
+  void quantity(std::string_view k, double&, Dimension, Bounds, Doc) override { add(k); }
+  void vector3(std::string_view k, Vec3&, Dimension, Doc) override { add(k); }
+  void integer(std::string_view k, int&, Bounds, Doc) override { add(k); }
+  void seed(std::string_view k, unsigned long long&, Doc) override { add(k); }
+  void flag(std::string_view k, bool&, Doc) override { add(k); }
+  void text(std::string_view k, std::string&, Doc) override { add(k); }
+  void choice(std::string_view k, std::string&, std::initializer_list<std::string_view>, Doc) override { add(k); }
+  void section(std::string_view k, Doc, const std::function<void(ConfigVisitor&)>&) override { add(k); }
+
+ private:
+  void add(std::string_view k) { keys.emplace_back(k); }
+};
+
+std::string kind_name(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Null: return "no value";
+    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
+    default: return "nothing";
+  }
+}
+
+// "what; did you mean 'x'? (expected one of: ...)" or "what; expected one of: ...".
+std::string with_options(const std::string& what, const std::string& word, const std::vector<std::string>& options) {
+  const auto m = closest_match(word, options);
+  if (m) return what + "; did you mean '" + *m + "'? (expected one of: " + join(options) + ")";
+  return what + "; expected one of: " + join(options);
+}
+
+std::string quantity_expected(Dimension dim) {
+  if (dim == Dimension::kDimensionless) return "a plain number";
+  return "a " + std::string(dimension_name(dim)) + ": a number in " + std::string(si_unit(dim)) +
+         " or a string with a unit";
+}
+
+struct Entry {
+  std::string key;
+  YAML::Node key_node;
+  YAML::Node value;
+};
+
+class Reader final : public ConfigVisitor {
+ public:
+  Reader(const YamlSource& source, std::string path, std::vector<Entry> entries)
+      : source_(source), path_(std::move(path)), entries_(std::move(entries)) {}
+
+  void quantity(std::string_view key, double& value, Dimension dim, Bounds bounds, Doc) override {
+    const Entry* e = find(key);
+    if (!e) return;
+    value = read_quantity(e->value, dim, bounds, path_ + e->key);
+  }
+
+  void vector3(std::string_view key, Vec3& value, Dimension dim, Doc) override {
+    const Entry* e = find(key);
+    if (!e) return;
+    const std::string kp = path_ + e->key;
+    if (!e->value.IsSequence() || e->value.size() != 3)
+      fail(e->value, kp, "got " + kind_name(e->value) + "; expected a list of 3 values [x, y, z], each " +
+                             quantity_expected(dim));
+    for (std::size_t i = 0; i < 3; ++i)
+      value[static_cast<Eigen::Index>(i)] =
+          read_quantity(e->value[i], dim, Bounds::any(), kp + "[" + std::to_string(i) + "]");
+  }
+
+  void integer(std::string_view key, int& value, Bounds bounds, Doc) override {
+    const Entry* e = find(key);
+    if (!e) return;
+    const std::string kp = path_ + e->key;
+    const std::string s = scalar(e->value, kp, "an integer");
+    long long x = 0;
+    const char* first = s.data();
+    const char* last = s.data() + s.size();
+    if (first != last && *first == '+') ++first;
+    const auto [ptr, ec] = std::from_chars(first, last, x);
+    if (ec != std::errc() || ptr != last || first == last)
+      fail(e->value, kp, "'" + s + "' is not an integer; expected an integer " + format_bounds(bounds));
+    if (!bounds.contains(static_cast<double>(x)) || x < std::numeric_limits<int>::min() ||
+        x > std::numeric_limits<int>::max())
+      fail(e->value, kp, s + " is out of range; expected " + format_bounds(bounds));
+    value = static_cast<int>(x);
+  }
+
+  void seed(std::string_view key, unsigned long long& value, Doc) override {
+    const Entry* e = find(key);
+    if (!e) return;
+    const std::string kp = path_ + e->key;
+    const std::string s = scalar(e->value, kp, "an unsigned 64-bit integer");
+    unsigned long long x = 0;
+    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+    if (ec != std::errc() || ptr != s.data() + s.size() || s.empty())
+      fail(e->value, kp, "'" + s + "' is not a seed; expected an integer in [0, 2^64)");
+    value = x;
+  }
+
+  void flag(std::string_view key, bool& value, Doc) override {
+    const Entry* e = find(key);
+    if (!e) return;
+    const std::string kp = path_ + e->key;
+    const std::string s = scalar(e->value, kp, "true or false");
+    if (s == "true" || s == "True" || s == "TRUE") {
+      value = true;
+    } else if (s == "false" || s == "False" || s == "FALSE") {
+      value = false;
+    } else {
+      fail(e->value, kp, "'" + s + "' is not a flag; expected true or false");
+    }
+  }
+
+  void text(std::string_view key, std::string& value, Doc) override {
+    const Entry* e = find(key);
+    if (!e) return;
+    if (e->value.IsNull()) {  // `key:` with nothing after it: the empty string
+      value.clear();
+      return;
+    }
+    value = scalar(e->value, path_ + e->key, "a string");
+  }
+
+  void choice(std::string_view key, std::string& value, std::initializer_list<std::string_view> options,
+              Doc) override {
+    const Entry* e = find(key);
+    if (!e) return;
+    const std::string kp = path_ + e->key;
+    std::vector<std::string> opts(options.begin(), options.end());
+    const std::string s = scalar(e->value, kp, "one of: " + join(opts));
+    for (const auto& o : opts)
+      if (o == s) {
+        value = s;
+        return;
+      }
+    fail(e->value, kp, with_options("'" + s + "' is not a valid choice", s, opts));
+  }
+
+  void section(std::string_view key, Doc, const std::function<void(ConfigVisitor&)>& body) override {
+    const Entry* e = find(key);
+    if (!e) return;
+    apply_yaml(e->value, source_, body, path_ + e->key + ".");
+  }
+
+ private:
+  const Entry* find(std::string_view key) const {
+    for (const auto& e : entries_)
+      if (e.key == key) return &e;
+    return nullptr;
+  }
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key_path, const std::string& what) const {
+    throw InputError(yaml_where(n, source_), key_path + ": " + what);
+  }
+
+  std::string scalar(const YAML::Node& n, const std::string& kp, const std::string& expected) const {
+    if (!n.IsScalar()) fail(n, kp, "got " + kind_name(n) + "; expected " + expected);
+    return n.Scalar();
+  }
+
+  double read_quantity(const YAML::Node& n, Dimension dim, const Bounds& bounds, const std::string& kp) const {
+    const std::string s = scalar(n, kp, quantity_expected(dim));
+    double x = 0.0;
+    try {
+      x = parse_quantity(s, dim);
+    } catch (const std::invalid_argument& err) {
+      fail(n, kp, err.what());
+    }
+    if (!bounds.contains(x)) {
+      const std::string unit(si_unit(dim));
+      fail(n, kp, format_number(x) + (unit.empty() ? "" : " " + unit) + " is out of range; expected " +
+                      format_bounds(bounds, unit));
+    }
+    return x;
+  }
+
+  const YamlSource& source_;
+  std::string path_;
+  std::vector<Entry> entries_;
+};
+
+}  // namespace
+
+std::string yaml_where(const YAML::Node& node, const YamlSource& source) {
+  const YAML::Mark m = node.Mark();
+  if (!source.has_positions || m.line < 0) return source.name;
+  return source.name + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+std::vector<std::string> config_keys(const VisitBody& body) {
+  KeyLister lister;
+  body(lister);
+  return lister.keys;
+}
+
+void apply_yaml(const YAML::Node& node, const YamlSource& source, const VisitBody& body, const std::string& path,
+                const std::vector<std::string>& skipped) {
+  const std::string where_path = path.empty() ? "the study" : path.substr(0, path.size() - 1);
+  if (node.IsNull()) return;
+  if (!node.IsMap())
+    throw InputError(yaml_where(node, source),
+                     where_path + ": got " + kind_name(node) + "; expected a mapping of keys (" +
+                         join(config_keys(body)) + ")");
+  const std::vector<std::string> known = config_keys(body);
+  std::vector<std::string> accepted = known;
+  accepted.insert(accepted.end(), skipped.begin(), skipped.end());
+  std::vector<Entry> entries;
+  std::vector<Entry> seen;  // every key given, for the duplicate check
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const YAML::Node k = it->first;
+    if (!k.IsScalar())
+      throw InputError(yaml_where(k, source), where_path + ": a key must be a plain name, got " + kind_name(k));
+    const std::string key = k.Scalar();
+    bool ok = false;
+    for (const auto& a : accepted) ok = ok || a == key;
+    if (!ok)
+      throw InputError(yaml_where(k, source), path + key + ": " + with_options("unknown key", key, accepted));
+    for (const auto& e : seen)
+      if (e.key == key)
+        throw InputError(yaml_where(k, source),
+                         path + key + ": duplicate key (first given at " + yaml_where(e.key_node, source) + ")");
+    seen.push_back({key, k, {}});
+    bool skip = false;
+    for (const auto& s : skipped) skip = skip || s == key;
+    if (!skip) entries.push_back({key, k, it->second});
+  }
+  Reader reader(source, path, std::move(entries));
+  body(reader);
+}
+
+}  // namespace needlesteer

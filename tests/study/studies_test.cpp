@@ -1,0 +1,58 @@
+// The shipped studies load, and schema/study.md is the generated reference, byte for byte.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "study/study.hpp"
+#include "study/study_reference.hpp"
+
+namespace needlesteer {
+namespace {
+
+const std::filesystem::path kSource = NEEDLESTEER_SOURCE_DIR;
+
+TEST(Studies, EveryShippedStudyLoads) {
+  int n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kSource / "studies")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const Study s = load_study(entry.path());
+    EXPECT_FALSE(s.variants.empty());
+    EXPECT_EQ(s.name, entry.path().stem().string());
+    ++n;
+  }
+  EXPECT_GE(n, 2);  // gel_straight and smoke at least
+}
+
+TEST(Studies, SmokeStudyIsSmall) {
+  const Study s = load_study(kSource / "studies" / "smoke.yaml");
+  EXPECT_LE(s.trials, 4);
+  EXPECT_LE(s.variants.at(0).config.trajectory.length, 0.03);
+}
+
+TEST(Studies, GelStraightHas200Trials) {
+  EXPECT_EQ(load_study(kSource / "studies" / "gel_straight.yaml").trials, 200);
+}
+
+TEST(Schema, StudyReferenceIsUpToDate) {
+  std::ifstream in(kSource / "schema" / "study.md", std::ios::binary);
+  ASSERT_TRUE(in) << "schema/study.md is missing: run `needlesteer schema > schema/study.md`";
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string generated = study_reference_markdown();
+  EXPECT_TRUE(ss.str() == generated)
+      << "schema/study.md differs from the keys the parser knows: run `needlesteer schema > schema/study.md`";
+}
+
+TEST(Schema, ReferenceDocumentsEveryKey) {
+  const std::string ref = study_reference_markdown();
+  for (const char* key : {"`study.trials`", "`tissue.material.young_modulus`", "`needle.outer_radius`",
+                          "`simulation.dt`", "`controller.kind`", "`variants[].name`"})
+    EXPECT_NE(ref.find(key), std::string::npos) << key;
+  EXPECT_NE(ref.find("| `tissue.material.poisson_ratio` | number | - | `0.45` | in (-1, 0.5) |"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace needlesteer
