@@ -1,0 +1,228 @@
+#include "control/insertion_trial.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/stopwatch.hpp"
+#include "scene/target_sampler.hpp"
+
+namespace needlesteer {
+namespace {
+
+bool finite(const Vec3& v) { return v.allFinite(); }
+
+/// The entry face the simulator's contact model uses: start.entry_face, or else the tag of the
+/// boundary face nearest to the given entry point.
+std::string entry_face_name(const GelScene& scene, const NeedleStartConfig& start) {
+  if (!start.entry_face.empty()) return start.entry_face;
+  const TetMesh& mesh = scene.mesh();
+  double best = std::numeric_limits<double>::infinity();
+  int tag = -1;
+  for (const BoundaryFace& f : mesh.faces) {
+    const double d = point_triangle_distance(scene.entry_point(), mesh.nodes[static_cast<size_t>(f.nodes[0])],
+                                             mesh.nodes[static_cast<size_t>(f.nodes[1])],
+                                             mesh.nodes[static_cast<size_t>(f.nodes[2])]);
+    if (d < best) {
+      best = d;
+      tag = f.tag;
+    }
+  }
+  if (tag < 0) throw InputError("start.entry_point", "the tissue mesh has no boundary faces");
+  return mesh.tag_names[static_cast<size_t>(tag)];
+}
+
+}  // namespace
+
+InsertionModel::InsertionModel(const TrialConfig& config, const std::string& base_dir) : config_(config) {
+  scene_ = std::make_unique<GelScene>(config.tissue, config.start, base_dir);
+  needle_ = std::make_shared<const BeamModel>(config.needle);
+  sim_ = SimModel::create(scene_->tissue_ptr(), needle_, config.simulation, config.insertion,
+                          entry_face_name(*scene_, config.start));
+  if (!(config.trajectory.length < config.needle.length))
+    throw InputError("trajectory.length", "must be shorter than the needle (needle.length)");
+  if (config.run.max_steps > 0) {
+    max_steps_ = config.run.max_steps;
+  } else {
+    const double t_end = (config.trajectory.length + config.start.tip_offset) / config.trajectory.target_speed +
+                         config.run.settle_time;
+    max_steps_ = static_cast<int>(std::ceil(2.0 * t_end / config.simulation.dt)) + 1;
+  }
+}
+
+InsertionRun::InsertionRun(const InsertionModel& model, int trial_index, std::uint64_t seed) : model_(&model) {
+  const TrialConfig& c = model.config();
+  const GelScene& scene = model.scene();
+  Rng rng = trajectory_rng(seed, trial_index);
+  path_ = sample_trajectory(c.trajectory, c.targets, scene.rest_locator(), scene.clearance(), scene.entry_point(),
+                            scene.entry_direction(), rng);
+  trajectory_ = std::make_unique<EmbeddedTrajectory>(path_, scene.mesh(), scene.rest_locator());
+  const Pose start = scene.needle_start_pose(c.start, c.needle.length, path_);
+  sim_ = std::make_unique<Simulator>(model.sim_model());
+  state_ = sim_->initial_state(start);
+  robot_ = make_robot(c.robot);
+  robot_->reset(start, seed);
+  ControllerSetup setup;
+  setup.start = start;
+  setup.insertion_axis = start.R.col(0);
+  setup.insertion_speed = c.trajectory.target_speed;
+  setup.dt = c.simulation.dt;
+  setup.robot = c.robot;
+  controller_ = make_controller(c.controller, setup);
+}
+
+Vec3 InsertionRun::entry_point() const { return trajectory_->point(0.0, state_.tissue.x); }
+
+Vec3 InsertionRun::virtual_target() const {
+  const TrajectoryConfig& tc = model_->config().trajectory;
+  return trajectory_->point(virtual_target_abscissa(t_, tc.target_speed, tc.length), state_.tissue.x);
+}
+
+double InsertionRun::depth() const { return trajectory_->abscissa_of(state_.needle.tip(), state_.tissue.x); }
+
+Objectives InsertionRun::objectives() const {
+  const TrajectoryConfig& tc = model_->config().trajectory;
+  const double s = virtual_target_abscissa(t_, tc.target_speed, tc.length);
+  ObjectiveInputs in;
+  in.target = trajectory_->point(s, state_.tissue.x);
+  in.target_tangent = trajectory_->tangent(s, state_.tissue.x);
+  in.needle = state_.needle.x;
+  in.tip_direction = state_.needle.tip_direction();
+  in.base_direction = state_.needle.base.R.col(0);
+  in.entry_point = entry_point();
+  return compute_objectives(in);
+}
+
+NeedleShape InsertionRun::shape() const { return {std::max(step_ - 1, 0), t_, state_.needle.x}; }
+
+bool InsertionRun::finished(std::string* why) const {
+  const TrialConfig& c = model_->config();
+  auto say = [&](const char* w) {
+    if (why) *why = w;
+    return true;
+  };
+  if (depth() >= c.trajectory.length) return say("inserted the trajectory length");
+  if (end_reached_at_ >= 0.0 && t_ >= end_reached_at_ + c.run.settle_time - 1e-12)
+    return say("virtual target at the end for the settle time");
+  if (step_ >= model_->max_steps()) return say("step cap reached");
+  return false;
+}
+
+StepSample InsertionRun::step() {
+  const TrialConfig& c = model_->config();
+  const double dt = c.simulation.dt, t = t_;
+  sim_->set_clamp_pose(state_, model_->scene().clamp_pose(t + dt));
+  const Pose base_now = robot_->actual_pose();
+  sim_->prepare(state_, base_now);
+
+  ControlContext ctx;
+  ctx.step = step_;
+  ctx.t = t;
+  ctx.dt = dt;
+  ctx.eef = base_now;
+  ctx.cmd = robot_->commanded_pose();
+  Stopwatch inv;
+  ctx.objectives = objectives();
+  ctx.weighted = weighted_objectives(ctx.objectives, c.controller.weights);
+  const Vec6 delta = controller_->command(ctx);
+  const double inv_ms = inv.elapsed_ms();
+  if (!delta.allFinite()) throw NumericalError("controller returned a non-finite Delta X");
+
+  const Pose cmd = robot_->commanded_pose().moved_by(delta);
+  robot_->command(cmd, t);
+  robot_->advance(dt);
+  const Pose actual = robot_->actual_pose();
+  const StepReport rep = sim_->finish(state_, actual, state_);
+  ++step_;
+  t_ = step_ * dt;
+  if (end_reached_at_ < 0.0 && c.trajectory.target_speed * t_ >= c.trajectory.length - 1e-12)
+    end_reached_at_ = t_;
+
+  StepSample s;
+  s.step = step_ - 1;
+  s.t = t_;
+  s.tip = state_.needle.tip();
+  if (!finite(s.tip)) throw NumericalError("needle tip is not finite");
+  const Objectives o = objectives();
+  if (!o.vector().allFinite()) throw NumericalError("objectives are not finite");
+  s.target = virtual_target();
+  s.tip_error = o.e_p.norm();
+  s.theta1 = o.theta1;
+  s.theta2 = o.theta2;
+  s.rcm_error = o.e_rcm.norm();
+  s.depth = depth();
+  s.cmd_pose = robot_->commanded_pose().to_vector();
+  s.eef_pose = actual.to_vector();
+  s.delta_x = delta;
+  s.base_force = rep.base_force;
+  s.joints = robot_->joints();
+  s.mm_ms = rep.mm_ms;
+  s.inv_ms = inv_ms;
+  s.fe_ms = rep.fe_ms;
+  s.n_constraints = rep.n_constraints;
+  s.solver_iterations = rep.solver_iterations;
+  s.solver_residual = rep.solver_residual;
+  return s;
+}
+
+namespace {
+
+class InsertionTrialProgram final : public TrialProgram {
+ public:
+  InsertionTrialProgram(const TrialConfig& config, const std::string& base_dir) : model_(config, base_dir) {}
+
+  TrialResult run(int trial_index, std::uint64_t seed, const StopFlag& stop) const override {
+    Stopwatch wall;
+    TrialResult r;
+    r.status = TrialStatus::kRunning;
+    const RecordConfig& rec = model_.config().record;
+    std::optional<InsertionRun> run;
+    try {
+      run.emplace(model_, trial_index, seed);
+    } catch (const InputError& e) {
+      r.status = TrialStatus::kFailed;
+      r.reason = e.what();
+      r.wall_s = wall.elapsed_ms() / 1000.0;
+      return r;
+    }
+    r.target = run->rest_path().end();
+    StepSample last;
+    bool last_kept = true;
+    try {
+      while (!run->finished()) {
+        if (stop.load(std::memory_order_relaxed)) {
+          r.status = TrialStatus::kInterrupted;
+          r.reason = "stop requested";
+          break;
+        }
+        last = run->step();
+        last_kept = (last.step % rec.every == 0);
+        if (last_kept) r.steps.push_back(last);
+        if (rec.shape_every > 0 && last.step % rec.shape_every == 0) r.shapes.push_back(run->shape());
+      }
+      if (r.status == TrialStatus::kRunning) r.status = TrialStatus::kDone;
+    } catch (const NumericalError& e) {
+      r.status = TrialStatus::kDiverged;
+      r.reason = std::string("step ") + std::to_string(run->steps_done()) + ": " + e.what();
+    }
+    if (!last_kept) r.steps.push_back(last);  // the last step is always kept
+    if (run->steps_done() > 0 && rec.shape_every > 0 && (r.shapes.empty() || r.shapes.back().step != last.step))
+      r.shapes.push_back(run->shape());
+    r.n_steps = run->steps_done();
+    r.wall_s = wall.elapsed_ms() / 1000.0;
+    return r;
+  }
+
+ private:
+  InsertionModel model_;
+};
+
+}  // namespace
+
+std::unique_ptr<TrialProgram> make_trial_program(const TrialConfig& config, const std::string& base_dir) {
+  return std::make_unique<InsertionTrialProgram>(config, base_dir);
+}
+
+}  // namespace needlesteer

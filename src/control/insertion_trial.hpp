@@ -1,0 +1,101 @@
+#pragma once
+// The needle-insertion trial (DESIGN.md 5, 6, 8): the program the runner calls for every trial.
+//
+// InsertionModel is the immutable, shared part of a variant (mesh, tissue model, beam model,
+// scene, simulator model), built once. InsertionRun is one trial's state: its sampled
+// trajectory, simulator workspace and state, robot and controller. One control step (dt) is
+//   1. the clamped face is set to its pose at t + dt (moving gel);
+//   2. sim.prepare() builds this step's matrices with the current base pose as nominal end pose;
+//   3. the controller sees the EEF pose and T and returns Delta X (timed: Inv);
+//   4. command = previous command moved by Delta X -> robot -> the robot's ACTUAL pose;
+//   5. sim.finish() with the actual pose as the needle base's end pose (timed: MM, FE by the sim).
+// The trial ends (kDone) when the tip has been inserted trajectory.length along the path, or when
+// the virtual target has been at the trajectory's end for run.settle_time (a lagging controller
+// still ends), or at the step cap. NumericalError -> kDiverged with the reason; the stop flag is
+// checked between steps -> kInterrupted.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/controller.hpp"
+#include "control/objectives.hpp"
+#include "control/trial_config.hpp"
+#include "core/trial.hpp"
+#include "robot/robot.hpp"
+#include "scene/embedded_trajectory.hpp"
+#include "scene/gel_scene.hpp"
+#include "sim/simulator.hpp"
+
+namespace needlesteer {
+
+/// Shared, immutable per-variant data.
+class InsertionModel {
+ public:
+  /// `base_dir` resolves relative mesh files. InputError on inconsistent settings.
+  explicit InsertionModel(const TrialConfig& config, const std::string& base_dir = "");
+
+  const TrialConfig& config() const { return config_; }
+  const GelScene& scene() const { return *scene_; }
+  const std::shared_ptr<const SimModel>& sim_model() const { return sim_; }
+  const BeamModel& needle() const { return *needle_; }
+  /// Step cap (run.max_steps, or the automatic one).
+  int max_steps() const { return max_steps_; }
+
+ private:
+  TrialConfig config_;
+  std::unique_ptr<GelScene> scene_;
+  std::shared_ptr<const BeamModel> needle_;
+  std::shared_ptr<const SimModel> sim_;
+  int max_steps_ = 0;
+};
+
+/// One trial, stepped by the caller (the trial program, tests, the VTU exporter).
+class InsertionRun {
+ public:
+  /// Samples the trial's trajectory from (seed, trial_index) and puts everything at t = 0.
+  InsertionRun(const InsertionModel& model, int trial_index, std::uint64_t seed);
+
+  /// One control step; returns its record (state at the end of the step).
+  /// Throws NumericalError on divergence (non-finite state or objectives included).
+  StepSample step();
+  /// True once an end criterion holds (see the file comment); `why` names it.
+  bool finished(std::string* why = nullptr) const;
+
+  int steps_done() const { return step_; }
+  double time() const { return t_; }
+  const SimState& state() const { return state_; }
+  const Simulator& simulator() const { return *sim_; }
+  const EmbeddedTrajectory& trajectory() const { return *trajectory_; }
+  const PathShape& rest_path() const { return path_; }
+  const Robot& robot() const { return *robot_; }
+  /// Objectives at the current state with the virtual target at the current time.
+  Objectives objectives() const;
+  /// Inserted depth along the trajectory: rest arc length of the tip's closest path point (m).
+  double depth() const;
+  /// Current (deformed) entry point: the trajectory's first embedded point (m).
+  Vec3 entry_point() const;
+  /// The virtual target's current position (m).
+  Vec3 virtual_target() const;
+  /// Needle node positions, base first (step: the step whose end state this is).
+  NeedleShape shape() const;
+
+ private:
+  const InsertionModel* model_;
+  PathShape path_;
+  std::unique_ptr<EmbeddedTrajectory> trajectory_;
+  std::unique_ptr<Simulator> sim_;
+  SimState state_;
+  std::unique_ptr<Robot> robot_;
+  std::unique_ptr<Controller> controller_;
+  int step_ = 0;
+  double t_ = 0.0;                // s: time of the current state (step_ * dt)
+  double end_reached_at_ = -1.0;  // s: when the virtual target reached the end (-1: not yet)
+};
+
+/// The TrialProgram of a TrialConfig (core/trial.hpp): builds the InsertionModel once; run()
+/// makes an InsertionRun per trial and records per record.every / record.shape_every.
+std::unique_ptr<TrialProgram> make_trial_program(const TrialConfig& config, const std::string& base_dir = "");
+
+}  // namespace needlesteer
