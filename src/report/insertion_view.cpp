@@ -95,7 +95,7 @@ Figure draw_background(const Scene& s, const Projection& P, const RenderOptions&
   legend.push_back({"tip path", okabe_ito::kBluishGreen, false});
   legend.push_back({"target", okabe_ito::kVermillion, false});
   legend.push_back({"virtual target", okabe_ito::kOrange, false});
-  legend.push_back({"needle (light: early, dark: late)", instant_color(1.0), false});
+  legend.push_back({"needle (light: early)", instant_color(1.0), false});
   fig.legend(legend);
 
   // Scale bar: a nice length near 15% of the width, bottom left, and the axis directions.

@@ -11,7 +11,8 @@ namespace needlesteer::report {
 
 Figure::Figure(int width, int height, std::string title, std::string caption, const PlotStyle& style)
     : canvas_(height, width, CV_8UC3, style.white), style_(style) {
-  const TextStyle t{style.font, style.title_scale, style.title_thickness, style.ink};
+  TextStyle t{style.font, style.title_scale, style.title_thickness, style.ink};
+  while (text_size(title, t).width > width - 40 && t.scale > 0.5) t.scale *= 0.95;  // long study lists
   draw_text(canvas_, title, {width / 2, 18}, t, HAlign::kCenter, VAlign::kTop);
   header_ = 18 + text_size(title, t).height + 14;
   if (!caption.empty()) {
@@ -23,11 +24,15 @@ Figure::Figure(int width, int height, std::string title, std::string caption, co
 
 void Figure::legend(const std::vector<LegendEntry>& entries) {
   if (entries.empty()) return;
-  const TextStyle t{style_.font, style_.label_scale, style_.text_thickness, style_.ink};
+  TextStyle t{style_.font, style_.label_scale, style_.text_thickness, style_.ink};
   const int sample = 44, gap = 12, spacing = 42;
   int total = 0;
-  for (const auto& e : entries) total += sample + gap + text_size(e.label, t).width + spacing;
-  total -= spacing;
+  for (;;) {  // shrink the labels until the row fits the canvas
+    total = -spacing;
+    for (const auto& e : entries) total += sample + gap + text_size(e.label, t).width + spacing;
+    if (total <= canvas_.cols - 40 || t.scale < 0.5) break;
+    t.scale *= 0.95;
+  }
   int x = (canvas_.cols - total) / 2;
   const int h = text_size("Ag", t).height;
   const int y = header_ + h + 4;  // baseline

@@ -21,12 +21,14 @@ std::string lower(std::string_view s) {
 }
 
 YAML::Node child(const YAML::Node& n, std::initializer_list<const char*> path) {
-  YAML::Node cur = n;
+  // Node::reset, not operator=: assigning a YAML::Node writes into the node it refers to.
+  YAML::Node cur;
+  cur.reset(n);
   for (const char* key : path) {
-    if (!cur.IsMap()) return YAML::Node();
-    YAML::Node next = cur[key];
-    if (!next) return YAML::Node();
-    cur = next;
+    if (!cur.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node next = cur[key];
+    if (!next) return YAML::Node(YAML::NodeType::Undefined);
+    cur.reset(next);
   }
   return cur;
 }
