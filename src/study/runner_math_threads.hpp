@@ -1,0 +1,12 @@
+#pragma once
+// Keeps BLAS/OpenMP single-threaded inside trial workers: trials are the parallelism, and a
+// multi-threaded BLAS inside parallel trials made CHOLMOD 2x slower when measured here.
+namespace needlesteer {
+
+/// Sets OMP/OPENBLAS/MKL_NUM_THREADS=1 (for libraries that read them later) and, when the
+/// process has OpenBLAS loaded, calls openblas_set_num_threads(1). Call early in main.
+void pin_math_library_threads();
+/// Per worker thread: omp_set_num_threads(1) when OpenMP is loaded (its setting is per thread).
+void pin_math_threads_in_this_thread();
+
+}  // namespace needlesteer

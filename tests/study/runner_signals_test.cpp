@@ -1,0 +1,182 @@
+// Signals and crashes: SIGINT marks the running trial interrupted and exits 130; a second signal
+// exits at once; kill -9 at any moment leaves an intact database with every finished trial, and
+// the next run resumes to the same stored metrics as an uninterrupted run.
+// Each case runs the runner in a forked child (one worker thread: no TBB scheduler in the child).
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+#include <sys/wait.h>
+
+#include "runner_test_util.hpp"
+#include "study/signals.hpp"
+
+namespace needlesteer {
+namespace {
+
+using testing::double_programs;
+using testing::double_study;
+using testing::dump_metrics;
+using testing::RunnerScratch;
+using testing::StepHook;
+
+constexpr int kTrials = 8;
+
+Study signal_study() { return double_study(kTrials, 1, 7, "hash-signals"); }
+
+std::int64_t count_status(const std::filesystem::path& db, const std::string& status) {
+  Database d(db, Database::Mode::kReadWrite);
+  sqlite3_busy_timeout(d.handle(), 5000);
+  return d.query_int("SELECT COUNT(*) FROM trial WHERE status = '" + status + "'");
+}
+
+// Blocks (up to 20 s) until `n` trials are committed `done`: makes "finished before the signal"
+// exact instead of a race with the writer thread.
+void wait_done(const std::filesystem::path& db, int n) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (count_status(db, "done") < n && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+}
+
+// Runs the study in a child process that exits as the CLI does (130 when interrupted).
+pid_t spawn_runner(const std::filesystem::path& db, StepHook hook, double step_sleep_s = 0.0) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  int code = 1;
+  try {
+    StopFlag stop{false};
+    StopSignals signals(stop);
+    const Study s = signal_study();
+    RunOptions o;
+    o.threads = 1;
+    o.stop = &stop;
+    const RunReport r = run_study(s, double_programs(s, nullptr, hook, step_sleep_s), db, o);
+    code = r.interrupted ? 130 : 0;
+  } catch (...) {
+    code = 99;
+  }
+  _exit(code);
+}
+
+int wait_child(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return status;
+}
+
+std::string integrity(const std::filesystem::path& db) {
+  Database d(db, Database::Mode::kReadWrite);
+  Statement st(d, "PRAGMA integrity_check");
+  return st.step() ? st.column_text(0) : "no answer";
+}
+
+// Every `done` trial has all its steps (the double records n_steps of them).
+std::int64_t incomplete_done_trials(const std::filesystem::path& db) {
+  Database d(db, Database::Mode::kReadWrite);
+  return d.query_int(
+      "SELECT COUNT(*) FROM trial t WHERE t.status = 'done' AND"
+      " (SELECT COUNT(*) FROM step s WHERE s.trial_id = t.id) != t.n_steps");
+}
+
+bool has_trials_table(const std::filesystem::path& db) {
+  if (!std::filesystem::exists(db)) return false;
+  Database d(db, Database::Mode::kReadWrite);
+  return d.query_int("SELECT COUNT(*) FROM sqlite_schema WHERE name = 'trial'") == 1;
+}
+
+std::string reference_dump(const RunnerScratch& dir) {
+  const Study s = signal_study();
+  RunOptions o;
+  o.threads = 1;
+  run_study(s, double_programs(s, nullptr), dir / "reference.sqlite", o);
+  return dump_metrics(dir / "reference.sqlite");
+}
+
+// Resumes in this process; returns how many trials it had to run.
+int resume(const std::filesystem::path& db) {
+  const Study s = signal_study();
+  std::atomic<int> calls{0};
+  RunOptions o;
+  o.threads = 1;
+  run_study(s, double_programs(s, &calls), db, o);
+  return calls.load();
+}
+
+TEST(RunnerSignals, SigintInterruptsTheRunningTrialAndExits130) {
+  RunnerScratch dir("sigint");
+  const auto db = dir / "r.sqlite";
+  const int status = wait_child(spawn_runner(db, [&](int, int trial, int step) {
+    if (trial == 2 && step == 3) {
+      wait_done(db, 2);
+      raise(SIGINT);
+    }
+  }));
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(integrity(db), "ok");
+  EXPECT_EQ(count_status(db, "done"), 2);
+  EXPECT_EQ(count_status(db, "interrupted"), 1);
+  EXPECT_EQ(count_status(db, "pending"), kTrials - 3);
+  EXPECT_EQ(resume(db), kTrials - 2);
+  EXPECT_EQ(dump_metrics(db), reference_dump(dir));
+}
+
+TEST(RunnerSignals, ASecondSignalExitsAtOnce) {
+  RunnerScratch dir("sigint2");
+  const auto db = dir / "r.sqlite";
+  const int status = wait_child(spawn_runner(db, [&](int, int trial, int step) {
+    if (trial == 2 && step == 3) {
+      wait_done(db, 2);
+      raise(SIGINT);
+      raise(SIGTERM);
+      std::this_thread::sleep_for(std::chrono::seconds(20));  // never reached: the handler exits
+    }
+  }));
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(integrity(db), "ok");
+  EXPECT_EQ(count_status(db, "done"), 2);
+  EXPECT_EQ(count_status(db, "interrupted"), 0);  // no time to record it: it reruns as running/pending
+  EXPECT_EQ(resume(db), kTrials - 2);
+  EXPECT_EQ(dump_metrics(db), reference_dump(dir));
+}
+
+TEST(RunnerSignals, KillNineKeepsEveryFinishedTrialAndResumes) {
+  RunnerScratch dir("kill9");
+  const auto db = dir / "r.sqlite";
+  const int status = wait_child(spawn_runner(db, [&](int, int trial, int step) {
+    if (trial == 3 && step == 2) {
+      wait_done(db, 3);
+      raise(SIGKILL);
+    }
+  }));
+  ASSERT_TRUE(WIFSIGNALED(status));
+  EXPECT_EQ(WTERMSIG(status), SIGKILL);
+  EXPECT_EQ(integrity(db), "ok");
+  EXPECT_EQ(count_status(db, "done"), 3);
+  EXPECT_EQ(count_status(db, "running"), 1);
+  EXPECT_EQ(incomplete_done_trials(db), 0);
+  EXPECT_EQ(resume(db), kTrials - 3);
+  EXPECT_EQ(dump_metrics(db), reference_dump(dir));
+}
+
+TEST(RunnerSignals, KillNineAtArbitraryMomentsNeverCorrupts) {
+  RunnerScratch dir("kill9any");
+  const auto db = dir / "r.sqlite";
+  // Kill a slow run at several moments (wherever it is: inside a commit, between trials, ...).
+  for (int delay_ms : {1, 7, 19, 43, 97}) {
+    const pid_t pid = spawn_runner(db, {}, 0.003);
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    kill(pid, SIGKILL);
+    wait_child(pid);
+    if (!has_trials_table(db)) continue;  // killed before the schema was committed
+    ASSERT_EQ(integrity(db), "ok") << "after a kill at " << delay_ms << " ms";
+    EXPECT_EQ(incomplete_done_trials(db), 0);
+  }
+  const bool any = has_trials_table(db);
+  const std::int64_t done_before = any ? count_status(db, "done") : 0;
+  const std::int64_t diverged_before = any ? count_status(db, "diverged") : 0;
+  EXPECT_EQ(resume(db), kTrials - done_before - diverged_before);
+  EXPECT_EQ(dump_metrics(db), reference_dump(dir));
+}
+
+}  // namespace
+}  // namespace needlesteer
