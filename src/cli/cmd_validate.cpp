@@ -1,0 +1,37 @@
+// needlesteer validate FILE.yaml [--set k=v ...] [--trials N]: parse and check a study, print
+// the resolved study (every default filled in, SI values) as YAML on stdout.
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "study/study.hpp"
+
+namespace {
+
+struct ValidateArgs {
+  std::string file;
+  std::vector<std::string> set;
+  int trials = 0;
+};
+
+const needlesteer::cli::Registrar kRegister{"validate", 20, [](CLI::App& app, int& result) {
+  auto args = std::make_shared<ValidateArgs>();
+  auto* cmd = app.add_subcommand("validate", "Check a study file and print the resolved study as YAML");
+  cmd->add_option("file", args->file, "study file (.yaml)")->required();
+  cmd->add_option("--set", args->set, "override a key: key.path=value (repeatable; variants.<name>.key=value for one variant)");
+  auto* trials = cmd->add_option("--trials", args->trials, "trials per variant (overrides study.trials)");
+  cmd->callback([args, trials, &result] {
+    needlesteer::StudyOverrides o;
+    o.set = args->set;
+    if (trials->count() > 0) o.trials = args->trials;
+    const needlesteer::Study s = needlesteer::load_study(args->file, o);
+    std::cout << "# resolved study from " << s.source_path << " (content hash " << s.content_hash << ", "
+              << s.variants.size() << " variant(s) x " << s.trials << " trials)\n"
+              << s.resolved_yaml;
+    std::cerr << "ok: " << s.source_path << " is a valid study\n";
+    result = needlesteer::exit_code::kOk;
+  });
+}};
+
+}  // namespace
