@@ -1,0 +1,127 @@
+// Table II setting (paper; DESIGN.md 11): the ~1200-tet gel (MeshConfig defaults), the needle
+// inserted straight 10 cm (the largest constraint count, 10 mm spacing), then per-step timings:
+// MM (rotations, assembly, factorization or its reuse) and FE (free motion, W, PGS, correction),
+// medians over many steps, and the tissue factorization alone in the same run. Also the step
+// time against mesh size (1k .. 64k tets, shorter insertion at the big sizes).
+//
+//   build/<dir>/bench/table2_bench --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <memory>
+#include <vector>
+
+#include "core/stopwatch.hpp"
+#include "fem/beam_model.hpp"
+#include "fem/sparse_solver.hpp"
+#include "fem/tissue_model.hpp"
+#include "fem/tissue_system.hpp"
+#include "mesh/box_mesh.hpp"
+#include "sim/simulator.hpp"
+
+namespace needlesteer {
+namespace {
+
+struct Gel {
+  std::shared_ptr<const SimModel> model;
+  std::unique_ptr<Simulator> sim;
+  SimState state;
+  double tip_x = 0.0;  // m, nominal tip advance of the base
+  StepReport last;
+
+  Gel(int cx, int cy, int cz) {
+    MeshConfig mc;
+    mc.cells_x = cx;
+    mc.cells_y = cy;
+    mc.cells_z = cz;
+    TetMesh mesh = make_box_mesh(mc);
+    const std::vector<int> fixed = mesh.nodes_with_tag("y-");
+    auto tissue = std::make_shared<const TissueModel>(std::move(mesh), TissueMaterial{}, fixed);
+    auto needle = std::make_shared<const BeamModel>(NeedleConfig{});
+    model = SimModel::create(tissue, needle, SimConfig{}, InsertionConfig{}, "x-");
+    sim = std::make_unique<Simulator>(model);
+    state = sim->initial_state(base());
+  }
+  Pose base() const { return {Vec3(tip_x - model->needle().length(), 0.0, 0.0), Mat3::Identity()}; }
+  void advance(double dx) {
+    tip_x += dx;
+    last = sim->step(state, base());
+  }
+  void insert_to(double depth, double speed) {
+    const double dx = speed * model->sim().dt;
+    while (state.depth < depth) advance(dx);
+  }
+};
+
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+void report(benchmark::State& st, const Gel& g, std::vector<double>& mm, std::vector<double>& fe,
+            std::vector<double>& fact) {
+  if (mm.empty()) return;
+  std::vector<double> total(mm.size());
+  for (std::size_t i = 0; i < mm.size(); ++i) total[i] = mm[i] + fe[i];
+  st.counters["tets"] = g.model->tissue().num_tets();
+  st.counters["rows"] = g.last.n_constraints;
+  st.counters["depth_mm"] = 1e3 * g.state.depth;
+  st.counters["MM_ms"] = median(mm);
+  st.counters["FE_ms"] = median(fe);
+  st.counters["step_ms"] = median(total);
+  if (!fact.empty()) st.counters["factor_ms"] = median(fact);
+}
+
+/// One numeric factorization of the tissue system at the current state (same backend as the step).
+double time_factorization(const Gel& g) {
+  TissueSolverOptions o;
+  o.backend = g.model->sim().linear_solver;
+  TissueSystem sys(g.model->tissue_ptr(), o, g.model->sim().dt);
+  TissueState t = g.state.tissue;
+  sys.assemble(t, Vec3::Zero());
+  SparseSolver solver(sparse_backend_from_name(o.backend, g.model->tissue().num_free_dofs()));
+  solver.analyze(sys.system_matrix());
+  Stopwatch sw;
+  solver.factorize(sys.system_matrix());
+  return sw.elapsed_ms();
+}
+
+// Table II: 10 cm inserted, then steps at 2 mm/s (the paper's insertion speed).
+void BM_Table2Step(benchmark::State& st) {
+  Gel g(8, 5, 5);
+  g.insert_to(0.10, 0.02);  // setup: fast insertion to 10 cm
+  std::vector<double> mm, fe, fact;
+  for (auto _ : st) {
+    g.advance(2e-3 * g.model->sim().dt);
+    mm.push_back(g.last.mm_ms);
+    fe.push_back(g.last.fe_ms);
+    st.SetIterationTime(1e-3 * (g.last.mm_ms + g.last.fe_ms));
+    if (fact.size() < 20) fact.push_back(time_factorization(g));
+  }
+  report(st, g, mm, fe, fact);
+}
+BENCHMARK(BM_Table2Step)->UseManualTime()->Iterations(500)->Unit(benchmark::kMillisecond);
+
+// Scaling with mesh size: 1 cm inserted (fast), then a few timed steps.
+void BM_StepVsMeshSize(benchmark::State& st) {
+  const int scale = static_cast<int>(st.range(0));  // cells multiplier
+  static const int cells[][3] = {{8, 5, 5}, {13, 8, 8}, {20, 12, 12}, {32, 19, 19}};
+  Gel g(cells[scale][0], cells[scale][1], cells[scale][2]);
+  g.insert_to(0.01, 0.05);
+  std::vector<double> mm, fe, fact;
+  for (auto _ : st) {
+    g.advance(2e-3 * g.model->sim().dt);
+    mm.push_back(g.last.mm_ms);
+    fe.push_back(g.last.fe_ms);
+    st.SetIterationTime(1e-3 * (g.last.mm_ms + g.last.fe_ms));
+  }
+  fact.push_back(time_factorization(g));
+  report(st, g, mm, fe, fact);
+}
+BENCHMARK(BM_StepVsMeshSize)->UseManualTime()->Arg(0)->Arg(1)->Arg(2)->Iterations(60)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepVsMeshSize)->UseManualTime()->Arg(3)->Iterations(10)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace needlesteer
+
+BENCHMARK_MAIN();
