@@ -89,7 +89,7 @@ double time_factorization(const Gel& g) {
 // Table II: 10 cm inserted, then steps at 2 mm/s (the paper's insertion speed).
 void BM_Table2Step(benchmark::State& st) {
   Gel g(8, 5, 5);
-  g.insert_to(0.10, 0.02);  // setup: fast insertion to 10 cm
+  g.insert_to(0.09, 0.02);  // setup: fast insertion to 9 cm; the 500 timed steps reach 10 cm
   std::vector<double> mm, fe, fact;
   for (auto _ : st) {
     g.advance(2e-3 * g.model->sim().dt);
