@@ -1,5 +1,7 @@
 #include "control/controller.hpp"
 
+#include "control/iso_constraint_controller.hpp"
+#include "control/obj_constraint_controller.hpp"
 #include "control/open_loop_controller.hpp"
 #include "core/error.hpp"
 
@@ -16,7 +18,10 @@ Vec6 limit_increment(const Vec6& delta, const RobotConfig& robot, double dt) {
 
 std::unique_ptr<Controller> make_controller(const ControllerConfig& config, const ControllerSetup& setup) {
   if (config.kind == "open-loop") return std::make_unique<OpenLoopController>(setup);
-  throw InputError("controller.kind", "unknown controller '" + config.kind + "' (known: open-loop)");
+  if (config.kind == "iso-constraint") return std::make_unique<IsoConstraintController>(config.iso, config.weights, setup);
+  if (config.kind == "obj-constraint") return std::make_unique<ObjConstraintController>(config.obj, config.weights, setup);
+  throw InputError("controller.kind",
+                   "unknown controller '" + config.kind + "' (known: open-loop, obj-constraint, iso-constraint)");
 }
 
 }  // namespace needlesteer

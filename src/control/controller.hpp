@@ -16,6 +16,7 @@
 #include "control/objectives.hpp"
 #include "core/pose.hpp"
 #include "robot/robot_config.hpp"
+#include "sim/simulator.hpp"
 
 namespace needlesteer {
 
@@ -24,6 +25,14 @@ class ObjectiveProbe {
  public:
   virtual ~ObjectiveProbe() = default;
   virtual Objectives evaluate(const Pose& base_pose) const = 0;
+};
+
+/// The objectives' references at the end of the step being controlled, on the current tissue:
+/// the virtual target one period on, its trajectory tangent, the entry point (world, m).
+struct ObjectiveReferences {
+  Vec3 target = Vec3::Zero();
+  Vec3 target_tangent = Vec3::UnitX();
+  Vec3 entry_point = Vec3::Zero();
 };
 
 /// What a controller sees at one control step (world frame, SI).
@@ -36,6 +45,11 @@ struct ControlContext {
   Objectives objectives;         // T at the start of the step
   Vec8 weighted = Vec8::Zero();  // E = diag(w) T
   const ObjectiveProbe* probe = nullptr;  // null where the program offers none
+  // The prepared step, for controllers that solve in constraint space (obj-constraint): the
+  // simulator after prepare(state, eef) and that state. Null where the program offers none.
+  const Simulator* sim = nullptr;
+  const SimState* state = nullptr;
+  ObjectiveReferences next;      // references at t + dt (meaningful where sim is set)
 };
 
 /// Fixed facts about the trial a controller is built for.

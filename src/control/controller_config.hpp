@@ -26,14 +26,68 @@ struct ObjectiveWeights {
   }
 };
 
-struct ControllerConfig {
-  std::string kind = "open-loop";  // open-loop (the inverse controllers join in a later issue)
-  ObjectiveWeights weights;
+/// Damped least squares of the inverse controllers: Delta X = argmin ||E + J Delta X||^2 +
+/// damping^2 (|dp|^2 + rotation_length^2 |dr|^2), then scaled by `gain` and speed-limited.
+/// rotation_length converts radians of EEF rotation into metres so one damping covers both.
+struct InverseSolveConfig {
+  double damping = 0.05;          // -: relative to the unit-weighted objective rows (m per m)
+  double rotation_length = 0.05;  // m per rad in the damping term
+  double gain = 1.0;              // -: fraction of the least-squares step commanded
 
   void visit_fields(ConfigVisitor& v) {
-    v.choice("kind", kind, {"open-loop"},
-             {"controller: open-loop pushes the base along the initial needle axis at the target speed"});
+    v.quantity("damping", damping, Dimension::kDimensionless, Bounds::non_negative(),
+               {"Tikhonov damping of the least-squares step (J^T J + damping^2 S) dX = -J^T E",
+                "chosen: 0.05, small against the tip's unit response to base translation"});
+    v.quantity("rotation_length", rotation_length, Dimension::kLength, Bounds::positive(),
+               {"metres per radian of EEF rotation in the damping term (S = diag(1, 1, 1, l^2, l^2, l^2))",
+                "chosen: 5 cm, about the needle length outside the tissue"});
+    v.quantity("gain", gain, Dimension::kDimensionless, Bounds{0.0, 1.0, true, false},
+               {"fraction of the least-squares step sent to the robot", "chosen: 1 (the full Gauss-Newton step)"});
+  }
+};
+
+/// iso-constraint (Ha 2024, the paper's ref. [20]): J by central differences over 12 perturbed
+/// finishes of the prepared step (eq. 10).
+struct IsoConstraintConfig {
+  double translation_step = 1e-4;  // m: +-delta along each world axis of the EEF position
+  double rotation_step = 1e-3;     // rad: +-delta about each world axis of the EEF orientation
+  InverseSolveConfig solve;
+
+  void visit_fields(ConfigVisitor& v) {
+    v.quantity("translation_step", translation_step, Dimension::kLength, Bounds::positive(),
+               {"central-difference perturbation of the EEF position (eq. 10)",
+                "chosen: 0.1 mm, above the PGS tolerance's noise and below one step's motion scale"});
+    v.quantity("rotation_step", rotation_step, Dimension::kAngle, Bounds::positive(),
+               {"central-difference perturbation of the EEF orientation (eq. 10)",
+                "chosen: 1 mrad (0.1 mm at a 10 cm lever arm)"});
+    visit_section(v, "solve", solve, {"damped least squares of the step"});
+  }
+};
+
+/// obj-constraint (Baksic 2020, the paper's ref. [19]): the objectives as linearized rows of the
+/// step's constraint problem with the EEF increment as unknowns; one solve, no finite differences.
+struct ObjConstraintConfig {
+  InverseSolveConfig solve;
+
+  void visit_fields(ConfigVisitor& v) {
+    visit_section(v, "solve", solve, {"damped least squares of the step"});
+  }
+};
+
+struct ControllerConfig {
+  std::string kind = "open-loop";  // open-loop | obj-constraint | iso-constraint
+  ObjectiveWeights weights;
+  IsoConstraintConfig iso;
+  ObjConstraintConfig obj;
+
+  void visit_fields(ConfigVisitor& v) {
+    v.choice("kind", kind, {"open-loop", "obj-constraint", "iso-constraint"},
+             {"controller: open-loop pushes the base along the initial needle axis at the target speed; "
+              "obj-constraint linearizes the objectives in the constraint problem (ref. [19]); "
+              "iso-constraint differentiates 12 perturbed steps (ref. [20], eq. 10)"});
     visit_section(v, "weights", weights, {"weights of the objective vector T (eq. 12)"});
+    visit_section(v, "iso", iso, {"iso-constraint settings (kind: iso-constraint)"});
+    visit_section(v, "obj", obj, {"obj-constraint settings (kind: obj-constraint)"});
   }
 };
 

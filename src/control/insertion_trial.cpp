@@ -82,18 +82,52 @@ Vec3 InsertionRun::virtual_target() const {
 
 double InsertionRun::depth() const { return trajectory_->abscissa_of(state_.needle.tip(), state_.tissue.x); }
 
-Objectives InsertionRun::objectives() const {
+Objectives InsertionRun::objectives() const { return objectives_of(state_, t_); }
+
+ObjectiveReferences InsertionRun::references(const SimState& state, double t) const {
   const TrajectoryConfig& tc = model_->config().trajectory;
-  const double s = virtual_target_abscissa(t_, tc.target_speed, tc.length);
+  const double s = virtual_target_abscissa(t, tc.target_speed, tc.length);
+  ObjectiveReferences r;
+  r.target = trajectory_->point(s, state.tissue.x);
+  r.target_tangent = trajectory_->tangent(s, state.tissue.x);
+  r.entry_point = trajectory_->point(0.0, state.tissue.x);
+  return r;
+}
+
+Objectives InsertionRun::objectives_of(const SimState& state, double t) const {
+  const ObjectiveReferences r = references(state, t);
   ObjectiveInputs in;
-  in.target = trajectory_->point(s, state_.tissue.x);
-  in.target_tangent = trajectory_->tangent(s, state_.tissue.x);
-  in.needle = state_.needle.x;
-  in.tip_direction = state_.needle.tip_direction();
-  in.base_direction = state_.needle.base.R.col(0);
-  in.entry_point = entry_point();
+  in.target = r.target;
+  in.target_tangent = r.target_tangent;
+  in.needle = state.needle.x;
+  in.tip_direction = state.needle.tip_direction();
+  in.base_direction = state.needle.base.R.col(0);
+  in.entry_point = r.entry_point;
   return compute_objectives(in);
 }
+
+namespace {
+
+/// The iso-constraint probe: finishes the prepared step into a scratch state with another base
+/// pose and evaluates T there at the end of the step (t + dt).
+class PreparedStepProbe final : public ObjectiveProbe {
+ public:
+  PreparedStepProbe(const InsertionRun& run, Simulator& sim, const SimState& prepared, double t_end, SimState& scratch)
+      : run_(run), sim_(sim), prepared_(prepared), t_end_(t_end), scratch_(scratch) {}
+  Objectives evaluate(const Pose& base_pose) const override {
+    sim_.finish(prepared_, base_pose, scratch_);
+    return run_.objectives_of(scratch_, t_end_);
+  }
+
+ private:
+  const InsertionRun& run_;
+  Simulator& sim_;
+  const SimState& prepared_;
+  double t_end_;
+  SimState& scratch_;
+};
+
+}  // namespace
 
 NeedleShape InsertionRun::shape() const { return {std::max(step_ - 1, 0), t_, state_.needle.x}; }
 
@@ -126,6 +160,11 @@ StepSample InsertionRun::step() {
   Stopwatch inv;
   ctx.objectives = objectives();
   ctx.weighted = weighted_objectives(ctx.objectives, c.controller.weights);
+  const PreparedStepProbe probe(*this, *sim_, state_, t + dt, probe_scratch_);
+  ctx.probe = &probe;
+  ctx.sim = sim_.get();
+  ctx.state = &state_;
+  ctx.next = references(state_, t + dt);
   const Vec6 delta = controller_->command(ctx);
   const double inv_ms = inv.elapsed_ms();
   if (!delta.allFinite()) throw NumericalError("controller returned a non-finite Delta X");

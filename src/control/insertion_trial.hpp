@@ -72,6 +72,10 @@ class InsertionRun {
   const Robot& robot() const { return *robot_; }
   /// Objectives at the current state with the virtual target at the current time.
   Objectives objectives() const;
+  /// T of `state` with the virtual target at time t (s); references(): its target, tangent and
+  /// entry point alone.
+  Objectives objectives_of(const SimState& state, double t) const;
+  ObjectiveReferences references(const SimState& state, double t) const;
   /// Inserted depth along the trajectory: rest arc length of the tip's closest path point (m).
   double depth() const;
   /// Current (deformed) entry point: the trajectory's first embedded point (m).
@@ -87,6 +91,7 @@ class InsertionRun {
   std::unique_ptr<EmbeddedTrajectory> trajectory_;
   std::unique_ptr<Simulator> sim_;
   SimState state_;
+  SimState probe_scratch_;        // the iso-constraint probe's perturbed step (reused)
   std::unique_ptr<Robot> robot_;
   std::unique_ptr<Controller> controller_;
   int step_ = 0;

@@ -1,0 +1,23 @@
+#include "control/iso_constraint_controller.hpp"
+
+#include "control/damped_least_squares.hpp"
+#include "core/error.hpp"
+
+namespace needlesteer {
+
+IsoConstraintController::IsoConstraintController(const IsoConstraintConfig& config, const ObjectiveWeights& weights,
+                                                 const ControllerSetup& setup)
+    : config_(config), weights_(weights), robot_(setup.robot), dt_(setup.dt) {
+  if (!(config.translation_step > 0.0) || !(config.rotation_step > 0.0))
+    throw InputError("controller.iso", "translation_step and rotation_step must be positive");
+  if (!(dt_ > 0.0)) throw InputError("controller", "iso-constraint: the control period must be positive");
+}
+
+Vec6 IsoConstraintController::command(const ControlContext& ctx) {
+  if (!ctx.probe) throw NumericalError("iso-constraint: the trial program offers no objective probe");
+  last_ = central_difference_jacobian(*ctx.probe, ctx.eef, config_.translation_step, config_.rotation_step, weights_);
+  const Vec6 step = config_.solve.gain * damped_least_squares(last_.J, last_.center, config_.solve);
+  return limit_increment(step, robot_, dt_);
+}
+
+}  // namespace needlesteer

@@ -1,0 +1,33 @@
+#pragma once
+// iso-constraint (Ha 2024, the paper's ref. [20]; DESIGN.md 6): every control step, J (8 x 6)
+// of the weighted objectives by central differences over 12 finishes of the prepared step with
+// perturbed base poses (eq. 10, control/jacobian_fd.hpp), then the damped least-squares step
+//   Delta X = gain * argmin ||E + J Delta X||^2 + damping^2 |S^1/2 Delta X|^2,
+// E the mean of the 12 evaluations (T after this step with the base where it is now, target one
+// period on), clamped to the robot's speed limits. Needs the ObjectiveProbe of the context.
+#include "control/controller.hpp"
+#include "control/jacobian_fd.hpp"
+
+namespace needlesteer {
+
+class IsoConstraintController final : public Controller {
+ public:
+  /// InputError for non-positive perturbations or a non-positive period.
+  IsoConstraintController(const IsoConstraintConfig& config, const ObjectiveWeights& weights,
+                          const ControllerSetup& setup);
+  std::string_view name() const override { return "iso-constraint"; }
+  /// Throws NumericalError without a probe in the context or for a non-finite Jacobian.
+  Vec6 command(const ControlContext& ctx) override;
+
+  /// The last step's Jacobian and predicted E (tests, diagnostics).
+  const FdJacobian& last_jacobian() const { return last_; }
+
+ private:
+  IsoConstraintConfig config_;
+  ObjectiveWeights weights_;
+  RobotConfig robot_;
+  double dt_;
+  FdJacobian last_;
+};
+
+}  // namespace needlesteer

@@ -1,0 +1,98 @@
+#include "control/iso_constraint_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include "control/damped_least_squares.hpp"
+#include "control/jacobian_test_probes.hpp"
+#include "core/error.hpp"
+
+namespace needlesteer {
+namespace {
+
+ControllerSetup setup_with(double max_lin, double max_ang) {
+  ControllerSetup s;
+  s.dt = 0.02;
+  s.robot.max_linear_speed = max_lin;
+  s.robot.max_angular_speed = max_ang;
+  return s;
+}
+
+TEST(IsoConstraint, AStepReducesTheObjectiveOnTheGel) {
+  test::PreparedGelStep gel;
+  ASSERT_TRUE(gel.state.punctured);
+  const ObjectiveWeights w;
+  ControllerConfig cfg;
+  cfg.kind = "iso-constraint";
+  auto c = make_controller(cfg, setup_with(1.0, 10.0));  // limits out of the way
+  EXPECT_EQ(c->name(), "iso-constraint");
+  const Vec6 d = c->command(gel.context(w));
+  const double held = weighted_objectives(gel.evaluate(gel.base), w).norm();
+  const double moved = weighted_objectives(gel.evaluate(gel.base.moved_by(d)), w).norm();
+  ASSERT_GT(held, 1e-3);  // guard: there is something to reduce (target ~5 mm away)
+  EXPECT_LT(moved, 0.8 * held) << "held " << held << " moved " << moved << " d " << d.transpose();
+}
+
+TEST(IsoConstraint, ObjectivesAreZeroWhenAlignedByConstructionAndTheCommandVanishes) {
+  // Tip on the target, trajectory tangent along the needle, entry point on the shaft.
+  test::RigidNeedleProbe rigid;
+  const Pose x{Vec3(0.01, 0.02, 0.03), so3_exp(Vec3(0.1, -0.2, 0.3))};
+  const Vec3 axis = x.R.col(0);
+  rigid.ref.target = x.p + rigid.length * axis;
+  rigid.ref.target_tangent = 3.0 * axis;
+  rigid.ref.entry_point = x.p + 0.4 * rigid.length * axis;
+  const Objectives o = rigid.evaluate(x);
+  EXPECT_LT(o.vector().norm(), 1e-15);
+  IsoConstraintController c(IsoConstraintConfig{}, ObjectiveWeights{}, setup_with(5e-3, 0.2));
+  ControlContext ctx;
+  ctx.eef = x;
+  ctx.probe = &rigid;
+  const Vec6 d = c.command(ctx);
+  // Only the angles' kink at 0 leaves an O(perturbation) residue in the centre estimate.
+  EXPECT_LT(d.head<3>().norm(), 1e-2 * 5e-3 * 0.02);
+  EXPECT_LT(d.tail<3>().norm(), 1e-2 * 0.2 * 0.02);
+}
+
+TEST(IsoConstraint, SpeedLimitsAndGainAreApplied) {
+  test::RigidNeedleProbe rigid;
+  rigid.ref.target = Vec3(0.2, 0.05, 0.0);  // far: the unlimited step is large
+  rigid.ref.target_tangent = Vec3(1, 0.3, 0);
+  rigid.ref.entry_point = Vec3(0.05, 0.0, 0.0);
+  ControlContext ctx;
+  ctx.probe = &rigid;
+  IsoConstraintConfig cfg;
+  IsoConstraintController limited(cfg, ObjectiveWeights{}, setup_with(5e-3, 0.2));
+  const Vec6 d = limited.command(ctx);
+  EXPECT_NEAR(d.head<3>().norm(), 5e-3 * 0.02, 1e-15);
+  EXPECT_LE(d.tail<3>().norm(), 0.2 * 0.02 + 1e-15);
+
+  IsoConstraintController free(cfg, ObjectiveWeights{}, setup_with(100.0, 100.0));
+  const Vec6 full = free.command(ctx);
+  cfg.solve.gain = 0.25;
+  IsoConstraintController quarter(cfg, ObjectiveWeights{}, setup_with(100.0, 100.0));
+  ASSERT_GT(full.norm(), 1e-3);  // guard: unlimited and non-trivial
+  EXPECT_LT((quarter.command(ctx) - 0.25 * full).norm(), 1e-12 * full.norm());
+}
+
+TEST(IsoConstraint, NeedsAProbeAndPositivePerturbations) {
+  IsoConstraintController c(IsoConstraintConfig{}, ObjectiveWeights{}, setup_with(5e-3, 0.2));
+  EXPECT_THROW(c.command(ControlContext{}), NumericalError);
+  IsoConstraintConfig bad;
+  bad.rotation_step = 0.0;
+  EXPECT_THROW(IsoConstraintController(bad, ObjectiveWeights{}, setup_with(5e-3, 0.2)), InputError);
+}
+
+TEST(DampedLeastSquares, SolvesExactlyWithoutDampingAndShrinksWithIt) {
+  Eigen::MatrixXd J = Eigen::MatrixXd::Random(8, 6);
+  const Vec6 x_true = (Vec6() << 1, -2, 3, 0.1, 0.2, -0.3).finished();
+  const Eigen::VectorXd e = -J * x_true;
+  InverseSolveConfig c;
+  c.damping = 0.0;
+  EXPECT_LT((damped_least_squares(J, e, c) - x_true).norm(), 1e-10);
+  c.damping = 10.0;
+  const Vec6 damped = damped_least_squares(J, e, c);
+  EXPECT_LT(damped.norm(), 0.5 * x_true.norm());
+  EXPECT_GT(damped.norm(), 0.0);
+}
+
+}  // namespace
+}  // namespace needlesteer

@@ -1,0 +1,69 @@
+#include "control/jacobian_fd.hpp"
+
+#include <gtest/gtest.h>
+
+#include "control/jacobian_test_probes.hpp"
+
+namespace needlesteer {
+namespace {
+
+/// Forward differences (one-sided) with the same steps, for comparison.
+Mat86 forward_difference(const ObjectiveProbe& probe, const Pose& x, double dt, double dr, const ObjectiveWeights& w) {
+  const Vec8 e0 = weighted_objectives(probe.evaluate(x), w);
+  Mat86 J;
+  for (int i = 0; i < 6; ++i) {
+    const double h = i < 3 ? dt : dr;
+    J.col(i) = (weighted_objectives(probe.evaluate(x.moved_by(axis_increment(i, h))), w) - e0) / h;
+  }
+  return J;
+}
+
+TEST(JacobianFd, CentralMatchesOneSidedOnThePreparedGelStep) {
+  test::PreparedGelStep gel;
+  ASSERT_TRUE(gel.state.punctured);
+  ASSERT_GE(gel.state.shaft_points.size(), 2u);  // a shaft point beyond the entry: real coupling
+  const ObjectiveWeights w;
+  const double dt = 1e-5, dr = 1e-4;
+  const FdJacobian c = central_difference_jacobian(gel, gel.base, dt, dr, w);
+  const Mat86 f = forward_difference(gel, gel.base, dt, dr, w);
+  // Guard: the tip follows a lateral base translation partly (the tissue holds the shaft), and
+  // the objectives depend on every EEF axis.
+  EXPECT_GT((c.J.block<3, 3>(0, 0).norm()), 0.1);
+  for (int i : {0, 1, 2, 4, 5}) EXPECT_GT(c.J.col(i).norm(), 1e-4) << "column " << i;  // (3: twist about the axis)
+  EXPECT_LT((c.J - f).norm(), 0.05 * c.J.norm()) << "central\n" << c.J << "\nforward\n" << f;
+  // The centre estimates E at the unperturbed pose.
+  const Vec8 e0 = weighted_objectives(gel.evaluate(gel.base), w);
+  EXPECT_LT((c.center - e0).norm(), 1e-3 * e0.norm());
+}
+
+TEST(JacobianFd, RigidNeedleMatchesTheAnalyticDerivative) {
+  test::RigidNeedleProbe rigid;
+  rigid.ref.target = Vec3(0.12, 0.01, 0.0);
+  rigid.ref.target_tangent = Vec3(1, 0.2, 0.1);
+  rigid.ref.entry_point = Vec3(0.05, 0.003, -0.002);
+  const Pose x{Vec3(0.0, 0.001, 0.0), so3_exp(Vec3(0.0, 0.05, 0.1))};
+  const FdJacobian c = central_difference_jacobian(rigid, x, 1e-5, 1e-5, ObjectiveWeights{});
+  // e_p = target - p - L R e_x: -I in translation, [L axis]x in rotation (world increments).
+  EXPECT_LT((c.J.block<3, 3>(0, 0) + Mat3::Identity()).norm(), 1e-8);
+  EXPECT_LT((c.J.block<3, 3>(0, 3) - skew(rigid.length * x.R.col(0))).norm(), 1e-8);
+}
+
+TEST(JacobianFd, WeightsScaleTheRows) {
+  test::RigidNeedleProbe rigid;
+  rigid.ref.target = Vec3(0.12, 0.01, 0.0);
+  rigid.ref.target_tangent = Vec3(1, 0.2, 0.1);
+  rigid.ref.entry_point = Vec3(0.05, 0.003, -0.002);
+  const Pose x{Vec3::Zero(), so3_exp(Vec3(0.0, 0.05, 0.1))};
+  ObjectiveWeights w;
+  const FdJacobian a = central_difference_jacobian(rigid, x, 1e-5, 1e-5, w);
+  w.position *= 2.0;
+  w.theta1 = 0.0;
+  const FdJacobian b = central_difference_jacobian(rigid, x, 1e-5, 1e-5, w);
+  ASSERT_GT(a.J.row(3).norm(), 1e-4);  // guard: theta_1 depends on the pose
+  EXPECT_LT((b.J.topRows<3>() - 2.0 * a.J.topRows<3>()).norm(), 1e-12);
+  EXPECT_EQ(b.J.row(3).norm(), 0.0);
+  EXPECT_LT((b.J.bottomRows<4>() - a.J.bottomRows<4>()).norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace needlesteer
