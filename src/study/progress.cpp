@@ -92,13 +92,13 @@ void Progress::render(bool) {
 }
 
 void print_variant_table(std::ostream& out, const std::vector<VariantStats>& stats) {
-  size_t name_w = 7;
-  for (const auto& v : stats) name_w = std::max(name_w, v.name.size());
-  out << pad("variant", name_w, true) << "  trials  done  failed  diverged  interrupted  pending"
+  size_t name_w = 7, ctrl_w = 10;
+  for (const auto& v : stats) name_w = std::max(name_w, v.name.size()), ctrl_w = std::max(ctrl_w, v.controller.size());
+  out << pad("variant", name_w, true) << "  " << pad("controller", ctrl_w, true) << "  trials  done  failed  diverged  interrupted  pending"
       << "  err_mean_mm  err_std_mm  err_median_mm  err_max_mm\n";
   for (const auto& v : stats) {
     const int pending = v.count(TrialStatus::kPending) + v.count(TrialStatus::kRunning);
-    out << pad(v.name, name_w, true) << pad(std::to_string(v.total), 8) << pad(std::to_string(v.n_done), 6)
+    out << pad(v.name, name_w, true) << "  " << pad(v.controller, ctrl_w, true) << pad(std::to_string(v.total), 8) << pad(std::to_string(v.n_done), 6)
         << pad(std::to_string(v.count(TrialStatus::kFailed)), 8)
         << pad(std::to_string(v.count(TrialStatus::kDiverged)), 10)
         << pad(std::to_string(v.count(TrialStatus::kInterrupted)), 13) << pad(std::to_string(pending), 9)

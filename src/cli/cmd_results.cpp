@@ -1,0 +1,132 @@
+// needlesteer results DB [--json]: what a results database holds: the study, its variants, trial
+// counts by status, end-of-insertion errors (mean, std, median, max) and mean phase timings.
+// Data on stdout (a text table, or JSON); read-only, and never blocks a running study (WAL).
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "core/error.hpp"
+#include "store/results_db.hpp"
+#include "store/results_summary.hpp"
+#include "study/progress.hpp"
+
+namespace {
+
+using namespace needlesteer;
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", c);
+          out += buf;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string json_optional(const std::optional<std::string>& s) { return s ? json_string(*s) : "null"; }
+
+std::string ms(double v) {
+  if (!std::isfinite(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+void print_json(std::ostream& out, const StudyRecord& s, const std::vector<VariantStats>& stats) {
+  out << "{\n  \"study\": {\"name\": " << json_string(s.name) << ", \"source_path\": " << json_string(s.source_path)
+      << ", \"content_hash\": " << json_string(s.content_hash) << ", \"trials\": " << s.trials
+      << ", \"seed\": " << s.seed << ", \"program_version\": " << json_string(s.program_version)
+      << ", \"git_revision\": " << json_string(s.git_revision) << ", \"host\": " << json_string(s.host)
+      << ", \"threads\": " << s.threads << ", \"shard\": " << json_optional(s.shard)
+      << ", \"created_at\": " << json_string(s.created_at) << ", \"started_at\": " << json_optional(s.started_at)
+      << ", \"finished_at\": " << json_optional(s.finished_at) << "},\n  \"variants\": [";
+  for (size_t i = 0; i < stats.size(); ++i) {
+    const VariantStats& v = stats[i];
+    out << (i ? "," : "") << "\n    {\"name\": " << json_string(v.name) << ", \"controller\": " << json_string(v.controller)
+        << ", \"trials\": " << v.total << ", \"status\": {";
+    for (int k = 0; k < 6; ++k)
+      out << (k ? ", " : "") << json_string(std::string(to_string(static_cast<TrialStatus>(k)))) << ": "
+          << v.by_status[static_cast<size_t>(k)];
+    out << "}, \"end_tip_error_m\": {\"mean\": " << json_number(v.end_error_mean)
+        << ", \"std\": " << json_number(v.end_error_std) << ", \"median\": " << json_number(v.end_error_median)
+        << ", \"max\": " << json_number(v.end_error_max) << "}, \"end_theta1_mean_rad\": "
+        << json_number(v.end_theta1_mean) << ", \"end_theta2_mean_rad\": " << json_number(v.end_theta2_mean)
+        << ", \"timings_ms\": {\"mm\": " << json_number(v.end_mm_ms) << ", \"inv\": " << json_number(v.end_inv_ms)
+        << ", \"fe\": " << json_number(v.end_fe_ms) << ", \"step\": " << json_number(v.mean_step_ms) << "}}";
+  }
+  out << "\n  ]\n}\n";
+}
+
+void print_text(std::ostream& out, const StudyRecord& s, const std::vector<VariantStats>& stats) {
+  out << "study " << s.name << " (" << s.source_path << ")\n"
+      << "  content hash " << s.content_hash << ", " << stats.size() << " variant(s) x " << s.trials
+      << " trials, seed " << s.seed << (s.shard ? ", shard " + *s.shard : std::string()) << "\n"
+      << "  needlesteer " << s.program_version << " (git " << s.git_revision << ") on " << s.host << ", "
+      << s.threads << " thread(s)\n"
+      << "  created " << s.created_at << ", last run " << s.started_at.value_or("-") << " .. "
+      << s.finished_at.value_or("(not finished)") << "\n\n";
+  print_variant_table(out, stats);
+  out << "\nmean end-of-insertion phase timings (ms per step, done trials)\n";
+  size_t w = 7;
+  for (const auto& v : stats) w = std::max(w, v.name.size());
+  out << "variant" << std::string(w - 7, ' ') << "        MM       Inv        FE      step\n";
+  for (const auto& v : stats) {
+    out << v.name << std::string(w - v.name.size(), ' ');
+    for (double x : {v.end_mm_ms, v.end_inv_ms, v.end_fe_ms, v.mean_step_ms}) {
+      const std::string t = ms(x);
+      out << std::string(t.size() < 10 ? 10 - t.size() : 0, ' ') << t;
+    }
+    out << "\n";
+  }
+}
+
+struct ResultsArgs {
+  std::string db;
+  bool json = false;
+};
+
+const cli::Registrar kRegister{"results", 40, [](CLI::App& app, int& result) {
+  auto args = std::make_shared<ResultsArgs>();
+  auto* cmd = app.add_subcommand("results", "Summarize a results database (studies, variants, errors, timings)");
+  cmd->add_option("db", args->db, "results database (.sqlite)")->required();
+  cmd->add_flag("--json", args->json, "print JSON instead of tables");
+  cmd->callback([args, &result] {
+    ResultsDb db(args->db, ResultsDb::Open::kExisting);
+    const auto study = db.study();
+    if (!study) throw InputError(args->db, "holds no study yet");
+    const auto stats = variant_stats(db.db());
+    std::ostringstream out;
+    if (args->json)
+      print_json(out, *study, stats);
+    else
+      print_text(out, *study, stats);
+    std::cout << out.str();
+    result = exit_code::kOk;
+  });
+}};
+
+}  // namespace

@@ -1,0 +1,98 @@
+// needlesteer study FILE.yaml [--db PATH] [--threads N] [--trials N] [--shard I/N]
+//                  [--set key.path=value ...] [--fresh] [--quiet]
+// Runs a study into its results database (default results/<study name>.sqlite), resuming what a
+// previous run left (see study/runner.hpp for the rules). Progress and the closing table go to
+// stderr; SIGINT/SIGTERM stop cleanly with exit code 130 (a second signal exits at once).
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "control/insertion_trial.hpp"
+#include "core/error.hpp"
+#include "store/results_db.hpp"
+#include "store/results_summary.hpp"
+#include "study/progress.hpp"
+#include "study/runner.hpp"
+#include "study/runner_math_threads.hpp"
+#include "study/signals.hpp"
+#include "study/study.hpp"
+
+namespace {
+
+using namespace needlesteer;
+
+struct StudyArgs {
+  std::string file, db, shard;
+  std::vector<std::string> set;
+  int threads = 0;
+  int trials = 0;
+  bool fresh = false;
+  bool quiet = false;
+};
+
+// Removes a results database and its WAL files, after checking that it is ours.
+void remove_database(const std::filesystem::path& db) {
+  if (std::filesystem::exists(db)) {
+    { ResultsDb check(db, ResultsDb::Open::kExisting); }  // refuses to delete a foreign file
+    std::filesystem::remove(db);
+  }
+  for (const char* suffix : {"-wal", "-shm"}) std::filesystem::remove(db.string() + suffix);
+}
+
+int run(const StudyArgs& args, bool trials_given) {
+  pin_math_library_threads();
+  StudyOverrides overrides;
+  overrides.set = args.set;
+  if (trials_given) overrides.trials = args.trials;
+  const Study study = load_study(args.file, overrides);
+  const std::optional<Shard> shard = args.shard.empty() ? std::nullopt : std::optional(Shard::parse(args.shard));
+  const int threads = resolve_threads(args.threads);
+  std::filesystem::path db = args.db;
+  if (db.empty()) db = std::filesystem::path("results") / (study.name + ".sqlite");
+  if (db.has_parent_path()) std::filesystem::create_directories(db.parent_path());
+
+  // A changed study is refused before the (possibly slow) programs are built; with --fresh the
+  // old database goes only once the new study parsed and its programs were built.
+  if (!args.fresh) prepare_database(db, study, shard, threads);
+  const std::string base_dir = std::filesystem::path(args.file).parent_path().string();
+  const auto programs =
+      build_programs(study, [&](const VariantSpec& v) { return make_trial_program(v.config, base_dir); });
+  if (args.fresh) remove_database(db);
+
+  StopFlag stop{false};
+  StopSignals signals(stop);
+  Progress progress(std::cerr, Progress::style_for_stderr(args.quiet));
+  RunOptions options;
+  options.threads = threads;
+  options.shard = shard;
+  options.stop = &stop;
+  options.observer = &progress;
+  const RunReport report = run_study(study, programs, db, options);
+
+  if (!args.quiet) {
+    ResultsDb results(db, ResultsDb::Open::kExisting);
+    std::cerr << "\n";
+    print_variant_table(std::cerr, variant_stats(results.db()));
+    std::cerr << (report.interrupted ? "interrupted: finished trials are kept, rerun to resume: " : "results: ")
+              << db.string() << "\n";
+  }
+  return report.interrupted ? exit_code::kInterrupted : exit_code::kOk;
+}
+
+const cli::Registrar kRegister{"study", 10, [](CLI::App& app, int& result) {
+  auto args = std::make_shared<StudyArgs>();
+  auto* cmd = app.add_subcommand("study", "Run a study's trials into its results database (resumes)");
+  cmd->add_option("file", args->file, "study file (.yaml)")->required();
+  cmd->add_option("--db", args->db, "results database (default: results/<study name>.sqlite)");
+  cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  auto* trials = cmd->add_option("--trials", args->trials, "trials per variant (overrides study.trials)");
+  cmd->add_option("--shard", args->shard, "run only trials with index % N == I (I/N, e.g. 0/4)");
+  cmd->add_option("--set", args->set, "override a key: key.path=value (repeatable)");
+  cmd->add_flag("--fresh", args->fresh, "delete the database first and start over");
+  cmd->add_flag("--quiet", args->quiet, "no progress or summary on stderr");
+  cmd->callback([args, trials, &result] { result = run(*args, trials->count() > 0); });
+}};
+
+}  // namespace
