@@ -12,7 +12,7 @@ struct ObjectiveWeights {
   double position = 1.0;  // on e_p (m)
   double theta1 = 5e-3;   // on theta_1 (rad): 1 rad counts like 5 mm of tip error
   double theta2 = 5e-3;   // on theta_2 (rad)
-  double rcm = 1.0;       // on e_rcm (m)
+  double rcm = 5.0;       // on e_rcm (m): the entry point is nearly a hard constraint
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("position", position, Dimension::kDimensionless, Bounds::non_negative(),
@@ -22,7 +22,8 @@ struct ObjectiveWeights {
     v.quantity("theta2", theta2, Dimension::kDimensionless, Bounds::non_negative(),
                {"weight of theta_2, metres per radian (base direction vs entry-point vector, eq. 7)", "chosen: 1 rad ~ 5 mm"});
     v.quantity("rcm", rcm, Dimension::kDimensionless, Bounds::non_negative(),
-               {"weight of the remote-centre-of-motion error e_rcm"});
+               {"weight of the remote-centre-of-motion error e_rcm",
+                "chosen: 5 (measured: with 1 the tip slides millimetres along the surface before puncture)"});
   }
 };
 
@@ -30,14 +31,14 @@ struct ObjectiveWeights {
 /// damping^2 (|dp|^2 + rotation_length^2 |dr|^2), then scaled by `gain` and speed-limited.
 /// rotation_length converts radians of EEF rotation into metres so one damping covers both.
 struct InverseSolveConfig {
-  double damping = 0.05;          // -: relative to the unit-weighted objective rows (m per m)
+  double damping = 0.3;           // -: relative to the unit-weighted objective rows (m per m)
   double rotation_length = 0.05;  // m per rad in the damping term
   double gain = 1.0;              // -: fraction of the least-squares step commanded
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("damping", damping, Dimension::kDimensionless, Bounds::non_negative(),
                {"Tikhonov damping of the least-squares step (J^T J + damping^2 S) dX = -J^T E",
-                "chosen: 0.05, small against the tip's unit response to base translation"});
+                "chosen: 0.3 (measured: 0.05 makes the EEF rotation oscillate at its speed limit, 1.0 lags)"});
     v.quantity("rotation_length", rotation_length, Dimension::kLength, Bounds::positive(),
                {"metres per radian of EEF rotation in the damping term (S = diag(1, 1, 1, l^2, l^2, l^2))",
                 "chosen: 5 cm, about the needle length outside the tissue"});

@@ -1,0 +1,56 @@
+// End to end: short insertions of both inverse-FE controllers through the trial program.
+#include <gtest/gtest.h>
+
+#include "control/insertion_trial.hpp"
+
+namespace needlesteer {
+namespace {
+
+// A coarse default gel, a 2 cm straight trajectory 10 deg off the needle's initial axis (the
+// needle starts normal to the face: the controller must steer).
+TrialConfig steering_config(const char* kind) {
+  TrialConfig c;
+  c.tissue.mesh.cells_x = 6;
+  c.tissue.mesh.cells_y = 4;
+  c.tissue.mesh.cells_z = 4;
+  c.trajectory.length = 0.02;
+  c.targets.max_angle = 0.17;
+  c.start.tip_offset = 1e-3;
+  c.controller.kind = kind;
+  c.record.shape_every = 0;
+  return c;
+}
+
+TrialResult run_trial(const TrialConfig& c) {
+  auto program = make_trial_program(c);
+  StopFlag stop{false};
+  return program->run(3, 11, stop);
+}
+
+// Measured with the defaults (2 cm, ~4 deg off axis): iso 1.12 mm, obj 1.48 mm, open loop more.
+void expect_reaches_target(const char* kind, double max_end_error) {
+  const TrialConfig c = steering_config(kind);
+  const TrialResult r = run_trial(c);
+  ASSERT_EQ(r.status, TrialStatus::kDone) << kind << ": " << r.reason;
+  const TrialSummary s = summarize(r);
+  // Guard: the straight open-loop push would miss (the target is off the initial axis).
+  const Vec3 axis = Vec3::UnitX();
+  ASSERT_GT((r.target - r.target.dot(axis) * axis).norm(), 5e-4);
+  EXPECT_LT(s.end_tip_error, max_end_error) << kind;
+  const TrialResult open = run_trial(steering_config("open-loop"));
+  ASSERT_EQ(open.status, TrialStatus::kDone) << open.reason;
+  EXPECT_LT(s.end_tip_error, summarize(open).end_tip_error) << kind << " steers better than open loop";
+  EXPECT_GT(r.steps.back().inv_ms, 0.0);
+  EXPECT_GT(r.steps.back().n_constraints, 3);
+  // Every command respected the speed limits.
+  for (const StepSample& st : r.steps) {
+    EXPECT_LE(st.delta_x.head<3>().norm(), c.robot.max_linear_speed * c.simulation.dt * (1 + 1e-12));
+    EXPECT_LE(st.delta_x.tail<3>().norm(), c.robot.max_angular_speed * c.simulation.dt * (1 + 1e-12));
+  }
+}
+
+TEST(InverseInsertion, IsoConstraintReachesTheTarget) { expect_reaches_target("iso-constraint", 1.5e-3); }
+TEST(InverseInsertion, ObjConstraintReachesTheTarget) { expect_reaches_target("obj-constraint", 2e-3); }
+
+}  // namespace
+}  // namespace needlesteer
