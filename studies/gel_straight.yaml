@@ -1,4 +1,5 @@
-# Gel phantom, static, straight trajectory (paper IV.B, Fig. 8 first column).
+# Gel phantom, static, straight trajectory (paper IV.B, Fig. 8 first column): obj-constraint vs
+# iso-constraint on the same 200 trials.
 #
 # 200 insertions of 10 cm into a soft gelatin box clamped on its bottom face. Each trial draws
 # its own straight trajectory from the entry point towards a target in the far part of the gel
@@ -65,7 +66,18 @@ robot:
   max_angular_speed: 0.2 rad/s
 
 controller:
-  kind: open-loop                 # baseline; the inverse-FE and learned controllers come as variants
+  kind: iso-constraint            # the variants below compare both inverse-FE controllers
+  weights:
+    position: 1                   # e_p (m)
+    theta1: 0.005                 # m per rad: 1 rad of tip misalignment counts like 5 mm
+    theta2: 0.005                 # m per rad: base axis vs entry-point vector
+    rcm: 5                        # e_rcm (m): the entry point is nearly a hard constraint
+
+variants:                         # identical trials (targets, seeds) for every variant
+  - name: obj-constraint          # Baksic 2020 (paper ref. [19])
+    controller: {kind: obj-constraint}
+  - name: iso-constraint          # Ha 2024 (paper ref. [20])
+    controller: {kind: iso-constraint}
 
 record:
   every: 1                        # every 20 ms step of the time series

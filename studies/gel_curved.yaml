@@ -1,0 +1,87 @@
+# Gel phantom, static, curved trajectory (paper IV.B, Fig. 8 second column): obj-constraint vs
+# iso-constraint on the same 200 trials. Each trial draws a circular arc from the entry point,
+# tangent to the entry direction, 10 cm long along the arc (equal insertion length).
+#
+# 200 insertions of 10 cm into a soft gelatin box clamped on its bottom face. Each trial draws
+# its own straight trajectory from the entry point towards a target in the far part of the gel
+# (within targets.max_angle of the entry direction); every variant runs the same 200 trials.
+#
+#   needlesteer validate studies/gel_straight.yaml      # check it, print every resolved key
+#   needlesteer study studies/gel_straight.yaml         # -> results/gel_straight.sqlite
+#
+# Values are SI numbers or strings with units ("8 kPa", "2 mm/s"); see schema/study.md.
+
+study:
+  description: "Gel phantom, static tissue, curved 10 cm trajectories (paper IV.B)"
+  seed: 2024
+  trials: 200                     # per variant (paper IV.B)
+
+tissue:
+  mesh:
+    source: box
+    size: [12 cm, 8 cm, 8 cm]     # x is the insertion axis; the entry face is x = 0
+    origin: [0, -4 cm, -4 cm]
+    cells_x: 8                    # 8 x 5 x 5 cells x 6 tets = 1200 tets (Table II: ~1000)
+    cells_y: 5
+    cells_z: 5
+  material:
+    young_modulus: 15 kPa         # soft gelatin
+    poisson_ratio: 0.45
+    density: 1000 kg/m^3
+  clamp: y-                       # the gel rests on its bottom face
+  motion:
+    waveform: none                # static gel (gel_moving uses a sine here)
+
+needle:
+  length: 15 cm
+  nodes: 13                       # paper IV.B
+  young_modulus: 200 GPa
+  poisson_ratio: 0.3
+  outer_radius: 0.723 mm
+
+start:
+  entry_point: [0, 0, 0]          # centre of the entry face
+  direction: [1, 0, 0]
+  orientation: normal             # needle normal to the gel face at the start
+  tip_offset: 2 mm                # the tip starts just outside the gel
+
+trajectory:
+  shape: arc                      # circular arc, tangent to the entry direction at the entry point
+  min_curvature: 2                # 1/m (radius 50 cm)
+  max_curvature: 5                # 1/m (radius 20 cm)
+  length: 10 cm                   # paper IV.B
+  target_speed: 2 mm/s            # the virtual target slides along the path
+
+targets:
+  max_angle: 20 deg               # targets in a cone around the entry direction
+
+simulation:
+  dt: 20 ms                       # 50 Hz control period
+
+insertion:
+  constraint_spacing: 10 mm       # paper IV.C
+  friction: coulomb
+  friction_coefficient: 0.3
+
+robot:
+  kind: ideal                     # gel experiments: the EEF reaches the command within the limits
+  max_linear_speed: 5 mm/s
+  max_angular_speed: 0.2 rad/s
+
+controller:
+  kind: iso-constraint            # the variants below compare both inverse-FE controllers
+  weights:
+    position: 1                   # e_p (m)
+    theta1: 0.005                 # m per rad: 1 rad of tip misalignment counts like 5 mm
+    theta2: 0.005                 # m per rad: base axis vs entry-point vector
+    rcm: 5                        # e_rcm (m): the entry point is nearly a hard constraint
+
+variants:                         # identical trials (targets, seeds) for every variant
+  - name: obj-constraint          # Baksic 2020 (paper ref. [19])
+    controller: {kind: obj-constraint}
+  - name: iso-constraint          # Ha 2024 (paper ref. [20])
+    controller: {kind: iso-constraint}
+
+record:
+  every: 1                        # every 20 ms step of the time series
+  shape_every: 50                 # the needle shape once a second
