@@ -59,7 +59,7 @@ double median(std::vector<double> v) {
 }
 
 void report(benchmark::State& st, const Gel& g, std::vector<double>& mm, std::vector<double>& fe,
-            std::vector<double>& fact) {
+            std::vector<double>& fact, std::vector<double>& pgs) {
   if (mm.empty()) return;
   std::vector<double> total(mm.size());
   for (std::size_t i = 0; i < mm.size(); ++i) total[i] = mm[i] + fe[i];
@@ -70,6 +70,7 @@ void report(benchmark::State& st, const Gel& g, std::vector<double>& mm, std::ve
   st.counters["FE_ms"] = median(fe);
   st.counters["step_ms"] = median(total);
   if (!fact.empty()) st.counters["factor_ms"] = median(fact);
+  if (!pgs.empty()) st.counters["pgs_it"] = median(pgs);
 }
 
 /// One numeric factorization of the tissue system at the current state (same backend as the step).
@@ -90,15 +91,16 @@ double time_factorization(const Gel& g) {
 void BM_Table2Step(benchmark::State& st) {
   Gel g(8, 5, 5);
   g.insert_to(0.09, 0.02);  // setup: fast insertion to 9 cm; the 500 timed steps reach 10 cm
-  std::vector<double> mm, fe, fact;
+  std::vector<double> mm, fe, fact, pgs;
   for (auto _ : st) {
     g.advance(2e-3 * g.model->sim().dt);
     mm.push_back(g.last.mm_ms);
     fe.push_back(g.last.fe_ms);
+    pgs.push_back(g.last.solver_iterations);
     st.SetIterationTime(1e-3 * (g.last.mm_ms + g.last.fe_ms));
     if (fact.size() < 20) fact.push_back(time_factorization(g));
   }
-  report(st, g, mm, fe, fact);
+  report(st, g, mm, fe, fact, pgs);
 }
 BENCHMARK(BM_Table2Step)->UseManualTime()->Iterations(500)->Unit(benchmark::kMillisecond);
 
@@ -108,15 +110,16 @@ void BM_StepVsMeshSize(benchmark::State& st) {
   static const int cells[][3] = {{8, 5, 5}, {13, 8, 8}, {20, 12, 12}, {32, 19, 19}};
   Gel g(cells[scale][0], cells[scale][1], cells[scale][2]);
   g.insert_to(0.01, 0.05);
-  std::vector<double> mm, fe, fact;
+  std::vector<double> mm, fe, fact, pgs;
   for (auto _ : st) {
     g.advance(2e-3 * g.model->sim().dt);
     mm.push_back(g.last.mm_ms);
     fe.push_back(g.last.fe_ms);
+    pgs.push_back(g.last.solver_iterations);
     st.SetIterationTime(1e-3 * (g.last.mm_ms + g.last.fe_ms));
   }
   fact.push_back(time_factorization(g));
-  report(st, g, mm, fe, fact);
+  report(st, g, mm, fe, fact, pgs);
 }
 BENCHMARK(BM_StepVsMeshSize)->UseManualTime()->Arg(0)->Arg(1)->Arg(2)->Iterations(60)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepVsMeshSize)->UseManualTime()->Arg(3)->Iterations(10)->Unit(benchmark::kMillisecond);

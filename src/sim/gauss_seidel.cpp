@@ -33,7 +33,127 @@ Eigen::Matrix3d invert_block(const Eigen::MatrixXd& W, int r, int n, int block_i
   return inv;
 }
 
+/// In-place Cholesky of the leading n x n block of `a` (lower triangle); false when a pivot is not
+/// clearly positive (relative to the largest diagonal entry): the reduced system is singular.
+bool cholesky_in_place(Eigen::MatrixXd& a, int n) {
+  double max_diag = 0.0;
+  for (int i = 0; i < n; ++i) max_diag = std::max(max_diag, a(i, i));
+  const double floor = 1e-13 * max_diag;
+  for (int j = 0; j < n; ++j) {
+    double d = a(j, j);
+    for (int k = 0; k < j; ++k) d -= a(j, k) * a(j, k);
+    if (!(d > floor)) return false;
+    d = std::sqrt(d);
+    a(j, j) = d;
+    for (int i = j + 1; i < n; ++i) {
+      double v = a(i, j);
+      for (int k = 0; k < j; ++k) v -= a(i, k) * a(j, k);
+      a(i, j) = v / d;
+    }
+  }
+  return true;
+}
+
+/// Solves L L^T x = b in place (L: the leading n x n lower triangle of `l`).
+void cholesky_solve(const Eigen::MatrixXd& l, int n, Eigen::VectorXd& b) {
+  for (int i = 0; i < n; ++i) {
+    double v = b[i];
+    for (int k = 0; k < i; ++k) v -= l(i, k) * b[k];
+    b[i] = v / l(i, i);
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    double v = b[i];
+    for (int k = i + 1; k < n; ++k) v -= l(k, i) * b[k];
+    b[i] = v / l(i, i);
+  }
+}
+
 }  // namespace
+
+bool GaussSeidelSolver::direct_stage(const ConstraintProblem& problem, Eigen::VectorXd& lambda) {
+  const int m = problem.rows();
+  const auto& W = problem.W;
+  if (static_cast<int>(at_bound_.size()) < m) at_bound_.resize(m);
+  if (reduced_.rows() < m) {
+    reduced_.resize(m, m);
+    rhs_.resize(m);
+  }
+  trial_ = lambda;
+  free_rows_.clear();
+  // The axial row's bound of a block (N) given the current lateral forces.
+  auto bound_of = [&](const ConstraintBlock& blk) {
+    if (blk.kind == BlockKind::kContact) return 0.0;
+    if (blk.kind == BlockKind::kBounded) return blk.bound_constant;
+    return blk.bound_constant + blk.friction_coefficient * trial_.segment<2>(blk.first_row).norm();
+  };
+  auto law_row = [](const ConstraintBlock& blk) {
+    return blk.kind == BlockKind::kLateralFriction ? blk.first_row + 2 : blk.kind == BlockKind::kBilateral ? -1 : blk.first_row;
+  };
+  // Initial guess from the warm start: rows on (or beyond) their bound stay there.
+  std::fill(at_bound_.begin(), at_bound_.begin() + m, 0);
+  for (const auto& blk : problem.blocks) {
+    const int r = law_row(blk);
+    if (r < 0) continue;
+    if (blk.kind == BlockKind::kContact) {
+      at_bound_[r] = trial_[r] <= 0.0 ? 1 : 0;
+    } else {
+      const double b = bound_of(blk);
+      if (std::abs(trial_[r]) >= b * (1.0 - 1e-6)) at_bound_[r] = trial_[r] >= 0.0 ? 1 : -1;
+    }
+  }
+  constexpr int kRounds = 30;
+  for (int round = 0; round < kRounds; ++round) {
+    // Rows on a bound take its value (friction bounds from the current lateral forces).
+    for (const auto& blk : problem.blocks) {
+      const int r = law_row(blk);
+      if (r >= 0 && at_bound_[r] != 0) trial_[r] = at_bound_[r] * bound_of(blk);
+    }
+    // The free rows solve W_ff lambda_f = -(g_free + W_fb lambda_b)_f.
+    free_rows_.clear();
+    for (int i = 0; i < m; ++i)
+      if (at_bound_[i] == 0) free_rows_.push_back(i);
+    const int nf = static_cast<int>(free_rows_.size());
+    for (int i : free_rows_) trial_[i] = 0.0;
+    for (int a = 0; a < nf; ++a) {
+      const int i = free_rows_[a];
+      rhs_[a] = -(problem.g_free[i] + W.col(i).dot(trial_));
+      for (int b = 0; b <= a; ++b) reduced_(a, b) = W(i, free_rows_[b]);
+    }
+    if (!cholesky_in_place(reduced_, nf)) return false;
+    cholesky_solve(reduced_, nf, rhs_);
+    for (int a = 0; a < nf; ++a) trial_[free_rows_[a]] = rhs_[a];
+    // Check the laws; move rows between the sets where they are violated.
+    bool settled = true;
+    for (const auto& blk : problem.blocks) {
+      const int r = law_row(blk);
+      if (r < 0) continue;
+      const double b = bound_of(blk);
+      if (at_bound_[r] == 0) {
+        if (blk.kind == BlockKind::kContact ? trial_[r] < 0.0 : std::abs(trial_[r]) > b) {
+          at_bound_[r] = blk.kind == BlockKind::kContact || trial_[r] >= 0.0 ? 1 : -1;
+          settled = false;
+        }
+      } else {
+        const double g = problem.g_free[r] + W.col(r).dot(trial_);
+        // Contact: open (g >= 0). Friction on a bound: it opposes the slip (lambda g <= 0).
+        const bool consistent = blk.kind == BlockKind::kContact ? g >= 0.0 : at_bound_[r] * g <= 0.0;
+        if (!consistent) {
+          at_bound_[r] = 0;
+          settled = false;
+        } else if (blk.kind == BlockKind::kLateralFriction &&
+                   std::abs(trial_[r] - at_bound_[r] * b) > 1e-11 * std::max(b, 1e-9)) {
+          settled = false;  // the bound moved with the lateral forces: another round
+        }
+      }
+    }
+    if (settled) {
+      if (!trial_.allFinite()) return false;
+      lambda = trial_;
+      return true;
+    }
+  }
+  return false;
+}
 
 GaussSeidelReport GaussSeidelSolver::solve(const ConstraintProblem& problem, Eigen::VectorXd& lambda,
                                            const GaussSeidelSettings& settings) {
@@ -62,6 +182,8 @@ GaussSeidelReport GaussSeidelSolver::solve(const ConstraintProblem& problem, Eig
     if (blk.kind == BlockKind::kLateralFriction)
       lateral_inverse_[b] = invert_block(W, blk.first_row, 2, static_cast<int>(b)).topLeftCorner<2, 2>();
   }
+
+  if (settings.direct_start) direct_stage(problem, lambda);
 
   for (int it = 0; it < settings.max_iterations; ++it) {
     double max_change = 0.0, max_force = 0.0;

@@ -3,6 +3,15 @@
 // solves every block exactly against the current forces of the others, then projects it onto its
 // law (contact: lambda >= 0; friction: the axial force on its bound). Warm-started from the
 // forces passed in (the previous step's).
+//
+// Before the sweeps, an active-set direct stage (on by default) guesses which rows are at their
+// law's bound from the warm start (contact open, friction sliding), solves the other rows of
+// g = 0 exactly with a dense Cholesky factorization and corrects the guess a few times. The
+// sweeps then start from that point: when the guess is right they confirm it in one or two
+// sweeps. This matters because the shaft points along a needle are strongly coupled through the
+// beam (W is ill conditioned, eigenvalues spread over many decades), where plain PGS needs
+// thousands of sweeps to reach a tight tolerance. The sweeps stay the authority on the laws:
+// a wrong guess only costs iterations.
 #include <Eigen/Core>
 #include <vector>
 
@@ -15,6 +24,7 @@ struct GaussSeidelSettings {
   /// Stop when max_i |lambda_i change in a sweep| <= tolerance * max(max_i |lambda_i|, force_floor).
   double tolerance = 1e-8;
   double force_floor = 1e-9;  // N: keeps the relative test meaningful when all forces vanish
+  bool direct_start = true;   // active-set direct stage before the sweeps (see above)
 };
 
 struct GaussSeidelReport {
@@ -34,6 +44,15 @@ class GaussSeidelSolver {
  private:
   std::vector<Eigen::Matrix3d> block_inverse_;    // inverse of each diagonal block (top-left size x size)
   std::vector<Eigen::Matrix2d> lateral_inverse_;  // friction blocks: inverse of the 2x2 lateral part
+
+  /// The active-set direct stage: improves `lambda` in place; false when it gave up (singular
+  /// reduced system, no consistent set within its few rounds), leaving `lambda` as it was.
+  bool direct_stage(const ConstraintProblem& problem, Eigen::VectorXd& lambda);
+  // Direct stage scratch (sized to the rows; no allocation while the size does not grow).
+  std::vector<signed char> at_bound_;  // per row: 0 free (g = 0), +1 / -1 on the upper / lower bound
+  std::vector<int> free_rows_;
+  Eigen::MatrixXd reduced_;
+  Eigen::VectorXd rhs_, trial_, gap_;
 };
 
 }  // namespace needlesteer

@@ -129,6 +129,13 @@ VerificationTable verify_coupling() {
     table.push_back({"coupling: friction bound |l_a| <= c + mu |l_lat|, max excess (N)", 0.0, std::max(0.0, excess), 1e-12});
     table.push_back({"coupling: friction stick/slip law, max violation (m or N m)", 0.0, law, 1e-9});
     table.push_back({"coupling: friction blocks, lateral gaps closed (m)", 0.0, lateral_gap, 1e-9});
+    // The sweeps alone (no active-set direct stage) reach the same forces.
+    GaussSeidelSettings sweeps = tight();
+    sweeps.direct_start = false;
+    Eigen::VectorXd plain = Eigen::VectorXd::Zero(m);
+    pgs.solve(p, plain, sweeps);
+    table.push_back({"coupling: friction, direct stage vs sweeps only, |dlambda|/|lambda|", 0.0,
+                     (plain - lambda).norm() / lambda.norm(), 1e-8});
   }
 
   // 3. Analytic slip of one decoupled block: W = w I, lateral force -g_lat/w, axial on mu |l_lat|.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <limits>
@@ -70,10 +71,52 @@ TEST(GaussSeidel, WarmStartFromSolutionConvergesImmediately) {
   GaussSeidelSolver pgs;
   GaussSeidelSettings s;
   s.tolerance = 1e-10;
+  s.direct_start = false;  // the sweeps' own warm start
   const auto cold = pgs.solve(p, lambda, s);
   const auto warm = pgs.solve(p, lambda, s);
   EXPECT_GE(cold.iterations, 2);
   EXPECT_LE(warm.iterations, 1);
+}
+
+// Strongly coupled rows (a stiff chain: W = h^2 J A^-1 J^T of points along a beam is of this
+// kind): plain sweeps crawl, the active-set direct stage lands on the solution.
+TEST(GaussSeidel, DirectStageSolvesIllConditionedFrictionInFewSweeps) {
+  const int nb = 8, m = 3 * nb;
+  ConstraintProblem p;
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(m, m);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j <= i; ++j) B(i, j) = 1e-2;  // smooth, nearly rank deficient
+  p.W = B * B.transpose() + 2e-6 * Eigen::MatrixXd::Identity(m, m);
+  p.g_free.resize(m);
+  for (int i = 0; i < m; ++i) p.g_free[i] = 1e-4 * std::sin(1.3 * i) + (i % 3 == 2 ? 3e-4 : 0.0);
+  for (int b = 0; b < nb; ++b) p.blocks.push_back({BlockKind::kLateralFriction, 3 * b, 3, 0.01, 0.3});
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(p.W);
+  ASSERT_GT(es.eigenvalues().maxCoeff() / es.eigenvalues().minCoeff(), 500.0);  // guard: ill conditioned
+
+  GaussSeidelSolver pgs;
+  GaussSeidelSettings sweeps;
+  sweeps.direct_start = false;
+  sweeps.tolerance = 1e-13;
+  sweeps.max_iterations = 200000;
+  Eigen::VectorXd ref = Eigen::VectorXd::Zero(m);
+  const auto slow = pgs.solve(p, ref, sweeps);
+  ASSERT_TRUE(slow.converged);
+  EXPECT_GT(slow.iterations, 100) << slow.iterations;
+
+  GaussSeidelSettings fast;
+  fast.tolerance = 1e-10;
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(m);
+  const auto rep = pgs.solve(p, lambda, fast);
+  EXPECT_TRUE(rep.converged);
+  EXPECT_LE(rep.iterations, 3);
+  EXPECT_LT((lambda - ref).norm(), 1e-6 * ref.norm());
+  int sliding = 0;
+  for (int b = 0; b < nb; ++b) {
+    const double bound = 0.01 + 0.3 * lambda.segment<2>(3 * b).norm();
+    EXPECT_LE(std::abs(lambda[3 * b + 2]), bound * (1 + 1e-12));
+    sliding += std::abs(lambda[3 * b + 2]) > bound * (1 - 1e-9);
+  }
+  EXPECT_GE(sliding, 1);  // guard: the laws were active
 }
 
 TEST(GaussSeidel, IterationCapIsReported) {
@@ -83,6 +126,7 @@ TEST(GaussSeidel, IterationCapIsReported) {
   GaussSeidelSettings s;
   s.max_iterations = 1;
   s.tolerance = 1e-15;
+  s.direct_start = false;
   const auto rep = pgs.solve(p, lambda, s);
   EXPECT_EQ(rep.iterations, 1);
   EXPECT_FALSE(rep.converged);
