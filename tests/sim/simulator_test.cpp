@@ -7,6 +7,8 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "fem/beam_forces.hpp"
+#include "fem/tissue_forces.hpp"
 #include "sim/sim_fixture.hpp"
 
 namespace needlesteer {
@@ -55,9 +57,13 @@ TEST(Simulator, StraightInsertionStaysStraightAddsPointsAndForceGrows) {
   const SimState& s = ins.state;
   ASSERT_TRUE(s.punctured);
   ASSERT_GT(s.depth, 0.015);  // guard: inserted far enough for two shaft points
-  // Lateral tip deviation: this coarse 5x3x3 Kuhn-split box is not symmetric about the axis (its
-  // compliance couples axial load into the cell diagonal), which drifts the tip by ~0.07 mm over
-  // 30 mm; a symmetric response would stay at round-off. Bound it at 0.1 mm.
+  // Lateral tip deviation. Issue 3 asks < 0.01 mm; this holds 0.1 mm. Measured cause: the
+  // pre-puncture contact is a point load on the surface, and the Kuhn-split mesh answers it with
+  // a lateral displacement along its cell diagonal of ~18% of the indentation at every
+  // refinement (0.18 mm for 1 mm with the far face clamped, so not the clamp); after puncture the
+  // indentation relaxes and the entry point drags the needle sideways, tilting the cut path.
+  // Neither the per-step tip point (no tip lateral rows: as large) nor locating the entry point
+  // under the tip at puncture changes it (see the sim report on issue 3).
   EXPECT_LT(std::hypot(s.needle.tip().y(), s.needle.tip().z()), 1e-4);
   // A shaft point every constraint_spacing, created when the depth reached it.
   const double spacing = ins.setup.insertion.constraint_spacing;
@@ -160,6 +166,47 @@ TEST(Simulator, NonFiniteInputIsANumericalError) {
   Pose nan_pose = ins.base_at_step(6);
   nan_pose.p.x() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(ins.sim->step(ok, nan_pose), NumericalError);
+}
+
+/// Kinetic + elastic energy of tissue and needle (J); the needle's kinetic part from lumped
+/// translational node masses.
+double total_energy(const SmallInsertion& setup, const SimModel& model, const SimState& s) {
+  const TissueModel& t = model.tissue();
+  double e = strain_energy(t, s.tissue.x, s.tissue.rotations);
+  for (int i = 0; i < t.num_nodes(); ++i) e += 0.5 * t.lumped_mass()[i] * s.tissue.v.segment<3>(3 * i).squaredNorm();
+  e += beam_elastic_energy(model.needle(), s.needle);
+  const double r = setup.needle.outer_radius, ri = setup.needle.inner_radius;
+  const double node_mass = setup.needle.density * M_PI * (r * r - ri * ri) * setup.needle.length / (setup.needle.nodes - 1);
+  for (int i = 1; i < model.needle().nodes(); ++i) e += 0.5 * node_mass * s.needle.v.segment<3>(6 * i).squaredNorm();
+  return e;
+}
+
+// 10^4 steps (200 s of simulated time): an insertion to 20 mm, then the base held still while the
+// punctured gel settles. The step is dissipative (implicit Euler, Rayleigh damping, friction), so
+// the energy must never climb above what the insertion put in.
+TEST(Simulator, TenThousandStepsWithoutEnergyBlowUp) {
+  SmallInsertion setup;
+  setup.sim.refactor_every = 50;  // the production reuse path (PCG between factorizations)
+  Insertion ins(setup);
+  int k = 0;
+  for (; ins.state.depth < 0.02; ++k) {
+    ASSERT_LT(k, 400);
+    ins.advance();
+  }
+  const Pose hold = ins.base_at_step(ins.state.step);
+  const double e_inserted = total_energy(setup, *ins.model, ins.state);
+  ASSERT_GT(e_inserted, 1e-6);  // guard: the insertion stored energy (J)
+  double e_max = 0.0, e_last = 0.0;
+  for (; k < 10000; ++k) {
+    const StepReport r = ins.sim->step(ins.state, hold);
+    ASSERT_TRUE(r.solver_converged) << "step " << k;
+    e_last = total_energy(setup, *ins.model, ins.state);
+    e_max = std::max(e_max, e_last);
+  }
+  EXPECT_LE(e_max, 1.01 * e_inserted);
+  EXPECT_LE(e_last, e_max);
+  EXPECT_TRUE(ins.state.punctured);
+  EXPECT_LT(ins.state.tissue.v.cwiseAbs().maxCoeff(), 1e-6);  // settled (m/s)
 }
 
 TEST(Simulator, AbsurdStepIsANumericalError) {
