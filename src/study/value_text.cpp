@@ -17,7 +17,9 @@ std::string format_number(double x) {
 }
 
 std::string format_bounds(const Bounds& b, std::string_view unit) {
-  const std::string u = unit.empty() ? "" : " " + std::string(unit);
+  // Built by appending: GCC 12 warns falsely (-Wrestrict, bug 105329) on "literal" + string.
+  std::string u;
+  if (!unit.empty()) u.append(" ").append(unit);
   const bool has_lo = std::isfinite(b.lo), has_hi = std::isfinite(b.hi);
   if (has_lo && has_hi)
     return std::string("in ") + (b.lo_open ? "(" : "[") + format_number(b.lo) + ", " + format_number(b.hi) +
@@ -70,7 +72,9 @@ std::string yaml_string(std::string_view s) {
 }
 
 std::string format_vector3(const Vec3& v) {
-  return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";
+  std::string s = "[";
+  s.append(format_number(v.x())).append(", ").append(format_number(v.y())).append(", ");
+  return s.append(format_number(v.z())).append("]");
 }
 
 }  // namespace needlesteer
