@@ -29,7 +29,7 @@ struct Gel {
   double tip_x = 0.0;  // m, nominal tip advance of the base
   StepReport last;
 
-  Gel(int cx, int cy, int cz) {
+  Gel(int cx, int cy, int cz, bool direct_start = true) {
     MeshConfig mc;
     mc.cells_x = cx;
     mc.cells_y = cy;
@@ -40,6 +40,7 @@ struct Gel {
     auto needle = std::make_shared<const BeamModel>(NeedleConfig{});
     model = SimModel::create(tissue, needle, SimConfig{}, InsertionConfig{}, "x-");
     sim = std::make_unique<Simulator>(model);
+    sim->set_direct_start(direct_start);
     state = sim->initial_state(base());
   }
   Pose base() const { return {Vec3(tip_x - model->needle().length(), 0.0, 0.0), Mat3::Identity()}; }
@@ -88,8 +89,10 @@ double time_factorization(const Gel& g) {
 }
 
 // Table II: 10 cm inserted, then steps at 2 mm/s (the paper's insertion speed).
+// Arg 1: the default constraint solver; arg 0: PGS sweeps only (no active-set direct stage: the
+// solver before it, for the before/after comparison in one run).
 void BM_Table2Step(benchmark::State& st) {
-  Gel g(8, 5, 5);
+  Gel g(8, 5, 5, st.range(0) != 0);
   g.insert_to(0.09, 0.02);  // setup: fast insertion to 9 cm; the 500 timed steps reach 10 cm
   std::vector<double> mm, fe, fact, pgs;
   for (auto _ : st) {
@@ -102,7 +105,7 @@ void BM_Table2Step(benchmark::State& st) {
   }
   report(st, g, mm, fe, fact, pgs);
 }
-BENCHMARK(BM_Table2Step)->UseManualTime()->Iterations(500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Table2Step)->Arg(0)->Arg(1)->UseManualTime()->Iterations(500)->Unit(benchmark::kMillisecond);
 
 // Scaling with mesh size: 1 cm inserted (fast), then a few timed steps.
 void BM_StepVsMeshSize(benchmark::State& st) {

@@ -319,6 +319,7 @@ StepReport Simulator::finish(const SimState& state, const Pose& base_end, SimSta
   GaussSeidelSettings gs;
   gs.max_iterations = M.sim().gs_max_iterations;
   gs.tolerance = M.sim().gs_tolerance;
+  gs.direct_start = direct_start_;
   const GaussSeidelReport pgs = pgs_.solve(problem_, lambda_, gs);
 
   // Correction (eq. 4): +F on the needle, -F on the tissue, F = D lambda; dv += h A^-1 F.

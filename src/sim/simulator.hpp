@@ -102,6 +102,10 @@ class Simulator {
   /// sim/step_linearization.hpp). `state` must be the one given to prepare().
   void linearize(const SimState& state, StepLinearization& out) const;
 
+  /// The constraint solver's active-set direct stage (sim/gauss_seidel.hpp; on by default). Off:
+  /// PGS sweeps only, for comparisons (bench/table2_bench.cpp).
+  void set_direct_start(bool on) { direct_start_ = on; }
+
  private:
   /// One constraint point of the prepared step.
   struct Point {
@@ -126,6 +130,7 @@ class Simulator {
   TissueSystem tissue_;
   BeamSystem needle_;
   GaussSeidelSolver pgs_;
+  bool direct_start_ = true;
 
   // Prepared step.
   bool prepared_ = false;
