@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # One-step set-up for a fresh Debian 12 machine (idempotent).
 #   cmake/setup.sh deps   install the Debian packages the build needs (nothing else)
-#   cmake/setup.sh run    deps + Release build + the default study into results/
-#   cmake/setup.sh test   deps + Release build + the whole test suite (ctest)
+#   cmake/setup.sh run    deps + Release build of the CLI + the default study into results/
+#   cmake/setup.sh test   deps + Release build (no benchmarks) + the whole test suite (ctest)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 action=${1:-test}
@@ -29,19 +29,20 @@ install_deps() {
   $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
 }
 
-build() {
-  cmake --preset release >/dev/null
-  cmake --build --preset release -j "$(nproc)"
-}
+jobs=$(nproc)
 
 case "$action" in
   deps) install_deps ;;
   run)
-    install_deps; build
+    install_deps
+    cmake --preset release >/dev/null
+    cmake --build --preset release -j "$jobs" --target needlesteer
     ./build/release/needlesteer study studies/gel_straight.yaml
     ./build/release/needlesteer results results/gel_straight.sqlite ;;
   test)
-    install_deps; build
-    ctest --preset release ;;
+    install_deps
+    cmake --preset ci >/dev/null
+    cmake --build --preset ci -j "$jobs"
+    ctest --preset ci ;;
   *) echo "usage: cmake/setup.sh deps|run|test" >&2; exit 64 ;;
 esac
