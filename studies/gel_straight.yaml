@@ -1,5 +1,5 @@
 # Gel phantom, static, straight trajectory (paper IV.B, Fig. 8 first column): obj-constraint vs
-# iso-constraint on the same 200 trials.
+# iso-constraint on the same 200 trials, with the open-loop insertion as a baseline.
 #
 # 200 insertions of 10 cm into a soft gelatin box clamped on its bottom face. Each trial draws
 # its own straight trajectory from the entry point towards a target in the far part of the gel
@@ -74,6 +74,8 @@ controller:
     rcm: 5                        # e_rcm (m): the entry point is nearly a hard constraint
 
 variants:                         # identical trials (targets, seeds) for every variant
+  - name: open-loop               # baseline: pushes the base straight along the initial axis
+    controller: {kind: open-loop}
   - name: obj-constraint          # Baksic 2020 (paper ref. [19])
     controller: {kind: obj-constraint}
   - name: iso-constraint          # Ha 2024 (paper ref. [20])
