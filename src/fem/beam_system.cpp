@@ -56,18 +56,22 @@ void BeamSystem::solve_in_place(Eigen::Ref<Eigen::VectorXd> x) const { x = ldlt_
 void BeamSystem::solve_in_place(Eigen::Ref<Eigen::MatrixXd> X) const { X = ldlt_.solve(X); }
 
 void BeamSystem::apply(BeamState& state, const Eigen::Ref<const Eigen::VectorXd>& dv_free) const {
-  const BeamModel& model = *model_;
-  NS_CHECK(dv_free.size() == model.free_dofs(), "velocity increment has the wrong size");
+  NS_CHECK(dv_free.size() == model_->free_dofs(), "velocity increment has the wrong size");
+  advance_beam(*model_, h_, state, dv_free, base_end_);
+}
+
+void advance_beam(const BeamModel& model, double h, BeamState& state,
+                  const Eigen::Ref<const Eigen::VectorXd>& dv_free, const Pose& base_end) {
   if (!dv_free.allFinite()) throw NumericalError("needle step: non-finite velocity increment");
-  state.v.head<6>() += base_dv_;
+  state.v.head<6>() = Pose::delta(state.base, base_end) / h;
   state.v.tail(model.free_dofs()) += dv_free;
   for (int i = 1; i < model.nodes(); ++i) {
-    state.x[i] += h_ * state.v.segment<3>(6 * i);
-    state.R[i] = so3_exp(h_ * state.v.segment<3>(6 * i + 3)) * state.R[i];
+    state.x[i] += h * state.v.segment<3>(6 * i);
+    state.R[i] = so3_exp(h * state.v.segment<3>(6 * i + 3)) * state.R[i];
   }
-  state.base = base_end_;
-  state.x[0] = base_end_.p;
-  state.R[0] = base_end_.R;
+  state.base = base_end;
+  state.x[0] = base_end.p;
+  state.R[0] = base_end.R;
   update_frames(model, state);
 }
 

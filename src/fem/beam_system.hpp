@@ -66,4 +66,12 @@ class BeamSystem {
   Eigen::LDLT<Eigen::MatrixXd> ldlt_;
 };
 
+/// Integrates a solved step: the base velocity from its motion to `base_end` over h, the free
+/// velocities incremented by dv_free, positions and rotations advanced (R <- exp(h w) R), frames
+/// updated. BeamSystem::apply is this with the base pose the system was assembled for; the
+/// coupling also calls it with other base end poses (several finish() per prepared step).
+/// Throws NumericalError on a non-finite dv_free.
+void advance_beam(const BeamModel& model, double h, BeamState& state,
+                  const Eigen::Ref<const Eigen::VectorXd>& dv_free, const Pose& base_end);
+
 }  // namespace needlesteer

@@ -36,23 +36,6 @@ Mat3 interpolate_rows(const std::vector<Tet>& tets, const TetLocation& at,
   return out;
 }
 
-/// The needle's implicit-Euler update (as BeamSystem::apply) with the base landing on `base_end`,
-/// which may differ from the pose the system was assembled for (finish with another pose).
-void advance_needle(const BeamModel& model, double h, BeamState& s, const Eigen::VectorXd& dv_free,
-                    const Pose& base_end) {
-  if (!dv_free.allFinite()) throw NumericalError("needle step: non-finite velocity increment");
-  s.v.head<6>() = Pose::delta(s.base, base_end) / h;
-  s.v.tail(model.free_dofs()) += dv_free;
-  for (int i = 1; i < model.nodes(); ++i) {
-    s.x[i] += h * s.v.segment<3>(6 * i);
-    s.R[i] = so3_exp(h * s.v.segment<3>(6 * i + 3)) * s.R[i];
-  }
-  s.base = base_end;
-  s.x[0] = base_end.p;
-  s.R[0] = base_end.R;
-  update_frames(model, s);
-}
-
 }  // namespace
 
 Simulator::Simulator(std::shared_ptr<const SimModel> model)
@@ -337,7 +320,7 @@ StepReport Simulator::finish(const SimState& state, const Pose& base_end, SimSta
   // Integrate into `out` (a copy of `state` unless they are the same object).
   if (&out != &state) out = state;
   tissue_.integrate(out.tissue, tissue_dv_);
-  advance_needle(beam, h, out.needle, needle_dv_, base_end);
+  advance_beam(beam, h, out.needle, needle_dv_, base_end);
   if (!out.tissue.x.allFinite() || !out.tissue.v.allFinite() || !out.needle.v.allFinite())
     throw NumericalError("step " + std::to_string(state.step) + ": non-finite positions or velocities");
 
