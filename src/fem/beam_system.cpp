@@ -16,7 +16,9 @@ BeamSystem::BeamSystem(const BeamModel& model) : model_(&model) {
   rhs_.setZero(nf);
   free_dv_.setZero(nf);
   g_.setZero(nf, 6);
-  ldlt_ = Eigen::LDLT<Eigen::MatrixXd>(nf);
+  // Factorize a placeholder so the solver owns its storage and a defined state (Eigen 3.4 leaves
+  // LDLT::m_info uninitialized until compute(): copying the system would read it; UBSan says so).
+  ldlt_.compute(Eigen::MatrixXd::Identity(nf, nf));
 }
 
 void BeamSystem::assemble(const BeamState& state, double h, const Pose& base_end) {
