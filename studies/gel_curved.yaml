@@ -21,9 +21,10 @@ tissue:
     source: box
     size: [12 cm, 8 cm, 8 cm]     # x is the insertion axis; the entry face is x = 0
     origin: [0, -4 cm, -4 cm]
-    cells_x: 8                    # 8 x 5 x 5 cells x 6 tets = 1200 tets (Table II: ~1000)
-    cells_y: 5
-    cells_z: 5
+    cells_x: 10                   # 10 x 4 x 4 cells x 6 tets = 960 tets (Table II: ~1000)
+    cells_y: 4                    # even: the entry point is a node on a mirror plane
+    cells_z: 4
+    split: mirrored               # the mesh is mirror symmetric about y = 0 and z = 0
   material:
     young_modulus: 15 kPa         # soft gelatin
     poisson_ratio: 0.45

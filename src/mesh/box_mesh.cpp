@@ -23,19 +23,34 @@ TetMesh make_box_mesh(const MeshConfig& config) {
         mesh.nodes.push_back(config.origin + Vec3(config.size.x() * i / nx, config.size.y() * j / ny,
                                                   config.size.z() * k / nz));
 
-  // Kuhn (Freudenthal) split: each tet walks from the cell's min corner to its max corner along
-  // the three axes in one of the 6 orders. The split is translation invariant, hence conforming.
+  // Kuhn (Freudenthal) split: each tet walks from one corner of its cell to the opposite one
+  // along the three axes in one of the 6 orders. Plain: always from the min corner (translation
+  // invariant, hence conforming). Mirrored: along every axis with an even cell count, cells in
+  // the lower half walk that axis downwards, so the split is the mirror image of the upper half's
+  // and the mesh is symmetric about the box's mid-planes. Still conforming: a cell face's
+  // diagonal depends only on the walk directions along the face's own two axes, which the two
+  // cells sharing the face have in common.
+  if (config.split != "kuhn" && config.split != "mirrored")
+    throw InputError("mesh.split", "unknown split '" + config.split + "' (expected kuhn or mirrored)");
+  const bool mirrored = config.split == "mirrored";
+  const std::array<int, 3> counts{nx, ny, nz};
   static constexpr int kOrders[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
   mesh.tets.reserve(6 * static_cast<std::size_t>(nx) * ny * nz);
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)
         for (const auto& order : kOrders) {
-          std::array<int, 3> c{i, j, k};
+          const std::array<int, 3> cell{i, j, k};
+          std::array<int, 3> c = cell, step{1, 1, 1};
+          for (int a = 0; a < 3; ++a)
+            if (mirrored && counts[a] % 2 == 0 && 2 * cell[a] < counts[a]) {
+              c[a] = cell[a] + 1;
+              step[a] = -1;
+            }
           Tet t;
           t[0] = node(c[0], c[1], c[2]);
           for (int s = 0; s < 3; ++s) {
-            ++c[order[s]];
+            c[order[s]] += step[order[s]];
             t[s + 1] = node(c[0], c[1], c[2]);
           }
           if (signed_tet_volume(mesh.nodes[t[0]], mesh.nodes[t[1]], mesh.nodes[t[2]], mesh.nodes[t[3]]) < 0)

@@ -10,7 +10,8 @@ struct MeshConfig {
   std::string source = "box";      // box | gmsh
   Vec3 size{0.12, 0.08, 0.08};     // box edge lengths along x, y, z (m)
   Vec3 origin{0.0, -0.04, -0.04};  // box corner with the smallest coordinates (m)
-  int cells_x = 8, cells_y = 5, cells_z = 5;  // hexahedral cells, 6 tetrahedra each
+  int cells_x = 10, cells_y = 4, cells_z = 4;  // hexahedral cells, 6 tetrahedra each
+  std::string split = "mirrored";  // kuhn | mirrored (symmetric about the mid-planes)
   std::string file;                // .msh path (source: gmsh), relative to the study file
   double scale = 1.0;              // multiplies file coordinates into metres
 
@@ -20,9 +21,15 @@ struct MeshConfig {
     v.vector3("size", size, Dimension::kLength,
               {"box edge lengths (x: insertion axis, y: up, z)", "chosen: 12 x 8 x 8 cm gel, targets 10 cm deep fit inside"});
     v.vector3("origin", origin, Dimension::kLength, {"box corner with the smallest coordinates; the default puts the entry face x = 0 centred on the axis"});
-    v.integer("cells_x", cells_x, Bounds::at_least(1), {"box cells along x (6 tetrahedra per cell)", "8x5x5 = 1200 tets, Table II's ~1000-element gel"});
-    v.integer("cells_y", cells_y, Bounds::at_least(1), {"box cells along y"});
-    v.integer("cells_z", cells_z, Bounds::at_least(1), {"box cells along z"});
+    v.integer("cells_x", cells_x, Bounds::at_least(1), {"box cells along x (6 tetrahedra per cell)", "10x4x4 = 960 tets, Table II's ~1000-element gel"});
+    v.integer("cells_y", cells_y, Bounds::at_least(1), {"box cells along y (even: the entry face's centre is a node on a mirror plane)"});
+    v.integer("cells_z", cells_z, Bounds::at_least(1), {"box cells along z (even: as cells_y)"});
+    v.choice("split", split, {"kuhn", "mirrored"},
+             {"how each cell is cut into 6 tetrahedra: kuhn (the same diagonal everywhere) or mirrored "
+              "(the kuhn split reflected about every mid-plane with an even cell count, so the mesh is mirror "
+              "symmetric about them)",
+              "chosen: mirrored (measured: with kuhn a straight insertion along the centre axis drifts "
+              "0.07-0.3 mm sideways, the diagonals turn the entry dent)"});
     v.text("file", file, {"Gmsh .msh file (source: gmsh), relative to the study file"});
     v.quantity("scale", scale, Dimension::kDimensionless, Bounds::positive(),
                {"factor from file coordinates to metres (0.001 for a mesh in mm)"});

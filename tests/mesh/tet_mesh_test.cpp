@@ -1,5 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <set>
+#include <vector>
+
 #include "core/error.hpp"
 #include "mesh/box_mesh.hpp"
 
@@ -16,10 +23,44 @@ MeshConfig small_box() {
   return c;
 }
 
-TEST(BoxMesh, DefaultConfigHas1200Tets) {
+TEST(BoxMesh, DefaultConfigHas960Tets) {
   const TetMesh mesh = make_box_mesh(MeshConfig{});
-  EXPECT_EQ(mesh.num_tets(), 1200);
-  EXPECT_EQ(mesh.num_nodes(), 9 * 6 * 6);
+  EXPECT_EQ(mesh.num_tets(), 960);
+  EXPECT_EQ(mesh.num_nodes(), 11 * 5 * 5);
+}
+
+/// The tets as sorted node-position tuples after mapping every node through `map`.
+std::set<std::vector<long>> tet_set(const TetMesh& mesh, const std::function<Vec3(const Vec3&)>& map) {
+  std::set<std::vector<long>> out;
+  for (const Tet& t : mesh.tets) {
+    std::vector<long> key;
+    std::vector<std::array<long, 3>> pts;
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 p = map(mesh.nodes[static_cast<size_t>(t[k])]) * 1e6;  // um grid
+      pts.push_back({std::lround(p.x()), std::lround(p.y()), std::lround(p.z())});
+    }
+    std::sort(pts.begin(), pts.end());
+    for (const auto& p : pts) key.insert(key.end(), p.begin(), p.end());
+    out.insert(key);
+  }
+  return out;
+}
+
+TEST(BoxMesh, MirroredSplitIsSymmetricAboutTheMidPlanesKuhnIsNot) {
+  MeshConfig c;  // 10 x 4 x 4 cells, centred on y = z = 0
+  auto mirror_y = [](const Vec3& p) { return Vec3(p.x(), -p.y(), p.z()); };
+  auto mirror_z = [](const Vec3& p) { return Vec3(p.x(), p.y(), -p.z()); };
+  auto same = [](const Vec3& p) { return p; };
+  c.split = "mirrored";
+  TetMesh mesh = make_box_mesh(c);
+  EXPECT_EQ(tet_set(mesh, mirror_y), tet_set(mesh, same));
+  EXPECT_EQ(tet_set(mesh, mirror_z), tet_set(mesh, same));
+  EXPECT_NEAR(mesh.total_volume(), c.size.prod(), 1e-15);  // conforming cells fill the box
+  c.split = "kuhn";
+  mesh = make_box_mesh(c);
+  EXPECT_NE(tet_set(mesh, mirror_y), tet_set(mesh, same));  // guard: the check can fail
+  c.split = "diagonal";
+  EXPECT_THROW(make_box_mesh(c), InputError);
 }
 
 TEST(BoxMesh, VolumesArePositiveAndSumToTheBox) {

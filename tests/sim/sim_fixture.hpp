@@ -20,8 +20,8 @@ struct SmallInsertion {
     mesh.size = Vec3(0.05, 0.03, 0.03);
     mesh.origin = Vec3(0.0, -0.015, -0.015);
     mesh.cells_x = 5;
-    mesh.cells_y = 3;
-    mesh.cells_z = 3;
+    mesh.cells_y = 4;  // even, and the default mirrored split: the axis lies on two mirror planes
+    mesh.cells_z = 4;
     needle.length = 0.08;
     needle.nodes = 9;
     sim.refactor_every = 1;

@@ -57,14 +57,10 @@ TEST(Simulator, StraightInsertionStaysStraightAddsPointsAndForceGrows) {
   const SimState& s = ins.state;
   ASSERT_TRUE(s.punctured);
   ASSERT_GT(s.depth, 0.015);  // guard: inserted far enough for two shaft points
-  // Lateral tip deviation. Issue 3 asks < 0.01 mm; this holds 0.1 mm. Measured cause: the
-  // pre-puncture contact is a point load on the surface, and the Kuhn-split mesh answers it with
-  // a lateral displacement along its cell diagonal of ~18% of the indentation at every
-  // refinement (0.18 mm for 1 mm with the far face clamped, so not the clamp); after puncture the
-  // indentation relaxes and the entry point drags the needle sideways, tilting the cut path.
-  // Neither the per-step tip point (no tip lateral rows: as large) nor locating the entry point
-  // under the tip at puncture changes it (see the sim report on issue 3).
-  EXPECT_LT(std::hypot(s.needle.tip().y(), s.needle.tip().z()), 1e-4);
+  // Lateral tip deviation (issue 3: < 0.01 mm). The mesh is mirror symmetric about the two
+  // planes through the axis, so the exact answer is 0; with the plain Kuhn split it was 0.07-0.3 mm
+  // (the cell diagonals turned the entry dent sideways).
+  EXPECT_LT(std::hypot(s.needle.tip().y(), s.needle.tip().z()), 1e-5);
   // A shaft point every constraint_spacing, created when the depth reached it.
   const double spacing = ins.setup.insertion.constraint_spacing;
   ASSERT_EQ(static_cast<int>(s.shaft_points.size()), 1 + static_cast<int>(std::floor(s.depth / spacing)));

@@ -1,0 +1,14 @@
+#pragma once
+// Verification of the insertion model (issue 3, "Straight insertion into the gel"): the needle
+// pushed straight along the centre axis of a gel box whose mesh is mirror symmetric about the
+// two planes through that axis (mesh split "mirrored", far face clamped), so by symmetry the exact
+// answer has no lateral motion at all. Checks the lateral tip deviation, the shaft points created
+// every constraint_spacing, and that the insertion force grows with depth when friction is on.
+// Run by `needlesteer verify` and by tests/sim/insertion_verification_test.cpp.
+#include "core/verification.hpp"
+
+namespace needlesteer {
+
+VerificationTable verify_insertion();
+
+}  // namespace needlesteer
