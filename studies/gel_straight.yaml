@@ -42,7 +42,10 @@ needle:
 start:
   entry_point: [0, 0, 0]          # centre of the entry face
   direction: [1, 0, 0]
-  orientation: normal             # needle normal to the gel face at the start
+  orientation: trajectory         # needle along the trajectory (paper III.A.1, second start pose)
+                                  # "normal" (bending needed) is the data-collection pose: measured
+                                  # iso end error 17 mm over 4 trials; the stiff needle cannot turn
+                                  # 0.1-0.35 rad inside the gel by base motion alone
   tip_offset: 2 mm                # the tip starts just outside the gel
 
 trajectory:
@@ -70,9 +73,10 @@ controller:
   kind: iso-constraint            # the variants below compare both inverse-FE controllers
   weights:
     position: 1                   # e_p (m)
-    theta1: 0.005                 # m per rad: 1 rad of tip misalignment counts like 5 mm
+    theta1: 0.02                  # m per rad: 1 rad of tip misalignment counts like 20 mm
     theta2: 0.005                 # m per rad: base axis vs entry-point vector
     rcm: 5                        # e_rcm (m): the entry point is nearly a hard constraint
+  look_ahead: 20 mm               # theta_1 aims 20 mm down the path from the tip (pure pursuit)
 
 variants:                         # identical trials (targets, seeds) for every variant
   - name: open-loop               # baseline: pushes the base straight along the initial axis

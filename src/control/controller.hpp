@@ -31,7 +31,7 @@ class ObjectiveProbe {
 /// the virtual target one period on, its trajectory tangent, the entry point (world, m).
 struct ObjectiveReferences {
   Vec3 target = Vec3::Zero();
-  Vec3 target_tangent = Vec3::UnitX();
+  Vec3 target_tangent = Vec3::UnitX();  // the theta_1 direction (tangent, or pursuit with look_ahead)
   Vec3 entry_point = Vec3::Zero();
 };
 

@@ -10,7 +10,7 @@ namespace needlesteer {
 /// angle weights say how many metres one radian is worth.
 struct ObjectiveWeights {
   double position = 1.0;  // on e_p (m)
-  double theta1 = 5e-3;   // on theta_1 (rad): 1 rad counts like 5 mm of tip error
+  double theta1 = 2e-2;   // on theta_1 (rad): 1 rad counts like 20 mm of tip error
   double theta2 = 5e-3;   // on theta_2 (rad)
   double rcm = 5.0;       // on e_rcm (m): the entry point is nearly a hard constraint
 
@@ -18,7 +18,9 @@ struct ObjectiveWeights {
     v.quantity("position", position, Dimension::kDimensionless, Bounds::non_negative(),
                {"weight of the tip-to-target error e_p (eq. 6)"});
     v.quantity("theta1", theta1, Dimension::kDimensionless, Bounds::non_negative(),
-               {"weight of theta_1, metres per radian (tip direction vs trajectory tangent, eq. 7)", "chosen: 1 rad ~ 5 mm"});
+               {"weight of theta_1, metres per radian (tip direction vs trajectory tangent, eq. 7)",
+                "chosen: 1 rad ~ 20 mm (measured, gel_straight, 4 trials, iso: 5 mm 0.66, 10 mm 0.37, 20 mm 0.29 mm mean end "
+                "error; 50 mm steers the base off at depth)"});
     v.quantity("theta2", theta2, Dimension::kDimensionless, Bounds::non_negative(),
                {"weight of theta_2, metres per radian (base direction vs entry-point vector, eq. 7)", "chosen: 1 rad ~ 5 mm"});
     v.quantity("rcm", rcm, Dimension::kDimensionless, Bounds::non_negative(),
@@ -28,22 +30,29 @@ struct ObjectiveWeights {
 };
 
 /// Damped least squares of the inverse controllers: Delta X = argmin ||E + J Delta X||^2 +
-/// damping^2 (|dp|^2 + rotation_length^2 |dr|^2), then scaled by `gain` and speed-limited.
-/// rotation_length converts radians of EEF rotation into metres so one damping covers both.
+/// mu^2 (|dp|^2 + rotation_length^2 |dr|^2), then scaled by `gain`. limit "trust-region": mu is
+/// the smallest value >= damping whose step fits the robot's speed limits over one period;
+/// "scale": mu = damping and a step over the limits is scaled down (direction kept).
 struct InverseSolveConfig {
-  double damping = 0.3;           // -: relative to the unit-weighted objective rows (m per m)
+  double damping = 1e-2;          // -: relative to the unit-weighted objective rows (m per m)
   double rotation_length = 0.05;  // m per rad in the damping term
   double gain = 1.0;              // -: fraction of the least-squares step commanded
+  std::string limit = "trust-region";  // trust-region | scale
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("damping", damping, Dimension::kDimensionless, Bounds::non_negative(),
-               {"Tikhonov damping of the least-squares step (J^T J + damping^2 S) dX = -J^T E",
-                "chosen: 0.3 (measured: 0.05 makes the EEF rotation oscillate at its speed limit, 1.0 lags)"});
+               {"Tikhonov damping of the least-squares step (J^T J + mu^2 S) dX = -J^T E; the least mu with limit: trust-region",
+                "chosen: 0.01 (measured: 0.001 to 0.03 give the same errors within 0.05 mm; the trust region does the limiting)"});
     v.quantity("rotation_length", rotation_length, Dimension::kLength, Bounds::positive(),
                {"metres per radian of EEF rotation in the damping term (S = diag(1, 1, 1, l^2, l^2, l^2))",
                 "chosen: 5 cm, about the needle length outside the tissue"});
     v.quantity("gain", gain, Dimension::kDimensionless, Bounds{0.0, 1.0, true, false},
                {"fraction of the least-squares step sent to the robot", "chosen: 1 (the full Gauss-Newton step)"});
+    v.choice("limit", limit, {"trust-region", "scale"},
+             {"how the step meets the speed limits: trust-region raises the damping until the step fits "
+              "(the best step of the allowed size), scale shrinks the damped step",
+              "chosen: trust-region (measured: scale with a small damping spends the step on the lateral tip "
+              "error that one period barely moves, and the insertion runs away)"});
   }
 };
 
@@ -78,6 +87,7 @@ struct ObjConstraintConfig {
 struct ControllerConfig {
   std::string kind = "open-loop";  // open-loop | obj-constraint | iso-constraint
   ObjectiveWeights weights;
+  double look_ahead = 20e-3;       // m: theta_1 aims at the path this far beyond the tip (0: the tangent)
   IsoConstraintConfig iso;
   ObjConstraintConfig obj;
 
@@ -87,6 +97,12 @@ struct ControllerConfig {
               "obj-constraint linearizes the objectives in the constraint problem (ref. [19]); "
               "iso-constraint differentiates 12 perturbed steps (ref. [20], eq. 10)"});
     visit_section(v, "weights", weights, {"weights of the objective vector T (eq. 12)"});
+    v.quantity("look_ahead", look_ahead, Dimension::kLength, Bounds::non_negative(),
+               {"the controllers' theta_1 compares the tip direction with the direction from the tip to the "
+                "trajectory point look_ahead beyond the tip's closest path point (pure pursuit) instead of the tangent "
+                "there; 0: the paper's tangent (eq. 7). The stored theta_1 is always the paper's",
+                "chosen: 20 mm (measured, gel_straight 4 trials, iso mean end error: 10 mm 0.28, 20 mm 0.20 mm; the tip cuts along its own axis, so one period's Jacobian barely sees "
+                "a lateral tip offset; with the tangent alone an offset made at the puncture is never removed)"});
     visit_section(v, "iso", iso, {"iso-constraint settings (kind: iso-constraint)"});
     visit_section(v, "obj", obj, {"obj-constraint settings (kind: obj-constraint)"});
   }

@@ -8,6 +8,7 @@
 
 #include "control/controller_config.hpp"
 #include "core/pose.hpp"
+#include "robot/robot_config.hpp"
 
 namespace needlesteer {
 
@@ -15,5 +16,33 @@ namespace needlesteer {
 /// objective values. Returns Delta X (6: m, rad), world frame, not yet scaled by gain.
 Vec6 damped_least_squares(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& e,
                           const InverseSolveConfig& config);
+
+}  // namespace needlesteer
+
+namespace needlesteer {
+
+/// The step within the robot's reach of one period (a trust region): the damped least-squares
+/// step above with the smallest damping >= config.damping for which
+///   max(|dp| / max_translation, |dr| / max_rotation) <= 1.
+/// The undamped Gauss-Newton step of a poorly observed direction (after puncture the tip's
+/// lateral position barely moves with the base in one step) is huge; scaling it down to the limit
+/// keeps that direction and drops the others, while raising the damping until the step fits keeps
+/// the best step of the allowed size (Levenberg-Marquardt with the speed limits as trust radius).
+/// roll_axis (non-zero): a stiff penalty on rotation about it (see inverse_step).
+Vec6 bounded_least_squares(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& e,
+                           const InverseSolveConfig& config, double max_translation, double max_rotation,
+                           const Vec3& roll_axis = Vec3::Zero());
+
+}  // namespace needlesteer
+
+namespace needlesteer {
+
+/// The step config.limit asks for: bounded_least_squares with the robot's limits over dt
+/// (trust-region) or damped_least_squares (scale; the caller clamps with limit_increment).
+/// roll_axis (the needle axis at the base; zero: none): rotation about it is held to ~0 in the
+/// trust-region step, since no objective responds to it.
+Vec6 inverse_step(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& e,
+                  const InverseSolveConfig& config, const RobotConfig& robot, double dt,
+                  const Vec3& roll_axis = Vec3::Zero());
 
 }  // namespace needlesteer

@@ -73,7 +73,11 @@ InsertionRun::InsertionRun(const InsertionModel& model, int trial_index, std::ui
   controller_ = make_controller(c.controller, setup);
 }
 
-Vec3 InsertionRun::entry_point() const { return trajectory_->point(0.0, state_.tissue.x); }
+Vec3 InsertionRun::entry_point() const { return entry_reference(t_); }
+
+Vec3 InsertionRun::entry_reference(double t) const {
+  return model_->scene().clamp_pose(t).apply(model_->scene().entry_point());
+}
 
 Vec3 InsertionRun::virtual_target() const {
   const TrajectoryConfig& tc = model_->config().trajectory;
@@ -82,20 +86,32 @@ Vec3 InsertionRun::virtual_target() const {
 
 double InsertionRun::depth() const { return trajectory_->abscissa_of(state_.needle.tip(), state_.tissue.x); }
 
-Objectives InsertionRun::objectives() const { return objectives_of(state_, t_); }
+Objectives InsertionRun::objectives(Aim aim) const { return objectives_of(state_, t_, aim); }
 
-ObjectiveReferences InsertionRun::references(const SimState& state, double t) const {
+ObjectiveReferences InsertionRun::references(const SimState& state, double t, Aim aim) const {
   const TrajectoryConfig& tc = model_->config().trajectory;
   const double s = virtual_target_abscissa(t, tc.target_speed, tc.length);
   ObjectiveReferences r;
   r.target = trajectory_->point(s, state.tissue.x);
   r.target_tangent = trajectory_->tangent(s, state.tissue.x);
-  r.entry_point = trajectory_->point(0.0, state.tissue.x);
+  r.entry_point = entry_reference(t);
+  const double ahead = model_->config().controller.look_ahead;
+  if (aim == Aim::kControl && ahead > 0.0) {
+    // Pure pursuit: the path point `ahead` beyond the tip's own closest path point (not beyond
+    // the target: then pushing on would steepen the aim and the step would hold the insertion
+    // back), continued straight past the end of the path.
+    const double s_tip = std::max(trajectory_->abscissa_of(state.needle.tip(), state.tissue.x), 0.0);
+    const double sa = std::min(s_tip + ahead, tc.length);
+    const Vec3 aim_point = trajectory_->point(sa, state.tissue.x) +
+                           (s_tip + ahead - sa) * trajectory_->tangent(tc.length, state.tissue.x).normalized();
+    const Vec3 to_aim = aim_point - state.needle.tip();
+    if (to_aim.norm() > 1e-3 * ahead) r.target_tangent = to_aim.normalized();
+  }
   return r;
 }
 
-Objectives InsertionRun::objectives_of(const SimState& state, double t) const {
-  const ObjectiveReferences r = references(state, t);
+Objectives InsertionRun::objectives_of(const SimState& state, double t, Aim aim) const {
+  const ObjectiveReferences r = references(state, t, aim);
   ObjectiveInputs in;
   in.target = r.target;
   in.target_tangent = r.target_tangent;
@@ -116,7 +132,7 @@ class PreparedStepProbe final : public ObjectiveProbe {
       : run_(run), sim_(sim), prepared_(prepared), t_end_(t_end), scratch_(scratch) {}
   Objectives evaluate(const Pose& base_pose) const override {
     sim_.finish(prepared_, base_pose, scratch_);
-    return run_.objectives_of(scratch_, t_end_);
+    return run_.objectives_of(scratch_, t_end_, InsertionRun::Aim::kControl);
   }
 
  private:
@@ -158,13 +174,13 @@ StepSample InsertionRun::step() {
   ctx.eef = base_now;
   ctx.cmd = robot_->commanded_pose();
   Stopwatch inv;
-  ctx.objectives = objectives();
+  ctx.objectives = objectives(Aim::kControl);
   ctx.weighted = weighted_objectives(ctx.objectives, c.controller.weights);
   const PreparedStepProbe probe(*this, *sim_, state_, t + dt, probe_scratch_);
   ctx.probe = &probe;
   ctx.sim = sim_.get();
   ctx.state = &state_;
-  ctx.next = references(state_, t + dt);
+  ctx.next = references(state_, t + dt, Aim::kControl);
   const Vec6 delta = controller_->command(ctx);
   const double inv_ms = inv.elapsed_ms();
   if (!delta.allFinite()) throw NumericalError("controller returned a non-finite Delta X");

@@ -70,16 +70,25 @@ class InsertionRun {
   const EmbeddedTrajectory& trajectory() const { return *trajectory_; }
   const PathShape& rest_path() const { return path_; }
   const Robot& robot() const { return *robot_; }
+  /// Which theta_1 reference: kRecord, the paper's trajectory tangent at the target (what is
+  /// stored); kControl, what the controllers minimize (the pursuit direction of
+  /// controller.look_ahead, or the tangent when it is 0).
+  enum class Aim { kRecord, kControl };
   /// Objectives at the current state with the virtual target at the current time.
-  Objectives objectives() const;
-  /// T of `state` with the virtual target at time t (s); references(): its target, tangent and
-  /// entry point alone.
-  Objectives objectives_of(const SimState& state, double t) const;
-  ObjectiveReferences references(const SimState& state, double t) const;
+  Objectives objectives(Aim aim = Aim::kRecord) const;
+  /// T of `state` with the virtual target at time t (s); references(): its target, theta_1
+  /// direction and entry point alone.
+  Objectives objectives_of(const SimState& state, double t, Aim aim = Aim::kRecord) const;
+  ObjectiveReferences references(const SimState& state, double t, Aim aim = Aim::kRecord) const;
   /// Inserted depth along the trajectory: rest arc length of the tip's closest path point (m).
   double depth() const;
-  /// Current (deformed) entry point: the trajectory's first embedded point (m).
+  /// The entry point the RCM and theta_2 objectives hold the shaft to (m): the rest entry point
+  /// carried by the tissue's rigid (clamp) motion, not the material point at the entry. The
+  /// material point rides on the shaft (a constraint point holds it there), so an objective on
+  /// it measures the puncture offset, which no base motion can reduce (measured: with it, weight
+  /// 5 drove the base 0.15 rad off the trajectory chasing a constant 0.15 mm).
   Vec3 entry_point() const;
+  Vec3 entry_reference(double t) const;
   /// The virtual target's current position (m).
   Vec3 virtual_target() const;
   /// Needle node positions, base first (step: the step whose end state this is).

@@ -16,7 +16,7 @@ IsoConstraintController::IsoConstraintController(const IsoConstraintConfig& conf
 Vec6 IsoConstraintController::command(const ControlContext& ctx) {
   if (!ctx.probe) throw NumericalError("iso-constraint: the trial program offers no objective probe");
   last_ = central_difference_jacobian(*ctx.probe, ctx.eef, config_.translation_step, config_.rotation_step, weights_);
-  const Vec6 step = config_.solve.gain * damped_least_squares(last_.J, last_.center, config_.solve);
+  const Vec6 step = config_.solve.gain * inverse_step(last_.J, last_.center, config_.solve, robot_, dt_, ctx.eef.R.col(0));
   return limit_increment(step, robot_, dt_);
 }
 

@@ -145,7 +145,7 @@ Vec6 ObjConstraintController::command(const ControlContext& ctx) {
   dq_u_ = lin_.Qd + lin_.Ql * L_;
   value_ = e0_ + S_ * (lin_.dq0 + lin_.Ql * lam0_);
   jac_ = S_ * dq_u_;
-  const Vec6 step = config_.solve.gain * damped_least_squares(jac_, value_, config_.solve);
+  const Vec6 step = config_.solve.gain * inverse_step(jac_, value_, config_.solve, robot_, dt_, ctx.eef.R.col(0));
   return limit_increment(step, robot_, dt_);
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "control/damped_least_squares.hpp"
 #include "control/jacobian_test_probes.hpp"
 #include "core/error.hpp"
@@ -62,8 +64,10 @@ TEST(IsoConstraint, SpeedLimitsAndGainAreApplied) {
   IsoConstraintConfig cfg;
   IsoConstraintController limited(cfg, ObjectiveWeights{}, setup_with(5e-3, 0.2));
   const Vec6 d = limited.command(ctx);
-  EXPECT_NEAR(d.head<3>().norm(), 5e-3 * 0.02, 1e-15);
-  EXPECT_LE(d.tail<3>().norm(), 0.2 * 0.02 + 1e-15);
+  // The trust region: the step reaches the tighter of the two limits (to the bisection's 1e-3).
+  EXPECT_LE(d.head<3>().norm(), 5e-3 * 0.02 * (1 + 1e-12));
+  EXPECT_LE(d.tail<3>().norm(), 0.2 * 0.02 * (1 + 1e-12));
+  EXPECT_NEAR(std::max(d.head<3>().norm() / (5e-3 * 0.02), d.tail<3>().norm() / (0.2 * 0.02)), 1.0, 2e-3);
 
   IsoConstraintController free(cfg, ObjectiveWeights{}, setup_with(100.0, 100.0));
   const Vec6 full = free.command(ctx);
@@ -79,6 +83,36 @@ TEST(IsoConstraint, NeedsAProbeAndPositivePerturbations) {
   IsoConstraintConfig bad;
   bad.rotation_step = 0.0;
   EXPECT_THROW(IsoConstraintController(bad, ObjectiveWeights{}, setup_with(5e-3, 0.2)), InputError);
+}
+
+TEST(BoundedLeastSquares, FitsTheLimitsAndBeatsTheScaledStep) {
+  Eigen::MatrixXd J = Eigen::MatrixXd::Random(8, 6);
+  J.col(0) *= 100.0;  // one well observed direction, the others weak (as after puncture)
+  const Eigen::VectorXd e = Eigen::VectorXd::Random(8);
+  InverseSolveConfig c;
+  c.damping = 1e-3;
+  const double P = 1e-4, R = 4e-3;
+  const Vec6 x = bounded_least_squares(J, e, c, P, R);
+  const double reach = std::max(x.head<3>().norm() / P, x.tail<3>().norm() / R);
+  EXPECT_NEAR(reach, 1.0, 2e-3);
+  // The damped step shrunk to the same reach is worse: the trust region picks the direction too.
+  Vec6 scaled = damped_least_squares(J, e, c);
+  ASSERT_GT(std::max(scaled.head<3>().norm() / P, scaled.tail<3>().norm() / R), 10.0);  // guard: limits bind
+  scaled /= std::max(scaled.head<3>().norm() / P, scaled.tail<3>().norm() / R) / reach;
+  EXPECT_LT((e + J * x).norm(), (e + J * scaled).norm());
+  // Limits that do not bind: the plain damped step.
+  EXPECT_LT((bounded_least_squares(J, e, c, 1e3, 1e3) - damped_least_squares(J, e, c)).norm(), 1e-9);
+}
+
+TEST(BoundedLeastSquares, HoldsTheRollAxis) {
+  Eigen::MatrixXd J = Eigen::MatrixXd::Random(8, 6);
+  const Eigen::VectorXd e = Eigen::VectorXd::Random(8);
+  InverseSolveConfig c;
+  const Vec3 axis = Vec3(1, 2, -1).normalized();
+  const Vec6 free = bounded_least_squares(J, e, c, 1e3, 1e3);
+  const Vec6 held = bounded_least_squares(J, e, c, 1e3, 1e3, axis);
+  ASSERT_GT(std::abs(free.tail<3>().dot(axis)), 1e-3);  // guard: J turns about the axis when free
+  EXPECT_LT(std::abs(held.tail<3>().dot(axis)), 1e-2 * std::abs(free.tail<3>().dot(axis)));
 }
 
 TEST(DampedLeastSquares, SolvesExactlyWithoutDampingAndShrinksWithIt) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "control/jacobian_fd.hpp"
 #include "control/jacobian_test_probes.hpp"
 #include "core/error.hpp"
@@ -56,8 +58,10 @@ TEST(ObjConstraint, SpeedLimitsAreApplied) {
   const ObjectiveWeights w;
   ObjConstraintController c(ObjConstraintConfig{}, w, setup_with(5e-3, 0.2));
   const Vec6 d = c.command(gel.context(w));
-  EXPECT_NEAR(d.head<3>().norm(), 5e-3 * 0.02, 1e-15);  // the target is 5 mm away: the limit binds
-  EXPECT_LE(d.tail<3>().norm(), 0.2 * 0.02 + 1e-15);
+  // The target is 5 mm away: the trust region reaches the tighter limit (bisection: 1e-3).
+  EXPECT_LE(d.head<3>().norm(), 5e-3 * 0.02 * (1 + 1e-12));
+  EXPECT_LE(d.tail<3>().norm(), 0.2 * 0.02 * (1 + 1e-12));
+  EXPECT_NEAR(std::max(d.head<3>().norm() / (5e-3 * 0.02), d.tail<3>().norm() / (0.2 * 0.02)), 1.0, 2e-3);
 }
 
 TEST(ObjConstraint, NeedsThePreparedSimulator) {
