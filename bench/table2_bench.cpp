@@ -1,4 +1,4 @@
-// Table II setting (paper; DESIGN.md 11): the ~1200-tet gel (MeshConfig defaults), the needle
+// Table II setting (paper; DESIGN.md 11): the 960-tet gel (MeshConfig defaults, 10 x 4 x 4 cells), the needle
 // inserted straight 10 cm (the largest constraint count, 10 mm spacing), then per-step timings:
 // MM (rotations, assembly, factorization or its reuse) and FE (free motion, W, PGS, correction),
 // medians over many steps, and the tissue factorization alone in the same run. Also the step
@@ -92,7 +92,7 @@ double time_factorization(const Gel& g) {
 // Arg 1: the default constraint solver; arg 0: PGS sweeps only (no active-set direct stage: the
 // solver before it, for the before/after comparison in one run).
 void BM_Table2Step(benchmark::State& st) {
-  Gel g(8, 5, 5, st.range(0) != 0);
+  Gel g(10, 4, 4, st.range(0) != 0);
   g.insert_to(0.09, 0.02);  // setup: fast insertion to 9 cm; the 500 timed steps reach 10 cm
   std::vector<double> mm, fe, fact, pgs;
   for (auto _ : st) {
@@ -110,7 +110,7 @@ BENCHMARK(BM_Table2Step)->Arg(0)->Arg(1)->UseManualTime()->Iterations(500)->Unit
 // Scaling with mesh size: 1 cm inserted (fast), then a few timed steps.
 void BM_StepVsMeshSize(benchmark::State& st) {
   const int scale = static_cast<int>(st.range(0));  // cells multiplier
-  static const int cells[][3] = {{8, 5, 5}, {13, 8, 8}, {20, 12, 12}, {32, 19, 19}};
+  static const int cells[][3] = {{10, 4, 4}, {16, 6, 6}, {24, 10, 10}, {40, 16, 16}};
   Gel g(cells[scale][0], cells[scale][1], cells[scale][2]);
   g.insert_to(0.01, 0.05);
   std::vector<double> mm, fe, fact, pgs;

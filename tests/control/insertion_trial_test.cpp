@@ -43,6 +43,35 @@ TEST(InsertionTrial, ShortStraightInsertionEndsDoneWithSensibleRecords) {
   EXPECT_NEAR(last.eef_pose[0] - r.steps.front().eef_pose[0], (last.t - r.steps.front().t) * 2e-3, 1e-9);
 }
 
+// The controllers' theta_1 reference (controller.look_ahead): the direction from the tip to the
+// path point look_ahead beyond the tip's closest path point; the stored theta_1 keeps the
+// tangent. The entry-point reference is the rest entry point carried by the clamp's motion.
+TEST(InsertionTrial, ControlAimsAtThePathAheadRecordKeepsTheTangent) {
+  TrialConfig c = straight_config(0.05);
+  c.controller.look_ahead = 0.02;
+  const InsertionModel model(c);
+  const InsertionRun run(model, 0, 7);
+  SimState s = run.state();
+  const Vec3 t = run.references(s, 0.0).target_tangent.normalized();
+  ASSERT_LT((t - Vec3::UnitX()).norm(), 1e-9);  // guard: the path runs along x (max_angle 0)
+  const double before = -s.needle.tip().x();    // the tip starts tip_offset before the entry
+  const Vec3 offset(0.0, 1e-3, 0.0);
+  for (Vec3& x : s.needle.x) x += offset;       // 1 mm off the path, still before the entry
+  const Vec3 record = run.references(s, 0.0, InsertionRun::Aim::kRecord).target_tangent.normalized();
+  const Vec3 control = run.references(s, 0.0, InsertionRun::Aim::kControl).target_tangent.normalized();
+  EXPECT_LT((record - t).norm(), 1e-9);
+  // Before the entry the closest path abscissa is clamped to 0: aim at the path point at 20 mm.
+  const Vec3 expected = Vec3(0.02 + before, -1e-3, 0.0).normalized();
+  EXPECT_LT((control - expected).norm(), 1e-9);
+  EXPECT_NEAR(run.objectives_of(s, 0.0).theta1, 0.0, 1e-9);  // the stored theta_1: tip along the tangent
+  EXPECT_NEAR(run.objectives_of(s, 0.0, InsertionRun::Aim::kControl).theta1, std::atan(1e-3 / (0.02 + before)), 1e-9);
+  c.controller.look_ahead = 0.0;  // 0: the tangent for the controllers too
+  const InsertionModel plain(c);
+  const InsertionRun plain_run(plain, 0, 7);
+  EXPECT_LT((plain_run.references(s, 0.0, InsertionRun::Aim::kControl).target_tangent.normalized() - t).norm(), 1e-9);
+  EXPECT_LT((run.references(s, 0.0).entry_point - Vec3::Zero()).norm(), 1e-12);  // static gel: the rest entry
+}
+
 TEST(InsertionTrial, StopFlagInterrupts) {
   auto program = make_trial_program(straight_config(0.01));
   StopFlag stop{true};

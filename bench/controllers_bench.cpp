@@ -1,0 +1,71 @@
+// Table II with the controllers (issue 5): studies/gel_straight.yaml's trial 0 run by each
+// inverse controller to 9 cm depth (setup), then the timed steps to the end of the insertion:
+// per-step medians of MM (matrices), Inv (the controller: 12 perturbed finishes and the
+// least squares for iso-constraint, one constraint-space solve for obj-constraint) and FE
+// (free motion, constraints, correction), as the trial records them. Run it on one core:
+//
+//   taskset -c 0 build/release/bench/controllers_bench --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "control/insertion_trial.hpp"
+#include "study/study.hpp"
+
+#ifndef NS_SOURCE_DIR
+#define NS_SOURCE_DIR "."
+#endif
+
+namespace needlesteer {
+namespace {
+
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+void BM_ControllerStep(benchmark::State& st, const std::string& variant) {
+  const Study study = load_study(std::string(NS_SOURCE_DIR) + "/studies/gel_straight.yaml");
+  const VariantSpec* spec = nullptr;
+  for (const VariantSpec& v : study.variants)
+    if (v.name == variant) spec = &v;
+  if (!spec) {
+    st.SkipWithError("variant not in studies/gel_straight.yaml");
+    return;
+  }
+  const InsertionModel model(spec->config, std::string(NS_SOURCE_DIR) + "/studies");
+  InsertionRun run(model, 0, trial_seed(study.seed, 0));
+  while (run.depth() < 0.09 && !run.finished()) run.step();  // setup: not timed
+  std::vector<double> mm, inv, fe, total;
+  StepSample last;
+  for (auto _ : st) {
+    if (run.finished()) {
+      st.SkipWithError("the trial ended before the timed steps");
+      break;
+    }
+    last = run.step();
+    mm.push_back(last.mm_ms);
+    inv.push_back(last.inv_ms);
+    fe.push_back(last.fe_ms);
+    total.push_back(last.mm_ms + last.inv_ms + last.fe_ms);
+    st.SetIterationTime(1e-3 * total.back());
+  }
+  if (total.empty()) return;
+  st.counters["depth_mm"] = 1e3 * run.depth();
+  st.counters["rows"] = last.n_constraints;
+  st.counters["MM_ms"] = median(mm);
+  st.counters["Inv_ms"] = median(inv);
+  st.counters["FE_ms"] = median(fe);
+  st.counters["total_ms"] = median(total);
+}
+BENCHMARK_CAPTURE(BM_ControllerStep, iso_constraint, std::string("iso-constraint"))
+    ->UseManualTime()->Iterations(400)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ControllerStep, obj_constraint, std::string("obj-constraint"))
+    ->UseManualTime()->Iterations(400)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace needlesteer
+
+BENCHMARK_MAIN();
