@@ -35,7 +35,8 @@ struct StudyArgs {
 // Removes a results database and its WAL files, after checking that it is ours.
 void remove_database(const std::filesystem::path& db) {
   if (std::filesystem::exists(db)) {
-    { ResultsDb check(db, ResultsDb::Open::kExisting); }  // refuses to delete a foreign file
+    // Refuses to delete a foreign file; an empty one (sqlite3 creates it on a first look) holds nothing.
+    if (std::filesystem::file_size(db) > 0) ResultsDb check(db, ResultsDb::Open::kExisting);
     std::filesystem::remove(db);
   }
   for (const char* suffix : {"-wal", "-shm"}) std::filesystem::remove(db.string() + suffix);

@@ -78,6 +78,13 @@ TEST(CliStudy, ExitCodesForUsageErrorsAndBadStudies) {
   std::string line;
   std::getline(in, line);
   EXPECT_EQ(line, "precious notes that are not a database");
+  // An empty file (what `sqlite3 file.sqlite` leaves after a look at a missing database) holds
+  // nothing: --fresh replaces it.
+  { std::ofstream empty(dir / "empty.sqlite"); }
+  const auto empty =
+      run_cli(cat({"study ", kSmoke, " --trials 1 --fresh --quiet --db '", (dir / "empty.sqlite").string(), "'"}),
+              dir.path());
+  EXPECT_EQ(empty.code, exit_code::kOk) << empty.err;
 }
 
 }  // namespace
