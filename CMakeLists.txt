@@ -47,6 +47,21 @@ if(NOT _git_rc EQUAL 0 OR NEEDLESTEER_GIT_REVISION STREQUAL "")
   set(NEEDLESTEER_GIT_REVISION "unknown")
 endif()
 configure_file(src/core/version.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/needlesteer/version.hpp" @ONLY)
+# Re-configure when HEAD moves, so a build after a commit stores the revision it was built from.
+foreach(_git_file HEAD packed-refs)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/.git/${_git_file}")
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/.git/${_git_file}")
+  endif()
+endforeach()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/.git/HEAD")
+  file(READ "${CMAKE_CURRENT_SOURCE_DIR}/.git/HEAD" _git_head)
+  if(_git_head MATCHES "^ref: ([^\n]+)")
+    string(STRIP "${CMAKE_MATCH_1}" _git_ref)
+    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/.git/${_git_ref}")
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/.git/${_git_ref}")
+    endif()
+  endif()
+endif()
 
 # ns_add_layer(<layer> DEPS <targets...>): one static library per folder of src/, named
 # needlesteer::<layer>; includes are rooted at src/ ("fem/tet_fem.hpp").

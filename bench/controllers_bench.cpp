@@ -1,5 +1,5 @@
 // Table II with the controllers (issue 5): studies/gel_straight.yaml's trial 0 run by each
-// inverse controller to 9 cm depth (setup), then the timed steps to the end of the insertion:
+// inverse controller to 8.5 cm depth (setup), then 300 timed steps (to about 9.7 cm):
 // per-step medians of MM (matrices), Inv (the controller: 12 perturbed finishes and the
 // least squares for iso-constraint, one constraint-space solve for obj-constraint) and FE
 // (free motion, constraints, correction), as the trial records them. Run it on one core:
@@ -37,7 +37,7 @@ void BM_ControllerStep(benchmark::State& st, const std::string& variant) {
   }
   const InsertionModel model(spec->config, std::string(NS_SOURCE_DIR) + "/studies");
   InsertionRun run(model, 0, trial_seed(study.seed, 0));
-  while (run.depth() < 0.09 && !run.finished()) run.step();  // setup: not timed
+  while (run.depth() < 0.085 && !run.finished()) run.step();  // setup: not timed
   std::vector<double> mm, inv, fe, total;
   StepSample last;
   for (auto _ : st) {
@@ -61,9 +61,9 @@ void BM_ControllerStep(benchmark::State& st, const std::string& variant) {
   st.counters["total_ms"] = median(total);
 }
 BENCHMARK_CAPTURE(BM_ControllerStep, iso_constraint, std::string("iso-constraint"))
-    ->UseManualTime()->Iterations(400)->Unit(benchmark::kMillisecond);
+    ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ControllerStep, obj_constraint, std::string("obj-constraint"))
-    ->UseManualTime()->Iterations(400)->Unit(benchmark::kMillisecond);
+    ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace needlesteer

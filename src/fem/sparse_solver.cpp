@@ -13,13 +13,21 @@ namespace needlesteer {
 // Measured with bench/tissue_solver_bench.cpp on this 2-core machine (CPU time, OpenBLAS 1
 // thread, gel boxes): numeric factorization eigen-ldlt / cholmod-simplicial / cholmod-supernodal
 // 4.4 / 4.8 / 3.4 ms at 864 unknowns, 63 / 40 / 12 ms at 2.6k, 1400 / 843 / 104 ms at 9.4k;
-// solve 0.14 / 0.07 / 0.07 ms at 864. Supernodal wins from the gel size up; Eigen's LDL^T is
-// kept for tiny systems, where CHOLMOD's per-call overhead dominates.
-constexpr int kSupernodalFromUnknowns = 500;
+// solve 0.14 / 0.07 / 0.07 ms at 864. Supernodal factorizes fastest from the gel size up, but
+// it calls OpenBLAS level-3 routines, whose buffer allocation takes one process-wide mutex:
+// two trials in one process then lose 29% of their CPU time to it (measured, gel_straight
+// --trials 4: 1 thread 28.8 s, 2 threads 21.5 s wall, user time 27.9 -> 36.0 s; simplicial
+// 29.9 s -> 15.9 s). Factorizations are reused for 50 steps, so simplicial is the default up to
+// 2000 unknowns (its factorization then costs under 1 ms per step); Eigen's LDL^T is kept for
+// tiny systems, where CHOLMOD's per-call overhead dominates.
+constexpr int kSimplicialFromUnknowns = 500;
+constexpr int kSupernodalFromUnknowns = 2000;
 
 SparseBackend sparse_backend_from_name(std::string_view name, int num_unknowns) {
-  if (name == "auto")
-    return num_unknowns >= kSupernodalFromUnknowns ? SparseBackend::kCholmodSupernodal : SparseBackend::kEigenLdlt;
+  if (name == "auto") {
+    if (num_unknowns >= kSupernodalFromUnknowns) return SparseBackend::kCholmodSupernodal;
+    return num_unknowns >= kSimplicialFromUnknowns ? SparseBackend::kCholmodSimplicial : SparseBackend::kEigenLdlt;
+  }
   if (name == "eigen-ldlt") return SparseBackend::kEigenLdlt;
   if (name == "cholmod-simplicial") return SparseBackend::kCholmodSimplicial;
   if (name == "cholmod-supernodal") return SparseBackend::kCholmodSupernodal;

@@ -46,7 +46,8 @@ TEST(SparseSolver, NotPositiveDefiniteIsNumericalError) {
 TEST(SparseSolver, Names) {
   EXPECT_EQ(sparse_backend_from_name("cholmod-simplicial", 10), SparseBackend::kCholmodSimplicial);
   EXPECT_EQ(sparse_backend_from_name("auto", 100), SparseBackend::kEigenLdlt);
-  EXPECT_EQ(sparse_backend_from_name("auto", 1000), SparseBackend::kCholmodSupernodal);
+  EXPECT_EQ(sparse_backend_from_name("auto", 1000), SparseBackend::kCholmodSimplicial);
+  EXPECT_EQ(sparse_backend_from_name("auto", 5000), SparseBackend::kCholmodSupernodal);
   EXPECT_THROW(sparse_backend_from_name("mumps", 10), InputError);
 }
 
