@@ -13,8 +13,8 @@ namespace {
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
-Vec6 solve_damped(const Mat6& JtJ_in, const Vec6& rhs, double damping, double rotation_length) {
-  Mat6 N = JtJ_in;
+Vec6 solve_damped(const Mat6& JtJ, const Vec6& rhs, double damping, double rotation_length) {
+  Mat6 N = JtJ;
   const double d2 = damping * damping, l2 = rotation_length * rotation_length;
   for (int i = 0; i < 3; ++i) {
     N(i, i) += d2;

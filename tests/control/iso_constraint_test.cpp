@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "control/damped_least_squares.hpp"
 #include "control/jacobian_test_probes.hpp"
@@ -11,13 +12,7 @@
 namespace needlesteer {
 namespace {
 
-ControllerSetup setup_with(double max_lin, double max_ang) {
-  ControllerSetup s;
-  s.dt = 0.02;
-  s.robot.max_linear_speed = max_lin;
-  s.robot.max_angular_speed = max_ang;
-  return s;
-}
+using test::setup_with;
 
 TEST(IsoConstraint, AStepReducesTheObjectiveOnTheGel) {
   test::PreparedGelStep gel;
@@ -67,7 +62,7 @@ TEST(IsoConstraint, SpeedLimitsAndGainAreApplied) {
   // The trust region: the step reaches the tighter of the two limits (to the bisection's 1e-3).
   EXPECT_LE(d.head<3>().norm(), 5e-3 * 0.02 * (1 + 1e-12));
   EXPECT_LE(d.tail<3>().norm(), 0.2 * 0.02 * (1 + 1e-12));
-  EXPECT_NEAR(std::max(d.head<3>().norm() / (5e-3 * 0.02), d.tail<3>().norm() / (0.2 * 0.02)), 1.0, 2e-3);
+  EXPECT_NEAR(test::reach(d, setup_with(5e-3, 0.2)), 1.0, 2e-3);
 
   IsoConstraintController free(cfg, ObjectiveWeights{}, setup_with(100.0, 100.0));
   const Vec6 full = free.command(ctx);
@@ -86,6 +81,7 @@ TEST(IsoConstraint, NeedsAProbeAndPositivePerturbations) {
 }
 
 TEST(BoundedLeastSquares, FitsTheLimitsAndBeatsTheScaledStep) {
+  std::srand(7);  // Eigen's Random draws from std::rand: the same matrices whatever ran before
   Eigen::MatrixXd J = Eigen::MatrixXd::Random(8, 6);
   J.col(0) *= 100.0;  // one well observed direction, the others weak (as after puncture)
   const Eigen::VectorXd e = Eigen::VectorXd::Random(8);
@@ -105,6 +101,7 @@ TEST(BoundedLeastSquares, FitsTheLimitsAndBeatsTheScaledStep) {
 }
 
 TEST(BoundedLeastSquares, HoldsTheRollAxis) {
+  std::srand(7);  // Eigen's Random draws from std::rand: the same matrices whatever ran before
   Eigen::MatrixXd J = Eigen::MatrixXd::Random(8, 6);
   const Eigen::VectorXd e = Eigen::VectorXd::Random(8);
   InverseSolveConfig c;
@@ -116,6 +113,7 @@ TEST(BoundedLeastSquares, HoldsTheRollAxis) {
 }
 
 TEST(DampedLeastSquares, SolvesExactlyWithoutDampingAndShrinksWithIt) {
+  std::srand(7);  // Eigen's Random draws from std::rand: the same matrices whatever ran before
   Eigen::MatrixXd J = Eigen::MatrixXd::Random(8, 6);
   const Vec6 x_true = (Vec6() << 1, -2, 3, 0.1, 0.2, -0.3).finished();
   const Eigen::VectorXd e = -J * x_true;

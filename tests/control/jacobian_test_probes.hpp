@@ -1,6 +1,7 @@
 #pragma once
 // Objective probes for the inverse-controller tests: a rigid straight needle (analytic) and a
 // real prepared simulator step (the small gel box of tests/sim).
+#include <algorithm>
 #include <memory>
 
 #include "control/controller.hpp"
@@ -8,6 +9,21 @@
 #include "sim/sim_fixture.hpp"
 
 namespace needlesteer::test {
+
+/// A controller setup with dt 20 ms and the given speed limits (m/s, rad/s).
+inline ControllerSetup setup_with(double max_lin, double max_ang) {
+  ControllerSetup s;
+  s.dt = 0.02;
+  s.robot.max_linear_speed = max_lin;
+  s.robot.max_angular_speed = max_ang;
+  return s;
+}
+
+/// How much of the one-period reach a step uses: max(|dp| / (v dt), |dr| / (w dt)).
+inline double reach(const Vec6& d, const ControllerSetup& s) {
+  return std::max(d.head<3>().norm() / (s.robot.max_linear_speed * s.dt),
+                  d.tail<3>().norm() / (s.robot.max_angular_speed * s.dt));
+}
 
 /// A rigid needle of length L held at the EEF pose, axis R e_x: T in closed form.
 struct RigidNeedleProbe final : ObjectiveProbe {

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 
 #include "control/jacobian_fd.hpp"
 #include "control/jacobian_test_probes.hpp"
@@ -11,13 +10,7 @@
 namespace needlesteer {
 namespace {
 
-ControllerSetup setup_with(double max_lin, double max_ang) {
-  ControllerSetup s;
-  s.dt = 0.02;
-  s.robot.max_linear_speed = max_lin;
-  s.robot.max_angular_speed = max_ang;
-  return s;
-}
+using test::setup_with;
 
 TEST(ObjConstraint, LinearizedRowsMatchTheRealStep) {
   test::PreparedGelStep gel;
@@ -61,7 +54,7 @@ TEST(ObjConstraint, SpeedLimitsAreApplied) {
   // The target is 5 mm away: the trust region reaches the tighter limit (bisection: 1e-3).
   EXPECT_LE(d.head<3>().norm(), 5e-3 * 0.02 * (1 + 1e-12));
   EXPECT_LE(d.tail<3>().norm(), 0.2 * 0.02 * (1 + 1e-12));
-  EXPECT_NEAR(std::max(d.head<3>().norm() / (5e-3 * 0.02), d.tail<3>().norm() / (0.2 * 0.02)), 1.0, 2e-3);
+  EXPECT_NEAR(test::reach(d, setup_with(5e-3, 0.2)), 1.0, 2e-3);
 }
 
 TEST(ObjConstraint, NeedsThePreparedSimulator) {
