@@ -28,13 +28,14 @@ std::int64_t count_status(const std::filesystem::path& db, const std::string& st
   return d.query_int("SELECT COUNT(*) FROM trial WHERE status = '" + status + "'");
 }
 
-// Blocks (up to 20 s) until `n` trials are committed `done`: makes "finished before the signal"
-// exact instead of a race with the writer thread.
-void wait_done(const std::filesystem::path& db, int n) {
+// Blocks (up to 20 s) until `n` trials are committed with `status`: makes "finished (or marked
+// running) before the signal" exact instead of a race with the writer thread.
+void wait_status(const std::filesystem::path& db, const std::string& status, int n) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (count_status(db, "done") < n && std::chrono::steady_clock::now() < deadline)
+  while (count_status(db, status) < n && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
 }
+void wait_done(const std::filesystem::path& db, int n) { wait_status(db, "done", n); }
 
 // Runs the study in a child process that exits as the CLI does (130 when interrupted).
 pid_t spawn_runner(const std::filesystem::path& db, StepHook hook, double step_sleep_s = 0.0) {
@@ -145,6 +146,7 @@ TEST(RunnerSignals, KillNineKeepsEveryFinishedTrialAndResumes) {
   const int status = wait_child(spawn_runner(db, [&](int, int trial, int step) {
     if (trial == 3 && step == 2) {
       wait_done(db, 3);
+      wait_status(db, "running", 1);  // the writer thread commits the mark asynchronously
       raise(SIGKILL);
     }
   }));
