@@ -2,12 +2,11 @@
 # iso-constraint on the same 200 trials. Each trial draws a circular arc from the entry point,
 # tangent to the entry direction, 10 cm long along the arc (equal insertion length).
 #
-# 200 insertions of 10 cm into a soft gelatin box clamped on its bottom face. Each trial draws
-# its own straight trajectory from the entry point towards a target in the far part of the gel
-# (within targets.max_angle of the entry direction); every variant runs the same 200 trials.
+# 200 insertions of 10 cm into a soft gelatin box clamped on its bottom face; the arc's plane and
+# curvature are drawn per trial; every variant runs the same 200 trials.
 #
-#   needlesteer validate studies/gel_straight.yaml      # check it, print every resolved key
-#   needlesteer study studies/gel_straight.yaml         # -> results/gel_straight.sqlite
+#   needlesteer validate studies/gel_curved.yaml        # check it, print every resolved key
+#   needlesteer study studies/gel_curved.yaml           # -> results/gel_curved.sqlite
 #
 # Values are SI numbers or strings with units ("8 kPa", "2 mm/s"); see schema/study.md.
 
@@ -52,8 +51,9 @@ start:
 trajectory:
   shape: arc                      # circular arc, tangent to the entry direction at the entry point
   min_curvature: 0.2              # 1/m (radius 5 m)
-                                  # measured (4 trials, iso end error): 2-5 1/m 14 mm, 0.5-1.5 3.4 mm,
-                                  # 0.2-0.5 1.2 mm: base motion turns the tip little at depth
+                                  # measured (8 trials, iso mean end error, rcm weight 0.05):
+                                  # 0.5-1.5 1/m 0.61 mm, 0.2-0.5 0.24 mm (with rcm 5: 3.4 and 1.3 mm;
+                                  # 2-5 1/m 14 mm): base motion turns the tip little at depth
   max_curvature: 0.5              # 1/m (radius 2 m)
   length: 10 cm                   # paper IV.B
   target_speed: 2 mm/s            # the virtual target slides along the path
@@ -80,7 +80,8 @@ controller:
     position: 1                   # e_p (m)
     theta1: 0.02                  # m per rad: 1 rad of tip misalignment counts like 20 mm
     theta2: 0.005                 # m per rad: base axis vs entry-point vector
-    rcm: 5                        # e_rcm (m): the entry point is nearly a hard constraint
+    rcm: 0.05                     # e_rcm (m): soft; the controllers steer by pushing the tissue at
+                                  # the entry (rcm 5: iso 0.26 mm straight, 1.29 mm curved)
   look_ahead: 20 mm               # theta_1 aims 20 mm down the path from the tip (pure pursuit)
 
 variants:                         # identical trials (targets, seeds) for every variant

@@ -2,12 +2,12 @@
 # follows a sine, the gel, trajectory and target move with it; obj-constraint vs iso-constraint
 # on the same 200 trials.
 #
-# 200 insertions of 10 cm into a soft gelatin box clamped on its bottom face. Each trial draws
-# its own straight trajectory from the entry point towards a target in the far part of the gel
-# (within targets.max_angle of the entry direction); every variant runs the same 200 trials.
+# 200 insertions of 10 cm into a soft gelatin box clamped on its bottom face, which moves. Each
+# trial draws its own straight trajectory from the entry point towards a target in the far part
+# of the gel (within targets.max_angle of the entry direction); every variant runs the same trials.
 #
-#   needlesteer validate studies/gel_straight.yaml      # check it, print every resolved key
-#   needlesteer study studies/gel_straight.yaml         # -> results/gel_straight.sqlite
+#   needlesteer validate studies/gel_moving.yaml        # check it, print every resolved key
+#   needlesteer study studies/gel_moving.yaml           # -> results/gel_moving.sqlite
 #
 # Values are SI numbers or strings with units ("8 kPa", "2 mm/s"); see schema/study.md.
 
@@ -79,7 +79,8 @@ controller:
     position: 1                   # e_p (m)
     theta1: 0.02                  # m per rad: 1 rad of tip misalignment counts like 20 mm
     theta2: 0.005                 # m per rad: base axis vs entry-point vector
-    rcm: 5                        # e_rcm (m): the entry point is nearly a hard constraint
+    rcm: 0.05                     # e_rcm (m): soft; the controllers steer by pushing the tissue at
+                                  # the entry (rcm 5: iso 0.26 mm straight, 1.29 mm curved)
   look_ahead: 20 mm               # theta_1 aims 20 mm down the path from the tip (pure pursuit)
 
 variants:                         # identical trials (targets, seeds) for every variant

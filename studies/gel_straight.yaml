@@ -75,7 +75,8 @@ controller:
     position: 1                   # e_p (m)
     theta1: 0.02                  # m per rad: 1 rad of tip misalignment counts like 20 mm
     theta2: 0.005                 # m per rad: base axis vs entry-point vector
-    rcm: 5                        # e_rcm (m): the entry point is nearly a hard constraint
+    rcm: 0.05                     # e_rcm (m): soft; the controllers steer by pushing the tissue at
+                                  # the entry (rcm 5: iso 0.26 mm straight, 1.29 mm curved)
   look_ahead: 20 mm               # theta_1 aims 20 mm down the path from the tip (pure pursuit)
 
 variants:                         # identical trials (targets, seeds) for every variant

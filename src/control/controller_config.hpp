@@ -12,20 +12,23 @@ struct ObjectiveWeights {
   double position = 1.0;  // on e_p (m)
   double theta1 = 2e-2;   // on theta_1 (rad): 1 rad counts like 20 mm of tip error
   double theta2 = 5e-3;   // on theta_2 (rad)
-  double rcm = 5.0;       // on e_rcm (m): the entry point is nearly a hard constraint
+  double rcm = 0.05;      // on e_rcm (m): a soft entry point (the steering pushes the tissue there)
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("position", position, Dimension::kDimensionless, Bounds::non_negative(),
                {"weight of the tip-to-target error e_p (eq. 6)"});
     v.quantity("theta1", theta1, Dimension::kDimensionless, Bounds::non_negative(),
                {"weight of theta_1, metres per radian (tip direction vs trajectory tangent, eq. 7)",
-                "chosen: 1 rad ~ 20 mm (measured, gel_straight, 4 trials, iso: 5 mm 0.66, 10 mm 0.37, 20 mm 0.29 mm mean end "
+                "chosen: 1 rad ~ 20 mm (measured with rcm weight 5, gel_straight, 4 trials, iso: 5 mm 0.66, 10 mm 0.37, 20 mm 0.29 mm mean end "
                 "error; 50 mm steers the base off at depth)"});
     v.quantity("theta2", theta2, Dimension::kDimensionless, Bounds::non_negative(),
                {"weight of theta_2, metres per radian (base direction vs entry-point vector, eq. 7)", "chosen: 1 rad ~ 5 mm"});
     v.quantity("rcm", rcm, Dimension::kDimensionless, Bounds::non_negative(),
                {"weight of the remote-centre-of-motion error e_rcm",
-                "chosen: 5 (measured: with 1 the tip slides millimetres along the surface before puncture)"});
+                "chosen: 0.05 (measured, 8 trials each, iso mean end error straight / curved: rcm 5 0.26 / 1.29 mm, "
+                "0.5 0.19, 0.2 0.11, 0.1 0.05 / 0.29, 0.05 0.03 / 0.24, 0.02 0.05 / 0.17 mm; with 0.05 the entry point "
+                "moves 0.1-0.8 mm: base motion steers the tip mostly by pushing the tissue at the entry, which a "
+                "stiff RCM forbids)"});
   }
 };
 
