@@ -34,7 +34,7 @@ void print_table(const std::string& group, const needlesteer::VerificationTable&
 const needlesteer::cli::Registrar kRegister{"verify", 60, [](CLI::App& app, int& result) {
   auto args = std::make_shared<VerifyArgs>();
   auto* cmd = app.add_subcommand("verify", "Run the physics verification cases against analytic references");
-  cmd->add_option("--only", args->only, "run one group only")->check(CLI::IsMember({"tissue", "beam", "coupling", "robot"}));
+  cmd->add_option("--only", args->only, "run one group only")->check(CLI::IsMember({"tissue", "beam", "coupling", "insertion", "robot"}));
   cmd->callback([args, &result] {
     using Group = std::pair<std::string, std::function<needlesteer::VerificationTable()>>;
     const std::vector<Group> groups = {{"tissue", needlesteer::verify_tissue},

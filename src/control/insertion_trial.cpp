@@ -56,8 +56,7 @@ InsertionRun::InsertionRun(const InsertionModel& model, int trial_index, std::ui
   const TrialConfig& c = model.config();
   const GelScene& scene = model.scene();
   Rng rng = trajectory_rng(seed, trial_index);
-  path_ = sample_trajectory(c.trajectory, c.targets, scene.rest_locator(), scene.clearance(), scene.entry_point(),
-                            scene.entry_direction(), rng);
+  path_ = sample_trajectory(c.trajectory, c.targets, scene, rng);
   trajectory_ = std::make_unique<EmbeddedTrajectory>(path_, scene.mesh(), scene.rest_locator());
   const Pose start = scene.needle_start_pose(c.start, c.needle.length, path_);
   sim_ = std::make_unique<Simulator>(model.sim_model());

@@ -59,11 +59,13 @@ void stiffness_multiply(const TissueModel& model, const std::vector<Mat3>& R, co
 
 namespace {
 
+// scale_of(e): the factor of element e's stiffness.
+template <class ScaleOf>
 void add_rotated_stiffness(const TissueModel& model, const SparseBlockPattern& pattern, const std::vector<Mat3>& R,
-                           double scale, SparseMatrix& M) {
+                           const ScaleOf& scale_of, SparseMatrix& M) {
   for (int e = 0; e < model.num_tets(); ++e) {
     const Mat12& K0 = model.elements()[e].K0;
-    const Mat3 Rs = scale * R[e];
+    const Mat3 Rs = scale_of(e) * R[e];
     for (int a = 0; a < 4; ++a)
       for (int b = 0; b < 4; ++b) {
         const Mat3 B = Rs * K0.block<3, 3>(3 * a, 3 * b) * R[e].transpose();
@@ -72,24 +74,40 @@ void add_rotated_stiffness(const TissueModel& model, const SparseBlockPattern& p
   }
 }
 
+// mass_of(node): the factor of the node's lumped mass (skipped when `with_mass` is false).
+template <class ScaleOf, class MassOf>
+void fill_free_system(const TissueModel& model, const std::vector<Mat3>& R, const ScaleOf& scale_of,
+                      bool with_mass, const MassOf& mass_of, SparseMatrix& A) {
+  NS_CHECK(A.rows() == model.num_free_dofs(), "assemble_free_system: A not from free_pattern()");
+  std::fill(A.valuePtr(), A.valuePtr() + A.nonZeros(), 0.0);
+  add_rotated_stiffness(model, model.free_pattern(), R, scale_of, A);
+  if (with_mass)
+    for (int k = 0; k < model.num_free_nodes(); ++k) {
+      const int i = model.free_nodes()[k];
+      const double m = mass_of(i) * model.lumped_mass()[i];
+      for (int c = 0; c < 3; ++c) model.free_pattern().add_diagonal(A, k, c, m);
+    }
+}
+
 }  // namespace
 
 void assemble_stiffness(const TissueModel& model, const std::vector<Mat3>& R, SparseMatrix& K) {
   NS_CHECK(K.rows() == model.num_dofs() && K.nonZeros() > 0, "assemble_stiffness: K not from full_pattern()");
   std::fill(K.valuePtr(), K.valuePtr() + K.nonZeros(), 0.0);
-  add_rotated_stiffness(model, model.full_pattern(), R, 1.0, K);
+  add_rotated_stiffness(model, model.full_pattern(), R, [](int) { return 1.0; }, K);
 }
 
 void assemble_free_system(const TissueModel& model, const std::vector<Mat3>& R, double mass_scale,
                           double stiffness_scale, SparseMatrix& A) {
-  NS_CHECK(A.rows() == model.num_free_dofs(), "assemble_free_system: A not from free_pattern()");
-  std::fill(A.valuePtr(), A.valuePtr() + A.nonZeros(), 0.0);
-  add_rotated_stiffness(model, model.free_pattern(), R, stiffness_scale, A);
-  if (mass_scale != 0)
-    for (int k = 0; k < model.num_free_nodes(); ++k) {
-      const double m = mass_scale * model.lumped_mass()[model.free_nodes()[k]];
-      for (int c = 0; c < 3; ++c) model.free_pattern().add_diagonal(A, k, c, m);
-    }
+  fill_free_system(model, R, [&](int) { return stiffness_scale; }, mass_scale != 0, [&](int) { return mass_scale; }, A);
+}
+
+void assemble_free_system(const TissueModel& model, const std::vector<Mat3>& R, const std::vector<BodyScales>& scales,
+                          SparseMatrix& A) {
+  NS_CHECK(static_cast<int>(scales.size()) == model.num_bodies(), "assemble_free_system: one scale pair per body");
+  fill_free_system(
+      model, R, [&](int e) { return scales[model.body_of_tet(e)].stiffness; }, true,
+      [&](int i) { return scales[model.body_of_node(i)].mass; }, A);
 }
 
 Eigen::VectorXd gravity_force(const TissueModel& model, const Vec3& g) {

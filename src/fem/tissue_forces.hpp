@@ -29,6 +29,15 @@ void assemble_stiffness(const TissueModel& model, const std::vector<Mat3>& R, Sp
 void assemble_free_system(const TissueModel& model, const std::vector<Mat3>& R, double mass_scale,
                           double stiffness_scale, SparseMatrix& A);
 
+/// The scales of one body's block of A = mass M_b + stiffness K_b (each body its own damping).
+struct BodyScales {
+  double mass = 1.0;
+  double stiffness = 1.0;
+};
+/// As above with body b's block scaled by scales[b] (scales.size() == model.num_bodies()).
+void assemble_free_system(const TissueModel& model, const std::vector<Mat3>& R, const std::vector<BodyScales>& scales,
+                          SparseMatrix& A);
+
 /// Lumped gravity load M g ((3n) N) for g (m/s^2).
 Eigen::VectorXd gravity_force(const TissueModel& model, const Vec3& g);
 

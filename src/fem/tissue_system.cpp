@@ -20,6 +20,10 @@ TissueSystem::TissueSystem(std::shared_ptr<const TissueModel> model, const Tissu
   if (!(options.pcg_tolerance > 0)) throw InputError("pcg_tolerance", "must be positive");
   if (options.pcg_max_iterations < 1) throw InputError("pcg_max_iterations", "must be >= 1");
   const int nf = model_->num_free_dofs(), n = model_->num_dofs();
+  for (int b = 0; b < model_->num_bodies(); ++b) {
+    const TissueMaterial& mat = model_->material(b);
+    scales_.push_back({1.0 + h_ * mat.rayleigh_mass, h_ * (h_ + mat.rayleigh_stiffness)});
+  }
   A_ = model_->free_pattern().make_matrix();
   if (nf > 0) solver_.analyze(A_);
   b_.setZero(nf);
@@ -47,7 +51,6 @@ bool TissueSystem::refactor_due(const TissueState& state) {
 
 void TissueSystem::assemble(TissueState& state, const Vec3& gravity, const Eigen::VectorXd* f_ext) {
   const TissueModel& m = *model_;
-  const auto& mat = m.material();
   NS_CHECK(state.x.size() == m.num_dofs() && state.v.size() == m.num_dofs(), "TissueSystem: state size mismatch");
   if (f_ext) NS_CHECK(f_ext->size() == m.num_dofs(), "TissueSystem: f_ext size != 3n");
   update_rotations(m, state.x, state.rotations);
@@ -68,15 +71,17 @@ void TissueSystem::assemble(TissueState& state, const Vec3& gravity, const Eigen
     dv_.segment<3>(3 * i) = v_end - state.v.segment<3>(3 * i);
   }
   stiffness_multiply(m, state.rotations, w_, kw_);
-  const double alpha = mat.rayleigh_mass, beta = mat.rayleigh_stiffness;
+  // Each body's own Rayleigh damping: alpha_b, beta_b of the node's (element's) body.
   for (int k = 0; k < m.num_free_nodes(); ++k) {
     const int i = m.free_nodes()[k];
+    const TissueMaterial& mat = m.material(m.body_of_node(i));
+    const double alpha = mat.rayleigh_mass, beta = mat.rayleigh_stiffness;
     b_.segment<3>(3 * k) = h_ * (f_.segment<3>(3 * i) - alpha * m.lumped_mass()[i] * state.v.segment<3>(3 * i) -
                                  (h_ + beta) * kw_.segment<3>(3 * i));
   }
   if (!b_.allFinite()) throw NumericalError("tissue: non-finite right-hand side");
 
-  assemble_free_system(m, state.rotations, 1.0 + h_ * alpha, h_ * (h_ + beta), A_);
+  assemble_free_system(m, state.rotations, scales_, A_);
   stats_ = {};
   if (m.num_free_dofs() > 0 && refactor_due(state)) {
     solver_.factorize(A_);

@@ -1,5 +1,7 @@
 #pragma once
-// The implicit Euler system of one tissue body ("MM" phase of a step) and its solves ("FE").
+// The implicit Euler system of the tissue ("MM" phase of a step) and its solves ("FE"). With
+// several bodies (fem/tissue_model.hpp) it is their block-diagonal union: each body's block has
+// its own alpha, beta (A = M_b (1 + h alpha_b) + h (h + beta_b) K_b), the solves are shared.
 //
 // SOFA's EulerImplicitSolver, linearized, one solve per step. With f the total force
 // (elastic + external), K = -df/dx (co-rotational tangent, tissue_forces.hpp), lumped mass M,
@@ -26,6 +28,7 @@
 #include <string>
 
 #include "fem/sparse_solver.hpp"
+#include "fem/tissue_forces.hpp"
 #include "fem/tissue_model.hpp"
 #include "fem/tissue_state.hpp"
 #include "mesh/tet_locator.hpp"
@@ -88,6 +91,7 @@ class TissueSystem {
   std::shared_ptr<const TissueModel> model_;
   TissueSolverOptions options_;
   double h_;
+  std::vector<BodyScales> scales_;                 // per body: 1 + h alpha_b, h (h + beta_b)
   SparseMatrix A_;
   SparseSolver solver_;
   Eigen::VectorXd b_, dv_, dv_free_, f_, w_, kw_, gravity_full_;

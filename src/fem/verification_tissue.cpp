@@ -9,6 +9,7 @@
 #include "fem/tissue_model.hpp"
 #include "fem/tissue_state.hpp"
 #include "fem/tissue_static.hpp"
+#include "fem/verification_tissue_bodies.hpp"
 #include "mesh/box_mesh.hpp"
 
 namespace needlesteer {
@@ -204,6 +205,7 @@ VerificationTable verify_tissue() {
   patch_test_rows(table);
   gravity_convergence_rows(table);
   stiffness_fd_rows(table);
+  add_tissue_bodies_rows(table);
   return table;
 }
 

@@ -20,6 +20,31 @@ EmbeddedTrajectory::EmbeddedTrajectory(const PathShape& shape, const TetMesh& me
     abscissae_.push_back(s);
     samples_.push_back(rest_locator.locate_nearest(shape.point(s)));
   }
+  // Free-space samples: farther than this from their nearest mesh point (m); surface samples
+  // (the entry point) are within round-off of it.
+  constexpr double kFree = 1e-6;
+  const Eigen::VectorXd X0 = flatten_positions(mesh.nodes);
+  std::vector<char> is_free(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i)
+    is_free[static_cast<size_t>(i)] =
+        (samples_[static_cast<size_t>(i)].point(*tets_, X0) - shape.point(abscissae_[static_cast<size_t>(i)])).norm() > kFree;
+  free_.assign(static_cast<size_t>(n), FreeSample{});
+  for (int i = 0; i < n; ++i) {
+    if (!is_free[static_cast<size_t>(i)]) continue;
+    int a = i, b = i;
+    while (a >= 0 && is_free[static_cast<size_t>(a)]) --a;
+    while (b < n && is_free[static_cast<size_t>(b)]) ++b;
+    if (a < 0 || b >= n) continue;  // not between two embedded samples: keep the nearest tet
+    const double sa = abscissae_[static_cast<size_t>(a)], sb = abscissae_[static_cast<size_t>(b)];
+    free_[static_cast<size_t>(i)] = {a, b, (abscissae_[static_cast<size_t>(i)] - sa) / (sb - sa)};
+  }
+}
+
+Vec3 EmbeddedTrajectory::sample(int i, const Eigen::VectorXd& x) const {
+  const FreeSample& f = free_[static_cast<size_t>(i)];
+  if (f.before < 0) return samples_[static_cast<size_t>(i)].point(*tets_, x);
+  return (1.0 - f.u) * samples_[static_cast<size_t>(f.before)].point(*tets_, x) +
+         f.u * samples_[static_cast<size_t>(f.after)].point(*tets_, x);
 }
 
 int EmbeddedTrajectory::segment_of(double s) const {

@@ -5,7 +5,9 @@
 // the samples' current positions. So the trajectory (and the target at its end) moves and
 // deforms with the tissue, exactly affinely within each tetrahedron.
 // Positions x are the tissue's node positions ((3n) m, node-major). The mesh must outlive this.
-// Samples slightly outside the mesh (the entry point on the surface) use the nearest tet.
+// Samples slightly outside the mesh (the entry point on the surface) use the nearest tet. Samples
+// in free space (between two bodies: the gap under a skin) are carried by the two nearest samples
+// embedded before and after them along the path, interpolated by arc length.
 #include <vector>
 
 #include <Eigen/Core>
@@ -38,13 +40,18 @@ class EmbeddedTrajectory {
   void polyline(const Eigen::VectorXd& x, std::vector<Vec3>& out) const;
 
  private:
-  Vec3 sample(int i, const Eigen::VectorXd& x) const { return samples_[static_cast<size_t>(i)].point(*tets_, x); }
+  Vec3 sample(int i, const Eigen::VectorXd& x) const;
   Vec3 sample_tangent(int i, const Eigen::VectorXd& x) const;
   int segment_of(double s) const;  // i with abscissae_[i] <= s <= abscissae_[i + 1]
 
   PathShape shape_;
   const std::vector<Tet>* tets_;  // the mesh's tets
   std::vector<TetLocation> samples_;
+  struct FreeSample {  // a sample in free space: (1 - u) * sample before + u * sample after
+    int before = -1, after = -1;
+    double u = 0.0;
+  };
+  std::vector<FreeSample> free_;  // per sample; before < 0: embedded in its own tet
   std::vector<double> abscissae_;
 };
 

@@ -1,7 +1,9 @@
 #include "scene/gel_scene.hpp"
 
 #include "core/error.hpp"
+#include "mesh/box_mesh.hpp"
 #include "mesh/gmsh_import.hpp"
+#include "scene/skin_layer.hpp"
 
 namespace needlesteer {
 
@@ -30,7 +32,22 @@ GelScene::GelScene(const TissueConfig& tissue, const NeedleStartConfig& start, c
   if (!(start.direction.norm() > 0.0)) throw InputError("start.direction", "must be a non-zero vector");
   direction_ = start.direction.normalized();
   entry_ = start.entry_face.empty() ? start.entry_point : face_centre(mesh, start.entry_face);
-  tissue_ = std::make_shared<const TissueModel>(std::move(mesh), tissue.material, clamped);
+  if (!(tissue.skin.thickness > 0.0)) {
+    tissue_ = std::make_shared<const TissueModel>(std::move(mesh), tissue.material, clamped);
+  } else {
+    // Body 0 the tissue, body 1 the skin; the needle enters at the skin's outer face centre.
+    TetMesh skin = make_box_mesh(skin_box(tissue.mesh, tissue.skin, start.entry_face));
+    entry_ = face_centre(skin, start.entry_face);
+    std::vector<int> skin_clamped = skin_clamped_nodes(skin, tissue.skin, start.entry_face, tissue.clamp);
+    if (skin_clamped.empty())
+      throw InputError("tissue.skin.clamp", "the skin has no nodes on face '" + tissue.clamp + "'");
+    target_mesh_ = std::make_unique<TetMesh>(mesh);
+    target_locator_ = std::make_unique<TetLocator>(*target_mesh_);
+    std::vector<TissueBody> bodies(2);
+    bodies[0] = {std::move(mesh), tissue.material, clamped};
+    bodies[1] = {std::move(skin), tissue.skin.material, std::move(skin_clamped)};
+    tissue_ = std::make_shared<const TissueModel>(std::move(bodies));
+  }
   locator_ = std::make_unique<TetLocator>(tissue_->mesh());
   clearance_ = BoundaryClearance(tissue_->mesh());
 }

@@ -1,8 +1,10 @@
 #pragma once
-// The scenario's immutable part (DESIGN.md 5.4): the tissue body built from TissueConfig (mesh
-// from the box generator or a Gmsh file, clamped face = Dirichlet nodes, its prescribed motion),
-// the rest-frame point locator, the entry point and entry direction. Built once per variant and
-// shared read-only by all trials (the per-trial trajectory is drawn by scene/target_sampler.hpp).
+// The scenario's immutable part (DESIGN.md 5.4): the tissue built from TissueConfig (mesh from
+// the box generator or a Gmsh file, clamped face = Dirichlet nodes, its prescribed motion; with
+// tissue.skin a second body, the skin slab, clamped on the same face tag and moving alike), the
+// rest-frame point locator over every body, the entry point and entry direction. Built once per
+// variant and shared read-only by all trials (the per-trial trajectory is drawn by
+// scene/target_sampler.hpp).
 #include <memory>
 #include <string>
 
@@ -27,9 +29,11 @@ class GelScene {
   const std::shared_ptr<const TissueModel>& tissue_ptr() const { return tissue_; }
   const TetMesh& mesh() const { return tissue_->mesh(); }
   const TetLocator& rest_locator() const { return *locator_; }
+  /// With a skin: point location in the tissue body alone (body 0, where targets lie); else null.
+  const TetLocator* target_body_locator() const { return target_locator_.get(); }
   const BoundaryClearance& clearance() const { return clearance_; }
   const BoundaryMotion& motion() const { return motion_; }
-  /// Entry point on the tissue surface, rest frame (m).
+  /// Entry point on the tissue surface (the skin's outer face with a skin), rest frame (m).
   const Vec3& entry_point() const { return entry_; }
   /// Unit entry direction (start.direction): the needle axis of the `normal` start.
   const Vec3& entry_direction() const { return direction_; }
@@ -46,6 +50,8 @@ class GelScene {
  private:
   std::shared_ptr<const TissueModel> tissue_;
   std::unique_ptr<TetLocator> locator_;
+  std::unique_ptr<TetMesh> target_mesh_;        // with a skin: body 0's own mesh, for target_locator_
+  std::unique_ptr<TetLocator> target_locator_;
   BoundaryClearance clearance_;
   BoundaryMotion motion_;
   Vec3 entry_ = Vec3::Zero(), direction_ = Vec3::UnitX();

@@ -1,6 +1,7 @@
 #pragma once
-// Scenario description: the tissue body, its boundary conditions and motion, where the needle
-// starts, the trajectory and how targets are sampled (DESIGN.md 5.4). Owned by the scene layer.
+// Scenario description: the tissue body (and an optional skin body), boundary conditions and
+// motion, where the needle starts, the trajectory and how targets are sampled (DESIGN.md 5.4).
+// Owned by the scene layer.
 #include <string>
 
 #include "core/config.hpp"
@@ -27,17 +28,52 @@ struct MotionConfig {
   }
 };
 
+/// An optional skin layer (paper IV.D): a second body, a box slab in front of the tissue box's
+/// entry face (start.entry_face), separated from it by a gap, with the box's lateral extent and
+/// cells, its own material, clamped around its rim (or on the tissue's clamp face tag) and moving
+/// with the tissue's clamp.
+struct SkinConfig {
+  double thickness = 0.0;          // m; 0: no skin
+  double gap = 5e-3;               // m between the skin's inner face and the tissue's entry face
+  int cells = 2;                   // cells through the thickness
+  std::string clamp = "rim";       // rim | tissue
+  TissueMaterial material{20e3, 0.3};
+
+  void visit_fields(ConfigVisitor& v) {
+    v.quantity("thickness", thickness, Dimension::kLength, Bounds::non_negative(),
+               {"skin slab thickness; 0: no skin (one tissue body). Needs tissue.mesh.source box and start.entry_face "
+                "naming a box face",
+                "chosen: 0, every study without a skin is unchanged"});
+    v.quantity("gap", gap, Dimension::kLength, Bounds::positive(),
+               {"free space between the skin and the tissue's entry face: the needle crosses it unconstrained "
+                "(> 0: the bodies are separate, not tied; they do not collide with each other)",
+                "chosen: 5 mm"});
+    v.integer("cells", cells, Bounds::at_least(1),
+              {"skin cells through the thickness (6 tetrahedra each; lateral cells: the tissue box's)", "chosen: 2"});
+    v.choice("clamp", clamp, {"rim", "tissue"},
+             {"skin Dirichlet nodes, moving with tissue.motion: rim (its four faces around the entry axis, skin held "
+              "at its edges) or tissue (its face with the tissue.clamp tag)",
+              "chosen: rim (measured: a 5 mm, 20 kPa slab held only on its y- face bends 10 mm under 0.3 N, "
+              "through the gap into the tissue, before the tip punctures it)"});
+    v.section("material", {"skin material"}, [this](ConfigVisitor& inner) {
+      material.visit_fields(inner, {"paper IV.D: skin 20 kPa", "paper IV.D: skin 0.3"});
+    });
+  }
+};
+
 struct TissueConfig {
   MeshConfig mesh;
   TissueMaterial material;
   std::string clamp = "y-";        // tagged boundary face held by Dirichlet conditions
   MotionConfig motion;
+  SkinConfig skin;
 
   void visit_fields(ConfigVisitor& v) {
     visit_section(v, "mesh", mesh, {"tissue mesh"});
     visit_section(v, "material", material, {"tissue material"});
     v.text("clamp", clamp, {"clamped boundary face: box faces are x-, x+, y-, y+, z-, z+; Gmsh meshes use their physical group names"});
     visit_section(v, "motion", motion, {"prescribed motion of the clamped face"});
+    visit_section(v, "skin", skin, {"optional skin layer in front of the entry face: a second body with its own material"});
   }
 };
 

@@ -2,7 +2,8 @@
 // Per-trial trajectory and target sampling (paper Fig. 4, IV.B): the target lies
 // trajectory.length from the entry point (straight: Euclidean; arc: along the arc, so every
 // trial inserts the same length), within targets.max_angle of the entry direction, inside the
-// gel and at least targets.boundary_margin from its boundary. Samples that break a condition are
+// gel (with a skin: inside the gel from where the path enters it) and at least
+// targets.boundary_margin from the boundary. Samples that break a condition are
 // rejected and drawn again (up to targets.max_attempts, then InputError: the settings leave no
 // room for a target).
 //   straight: direction uniform on the spherical cap of half-angle max_angle around the entry
@@ -13,15 +14,23 @@
 #include "core/rng.hpp"
 #include "mesh/tet_locator.hpp"
 #include "scene/boundary_clearance.hpp"
+#include "scene/gel_scene.hpp"
 #include "scene/path_shape.hpp"
 #include "scene/scene_config.hpp"
 
 namespace needlesteer {
 
 /// Draws the rest-frame trajectory of one trial. `direction` is the unit entry direction.
+/// `target_body` (several bodies: the body the targets lie in, e.g. the liver under the skin):
+/// the path may pass outside the mesh (the space between bodies) until it enters that body, and
+/// from there on must stay inside it; without it the whole path must lie inside the mesh.
 PathShape sample_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets,
                             const TetLocator& rest_locator, const BoundaryClearance& clearance,
-                            const Vec3& entry, const Vec3& direction, Rng& rng);
+                            const Vec3& entry, const Vec3& direction, Rng& rng,
+                            const TetLocator* target_body = nullptr);
+/// The same for a scene: its locators, clearance, entry point and direction.
+PathShape sample_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets, const GelScene& scene,
+                            Rng& rng);
 
 /// The generator of trial `trial_index`'s trajectory from the trial's own seed (the runner's
 /// per-trial seed already depends on study seed and index; the stream keeps it apart from other uses).

@@ -17,9 +17,14 @@ std::shared_ptr<const SimModel> SimModel::create(std::shared_ptr<const TissueMod
   m->insertion_ = insertion;
   const TetMesh& mesh = m->tissue_->mesh();
   const int tag = mesh.tag_id(entry_face);  // InputError naming the known tags
+  m->entry_triangles_.resize(static_cast<std::size_t>(m->tissue_->num_bodies()));
+  bool any = false;
   for (const auto& f : mesh.faces)
-    if (f.tag == tag) m->entry_triangles_.push_back(f.nodes);
-  if (m->entry_triangles_.empty()) throw InputError("entry face", "face tag '" + entry_face + "' has no triangles");
+    if (f.tag == tag) {
+      m->entry_triangles_[static_cast<std::size_t>(m->tissue_->body_of_node(f.nodes[0]))].push_back(f.nodes);
+      any = true;
+    }
+  if (!any) throw InputError("entry face", "face tag '" + entry_face + "' has no triangles");
   m->locator_ = std::make_unique<TetLocator>(mesh);  // references the model's mesh (kept alive by tissue_)
   return m;
 }

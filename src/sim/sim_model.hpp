@@ -1,7 +1,8 @@
 #pragma once
-// The immutable model of a needle insertion (DESIGN.md 3, 5): one tissue body, the needle, the
-// solver and insertion settings, and the derived lookup data (rest-mesh point locator, the entry
-// surface). Built once per variant, shared read-only by every trial and thread.
+// The immutable model of a needle insertion (DESIGN.md 3, 5): the tissue (one or several bodies,
+// fem/tissue_model.hpp), the needle, the solver and insertion settings, and the derived lookup
+// data (rest-mesh point locator over every body, each body's entry surface). Built once per
+// variant, shared read-only by every trial and thread.
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,7 +18,8 @@ namespace needlesteer {
 class SimModel {
  public:
   /// `entry_face`: tag of the tissue boundary faces the needle tip may touch and puncture
-  /// ("x-" for the default gel). InputError when the tag is unknown.
+  /// ("x-" for the default gel), in every body that has it. InputError when the tag is unknown
+  /// or no body has faces with it.
   static std::shared_ptr<const SimModel> create(std::shared_ptr<const TissueModel> tissue,
                                                 std::shared_ptr<const BeamModel> needle,
                                                 const SimConfig& sim, const InsertionConfig& insertion,
@@ -28,10 +30,10 @@ class SimModel {
   const BeamModel& needle() const { return *needle_; }
   const SimConfig& sim() const { return sim_; }
   const InsertionConfig& insertion() const { return insertion_; }
-  /// Point location on the rest mesh (material points of the constraints).
+  /// Point location on the rest mesh of all bodies (material points of the constraints).
   const TetLocator& rest_locator() const { return *locator_; }
-  /// Boundary triangles of the entry face (outward normals).
-  const std::vector<Tri>& entry_triangles() const { return entry_triangles_; }
+  /// Boundary triangles of body b's entry face (outward normals; empty when it has none).
+  const std::vector<Tri>& entry_triangles(int body = 0) const { return entry_triangles_[body]; }
 
  private:
   SimModel() = default;
@@ -40,7 +42,7 @@ class SimModel {
   SimConfig sim_;
   InsertionConfig insertion_;
   std::unique_ptr<TetLocator> locator_;
-  std::vector<Tri> entry_triangles_;
+  std::vector<std::vector<Tri>> entry_triangles_;  // per body
 };
 
 }  // namespace needlesteer

@@ -10,6 +10,10 @@
 namespace needlesteer {
 namespace {
 
+// m: how far the first entry point must be ahead of the tip for the needle to be out (round-off
+// must not pull out a needle resting right at the entry).
+constexpr double kPulledOut = 1e-6;
+
 TissueSolverOptions solver_options(const SimConfig& c) {
   TissueSolverOptions o;
   o.backend = c.linear_solver;
@@ -34,6 +38,43 @@ Mat3 interpolate_rows(const std::vector<Tet>& tets, const TetLocation& at,
   const Tet& tet = tets[at.tet];
   for (int k = 0; k < 4; ++k) out += at.bary[k] * C.middleRows<3>(3 * tet[k]);
   return out;
+}
+
+/// The entry triangle of one body under the tip: the triangle with the largest smallest
+/// barycentric weight of the tip's projection (so a tip on a shared edge is found whichever way
+/// the surface deformed), within `margin` of its plane.
+struct EntryContact {
+  bool found = false;
+  double distance = 0.0;           // m: signed distance of the tip from the triangle's plane (> 0 outside)
+  Vec3 rest_point = Vec3::Zero();  // m: the tip's projection, rest frame
+};
+
+EntryContact entry_contact(const SimModel& M, int body, const Eigen::VectorXd& x, const Vec3& tip, double margin) {
+  EntryContact best;
+  double best_inside = -0.01;  // allowed barycentric overshoot
+  const Eigen::VectorXd& X0 = M.tissue().rest_positions();
+  for (const Tri& tri : M.entry_triangles(body)) {
+    const Vec3 a = x.segment<3>(3 * tri[0]), b = x.segment<3>(3 * tri[1]), c = x.segment<3>(3 * tri[2]);
+    const Vec3 n = (b - a).cross(c - a).normalized();
+    const double dist = n.dot(tip - a);
+    if (!(std::abs(dist) < margin)) continue;
+    const Vec3 q = tip - dist * n;
+    const Vec3 e0 = b - a, e1 = c - a, e2 = q - a;
+    const double d00 = e0.dot(e0), d01 = e0.dot(e1), d11 = e1.dot(e1), d20 = e2.dot(e0), d21 = e2.dot(e1);
+    const double den = d00 * d11 - d01 * d01;
+    Eigen::Vector3d w;
+    w[1] = (d11 * d20 - d01 * d21) / den;
+    w[2] = (d00 * d21 - d01 * d20) / den;
+    w[0] = 1 - w[1] - w[2];
+    if (!(w.minCoeff() > best_inside)) continue;
+    best_inside = w.minCoeff();
+    best.found = true;
+    best.distance = dist;
+    w = w.cwiseMax(0.0);
+    w /= w.sum();
+    best.rest_point = w[0] * X0.segment<3>(3 * tri[0]) + w[1] * X0.segment<3>(3 * tri[1]) + w[2] * X0.segment<3>(3 * tri[2]);
+  }
+  return best;
 }
 
 }  // namespace
@@ -82,6 +123,23 @@ TetLocation Simulator::locate_material(const SimState& state, const Vec3& y) con
                                         x.segment<3>(3 * t[2]), x.segment<3>(3 * t[3]));
   if (b.allFinite() && b.minCoeff() >= -1e-9) at.bary = b;
   return at;
+}
+
+std::vector<char> Simulator::entered_bodies(const SimState& state) const {
+  std::vector<char> entered(static_cast<std::size_t>(model_->tissue().num_bodies()), 0);
+  for (const ShaftPoint& p : state.shaft_points) entered[static_cast<std::size_t>(model_->tissue().body_of_tet(p.at.tet))] = 1;
+  return entered;
+}
+
+int Simulator::tip_body_of(const SimState& state, int previous) const {
+  // Inside: the tip is its own material point up to this tolerance, far below one step's advance
+  // (tens of micrometres) and far above the round-off of the location (1e-12 m).
+  constexpr double kInside = 1e-6;  // m
+  const Vec3 tip = state.needle.tip();
+  const TetLocation at = locate_material(state, tip);
+  if (!((tip - at.point(model_->tissue().mesh().tets, state.tissue.x)).norm() <= kInside)) return -1;
+  const int body = model_->tissue().body_of_tet(at.tet);
+  return body == previous || entered_bodies(state)[static_cast<std::size_t>(body)] ? body : -1;
 }
 
 int Simulator::tissue_compliance(const TetLocation& at) {
@@ -137,58 +195,41 @@ void Simulator::build_constraint_set(const SimState& state) {
     views_.push_back({kind, pt, bp.position, rows});
   };
 
-  if (!state.punctured) {
-    // Unilateral contact of the tip with the entry surface: the triangle under the tip (largest
-    // smallest barycentric weight of the tip's projection, so a tip on a shared edge is found
-    // whichever way the surface deformed), within a band around the surface.
-    const Vec3 tip = state.needle.tip();
-    const double margin = 0.25 * ins.constraint_spacing;
-    double best_inside = -0.01;  // allowed barycentric overshoot
-    bool found = false;
-    Vec3 best_rest = Vec3::Zero();
-    const Eigen::VectorXd& X0 = M.tissue().rest_positions();
-    for (const Tri& tri : M.entry_triangles()) {
-      const Vec3 a = x.segment<3>(3 * tri[0]), b = x.segment<3>(3 * tri[1]), c = x.segment<3>(3 * tri[2]);
-      const Vec3 n = (b - a).cross(c - a).normalized();
-      const double dist = n.dot(tip - a);
-      if (!(std::abs(dist) < margin)) continue;
-      const Vec3 q = tip - dist * n;
-      const Vec3 e0 = b - a, e1 = c - a, e2 = q - a;
-      const double d00 = e0.dot(e0), d01 = e0.dot(e1), d11 = e1.dot(e1), d20 = e2.dot(e0), d21 = e2.dot(e1);
-      const double den = d00 * d11 - d01 * d01;
-      Eigen::Vector3d w;
-      w[1] = (d11 * d20 - d01 * d21) / den;
-      w[2] = (d00 * d21 - d01 * d20) / den;
-      w[0] = 1 - w[1] - w[2];
-      if (!(w.minCoeff() > best_inside)) continue;
-      best_inside = w.minCoeff();
-      found = true;
-      w = w.cwiseMax(0.0);
-      w /= w.sum();
-      best_rest = w[0] * X0.segment<3>(3 * tri[0]) + w[1] * X0.segment<3>(3 * tri[1]) + w[2] * X0.segment<3>(3 * tri[2]);
+  // Contact: while the tip is in free space (before the first puncture, or between two bodies),
+  // unilateral contact with the entry surface of a body the needle has not entered yet.
+  if (state.tip_body < 0) {
+    const std::vector<char> entered = entered_bodies(state);
+    EntryContact best;
+    for (int b = 0; b < M.tissue().num_bodies(); ++b) {
+      if (entered[static_cast<std::size_t>(b)]) continue;
+      const EntryContact c = entry_contact(M, b, x, state.needle.tip(), 0.25 * ins.constraint_spacing);
+      // The surface nearest to the tip is the one it touches (a thin skin's and the tissue's
+      // entry faces may both lie within the band).
+      if (c.found && (!best.found || std::abs(c.distance) < std::abs(best.distance))) best = c;
     }
-    if (found) {
+    if (best.found) {
       // The contact acts along the needle axis (the sharp tip indents the surface where it
       // touches rather than sliding over it), pushing the tip back out; g = 0 at first touch.
       Mat3 dirs = Mat3::Zero();
       dirs.col(0) = -state.needle.tip_direction();
-      add_point(ConstraintPointKind::kContact, -1, M.rest_locator().locate_nearest(best_rest), L, 1, dirs);
+      add_point(ConstraintPointKind::kContact, -1, M.rest_locator().locate_nearest(best.rest_point), L, 1, dirs);
     }
-  } else {
-    const bool viscous = ins.friction == "viscous" && ins.viscous_friction > 0;
-    const int shaft_rows = (ins.friction == "coulomb" || viscous) ? 3 : 2;
-    double s_newest = 0.0;
-    for (std::size_t i = 0; i < state.shaft_points.size(); ++i) {
-      const TetLocation& at = state.shaft_points[i].at;
-      const double s = project_onto_beam(beam, state.needle, at.point(tets, x));
-      Mat3 dirs;
-      const Vec3 t = beam_point(beam, state.needle, s).tangent;
-      Vec3 n1, n2;
-      lateral_frame(t, n1, n2);
-      dirs << n1, n2, t;
-      add_point(ConstraintPointKind::kShaft, static_cast<int>(i), at, s, shaft_rows, dirs);
-      s_newest = s;
-    }
+  }
+  const bool viscous = ins.friction == "viscous" && ins.viscous_friction > 0;
+  const int shaft_rows = (ins.friction == "coulomb" || viscous) ? 3 : 2;
+  double s_newest = 0.0;
+  for (std::size_t i = 0; i < state.shaft_points.size(); ++i) {
+    const TetLocation& at = state.shaft_points[i].at;
+    const double s = project_onto_beam(beam, state.needle, at.point(tets, x));
+    Mat3 dirs;
+    const Vec3 t = beam_point(beam, state.needle, s).tangent;
+    Vec3 n1, n2;
+    lateral_frame(t, n1, n2);
+    dirs << n1, n2, t;
+    add_point(ConstraintPointKind::kShaft, static_cast<int>(i), at, s, shaft_rows, dirs);
+    s_newest = s;
+  }
+  if (state.tip_body >= 0) {
     // The tip: lateral rows keep it cutting along its axis; the axial row carries the cutting
     // force. Right after a shaft point was created at the tip, its lateral rows would duplicate
     // that point's, so only the axial row is kept until the tip has moved a quarter spacing on.
@@ -335,30 +376,59 @@ StepReport Simulator::finish(const SimState& state, const Pose& base_end, SimSta
   }
   out.contact_force = contact;
 
-  // Puncture, depth, shaft points (DESIGN.md 5.3).
+  // Puncture, depth, shaft points (DESIGN.md 5.3): a punctured surface's contact point becomes
+  // a shaft point (the first body's: the entry point depth is measured from); a new point every
+  // constraint_spacing of depth while the tip is inside a body; points ahead of the tip go when
+  // the needle retracts; the tip constraint holds while the tip is inside a body it entered.
   const auto& tets = M.tissue().mesh().tets;
-  if (!out.punctured && contact > 0.0 && contact >= ins.puncture_force) {
-    for (const auto& p : points_)
-      if (p.kind == ConstraintPointKind::kContact) out.shaft_points.assign(1, ShaftPoint{p.at, 0.0, Eigen::Vector3d::Zero()});
+  const Point* punctured_at = nullptr;
+  for (const auto& p : points_)
+    if (p.kind == ConstraintPointKind::kContact && contact > 0.0 && contact >= ins.puncture_force) punctured_at = &p;
+  const bool first_entry = punctured_at && !out.punctured;
+  if (first_entry) {
+    out.shaft_points.assign(1, ShaftPoint{punctured_at->at, 0.0, 0, Eigen::Vector3d::Zero()});
     out.punctured = true;
+  }
+  if (punctured_at) {
     out.tip_force.setZero();
     out.contact_force = 0.0;
     rep.punctured_now = true;
   }
   if (out.punctured) {
     const Vec3 entry = out.shaft_points.front().at.point(tets, out.tissue.x);
-    out.depth = L - project_onto_beam(beam, out.needle, entry);
-    if (rep.punctured_now) out.depth = std::max(out.depth, 0.0);  // the entry point is at the tip
-    if (out.depth < 0.0) {  // pulled out completely
+    const double s_entry = project_onto_beam(beam, out.needle, entry);
+    out.depth = L - s_entry;
+    // The projection stops at the tip: an entry point ahead of it has a negative depth.
+    if (s_entry >= L) out.depth = -out.needle.tip_direction().dot(entry - out.needle.tip());
+    if (first_entry) out.depth = std::max(out.depth, 0.0);  // the entry point is at the tip
+    if (out.depth < -kPulledOut) {  // pulled out completely
       out.punctured = false;
       out.shaft_points.clear();
       out.depth = 0.0;
+      out.tip_body = -1;
     } else {
-      while (out.shaft_points.size() > 1 && out.shaft_points.back().created_at_depth > out.depth)
+      out.depth = std::max(out.depth, 0.0);
+      const int tip_body = punctured_at ? M.tissue().body_of_tet(punctured_at->at.tet) : tip_body_of(out, out.tip_body);
+      if (tip_body != out.tip_body && !punctured_at) out.tip_force.setZero();  // left a body, or back in one
+      out.tip_body = tip_body;
+      // Retraction: a later body's entry point stays while the tip is still inside that body (its
+      // surface tents out with the tip), so the body is not found and punctured again from inside.
+      const auto body_of = [&](std::size_t i) { return M.tissue().body_of_tet(out.shaft_points[i].at.tet); };
+      while (out.shaft_points.size() > 1 && out.shaft_points.back().created_at_depth > out.depth) {
+        const std::size_t last = out.shaft_points.size() - 1;
+        if (body_of(last) == out.tip_body && body_of(last - 1) != out.tip_body) break;
         out.shaft_points.pop_back();
-      const double next_depth = static_cast<double>(out.shaft_points.size()) * ins.constraint_spacing;
-      if (out.depth >= next_depth)
-        out.shaft_points.push_back(ShaftPoint{locate_material(out, out.needle.tip()), out.depth, Eigen::Vector3d::Zero()});
+      }
+      const double spacing = ins.constraint_spacing;
+      if (punctured_at && !first_entry) {  // a later body's surface: its entry point
+        int k = out.shaft_points.back().grid_index;
+        while (static_cast<double>(k + 1) * spacing <= out.depth) ++k;
+        out.shaft_points.push_back(ShaftPoint{punctured_at->at, out.depth, k, Eigen::Vector3d::Zero()});
+      }
+      const int next = out.shaft_points.back().grid_index + 1;
+      if (out.tip_body >= 0 && out.depth >= static_cast<double>(next) * spacing)
+        out.shaft_points.push_back(
+            ShaftPoint{locate_material(out, out.needle.tip()), out.depth, next, Eigen::Vector3d::Zero()});
     }
   }
   out.t = state.t + h;

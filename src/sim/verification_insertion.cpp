@@ -8,6 +8,7 @@
 #include "fem/tissue_model.hpp"
 #include "mesh/box_mesh.hpp"
 #include "sim/simulator.hpp"
+#include "sim/verification_insertion_bodies.hpp"
 
 namespace needlesteer {
 
@@ -54,6 +55,7 @@ VerificationTable verify_insertion() {
   table.push_back({"insertion: force lost from 22 to 44 mm (N, friction on: none)", 0.0,
                    std::max(0.0, force_mid - force_end), 0.0});
   table.push_back({"insertion: insertion force positive (N, 0 when it is)", 0.0, std::min(0.0, force_mid), 0.0});
+  add_skin_insertion_rows(table);
   return table;
 }
 

@@ -25,6 +25,17 @@ void check_cross_fields(const TrialConfig& c, const std::string& where, const st
     fail("tissue.motion.direction must be a non-zero vector when tissue.motion.waveform is " + c.tissue.motion.waveform);
   if (c.tissue.mesh.source == "gmsh" && c.tissue.mesh.file.empty())
     fail("tissue.mesh.file must name a .msh file when tissue.mesh.source is gmsh");
+  if (c.tissue.skin.thickness > 0) {  // the skin slab is generated in front of a box face
+    if (c.tissue.mesh.source != "box")
+      fail("tissue.skin.thickness > 0 needs tissue.mesh.source box (the skin slab is generated in front of the "
+           "box's entry face; with a Gmsh mesh set tissue.skin.thickness to 0)");
+    static const char* const kBoxFaces[] = {"x-", "x+", "y-", "y+", "z-", "z+"};
+    bool box_face = false;
+    for (const char* f : kBoxFaces) box_face = box_face || c.start.entry_face == f;
+    if (!box_face)
+      fail("tissue.skin.thickness > 0 needs start.entry_face to name a box face (x-, x+, y-, y+, z-, z+), not '" +
+           c.start.entry_face + "'");
+  }
 }
 
 }  // namespace needlesteer
