@@ -2,7 +2,7 @@
 // inserted straight 10 cm (the largest constraint count, 10 mm spacing), then per-step timings:
 // MM (rotations, assembly, factorization or its reuse) and FE (free motion, W, PGS, correction),
 // medians over many steps, and the tissue factorization alone in the same run. Also the step
-// time against mesh size (1k .. 64k tets, shorter insertion at the big sizes).
+// time against mesh size (1k .. 64k tets, shorter insertion at the big sizes), and with a skin.
 //
 //   build/<dir>/bench/table2_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
@@ -29,14 +29,31 @@ struct Gel {
   double tip_x = 0.0;  // m, nominal tip advance of the base
   StepReport last;
 
-  Gel(int cx, int cy, int cz, bool direct_start = true) {
+  /// `skin`: a second body as tissue.skin builds it (10 mm, 20 kPa, 5 mm gap, held at its rim).
+  Gel(int cx, int cy, int cz, bool direct_start = true, bool skin = false) {
     MeshConfig mc;
     mc.cells_x = cx;
     mc.cells_y = cy;
     mc.cells_z = cz;
     TetMesh mesh = make_box_mesh(mc);
-    const std::vector<int> fixed = mesh.nodes_with_tag("y-");
-    auto tissue = std::make_shared<const TissueModel>(std::move(mesh), TissueMaterial{}, fixed);
+    std::vector<TissueBody> bodies(1);
+    bodies[0].fixed_nodes = mesh.nodes_with_tag("y-");
+    bodies[0].mesh = std::move(mesh);
+    if (skin) {
+      MeshConfig sc = mc;
+      sc.size.x() = 0.01;
+      sc.origin.x() = -0.015;
+      sc.cells_x = 2;
+      TissueBody b;
+      b.mesh = make_box_mesh(sc);
+      for (const char* f : {"y-", "y+", "z-", "z+"})
+        for (int id : b.mesh.nodes_with_tag(f)) b.fixed_nodes.push_back(id);
+      b.material.young_modulus = 20e3;
+      b.material.poisson_ratio = 0.3;
+      bodies.push_back(std::move(b));
+      tip_x = -0.016;
+    }
+    auto tissue = std::make_shared<const TissueModel>(std::move(bodies));
     auto needle = std::make_shared<const BeamModel>(NeedleConfig{});
     model = SimModel::create(tissue, needle, SimConfig{}, InsertionConfig{}, "x-");
     sim = std::make_unique<Simulator>(model);
@@ -106,6 +123,24 @@ void BM_Table2Step(benchmark::State& st) {
   report(st, g, mm, fe, fact, pgs);
 }
 BENCHMARK(BM_Table2Step)->Arg(0)->Arg(1)->UseManualTime()->Iterations(500)->Unit(benchmark::kMillisecond);
+
+// Table II with a skin in front of the gel (arg 1) against without (arg 0): 9 to 10 cm from the
+// first entry point, so with the skin 8.5 cm of it in the gel and one point more in the skin.
+void BM_Table2Skin(benchmark::State& st) {
+  Gel g(10, 4, 4, true, st.range(0) != 0);
+  g.insert_to(0.09, 0.02);
+  std::vector<double> mm, fe, fact, pgs;
+  for (auto _ : st) {
+    g.advance(2e-3 * g.model->sim().dt);
+    mm.push_back(g.last.mm_ms);
+    fe.push_back(g.last.fe_ms);
+    pgs.push_back(g.last.solver_iterations);
+    st.SetIterationTime(1e-3 * (g.last.mm_ms + g.last.fe_ms));
+    if (fact.size() < 20) fact.push_back(time_factorization(g));
+  }
+  report(st, g, mm, fe, fact, pgs);
+}
+BENCHMARK(BM_Table2Skin)->Arg(0)->Arg(1)->UseManualTime()->Iterations(500)->Unit(benchmark::kMillisecond);
 
 // Scaling with mesh size: 1 cm inserted (fast), then a few timed steps.
 void BM_StepVsMeshSize(benchmark::State& st) {

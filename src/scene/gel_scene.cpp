@@ -26,13 +26,15 @@ Vec3 face_centre(const TetMesh& mesh, const std::string& name) {
 
 GelScene::GelScene(const TissueConfig& tissue, const NeedleStartConfig& start, const std::string& base_dir)
     : clearance_(TetMesh{}), motion_(tissue.motion) {
+  const bool skin = tissue.skin.thickness > 0.0;
+  if (skin) skin_box(tissue.mesh, tissue.skin, start.entry_face);  // its input errors before loading a mesh
   TetMesh mesh = load_mesh(tissue.mesh, base_dir);
   const std::vector<int> clamped = mesh.nodes_with_tag(tissue.clamp);
   if (clamped.empty()) throw InputError("tissue.clamp", "face '" + tissue.clamp + "' has no nodes");
   if (!(start.direction.norm() > 0.0)) throw InputError("start.direction", "must be a non-zero vector");
   direction_ = start.direction.normalized();
   entry_ = start.entry_face.empty() ? start.entry_point : face_centre(mesh, start.entry_face);
-  if (!(tissue.skin.thickness > 0.0)) {
+  if (!skin) {
     tissue_ = std::make_shared<const TissueModel>(std::move(mesh), tissue.material, clamped);
   } else {
     // Body 0 the tissue, body 1 the skin; the needle enters at the skin's outer face centre.

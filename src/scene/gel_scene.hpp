@@ -1,7 +1,8 @@
 #pragma once
 // The scenario's immutable part (DESIGN.md 5.4): the tissue built from TissueConfig (mesh from
 // the box generator or a Gmsh file, clamped face = Dirichlet nodes, its prescribed motion; with
-// tissue.skin a second body, the skin slab, clamped on the same face tag and moving alike), the
+// tissue.skin a second body, the skin slab, held at its rim or on the tissue's clamp face tag
+// and moving alike), the
 // rest-frame point locator over every body, the entry point and entry direction. Built once per
 // variant and shared read-only by all trials (the per-trial trajectory is drawn by
 // scene/target_sampler.hpp).

@@ -19,6 +19,12 @@
 // Sign: each constraint row has a world direction d and gap g = d . (p_needle - p_tissue); its
 // force lambda acts as +lambda d on the needle and -lambda d on the tissue.
 //
+// Several tissue bodies (fem/tissue_model.hpp): while the tip is in free space (before the first
+// puncture, or between bodies) it may contact the entry surface of a body the needle has not
+// entered yet; puncturing it makes the contact point a shaft point and puts the tip inside that
+// body (tip constraint). When the tip leaves a body it is free again; shaft points are made only
+// while it is inside one.
+//
 // Divergence (NaN/Inf, inverted element, failed factorization or PCG) throws NumericalError.
 // Save/restore: copy SimState. A continuation from a restored state is bit-identical when the
 // tissue refactorizes every step (refactor_every = 1); with factorization reuse it differs within

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include "control/insertion_trial.hpp"
 #include "control/state_vtu.hpp"
@@ -115,6 +118,34 @@ TEST(InsertionTrial, StraightOpenLoopStaysStraightWithPointsEvery10mmAndGrowingF
   EXPECT_GT(force_at_32, force_at_15);  // friction grows with the inserted length
 }
 
+// Through a skin (tissue.skin): the trajectory starts on the skin, the needle punctures it,
+// crosses the gap and punctures the gel; the stored depth is along the path from the skin.
+TEST(InsertionTrial, StraightOpenLoopThroughTheSkinEndsDoneInTheGel) {
+  TrialConfig c = straight_config(0.025);
+  c.tissue.clamp = "x+";  // symmetric about the axis (the bottom clamp y- is not)
+  c.tissue.skin.thickness = 0.004;
+  c.tissue.skin.gap = 0.004;
+  c.tissue.skin.cells = 1;
+  const InsertionModel model(c);
+  ASSERT_EQ(model.sim_model()->tissue().num_bodies(), 2);
+  InsertionRun run(model, 0, 7);
+  EXPECT_NEAR((run.rest_path().entry() - Vec3(-0.008, 0, 0)).norm(), 0.0, 1e-12);
+  double max_lateral = 0.0;
+  std::string why;
+  while (!run.finished(&why)) {
+    const StepSample s = run.step();
+    max_lateral = std::max(max_lateral, std::hypot(s.tip.y(), s.tip.z()));
+  }
+  EXPECT_EQ(why, "inserted the trajectory length");
+  EXPECT_EQ(run.state().tip_body, 0);
+  int in_skin = 0, in_gel = 0;
+  for (const ShaftPoint& p : run.state().shaft_points)
+    (model.sim_model()->tissue().body_of_tet(p.at.tet) == 1 ? in_skin : in_gel)++;
+  EXPECT_EQ(in_skin, 1);
+  EXPECT_GE(in_gel, 2);  // its entry point and the 20 mm one
+  EXPECT_LT(max_lateral, 1e-5);  // skin and gel mirror symmetric about the axis
+}
+
 TEST(StateVtu, WritesTheFourFiles) {
   const InsertionModel model(straight_config(0.01));
   InsertionRun run(model, 0, 3);
@@ -127,6 +158,30 @@ TEST(StateVtu, WritesTheFourFiles) {
     ASSERT_TRUE(std::filesystem::exists(f)) << f;
     EXPECT_GT(std::filesystem::file_size(f), 200u) << f;
   }
+}
+
+std::string file_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(StateVtu, TissueFileHoldsEveryBody) {
+  TrialConfig c = straight_config(0.02);
+  c.tissue.skin.thickness = 0.004;
+  c.tissue.skin.cells = 1;
+  const InsertionModel model(c);
+  InsertionRun run(model, 0, 3);
+  run.step();
+  const auto dir = std::filesystem::path(NEEDLESTEER_BINARY_DIR) / "test_output" / "state_vtu_skin";
+  std::filesystem::remove_all(dir);
+  const auto files = write_state_vtu(dir, "step1", run);
+  const TissueModel& m = model.sim_model()->tissue();
+  const std::string text = file_text(files.at(0));
+  EXPECT_NE(text.find("NumberOfPoints=\"" + std::to_string(m.num_nodes()) + "\""), std::string::npos);
+  EXPECT_NE(text.find("NumberOfCells=\"" + std::to_string(m.num_tets()) + "\""), std::string::npos);
+  EXPECT_EQ(m.first_tet(2) - m.first_tet(1), 6 * 4 * 4);  // the skin's tets are among them
 }
 
 }  // namespace
