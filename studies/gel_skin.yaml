@@ -69,7 +69,8 @@ controller:
     position: 1
     theta1: 0.02
     theta2: 0.005
-    rcm: 5                        # the entry point (on the skin) is nearly a hard constraint
+    rcm: 0.05                     # soft, as gel_straight: the controllers steer by pushing the
+                                  # tissue (here the skin) at the entry point
   look_ahead: 20 mm
 
 variants:
