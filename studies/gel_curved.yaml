@@ -80,8 +80,10 @@ controller:
     position: 1                   # e_p (m)
     theta1: 0.02                  # m per rad: 1 rad of tip misalignment counts like 20 mm
     theta2: 0.005                 # m per rad: base axis vs entry-point vector
-    rcm: 0.05                     # e_rcm (m): soft; the controllers steer by pushing the tissue at
-                                  # the entry (rcm 5: iso 0.26 mm straight, 1.29 mm curved)
+    rcm: 0.1                      # e_rcm (m): soft; the controllers steer by pushing the tissue at
+                                  # the entry. Measured, 8 trials, iso end error / entry push (mm),
+                                  # straight and curved: rcm 5 0.26 / 0.00, 1.29 / -; 0.1 0.05 / 0.19,
+                                  # 0.29 / 0.64; 0.05 0.03 / 0.25, 0.24 / 2.4
   look_ahead: 20 mm               # theta_1 aims 20 mm down the path from the tip (pure pursuit)
 
 variants:                         # identical trials (targets, seeds) for every variant

@@ -69,7 +69,7 @@ controller:
     position: 1
     theta1: 0.02
     theta2: 0.005
-    rcm: 0.05                     # soft, as gel_straight: the controllers steer by pushing the
+    rcm: 0.1                      # soft, as gel_straight: the controllers steer by pushing the
                                   # tissue (here the skin) at the entry point
   look_ahead: 20 mm
 

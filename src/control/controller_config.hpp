@@ -12,7 +12,7 @@ struct ObjectiveWeights {
   double position = 1.0;  // on e_p (m)
   double theta1 = 2e-2;   // on theta_1 (rad): 1 rad counts like 20 mm of tip error
   double theta2 = 5e-3;   // on theta_2 (rad)
-  double rcm = 0.05;      // on e_rcm (m): a soft entry point (the steering pushes the tissue there)
+  double rcm = 0.1;       // on e_rcm (m): a soft entry point (the steering pushes the tissue there)
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("position", position, Dimension::kDimensionless, Bounds::non_negative(),
@@ -25,10 +25,10 @@ struct ObjectiveWeights {
                {"weight of theta_2, metres per radian (base direction vs entry-point vector, eq. 7)", "chosen: 1 rad ~ 5 mm"});
     v.quantity("rcm", rcm, Dimension::kDimensionless, Bounds::non_negative(),
                {"weight of the remote-centre-of-motion error e_rcm",
-                "chosen: 0.05 (measured, 8 trials each, iso mean end error straight / curved: rcm 5 0.26 / 1.29 mm, "
-                "0.5 0.19, 0.2 0.11, 0.1 0.05 / 0.29, 0.05 0.03 / 0.24, 0.02 0.05 / 0.17 mm; with 0.05 the entry point "
-                "moves 0.1-0.8 mm: base motion steers the tip mostly by pushing the tissue at the entry, which a "
-                "stiff RCM forbids)"});
+                "chosen: 0.1 (measured, 8 trials each, iso mean end error straight / curved: rcm 5 0.26 / 1.29 mm, "
+                "0.5 0.19, 0.2 0.11, 0.1 0.05 / 0.29, 0.05 0.03 / 0.24, 0.02 0.05 / 0.17 mm; base motion steers the "
+                "tip mostly by pushing the tissue at the entry, which a stiff RCM forbids; the mean end push of the "
+                "entry point grows as the weight falls: curved 0.64 mm at 0.1, 2.4 mm at 0.05, 3.2 mm at 0.02)"});
   }
 };
 
