@@ -105,12 +105,9 @@ double time_factorization(const Gel& g) {
   return sw.elapsed_ms();
 }
 
-// Table II: 10 cm inserted, then steps at 2 mm/s (the paper's insertion speed).
-// Arg 1: the default constraint solver; arg 0: PGS sweeps only (no active-set direct stage: the
-// solver before it, for the before/after comparison in one run).
-void BM_Table2Step(benchmark::State& st) {
-  Gel g(10, 4, 4, st.range(0) != 0);
-  g.insert_to(0.09, 0.02);  // setup: fast insertion to 9 cm; the 500 timed steps reach 10 cm
+// The timed part of the Table II rows: steps at 2 mm/s (the paper's insertion speed), the
+// factorization alone timed on the first 20 of them.
+void time_insertion_steps(benchmark::State& st, Gel& g) {
   std::vector<double> mm, fe, fact, pgs;
   for (auto _ : st) {
     g.advance(2e-3 * g.model->sim().dt);
@@ -122,6 +119,15 @@ void BM_Table2Step(benchmark::State& st) {
   }
   report(st, g, mm, fe, fact, pgs);
 }
+
+// Table II: 10 cm inserted, then steps at 2 mm/s (the paper's insertion speed).
+// Arg 1: the default constraint solver; arg 0: PGS sweeps only (no active-set direct stage: the
+// solver before it, for the before/after comparison in one run).
+void BM_Table2Step(benchmark::State& st) {
+  Gel g(10, 4, 4, st.range(0) != 0);
+  g.insert_to(0.09, 0.02);  // setup: fast insertion to 9 cm; the 500 timed steps reach 10 cm
+  time_insertion_steps(st, g);
+}
 BENCHMARK(BM_Table2Step)->Arg(0)->Arg(1)->UseManualTime()->Iterations(500)->Unit(benchmark::kMillisecond);
 
 // Table II with a skin in front of the gel (arg 1) against without (arg 0): 9 to 10 cm from the
@@ -129,16 +135,7 @@ BENCHMARK(BM_Table2Step)->Arg(0)->Arg(1)->UseManualTime()->Iterations(500)->Unit
 void BM_Table2Skin(benchmark::State& st) {
   Gel g(10, 4, 4, true, st.range(0) != 0);
   g.insert_to(0.09, 0.02);
-  std::vector<double> mm, fe, fact, pgs;
-  for (auto _ : st) {
-    g.advance(2e-3 * g.model->sim().dt);
-    mm.push_back(g.last.mm_ms);
-    fe.push_back(g.last.fe_ms);
-    pgs.push_back(g.last.solver_iterations);
-    st.SetIterationTime(1e-3 * (g.last.mm_ms + g.last.fe_ms));
-    if (fact.size() < 20) fact.push_back(time_factorization(g));
-  }
-  report(st, g, mm, fe, fact, pgs);
+  time_insertion_steps(st, g);
 }
 BENCHMARK(BM_Table2Skin)->Arg(0)->Arg(1)->UseManualTime()->Iterations(500)->Unit(benchmark::kMillisecond);
 
