@@ -125,10 +125,10 @@ TetLocation Simulator::locate_material(const SimState& state, const Vec3& y) con
   return at;
 }
 
-std::vector<char> Simulator::entered_bodies(const SimState& state) const {
-  std::vector<char> entered(static_cast<std::size_t>(model_->tissue().num_bodies()), 0);
-  for (const ShaftPoint& p : state.shaft_points) entered[static_cast<std::size_t>(model_->tissue().body_of_tet(p.at.tet))] = 1;
-  return entered;
+bool Simulator::has_entered(const SimState& state, int body) const {
+  for (const ShaftPoint& p : state.shaft_points)
+    if (model_->tissue().body_of_tet(p.at.tet) == body) return true;
+  return false;
 }
 
 int Simulator::tip_body_of(const SimState& state, int previous) const {
@@ -139,7 +139,7 @@ int Simulator::tip_body_of(const SimState& state, int previous) const {
   const TetLocation at = locate_material(state, tip);
   if (!((tip - at.point(model_->tissue().mesh().tets, state.tissue.x)).norm() <= kInside)) return -1;
   const int body = model_->tissue().body_of_tet(at.tet);
-  return body == previous || entered_bodies(state)[static_cast<std::size_t>(body)] ? body : -1;
+  return body == previous || has_entered(state, body) ? body : -1;
 }
 
 int Simulator::tissue_compliance(const TetLocation& at) {
@@ -198,10 +198,9 @@ void Simulator::build_constraint_set(const SimState& state) {
   // Contact: while the tip is in free space (before the first puncture, or between two bodies),
   // unilateral contact with the entry surface of a body the needle has not entered yet.
   if (state.tip_body < 0) {
-    const std::vector<char> entered = entered_bodies(state);
     EntryContact best;
     for (int b = 0; b < M.tissue().num_bodies(); ++b) {
-      if (entered[static_cast<std::size_t>(b)]) continue;
+      if (has_entered(state, b)) continue;
       const EntryContact c = entry_contact(M, b, x, state.needle.tip(), 0.25 * ins.constraint_spacing);
       // The surface nearest to the tip is the one it touches (a thin skin's and the tissue's
       // entry faces may both lie within the band).

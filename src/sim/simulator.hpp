@@ -131,8 +131,8 @@ class Simulator {
   int tissue_compliance(const TetLocation& at);
   /// The tissue material point now at world point y (m), located through the rest mesh.
   TetLocation locate_material(const SimState& state, const Vec3& y) const;
-  /// Per body: whether the needle passes through it (holds one of the state's shaft points).
-  std::vector<char> entered_bodies(const SimState& state) const;
+  /// Whether the needle passes through `body` (it holds one of the state's shaft points).
+  bool has_entered(const SimState& state, int body) const;
   /// The body whose current configuration contains the tip, if it is `previous` (the tip stays
   /// in a body until it leaves it, even after retraction removed that body's shaft points) or
   /// one the needle passes through; else -1 (free space).
