@@ -58,7 +58,7 @@ TetMesh make_box_mesh(const MeshConfig& config) {
           mesh.tets.push_back(t);
         }
 
-  mesh.tag_names = {"x-", "x+", "y-", "y+", "z-", "z+"};
+  mesh.tag_names.assign(kBoxFaceTags.begin(), kBoxFaceTags.end());
   const Vec3 lo = config.origin, hi = config.origin + config.size;
   for (const Tri& tri : boundary_triangles(mesh.tets)) {
     const Vec3 c = (mesh.nodes[tri[0]] + mesh.nodes[tri[1]] + mesh.nodes[tri[2]]) / 3.0;

@@ -1,19 +1,17 @@
 #include "scene/skin_layer.hpp"
 
 #include <algorithm>
-#include <array>
 
 #include "core/error.hpp"
+#include "mesh/box_mesh.hpp"
 
 namespace needlesteer {
 
 namespace {
 
-const std::array<std::string, 6> kFaces{"x-", "x+", "y-", "y+", "z-", "z+"};
-
 int box_face(const std::string& name) {
-  for (int f = 0; f < 6; ++f)
-    if (kFaces[static_cast<std::size_t>(f)] == name) return f;
+  const int f = box_face_index(name);
+  if (f >= 0) return f;
   throw InputError("start.entry_face", "a skin layer (tissue.skin.thickness > 0) lies in front of the entry face: "
                                        "it must be a box face (x-, x+, y-, y+, z-, z+), not '" + name + "'");
 }
@@ -44,7 +42,7 @@ std::vector<int> skin_clamped_nodes(const TetMesh& skin_mesh, const SkinConfig& 
   std::vector<int> ids;
   for (int f = 0; f < 6; ++f) {
     if (f / 2 == axis) continue;
-    const std::vector<int> side = skin_mesh.nodes_with_tag(kFaces[static_cast<std::size_t>(f)]);
+    const std::vector<int> side = skin_mesh.nodes_with_tag(kBoxFaceTags[static_cast<std::size_t>(f)]);
     ids.insert(ids.end(), side.begin(), side.end());
   }
   std::sort(ids.begin(), ids.end());

@@ -1,6 +1,7 @@
 #include "study/cross_checks.hpp"
 
 #include "core/error.hpp"
+#include "mesh/box_mesh.hpp"
 #include "study/value_text.hpp"
 
 namespace needlesteer {
@@ -29,10 +30,7 @@ void check_cross_fields(const TrialConfig& c, const std::string& where, const st
     if (c.tissue.mesh.source != "box")
       fail("tissue.skin.thickness > 0 needs tissue.mesh.source box (the skin slab is generated in front of the "
            "box's entry face; with a Gmsh mesh set tissue.skin.thickness to 0)");
-    static const char* const kBoxFaces[] = {"x-", "x+", "y-", "y+", "z-", "z+"};
-    bool box_face = false;
-    for (const char* f : kBoxFaces) box_face = box_face || c.start.entry_face == f;
-    if (!box_face)
+    if (box_face_index(c.start.entry_face) < 0)
       fail("tissue.skin.thickness > 0 needs start.entry_face to name a box face (x-, x+, y-, y+, z-, z+), not '" +
            c.start.entry_face + "'");
   }
