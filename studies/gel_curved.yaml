@@ -84,6 +84,9 @@ controller:
                                   # the entry. Measured, 8 trials, iso end error / entry push (mm),
                                   # straight and curved: rcm 5 0.26 / 0.00, 1.29 / -; 0.1 0.05 / 0.19,
                                   # 0.29 / 0.64; 0.05 0.03 / 0.25, 0.24 / 2.4
+    rcm_radius: 1 mm              # the RCM weight doubles at a 1 mm entry push, x10 at 3 mm: keeps
+                                  # the push small (without it iso swung the base on targets near
+                                  # the clamped bottom: the worst 8 straight trials pushed 2-7 mm)
   look_ahead: 20 mm               # theta_1 aims 20 mm down the path from the tip (pure pursuit)
 
 variants:                         # identical trials (targets, seeds) for every variant

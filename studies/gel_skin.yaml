@@ -71,6 +71,7 @@ controller:
     theta2: 0.005
     rcm: 0.1                      # soft, as gel_straight: the controllers steer by pushing the
                                   # tissue (here the skin) at the entry point
+    rcm_radius: 1 mm              # the RCM weight doubles at a 1 mm entry push
   look_ahead: 20 mm
 
 variants:

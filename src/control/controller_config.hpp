@@ -13,6 +13,7 @@ struct ObjectiveWeights {
   double theta1 = 2e-2;   // on theta_1 (rad): 1 rad counts like 20 mm of tip error
   double theta2 = 5e-3;   // on theta_2 (rad)
   double rcm = 0.1;       // on e_rcm (m): a soft entry point (the steering pushes the tissue there)
+  double rcm_radius = 1e-3;  // m: past this entry push the RCM weight grows (0: constant weight)
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("position", position, Dimension::kDimensionless, Bounds::non_negative(),
@@ -29,6 +30,14 @@ struct ObjectiveWeights {
                 "0.5 0.19, 0.2 0.11, 0.1 0.05 / 0.29, 0.05 0.03 / 0.24, 0.02 0.05 / 0.17 mm; base motion steers the "
                 "tip mostly by pushing the tissue at the entry, which a stiff RCM forbids; the mean end push of the "
                 "entry point grows as the weight falls: curved 0.64 mm at 0.1, 2.4 mm at 0.05, 3.2 mm at 0.02)"});
+    v.quantity("rcm_radius", rcm_radius, Dimension::kLength, Bounds::non_negative(),
+               {"entry-point push at which the RCM weight has doubled: the controllers minimize "
+                "rcm (1 + |e_rcm|^2 / rcm_radius^2) e_rcm, a soft entry point that stiffens as it is pushed; 0: the "
+                "constant weight rcm",
+                "chosen: 1 mm (measured, iso-constraint: 16 gel_straight trials holding the 8 worst of 200, mean end error "
+                "0.245 mm with 0 (the base swings, pushing the entry 2-7 mm), 0.054 mm with 1 mm, 0.049 mm with 0.5 mm, "
+                "0.146 mm with 2 mm; 8 gel_curved trials, which need the push: 0.288 mm with 0, 0.33 with 1 mm, 0.43 "
+                "with 0.5 mm, 0.288 with 2 mm)"});
   }
 };
 

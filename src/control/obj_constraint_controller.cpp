@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "control/damped_least_squares.hpp"
+#include "control/objectives.hpp"
 #include "core/error.hpp"
 
 namespace needlesteer {
@@ -75,9 +76,12 @@ void ObjConstraintController::objective_rows(const ControlContext& ctx) {
   const Vec3 a = nd.x[best_k], ab = nd.x[best_k + 1] - a;
   const Vec3 ts = ab.norm() > 0.0 ? Vec3(ab.normalized()) : Vec3(nb);
   const Mat3 Pt = Mat3::Identity() - ts * ts.transpose();
-  e0_.tail<3>() = weights_.rcm * (ref.entry_point - (a + best_s * ab));
-  S_.block<3, 3>(7, 6 * best_k) = -weights_.rcm * (1.0 - best_s) * Pt;
-  S_.block<3, 3>(7, 6 * (best_k + 1)) = -weights_.rcm * best_s * Pt;
+  // The weight grows with the push (weighted_rcm): linearized about the current e_rcm.
+  const Vec3 e_rcm = ref.entry_point - (a + best_s * ab);
+  const Mat3 D = weighted_rcm_derivative(e_rcm, weights_);
+  e0_.tail<3>() = weighted_rcm(e_rcm, weights_);
+  S_.block<3, 3>(7, 6 * best_k) = -(1.0 - best_s) * D * Pt;
+  S_.block<3, 3>(7, 6 * (best_k + 1)) = -best_s * D * Pt;
 }
 
 Vec6 ObjConstraintController::command(const ControlContext& ctx) {

@@ -12,7 +12,8 @@
 //   e_p    : w_p (q_target - q_tip - dx_tip)                               3 rows
 //   theta_1: w_1 B_o^T (t + r_tip x t)      (t's part normal to the tangent o) 2 rows
 //   theta_2: w_2 B_e^T (n + r_base x n - e(base))  (base axis vs entry vector)  2 rows
-//   e_rcm  : w_r (entry - c - P_t dc)       (c: closest shaft point, P_t normal to the shaft) 3 rows
+//   e_rcm  : f(e) + f'(e) (-P_t dc), e = entry - c   (c: closest shaft point, P_t normal to the
+//            shaft; f = weighted_rcm, the weight growing with the push)              3 rows
 // (the angles as their 2 small-angle components, which are smooth at 0 where arccos is not).
 // Delta X = gain * argmin ||e(u)||^2 + damping^2 |S^1/2 u|^2, then the speed limits. The
 // references (target, tangent, entry point) are taken at t + dt on the current tissue and held

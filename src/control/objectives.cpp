@@ -56,8 +56,19 @@ Objectives compute_objectives(const ObjectiveInputs& in) {
 
 Vec8 weighted_objectives(const Objectives& o, const ObjectiveWeights& w) {
   Vec8 e;
-  e << w.position * o.e_p, w.theta1 * o.theta1, w.theta2 * o.theta2, w.rcm * o.e_rcm;
+  e << w.position * o.e_p, w.theta1 * o.theta1, w.theta2 * o.theta2, weighted_rcm(o.e_rcm, w);
   return e;
+}
+
+Vec3 weighted_rcm(const Vec3& e_rcm, const ObjectiveWeights& w) {
+  if (!(w.rcm_radius > 0.0)) return w.rcm * e_rcm;
+  return w.rcm * (1.0 + e_rcm.squaredNorm() / (w.rcm_radius * w.rcm_radius)) * e_rcm;
+}
+
+Mat3 weighted_rcm_derivative(const Vec3& e_rcm, const ObjectiveWeights& w) {
+  if (!(w.rcm_radius > 0.0)) return w.rcm * Mat3::Identity();
+  const double r2 = w.rcm_radius * w.rcm_radius;
+  return w.rcm * ((1.0 + e_rcm.squaredNorm() / r2) * Mat3::Identity() + (2.0 / r2) * e_rcm * e_rcm.transpose());
 }
 
 }  // namespace needlesteer

@@ -5,6 +5,8 @@
 //   theta_1 = arccos(o . t): trajectory tangent at the target vs tip direction (rad, eq. 7)
 //   theta_2 = arccos(e . n): unit vector base -> entry point vs base direction   (rad, eq. 7)
 //   e_rcm   = entry point - its closest point on the needle shaft (m, RCM objective)
+// The controllers minimize E = weighted_objectives(T): diag(w) T, with an RCM weight that grows
+// with the entry push (ObjectiveWeights::rcm_radius).
 #include <span>
 
 #include <Eigen/Core>
@@ -45,7 +47,13 @@ Vec3 closest_point_on_polyline(std::span<const Vec3> nodes, const Vec3& x, doubl
 
 Objectives compute_objectives(const ObjectiveInputs& in);
 
-/// The weighted vector E = diag(w) T that the inverse controllers minimize.
+/// The weighted vector E that the inverse controllers minimize: diag(w) T, except that the RCM
+/// rows are weighted_rcm(e_rcm) (a weight growing with the push, ObjectiveWeights::rcm_radius).
 Vec8 weighted_objectives(const Objectives& o, const ObjectiveWeights& w);
+
+/// The RCM rows of E: rcm (1 + |e|^2 / rcm_radius^2) e (rcm e when rcm_radius is 0).
+Vec3 weighted_rcm(const Vec3& e_rcm, const ObjectiveWeights& w);
+/// d weighted_rcm / d e_rcm (3 x 3): rcm ((1 + |e|^2 / r^2) I + 2 e e^T / r^2).
+Mat3 weighted_rcm_derivative(const Vec3& e_rcm, const ObjectiveWeights& w);
 
 }  // namespace needlesteer

@@ -23,13 +23,31 @@ TEST(ObjConstraint, LinearizedRowsMatchTheRealStep) {
   const Objectives held = gel.evaluate(gel.base);
   ASSERT_GT(held.e_p.norm(), 1e-3);  // guard
   EXPECT_LT((c.rows_value().head<3>() - w.position * held.e_p).norm(), 1e-3 * held.e_p.norm());
-  EXPECT_NEAR(c.rows_value().tail<3>().norm(), w.rcm * held.e_rcm.norm(), 1e-3 * held.e_rcm.norm() + 1e-9);
+  EXPECT_NEAR(c.rows_value().tail<3>().norm(), weighted_rcm(held.e_rcm, w).norm(),
+              1e-3 * weighted_rcm(held.e_rcm, w).norm() + 1e-9);
   // Their Jacobian matches the finite-difference one of the real step (tip rows).
   const FdJacobian fd = central_difference_jacobian(gel, gel.base, 1e-5, 1e-4, w);
   const Eigen::MatrixXd Jp = c.rows_jacobian().topRows<3>();
   ASSERT_GT(fd.J.topRows<3>().norm(), 0.1);
   EXPECT_LT((Jp - fd.J.topRows<3>()).norm(), 0.05 * fd.J.topRows<3>().norm()) << "obj\n" << Jp << "\nfd\n"
                                                                               << fd.J.topRows<3>();
+}
+
+TEST(ObjConstraint, RcmRowsFollowTheGrowingWeight) {
+  // A radius well below the fixture's entry push, so the weight's growth dominates the rows.
+  test::PreparedGelStep gel;
+  ObjectiveWeights w;
+  const Objectives held = gel.evaluate(gel.base);
+  ASSERT_GT(held.e_rcm.norm(), 1e-6) << "guard: the fixture pushes the entry point";
+  w.rcm_radius = 0.3 * held.e_rcm.norm();
+  ObjConstraintController c(ObjConstraintConfig{}, w, setup_with(1.0, 10.0));
+  c.command(gel.context(w));
+  EXPECT_LT((c.rows_value().tail<3>() - weighted_rcm(held.e_rcm, w)).norm(), 1e-3 * weighted_rcm(held.e_rcm, w).norm());
+  const FdJacobian fd = central_difference_jacobian(gel, gel.base, 1e-5, 1e-4, w);
+  const Eigen::MatrixXd Jr = c.rows_jacobian().bottomRows<3>();
+  ASSERT_GT(fd.J.bottomRows<3>().norm(), 1e-3);
+  EXPECT_LT((Jr - fd.J.bottomRows<3>()).norm(), 0.05 * fd.J.bottomRows<3>().norm()) << "obj\n" << Jr << "\nfd\n"
+                                                                                   << fd.J.bottomRows<3>();
 }
 
 TEST(ObjConstraint, AStepReducesTheObjectiveOnTheGel) {

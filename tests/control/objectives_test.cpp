@@ -81,9 +81,39 @@ TEST(Objectives, WeightsScaleEachObjective) {
   w.theta1 = 0.1;
   w.theta2 = 3;
   w.rcm = 0.5;
+  w.rcm_radius = 0.0;  // the constant RCM weight
   Vec8 expected;
   expected << 2, 4, 6, 0.05, 0.75, 2, 2.5, 3;
   EXPECT_NEAR((weighted_objectives(o, w) - expected).norm(), 0.0, 1e-15);
+}
+
+TEST(Objectives, RcmWeightDoublesAtItsRadiusAndGrowsPastIt) {
+  ObjectiveWeights w;
+  w.rcm = 0.1;
+  w.rcm_radius = 1e-3;
+  const Vec3 dir = Vec3(1, -2, 2) / 3.0;
+  EXPECT_NEAR(weighted_rcm(1e-6 * dir, w).norm() / 1e-6, 0.1, 1e-6 * 0.1);  // small push: rcm (1 + 1e-6)
+  EXPECT_NEAR((weighted_rcm(1e-3 * dir, w) - 0.2 * 1e-3 * dir).norm(), 0.0, 1e-16);  // at the radius: 2 rcm
+  EXPECT_NEAR((weighted_rcm(3e-3 * dir, w) - 1.0 * 3e-3 * dir).norm(), 0.0, 1e-15);  // 3 radii: 10 rcm
+  w.rcm_radius = 0.0;
+  EXPECT_EQ(weighted_rcm(3e-3 * dir, w), 0.1 * 3e-3 * dir);
+  EXPECT_EQ(weighted_rcm_derivative(3e-3 * dir, w), 0.1 * Mat3::Identity());
+}
+
+TEST(Objectives, RcmDerivativeMatchesFiniteDifferences) {
+  ObjectiveWeights w;
+  w.rcm_radius = 0.8e-3;
+  const Vec3 e(1.1e-3, -0.4e-3, 0.7e-3);
+  const Mat3 D = weighted_rcm_derivative(e, w);
+  Mat3 fd;
+  const double h = 1e-9;
+  for (int i = 0; i < 3; ++i) {
+    Vec3 d = Vec3::Zero();
+    d[i] = h;
+    fd.col(i) = (weighted_rcm(e + d, w) - weighted_rcm(e - d, w)) / (2 * h);
+  }
+  ASSERT_GT((D - w.rcm * Mat3::Identity()).norm(), 0.5 * w.rcm);  // guard: the growth term matters here
+  EXPECT_LT((D - fd).norm(), 1e-6 * D.norm()) << D << "\n" << fd;
 }
 
 }  // namespace
