@@ -101,7 +101,8 @@ bool GaussSeidelSolver::direct_stage(const ConstraintProblem& problem, Eigen::Ve
       if (std::abs(trial_[r]) >= b * (1.0 - 1e-6)) at_bound_[r] = trial_[r] >= 0.0 ? 1 : -1;
     }
   }
-  constexpr int kRounds = 30;
+  constexpr int kRounds = 60;
+  bool set_changed = true;  // the last round moved a row between the sets
   for (int round = 0; round < kRounds; ++round) {
     // Rows on a bound take its value (friction bounds from the current lateral forces).
     for (const auto& blk : problem.blocks) {
@@ -124,6 +125,7 @@ bool GaussSeidelSolver::direct_stage(const ConstraintProblem& problem, Eigen::Ve
     for (int a = 0; a < nf; ++a) trial_[free_rows_[a]] = rhs_[a];
     // Check the laws; move rows between the sets where they are violated.
     bool settled = true;
+    set_changed = false;
     for (const auto& blk : problem.blocks) {
       const int r = law_row(blk);
       if (r < 0) continue;
@@ -132,6 +134,7 @@ bool GaussSeidelSolver::direct_stage(const ConstraintProblem& problem, Eigen::Ve
         if (blk.kind == BlockKind::kContact ? trial_[r] < 0.0 : std::abs(trial_[r]) > b) {
           at_bound_[r] = blk.kind == BlockKind::kContact || trial_[r] >= 0.0 ? 1 : -1;
           settled = false;
+          set_changed = true;
         }
       } else {
         const double g = problem.g_free[r] + W.col(r).dot(trial_);
@@ -140,6 +143,7 @@ bool GaussSeidelSolver::direct_stage(const ConstraintProblem& problem, Eigen::Ve
         if (!consistent) {
           at_bound_[r] = 0;
           settled = false;
+          set_changed = true;
         } else if (blk.kind == BlockKind::kLateralFriction &&
                    std::abs(trial_[r] - at_bound_[r] * b) > 1e-11 * std::max(b, 1e-9)) {
           settled = false;  // the bound moved with the lateral forces: another round
@@ -151,6 +155,14 @@ bool GaussSeidelSolver::direct_stage(const ConstraintProblem& problem, Eigen::Ve
       lambda = trial_;
       return true;
     }
+  }
+  // Out of rounds with a consistent set, only the sliding bounds still moving: their fixed
+  // point (bound = c + mu |lateral|) converges linearly, at a rate set by mu and the lateral
+  // coupling, and deep in the gel it can need more rounds than these. The point reached is far
+  // closer than the warm start (from which the sweeps crawl for their whole cap): hand it over.
+  if (!set_changed && trial_.allFinite()) {
+    lambda = trial_;
+    return true;
   }
   return false;
 }

@@ -6,7 +6,9 @@
 //
 // Before the sweeps, an active-set direct stage (on by default) guesses which rows are at their
 // law's bound from the warm start (contact open, friction sliding), solves the other rows of
-// g = 0 exactly with a dense Cholesky factorization and corrects the guess a few times. The
+// g = 0 exactly with a dense Cholesky factorization and corrects the guess (up to 60 rounds;
+// sliding friction bounds move with the lateral forces, a linear fixed point: out of rounds
+// with a consistent set it hands over the point reached rather than the warm start). The
 // sweeps then start from that point: when the guess is right they confirm it in one or two
 // sweeps. This matters because the shaft points along a needle are strongly coupled through the
 // beam (W is ill conditioned, eigenvalues spread over many decades), where plain PGS needs

@@ -6,6 +6,9 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <fstream>
+#include <stdexcept>
+#include <string>
 #include <limits>
 
 #include "core/error.hpp"
@@ -117,6 +120,66 @@ TEST(GaussSeidel, DirectStageSolvesIllConditionedFrictionInFewSweeps) {
     sliding += std::abs(lambda[3 * b + 2]) > bound * (1 - 1e-9);
   }
   EXPECT_GE(sliding, 1);  // guard: the laws were active
+}
+
+/// A constraint problem stored by tests/sim/data: "m nblocks", a line per block "kind first_row
+/// size bound_constant mu", W (m rows), g_free, the warm start.
+ConstraintProblem load_problem(const std::string& name, Eigen::VectorXd& warm) {
+  std::ifstream in(std::string(NEEDLESTEER_SOURCE_DIR) + "/tests/sim/data/" + name);
+  int m = 0, nb = 0;
+  in >> m >> nb;
+  ConstraintProblem p;
+  for (int b = 0; b < nb; ++b) {
+    int kind = 0;
+    ConstraintBlock blk{};
+    in >> kind >> blk.first_row >> blk.size >> blk.bound_constant >> blk.friction_coefficient;
+    blk.kind = static_cast<BlockKind>(kind);
+    p.blocks.push_back(blk);
+  }
+  p.W.resize(m, m);
+  p.g_free.resize(m);
+  warm.resize(m);
+  for (int i = 0; i < m * m; ++i) in >> p.W(i / m, i % m);
+  for (int i = 0; i < m; ++i) in >> p.g_free[i];
+  for (int i = 0; i < m; ++i) in >> warm[i];
+  if (!in) throw std::runtime_error("cannot read tests/sim/data/" + name);
+  return p;
+}
+
+TEST(GaussSeidel, DirectStageSettlesSlowSlidingBoundsOfARealStep) {
+  // gel_straight, open-loop trial 8, step 2127 (9 shaft points, all sliding, 84 mm deep): the
+  // bounds mu |lateral| feed back on the lateral rows and the direct stage's fixed point on them
+  // converges linearly (about 0.45 a round). It needed more than 30 rounds; the stage gave up
+  // and the sweeps crawled from the warm start to their 1000-iteration cap (residual 4e-6).
+  Eigen::VectorXd warm;
+  const ConstraintProblem p = load_problem("pgs_sliding_bounds_gel_step.txt", warm);
+  ASSERT_EQ(p.rows(), 30);
+  GaussSeidelSolver pgs;
+  GaussSeidelSettings s;  // the simulator's defaults: 1000 sweeps, tolerance 1e-8
+  Eigen::VectorXd lambda = warm;
+  const auto rep = pgs.solve(p, lambda, s);
+  EXPECT_TRUE(rep.converged) << rep.iterations << " " << rep.residual;
+  EXPECT_LE(rep.iterations, 2);
+  const Eigen::VectorXd g = p.g_free + p.W * lambda;
+  int sliding = 0;
+  for (const ConstraintBlock& b : p.blocks) {
+    const int r = b.first_row;
+    const double bound = b.bound_constant + b.friction_coefficient * lambda.segment<2>(r).norm();
+    EXPECT_LE(std::abs(lambda[r + 2]), bound * (1 + 1e-9));
+    if (std::abs(lambda[r + 2]) >= bound * (1 - 1e-9)) {
+      ++sliding;
+      EXPECT_LE(lambda[r + 2] * g[r + 2], 0.0);
+    }
+    EXPECT_NEAR(g[r], 0.0, 1e-12);  // lateral rows closed (m; the gaps are ~1e-5 m before)
+    EXPECT_NEAR(g[r + 1], 0.0, 1e-12);
+  }
+  EXPECT_EQ(sliding, 10);  // guard: the slow case, every axial row on its bound
+
+  // Without the direct stage the sweeps do not get there within the cap.
+  GaussSeidelSettings sweeps = s;
+  sweeps.direct_start = false;
+  Eigen::VectorXd slow = warm;
+  EXPECT_FALSE(pgs.solve(p, slow, sweeps).converged);
 }
 
 TEST(GaussSeidel, IterationCapIsReported) {
