@@ -13,7 +13,7 @@ struct ObjectiveWeights {
   double theta1 = 2e-2;   // on theta_1 (rad): 1 rad counts like 20 mm of tip error
   double theta2 = 5e-3;   // on theta_2 (rad)
   double rcm = 0.1;       // on e_rcm (m): a soft entry point (the steering pushes the tissue there)
-  double rcm_radius = 1e-3;  // m: past this entry push the RCM weight grows (0: constant weight)
+  double rcm_radius = 1e-3;  // m: the RCM weight doubles at this entry push (0: a constant weight)
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("position", position, Dimension::kDimensionless, Bounds::non_negative(),
