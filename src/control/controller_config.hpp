@@ -73,6 +73,7 @@ struct InverseSolveConfig {
 struct IsoConstraintConfig {
   double translation_step = 1e-4;  // m: +-delta along each world axis of the EEF position
   double rotation_step = 1e-3;     // rad: +-delta about each world axis of the EEF orientation
+  std::string linearize_at = "previous-step";  // previous-step | current-pose
   InverseSolveConfig solve;
 
   void visit_fields(ConfigVisitor& v) {
@@ -82,6 +83,13 @@ struct IsoConstraintConfig {
     v.quantity("rotation_step", rotation_step, Dimension::kAngle, Bounds::positive(),
                {"central-difference perturbation of the EEF orientation (eq. 10)",
                 "chosen: 1 mrad (0.1 mm at a 10 cm lever arm)"});
+    v.choice("linearize_at", linearize_at, {"previous-step", "current-pose"},
+             {"operating point of the central differences: previous-step, the base moved by the last commanded "
+              "increment (the motion the robot is making); current-pose, the base held where it is (eq. 10 as "
+              "written)",
+              "chosen: previous-step (measured, iso-constraint, trials 0-7, mean end error current-pose / previous-step: "
+              "gel_straight 0.059 / 0.027 mm, gel_moving 0.206 / 0.030 mm, gel_curved 0.332 / 0.331 mm; held, the needle "
+              "stops in the tissue and the probes straddle the shaft friction's stick-slip kink)"});
     visit_section(v, "solve", solve, {"damped least squares of the step"});
   }
 };

@@ -15,9 +15,16 @@ IsoConstraintController::IsoConstraintController(const IsoConstraintConfig& conf
 
 Vec6 IsoConstraintController::command(const ControlContext& ctx) {
   if (!ctx.probe) throw NumericalError("iso-constraint: the trial program offers no objective probe");
-  last_ = central_difference_jacobian(*ctx.probe, ctx.eef, config_.translation_step, config_.rotation_step, weights_);
-  const Vec6 step = config_.solve.gain * inverse_step(last_.J, last_.center, config_.solve, robot_, dt_, ctx.eef.R.col(0));
-  return limit_increment(step, robot_, dt_);
+  // The operating point: where the base goes if it repeats its last increment (or stays).
+  const Vec6 p = config_.linearize_at == "previous-step" ? previous_ : Vec6::Zero();
+  last_ = central_difference_jacobian(*ctx.probe, ctx.eef.moved_by(p), config_.translation_step, config_.rotation_step,
+                                      weights_);
+  // E(Delta) ~ E(p) + J (Delta - p): the least-squares step is for the whole increment Delta,
+  // so the speed limits bound what is commanded.
+  const Vec8 e = last_.center - last_.J * p;
+  const Vec6 step = config_.solve.gain * inverse_step(last_.J, e, config_.solve, robot_, dt_, ctx.eef.R.col(0));
+  previous_ = limit_increment(step, robot_, dt_);
+  return previous_;
 }
 
 }  // namespace needlesteer

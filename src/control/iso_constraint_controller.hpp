@@ -3,8 +3,15 @@
 // of the weighted objectives by central differences over 12 finishes of the prepared step with
 // perturbed base poses (eq. 10, control/jacobian_fd.hpp), then the damped least-squares step
 //   Delta X = gain * argmin ||E + J Delta X||^2 + damping^2 |S^1/2 Delta X|^2,
-// E the mean of the 12 evaluations (T after this step with the base where it is now, target one
-// period on), clamped to the robot's speed limits. Needs the ObjectiveProbe of the context.
+// E the mean of the 12 evaluations (T after this step, target one period on), clamped to the
+// robot's speed limits. Needs the ObjectiveProbe of the context.
+//
+// The 12 perturbations are taken about an operating point (IsoConstraintConfig::linearize_at):
+// "previous-step" (default) the base moved by this controller's last increment, "current-pose"
+// the base held where it is (eq. 10 literally). Held, the needle stops relative to the tissue,
+// which is where the shaft's Coulomb friction has its stick-slip kink: the +-delta probes then
+// straddle it and J mixes a sliding and a sticking response (measured at 20 s of a curved
+// trial: d tip x / d base x 0.40 against 1.00 sliding, lateral gains 100 times too small).
 #include "control/controller.hpp"
 #include "control/jacobian_fd.hpp"
 
@@ -28,6 +35,7 @@ class IsoConstraintController final : public Controller {
   RobotConfig robot_;
   double dt_;
   FdJacobian last_;
+  Vec6 previous_ = Vec6::Zero();  // the last increment returned (the next operating point)
 };
 
 }  // namespace needlesteer

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "control/damped_least_squares.hpp"
 #include "control/jacobian_test_probes.hpp"
@@ -70,6 +72,48 @@ TEST(IsoConstraint, SpeedLimitsAndGainAreApplied) {
   IsoConstraintController quarter(cfg, ObjectiveWeights{}, setup_with(100.0, 100.0));
   ASSERT_GT(full.norm(), 1e-3);  // guard: unlimited and non-trivial
   EXPECT_LT((quarter.command(ctx) - 0.25 * full).norm(), 1e-12 * full.norm());
+}
+
+/// Records the base poses it is asked about.
+struct RecordingProbe final : ObjectiveProbe {
+  test::RigidNeedleProbe inner;
+  mutable std::vector<Pose> asked;
+  Objectives evaluate(const Pose& eef) const override {
+    asked.push_back(eef);
+    return inner.evaluate(eef);
+  }
+  /// Mean position of the poses asked since the last call (the operating point of the 12).
+  Vec3 centre() const {
+    Vec3 c = Vec3::Zero();
+    for (const Pose& p : asked) c += p.p;
+    c /= static_cast<double>(asked.size());
+    asked.clear();
+    return c;
+  }
+};
+
+TEST(IsoConstraint, LinearizesAboutTheLastIncrementOrTheHeldPose) {
+  RecordingProbe probe;
+  probe.inner.ref.target = Vec3(0.2, 0.01, 0.0);
+  probe.inner.ref.target_tangent = Vec3(1, 0.05, 0);
+  probe.inner.ref.entry_point = Vec3(0.05, 0.0, 0.0);
+  ControlContext ctx;
+  ctx.probe = &probe;
+  for (const std::string at : {"previous-step", "current-pose"}) {
+    IsoConstraintConfig cfg;
+    cfg.linearize_at = at;
+    IsoConstraintController c(cfg, ObjectiveWeights{}, setup_with(5e-3, 0.2));
+    ctx.eef = Pose{};
+    const Vec6 first = c.command(ctx);
+    EXPECT_LT(probe.centre().norm(), 1e-15) << at << ": nothing commanded yet, the held pose";
+    ASSERT_GT(first.head<3>().norm(), 1e-5);  // guard: it moves
+    ctx.eef = ctx.eef.moved_by(first);        // the ideal robot went there
+    const Vec6 second = c.command(ctx);
+    const Vec3 expected = at == "previous-step" ? ctx.eef.moved_by(first).p : ctx.eef.p;
+    EXPECT_LT((probe.centre() - expected).norm(), 1e-12) << at;
+    // The same objective either way: the step is the whole increment, within the limits.
+    EXPECT_LE(second.head<3>().norm(), 5e-3 * 0.02 * (1 + 1e-12)) << at;
+  }
 }
 
 TEST(IsoConstraint, NeedsAProbeAndPositivePerturbations) {
