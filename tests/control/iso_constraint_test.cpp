@@ -111,7 +111,7 @@ TEST(IsoConstraint, LinearizesAboutTheLastIncrementOrTheHeldPose) {
     const Vec6 second = c.command(ctx);
     const Vec3 expected = at == "previous-step" ? ctx.eef.moved_by(first).p : ctx.eef.p;
     EXPECT_LT((probe.centre() - expected).norm(), 1e-12) << at;
-    // The same objective either way: the step is the whole increment, within the limits.
+    // Either way the commanded increment (not the correction from the operating point) meets the limits.
     EXPECT_LE(second.head<3>().norm(), 5e-3 * 0.02 * (1 + 1e-12)) << at;
   }
 }
