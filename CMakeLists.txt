@@ -28,7 +28,7 @@ if(TARGET yaml-cpp AND NOT TARGET yaml-cpp::yaml-cpp)
   add_library(yaml-cpp::yaml-cpp INTERFACE IMPORTED)
   target_link_libraries(yaml-cpp::yaml-cpp INTERFACE yaml-cpp)
 endif()
-# Room for libtorch (the learning issue): find_package(Torch) behind an option.
+find_package(Torch REQUIRED)                         # Torch::Torch       (cmake/FindTorch.cmake)
 
 # Warnings and sanitizers for our own code only.
 add_library(needlesteer_options INTERFACE)
@@ -81,7 +81,7 @@ function(ns_add_layer layer)
 endfunction()
 
 # Layers, bottom to top (a layer may only use the ones above it in this list).
-foreach(layer core mesh fem sim robot scene control store study report cli)
+foreach(layer core mesh fem sim robot scene nn control store study learn report cli)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/CMakeLists.txt")
     add_subdirectory(src/${layer})
   endif()

@@ -1,7 +1,8 @@
 // Table II with the controllers (issue 5): studies/gel_straight.yaml's trial 0 run by each
 // inverse controller to 8.5 cm depth (setup), then 300 timed steps (to about 9.7 cm):
 // per-step medians of MM (matrices), Inv (the controller: 12 perturbed finishes and the
-// least squares for iso-constraint, one constraint-space solve for obj-constraint) and FE
+// least squares for iso-constraint, one constraint-space solve for obj-constraint, the network's
+// forward pass for fcn) and FE
 // (free motion, constraints, correction), as the trial records them. Run it on one core:
 //
 //   taskset -c 0 build/release/bench/controllers_bench --benchmark_counters_tabular=true
@@ -63,6 +64,9 @@ void BM_ControllerStep(benchmark::State& st, const std::string& variant) {
 BENCHMARK_CAPTURE(BM_ControllerStep, iso_constraint, std::string("iso-constraint"))
     ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ControllerStep, obj_constraint, std::string("obj-constraint"))
+    ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
+// The paper's MLP row: the shipped FCN (models/gel_fcn.nsmodel); Inv is its forward pass.
+BENCHMARK_CAPTURE(BM_ControllerStep, fcn, std::string("fcn"))
     ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
 
 }  // namespace

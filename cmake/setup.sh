@@ -14,6 +14,7 @@ packages=(
   libsqlite3-dev sqlite3 libcli11-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libgmsh-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libtorch-dev
 )
 
 install_deps() {

@@ -1,11 +1,11 @@
--- needlesteer results database, schema version 1.
+-- needlesteer results database, schema version 2 (2: learning samples, training runs).
 -- PRAGMA application_id = 1314018379 (0x4E52544B) marks the file as needlesteer's;
 -- PRAGMA user_version carries the schema version below. The store refuses a foreign file
 -- (another application_id) or a newer schema. All quantities SI (m, rad, s) unless the column
 -- name ends in _ms (milliseconds). Tables are STRICT; foreign keys are enforced.
 
 PRAGMA application_id = 1314018379;
-PRAGMA user_version = 1;
+PRAGMA user_version = 2;
 
 -- One row: the study this database holds (one study per database; shards of one study share
 -- content_hash and are merged with `needlesteer merge`).
@@ -92,6 +92,69 @@ CREATE TABLE shape (
   n_nodes  INTEGER NOT NULL,
   nodes    BLOB NOT NULL,
   PRIMARY KEY (trial_id, step)
+) STRICT, WITHOUT ROWID;
+
+-- Learning samples (paper III.A, eq. 11-13), one per control step (every dataset.every-th) of a
+-- study with dataset.record: true. Input: the EEF pose at the start of the step as the
+-- controller saw it (position m, rotation vector rad: core/pose.hpp's X = (x, y, z, rx, ry, rz))
+-- and T as the controller saw it (eq. 12: e_p m, theta_1 rad with the controllers' aim, see
+-- controller.look_ahead, theta_2 rad, e_rcm m). Output: the expert's commanded Delta X (m, rad;
+-- world frame), the study's controller (dataset.label_with: the same).
+CREATE TABLE sample (
+  trial_id INTEGER NOT NULL REFERENCES trial(id) ON DELETE CASCADE,
+  step     INTEGER NOT NULL,
+  x REAL NOT NULL, y REAL NOT NULL, z REAL NOT NULL, rx REAL NOT NULL, ry REAL NOT NULL, rz REAL NOT NULL,
+  e_x REAL NOT NULL, e_y REAL NOT NULL, e_z REAL NOT NULL, theta1 REAL NOT NULL, theta2 REAL NOT NULL,
+  rcm_x REAL NOT NULL, rcm_y REAL NOT NULL, rcm_z REAL NOT NULL,
+  dx REAL NOT NULL, dy REAL NOT NULL, dz REAL NOT NULL, drx REAL NOT NULL, dry REAL NOT NULL, drz REAL NOT NULL,
+  PRIMARY KEY (trial_id, step)
+) STRICT, WITHOUT ROWID;
+
+-- Samples with the trial and variant they came from (what `needlesteer train` reads).
+CREATE VIEW dataset_sample AS
+SELECT v.name AS variant, t.trial_index AS trial_index, t.status AS trial_status, s.*
+FROM sample s JOIN trial t ON s.trial_id = t.id JOIN variant v ON t.variant_id = v.id;
+
+-- Training runs (`needlesteer train`, paper III.C, Table I). Losses are the RMSE of eq. 14 on
+-- standardized outputs (StandardScaler fitted on the training split).
+CREATE TABLE training_run (
+  id             INTEGER PRIMARY KEY,
+  name           TEXT NOT NULL,        -- the training file's name (train.name)
+  scenario       TEXT NOT NULL,        -- Table I's row label (train.scenario)
+  source_path    TEXT NOT NULL,
+  yaml           TEXT NOT NULL,        -- the training file, verbatim
+  resolved_yaml  TEXT NOT NULL,        -- every default filled in
+  architecture   TEXT NOT NULL,        -- fcn | rfcn
+  datasets_json  TEXT NOT NULL,        -- per database: path, content hash of its study, sample rows used
+  program_version TEXT NOT NULL,
+  git_revision   TEXT NOT NULL,
+  host           TEXT NOT NULL,
+  threads        INTEGER NOT NULL,
+  seed           INTEGER NOT NULL,
+  n_train INTEGER NOT NULL, n_validation INTEGER NOT NULL, n_test INTEGER NOT NULL,           -- samples
+  trials_train INTEGER NOT NULL, trials_validation INTEGER NOT NULL, trials_test INTEGER NOT NULL, -- insertions
+  initial_loss   REAL,                 -- test RMSE (standardized) before the first epoch
+  final_loss     REAL,                 -- test RMSE (standardized) of the kept (best-validation) model
+  best_epoch     INTEGER,              -- 1-based epoch of the kept model
+  epochs_run     INTEGER,
+  test_rmse_json TEXT,                 -- test RMSE per output in physical units (m, rad) and overall
+  model_path     TEXT,                 -- the model file written
+  model_hash     TEXT,                 -- its payload hash (as in the file header)
+  status         TEXT NOT NULL CHECK (status IN ('running','done','interrupted','imported')),
+  wall_s         REAL,
+  started_at     TEXT NOT NULL,
+  finished_at    TEXT
+) STRICT;
+
+CREATE TABLE training_epoch (
+  run_id          INTEGER NOT NULL REFERENCES training_run(id) ON DELETE CASCADE,
+  epoch           INTEGER NOT NULL,    -- 1-based
+  train_loss      REAL NOT NULL,       -- mean batch RMSE (standardized)
+  validation_loss REAL NOT NULL,       -- RMSE over the validation split (standardized)
+  learning_rate   REAL NOT NULL,
+  samples_per_s   REAL NOT NULL,
+  wall_s          REAL NOT NULL,
+  PRIMARY KEY (run_id, epoch)
 ) STRICT, WITHOUT ROWID;
 
 -- Per-variant summary of finished trials (end-of-insertion errors in mm and rad).

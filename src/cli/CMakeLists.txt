@@ -1,7 +1,7 @@
 # The executable: src/cli/*.cpp (one file per subcommand) -> needlesteer.
 file(GLOB _cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(needlesteer ${_cli_sources})
-target_link_libraries(needlesteer PRIVATE needlesteer_options needlesteer::study needlesteer::report CLI11::CLI11)
+target_link_libraries(needlesteer PRIVATE needlesteer_options needlesteer::study needlesteer::learn needlesteer::report CLI11::CLI11)
 target_include_directories(needlesteer PRIVATE "${PROJECT_SOURCE_DIR}/src")
 # The CLI lands next to the build root, e.g. build/release/needlesteer.
 set_target_properties(needlesteer PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

@@ -1,5 +1,6 @@
 // needlesteer results DB [--json]: what a results database holds: the study, its variants, trial
 // counts by status, end-of-insertion errors (mean, std, median, max) and mean phase timings.
+// With --compare A B: a paired comparison of two variants instead (report/paired_comparison.hpp).
 // Data on stdout (a text table, or JSON); read-only, and never blocks a running study (WAL).
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "core/error.hpp"
+#include "report/paired_comparison.hpp"
 #include "store/results_db.hpp"
 #include "store/results_summary.hpp"
 #include "study/progress.hpp"
@@ -107,6 +109,7 @@ void print_text(std::ostream& out, const StudyRecord& s, const std::vector<Varia
 struct ResultsArgs {
   std::string db;
   bool json = false;
+  std::vector<std::string> compare;  // two variant names, or none
 };
 
 const cli::Registrar kRegister{"results", 40, [](CLI::App& app, int& result) {
@@ -114,10 +117,21 @@ const cli::Registrar kRegister{"results", 40, [](CLI::App& app, int& result) {
   auto* cmd = app.add_subcommand("results", "Summarize a results database (studies, variants, errors, timings)");
   cmd->add_option("db", args->db, "results database (.sqlite)")->required();
   cmd->add_flag("--json", args->json, "print JSON instead of tables");
+  cmd->add_option("--compare", args->compare, "paired comparison of two variants (by name), A - B")
+      ->expected(2)
+      ->type_name("VARIANT");
   cmd->callback([args, &result] {
+    if (!args->compare.empty() && args->compare[0] == args->compare[1])
+      throw CLI::ValidationError("--compare", "A and B must be two different variants");
     ResultsDb db(args->db, ResultsDb::Open::kExisting);
     const auto study = db.study();
     if (!study) throw InputError(args->db, "holds no study yet");
+    if (!args->compare.empty()) {
+      const auto c = report::compare_variants(db.db(), args->compare[0], args->compare[1]);
+      std::cout << (args->json ? report::comparison_json(c) : report::comparison_text(c));
+      result = exit_code::kOk;
+      return;
+    }
     const auto stats = variant_stats(db.db());
     std::ostringstream out;
     if (args->json)

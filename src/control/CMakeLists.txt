@@ -1,1 +1,1 @@
-ns_add_layer(control DEPS needlesteer::scene needlesteer::robot)
+ns_add_layer(control DEPS needlesteer::scene needlesteer::robot needlesteer::nn)

@@ -1,6 +1,7 @@
 #include "control/controller.hpp"
 
 #include "control/iso_constraint_controller.hpp"
+#include "control/learned_controller.hpp"
 #include "control/obj_constraint_controller.hpp"
 #include "control/open_loop_controller.hpp"
 #include "core/error.hpp"
@@ -20,8 +21,12 @@ std::unique_ptr<Controller> make_controller(const ControllerConfig& config, cons
   if (config.kind == "open-loop") return std::make_unique<OpenLoopController>(setup);
   if (config.kind == "iso-constraint") return std::make_unique<IsoConstraintController>(config.iso, config.weights, setup);
   if (config.kind == "obj-constraint") return std::make_unique<ObjConstraintController>(config.obj, config.weights, setup);
+  if (config.kind == "fcn" || config.kind == "rfcn") {
+    if (!setup.model) throw InputError("controller.model", "controller " + config.kind + " needs a model file");
+    return std::make_unique<LearnedController>(config.kind, *setup.model, setup);
+  }
   throw InputError("controller.kind",
-                   "unknown controller '" + config.kind + "' (known: open-loop, obj-constraint, iso-constraint)");
+                   "unknown controller '" + config.kind + "' (known: open-loop, obj-constraint, iso-constraint, fcn, rfcn)");
 }
 
 }  // namespace needlesteer

@@ -15,6 +15,7 @@
 #include "control/controller_config.hpp"
 #include "control/objectives.hpp"
 #include "core/pose.hpp"
+#include "nn/model_file.hpp"
 #include "robot/robot_config.hpp"
 #include "sim/simulator.hpp"
 
@@ -59,6 +60,7 @@ struct ControllerSetup {
   double insertion_speed = 2e-3; // m/s, the virtual target's speed (trajectory.target_speed)
   double dt = 0.02;              // s
   RobotConfig robot;             // speed limits of the commands
+  std::shared_ptr<const nn::ModelFile> model;  // fcn / rfcn: the variant's model file, read once
 };
 
 class Controller {

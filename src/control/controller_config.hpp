@@ -105,17 +105,19 @@ struct ObjConstraintConfig {
 };
 
 struct ControllerConfig {
-  std::string kind = "open-loop";  // open-loop | obj-constraint | iso-constraint
+  std::string kind = "open-loop";  // open-loop | obj-constraint | iso-constraint | fcn | rfcn
   ObjectiveWeights weights;
   double look_ahead = 20e-3;       // m: theta_1 aims at the path this far beyond the tip (0: the tangent)
   IsoConstraintConfig iso;
   ObjConstraintConfig obj;
+  std::string model;  // fcn / rfcn: the .nsmodel file, relative to the study file's folder
 
   void visit_fields(ConfigVisitor& v) {
-    v.choice("kind", kind, {"open-loop", "obj-constraint", "iso-constraint"},
+    v.choice("kind", kind, {"open-loop", "obj-constraint", "iso-constraint", "fcn", "rfcn"},
              {"controller: open-loop pushes the base along the initial needle axis at the target speed; "
               "obj-constraint linearizes the objectives in the constraint problem (ref. [19]); "
-              "iso-constraint differentiates 12 perturbed steps (ref. [20], eq. 10)"});
+              "iso-constraint differentiates 12 perturbed steps (ref. [20], eq. 10); "
+              "fcn / rfcn: the learned inverse model of controller.model (the paper's method, III.B)"});
     visit_section(v, "weights", weights, {"weights of the objective vector T (eq. 12)"});
     v.quantity("look_ahead", look_ahead, Dimension::kLength, Bounds::non_negative(),
                {"the controllers' theta_1 compares the tip direction with the direction from the tip to the "
@@ -125,6 +127,9 @@ struct ControllerConfig {
                 "a lateral tip offset; with the tangent alone an offset made at the puncture is never removed)"});
     visit_section(v, "iso", iso, {"iso-constraint settings (kind: iso-constraint)"});
     visit_section(v, "obj", obj, {"obj-constraint settings (kind: obj-constraint)"});
+    v.text("model", model,
+           {"fcn / rfcn: the trained model file (.nsmodel, made by `needlesteer train`; schema/model_format.md), "
+            "relative to the study file's folder; its architecture must be kind's"});
   }
 };
 
@@ -141,6 +146,22 @@ struct RunConfig {
                {"time the controller gets after the virtual target reached the trajectory's end", "chosen: 1 s"});
     v.integer("max_steps", max_steps, Bounds::at_least(0),
               {"control step cap (0: automatic, twice (length / target_speed + settle_time) / dt)"});
+  }
+};
+
+/// Learning samples (paper III.A): a dataset study records, at every `every`-th control step,
+/// the controller's input (EEF pose, T) and its Delta X into the `sample` table.
+struct DatasetConfig {
+  bool record = false;
+  int every = 1;
+
+  void visit_fields(ConfigVisitor& v) {
+    v.flag("record", record,
+              {"store a learning sample (EEF pose, T, the controller's Delta X; eq. 11-13) per control step in the "
+               "sample table, for `needlesteer train`"});
+    v.integer("every", every, Bounds::at_least(1),
+              {"store the sample of every N-th control step (N > 1 thins a dataset; consecutive steps are close)",
+               "chosen: 1 (the training file can thin or subsample: data.every, data.max_samples)"});
   }
 };
 

@@ -41,6 +41,16 @@ InsertionModel::InsertionModel(const TrialConfig& config, const std::string& bas
   needle_ = std::make_shared<const BeamModel>(config.needle);
   sim_ = SimModel::create(scene_->tissue_ptr(), needle_, config.simulation, config.insertion,
                           entry_face_name(*scene_, config.start));
+  if (config.controller.kind == "fcn" || config.controller.kind == "rfcn") {
+    if (config.controller.model.empty())
+      throw InputError("controller.model", "controller " + config.controller.kind + " needs a model file (.nsmodel)");
+    std::filesystem::path file(config.controller.model);
+    if (file.is_relative() && !base_dir.empty()) file = std::filesystem::path(base_dir) / file;
+    learned_ = std::make_shared<const nn::ModelFile>(nn::read_model_file(file));
+    if (learned_->arch.kind != config.controller.kind)
+      throw InputError(file.string(), "holds an " + learned_->arch.kind + " network; controller.kind is " +
+                                          config.controller.kind);
+  }
   if (!(config.trajectory.length < config.needle.length))
     throw InputError("trajectory.length", "must be shorter than the needle (needle.length)");
   if (config.run.max_steps > 0) {
@@ -56,7 +66,8 @@ InsertionRun::InsertionRun(const InsertionModel& model, int trial_index, std::ui
   const TrialConfig& c = model.config();
   const GelScene& scene = model.scene();
   Rng rng = trajectory_rng(seed, trial_index);
-  path_ = sample_trajectory(c.trajectory, c.targets, scene, rng);
+  path_ = c.targets.sampling == "grid" ? grid_trajectory(c.trajectory, c.targets, scene, trial_index)
+                                       : sample_trajectory(c.trajectory, c.targets, scene, rng);
   trajectory_ = std::make_unique<EmbeddedTrajectory>(path_, scene.mesh(), scene.rest_locator());
   const Pose start = scene.needle_start_pose(c.start, c.needle.length, path_);
   sim_ = std::make_unique<Simulator>(model.sim_model());
@@ -69,6 +80,7 @@ InsertionRun::InsertionRun(const InsertionModel& model, int trial_index, std::ui
   setup.insertion_speed = c.trajectory.target_speed;
   setup.dt = c.simulation.dt;
   setup.robot = c.robot;
+  setup.model = model.learned_model();
   controller_ = make_controller(c.controller, setup);
 }
 
@@ -183,6 +195,9 @@ StepSample InsertionRun::step() {
   const Vec6 delta = controller_->command(ctx);
   const double inv_ms = inv.elapsed_ms();
   if (!delta.allFinite()) throw NumericalError("controller returned a non-finite Delta X");
+  sample_.step = step_;
+  sample_.input << ctx.eef.to_vector(), ctx.objectives.vector();
+  sample_.output = delta;
 
   const Pose cmd = robot_->commanded_pose().moved_by(delta);
   robot_->command(cmd, t);
@@ -232,6 +247,7 @@ class InsertionTrialProgram final : public TrialProgram {
     TrialResult r;
     r.status = TrialStatus::kRunning;
     const RecordConfig& rec = model_.config().record;
+    const DatasetConfig& data = model_.config().dataset;
     std::optional<InsertionRun> run;
     try {
       run.emplace(model_, trial_index, seed);
@@ -252,6 +268,7 @@ class InsertionTrialProgram final : public TrialProgram {
           break;
         }
         last = run->step();
+        if (data.record && last.step % data.every == 0) r.samples.push_back(run->last_sample());
         last_kept = (last.step % rec.every == 0);
         if (last_kept) r.steps.push_back(last);
         if (rec.shape_every > 0 && last.step % rec.shape_every == 0) r.shapes.push_back(run->shape());

@@ -40,6 +40,8 @@ class InsertionModel {
   const GelScene& scene() const { return *scene_; }
   const std::shared_ptr<const SimModel>& sim_model() const { return sim_; }
   const BeamModel& needle() const { return *needle_; }
+  /// fcn / rfcn: the model file of controller.model, read once (null for other controllers).
+  const std::shared_ptr<const nn::ModelFile>& learned_model() const { return learned_; }
   /// Step cap (run.max_steps, or the automatic one).
   int max_steps() const { return max_steps_; }
 
@@ -48,6 +50,7 @@ class InsertionModel {
   std::unique_ptr<GelScene> scene_;
   std::shared_ptr<const BeamModel> needle_;
   std::shared_ptr<const SimModel> sim_;
+  std::shared_ptr<const nn::ModelFile> learned_;
   int max_steps_ = 0;
 };
 
@@ -64,6 +67,9 @@ class InsertionRun {
   bool finished(std::string* why = nullptr) const;
 
   int steps_done() const { return step_; }
+  /// The learning sample of the last step (paper eq. 11-13): the EEF pose and T the controller
+  /// saw, the Delta X it commanded.
+  const LearningSample& last_sample() const { return sample_; }
   double time() const { return t_; }
   const SimState& state() const { return state_; }
   const Simulator& simulator() const { return *sim_; }
@@ -103,6 +109,7 @@ class InsertionRun {
   SimState probe_scratch_;        // the iso-constraint probe's perturbed step (reused)
   std::unique_ptr<Robot> robot_;
   std::unique_ptr<Controller> controller_;
+  LearningSample sample_;
   int step_ = 0;
   double t_ = 0.0;                // s: time of the current state (step_ * dt)
   double end_reached_at_ = -1.0;  // s: when the virtual target reached the end (-1: not yet)

@@ -23,6 +23,7 @@ struct TrialConfig {
   ControllerConfig controller;
   RunConfig run;
   RecordConfig record;
+  DatasetConfig dataset;
 
   void visit_fields(ConfigVisitor& v) {
     visit_section(v, "tissue", tissue, {"the tissue body"});
@@ -36,6 +37,7 @@ struct TrialConfig {
     visit_section(v, "controller", controller, {"the steering controller"});
     visit_section(v, "run", run, {"when a trial ends"});
     visit_section(v, "record", record, {"what is stored per step"});
+    visit_section(v, "dataset", dataset, {"learning samples for `needlesteer train` (a dataset study)"});
   }
 };
 

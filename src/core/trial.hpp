@@ -46,6 +46,18 @@ struct StepSample {
   double solver_residual = 0.0;     // final Gauss-Seidel residual
 };
 
+using Vec14 = Eigen::Matrix<double, 14, 1>;
+
+/// One learning sample (paper III.A, eq. 11-13) of a control step: what the controller saw and
+/// what it commanded. input = EEF pose at the start of the step (x, y, z, rx, ry, rz: position
+/// m and rotation vector rad, core/pose.hpp) and T as the controller saw it (eq. 12: e_p m,
+/// theta_1 rad, theta_2 rad, e_rcm m); output = the commanded Delta X (m, rad, world frame).
+struct LearningSample {
+  int step = 0;
+  Vec14 input = Vec14::Zero();
+  Vec6 output = Vec6::Zero();
+};
+
 /// Needle node positions at one instant (for rendering an insertion).
 struct NeedleShape {
   int step = 0;
@@ -60,6 +72,7 @@ struct TrialResult {
   int n_steps = 0;               // control steps simulated
   std::vector<StepSample> steps; // recorded (decimated) steps; the last step is always kept
   std::vector<NeedleShape> shapes;
+  std::vector<LearningSample> samples;  // dataset.record: every dataset.every-th control step
   double wall_s = 0.0;           // wall time of the trial
 };
 

@@ -67,6 +67,7 @@ FigureInputs::FigureInputs(const std::vector<std::filesystem::path>& files, std:
     const bool has_rfcn = std::any_of(db->variants().begin(), db->variants().end(),
                                       [](const VariantRow& v) { return v.controller == "rfcn"; });
     for (const auto& v : db->variants()) {
+      if (v.scenario.dataset) continue;  // a dataset study's expert runs are not a comparison (its training runs are)
       const ScenarioKind kind = has_rfcn ? ScenarioKind::kLiver : v.scenario.kind;
       const auto key = std::make_pair(scenario_order(kind), v.controller);
       auto it = index.find(key);

@@ -82,6 +82,7 @@ ScenarioInfo classify_scenario(std::string_view variant_yaml, std::string_view s
   info.box_origin = vec3_or(child(root, {"tissue", "mesh", "origin"}), mesh_defaults.origin);
   info.box_size = vec3_or(child(root, {"tissue", "mesh", "size"}), mesh_defaults.size);
 
+  info.dataset = text_or(child(root, {"dataset", "record"}), "false") == "true";
   const std::string waveform = text_or(child(root, {"tissue", "motion", "waveform"}), MotionConfig{}.waveform);
   const std::string shape = text_or(child(root, {"trajectory", "shape"}), TrajectoryConfig{}.shape);
   const bool moving = waveform != "none" || (!child(root, {"tissue", "motion", "waveform"}) &&

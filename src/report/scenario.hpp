@@ -18,6 +18,7 @@ struct ScenarioInfo {
   bool has_box = false;             // the tissue is the generated box below
   Vec3 box_origin = Vec3::Zero();   // smallest corner (m)
   Vec3 box_size = Vec3::Zero();     // edge lengths (m)
+  bool dataset = false;             // dataset.record: learning samples from an expert, not an evaluation
 };
 
 /// Human label in the paper's words: "static straight", "static curved", "moving straight", ...

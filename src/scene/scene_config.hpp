@@ -116,11 +116,25 @@ struct TrajectoryConfig {
 };
 
 struct TargetConfig {
+  std::string sampling = "random"; // random | grid
+  int grid_u = 25;                 // grid: directions across the first axis normal to the entry direction
+  int grid_v = 20;                 //       and across the second
   double max_angle = 0.35;         // rad: half-angle of the cone around the entry direction
   double boundary_margin = 5e-3;   // m: targets keep at least this far from the mesh boundary
   int max_attempts = 1000;         // rejection-sampling draws before giving up
 
   void visit_fields(ConfigVisitor& v) {
+    v.choice("sampling", sampling, {"random", "grid"},
+             {"random: each trial draws its target (uniform on the cone's cap; evaluation studies); grid: trial i "
+              "takes cell c = (i s) mod n of a grid_u x grid_v = n grid of directions, s ~ n / golden ratio coprime with n, "
+              "so that any first trials spread over the grid (straight trajectories; dataset studies, paper III.A.1: "
+              "targets equally distributed in the far part of the gel)"});
+    v.integer("grid_u", grid_u, Bounds::at_least(1),
+              {"grid: number of directions across the angle range [-max_angle, max_angle] about the first axis "
+               "normal to the entry direction", "chosen: 25 x 20 = 500 targets (paper III.A.1)"});
+    v.integer("grid_v", grid_v, Bounds::at_least(1),
+              {"grid: number of directions across [-max_angle, max_angle] about the second axis (cell c: u = c mod "
+               "grid_u, v = c / grid_u; study.trials <= grid_u x grid_v)", "chosen: 20"});
     v.quantity("max_angle", max_angle, Dimension::kAngle, Bounds::closed(0.0, 1.2),
                {"targets (the chord entry -> target for arcs) lie within this angle of the entry direction", "paper Fig. 4: far part of the gel"});
     v.quantity("boundary_margin", boundary_margin, Dimension::kLength, Bounds::non_negative(),

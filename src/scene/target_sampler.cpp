@@ -1,6 +1,8 @@
 #include "scene/target_sampler.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <numbers>
 #include <string>
 
@@ -66,6 +68,39 @@ PathShape sample_trajectory(const TrajectoryConfig& trajectory, const TargetConf
                             Rng& rng) {
   return sample_trajectory(trajectory, targets, scene.rest_locator(), scene.clearance(), scene.entry_point(),
                            scene.entry_direction(), rng, scene.target_body_locator());
+}
+
+int grid_cell(int trial_index, int cells) {
+  // The golden-ratio stride, made coprime with the cell count so that the map is a bijection.
+  int stride = std::max(1, static_cast<int>(std::lround(cells * 0.6180339887498949)));
+  while (std::gcd(stride, cells) != 1) ++stride;
+  return static_cast<int>((static_cast<long long>(trial_index) * stride) % cells);
+}
+
+PathShape grid_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets, const GelScene& scene,
+                          int trial_index) {
+  if (trajectory.shape != "straight")
+    throw InputError("targets.sampling", "grid needs trajectory.shape straight (got '" + trajectory.shape + "')");
+  const int n = targets.grid_u * targets.grid_v;
+  if (trial_index < 0 || trial_index >= n)
+    throw InputError("targets.sampling", "trial " + std::to_string(trial_index) + " is beyond the " +
+                                             std::to_string(targets.grid_u) + " x " + std::to_string(targets.grid_v) +
+                                             " target grid (study.trials must be <= " + std::to_string(n) + ")");
+  const auto angle = [&](int k, int count) { return targets.max_angle * (2.0 * (k + 0.5) / count - 1.0); };
+  const int cell = grid_cell(trial_index, n);
+  const Vec3 d = scene.entry_direction().normalized();
+  const Vec3 u = d.unitOrthogonal(), w = d.cross(u);
+  const double au = angle(cell % targets.grid_u, targets.grid_u);
+  const double av = angle(cell / targets.grid_u, targets.grid_v);
+  const Vec3 dir = (d + std::tan(au) * u + std::tan(av) * w).normalized();
+  PathShape p = PathShape::straight(scene.entry_point(), dir, trajectory.length);
+  TargetConfig no_cone = targets;
+  no_cone.max_angle = std::numbers::pi;
+  if (!acceptable(p, no_cone, scene.rest_locator(), scene.clearance(), d, scene.target_body_locator()))
+    throw InputError("targets", "grid target " + std::to_string(trial_index) + " (angles " + std::to_string(au) + ", " +
+                                    std::to_string(av) + " rad) lies outside the tissue or within boundary_margin of "
+                                    "its boundary: reduce targets.max_angle or trajectory.length");
+  return p;
 }
 
 }  // namespace needlesteer

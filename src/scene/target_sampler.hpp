@@ -32,6 +32,21 @@ PathShape sample_trajectory(const TrajectoryConfig& trajectory, const TargetConf
 PathShape sample_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets, const GelScene& scene,
                             Rng& rng);
 
+/// The grid cell of trial i among `cells`: (i * s) mod cells, s the integer nearest cells / phi
+/// (golden ratio) made coprime with cells: a bijection whose every prefix of trials is spread
+/// over the whole grid (a partial dataset, or a shard, still covers the region).
+int grid_cell(int trial_index, int cells);
+
+/// targets.sampling grid (paper III.A.1, Fig. 4: targets equally distributed in the far part of
+/// the gel): trial i's straight trajectory points along the entry direction d deflected by the
+/// angles (a_u, a_v) of grid point c = grid_cell(i) = (c mod grid_u, c / grid_u), a_k uniform over
+/// [-max_angle, max_angle] (cell centres): direction ~ d + tan(a_u) u + tan(a_v) w, u and w the
+/// axes normal to d. InputError for an arc trajectory, an index beyond the grid, or a grid point
+/// outside the mesh or nearer than boundary_margin to its boundary (no cone check: the grid is a
+/// square of angles).
+PathShape grid_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets, const GelScene& scene,
+                          int trial_index);
+
 /// The generator of trial `trial_index`'s trajectory from the trial's own seed (the runner's
 /// per-trial seed already depends on study seed and index; the stream keeps it apart from other uses).
 inline Rng trajectory_rng(std::uint64_t trial_seed, int trial_index) {

@@ -32,8 +32,12 @@ struct TrialRecorder::Statements {
              "INSERT INTO step VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16,"
              " ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34, ?35,"
              " ?36, ?37, ?38, ?39, ?40, ?41, ?42, ?43, ?44, ?45, ?46, ?47)"),
-        shape(db, "INSERT INTO shape (trial_id, step, t, n_nodes, nodes) VALUES (?1, ?2, ?3, ?4, ?5)") {}
-  Statement running, trial, clear_steps, clear_shapes, step, shape;
+        shape(db, "INSERT INTO shape (trial_id, step, t, n_nodes, nodes) VALUES (?1, ?2, ?3, ?4, ?5)"),
+        clear_samples(db, "DELETE FROM sample WHERE trial_id = ?1"),
+        sample(db,
+               "INSERT INTO sample VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16,"
+               " ?17, ?18, ?19, ?20, ?21, ?22)") {}
+  Statement running, trial, clear_steps, clear_shapes, step, shape, clear_samples, sample;
 };
 
 TrialRecorder::TrialRecorder(Database& db) : db_(db), st_(std::make_unique<Statements>(db)) {}
@@ -63,6 +67,8 @@ void TrialRecorder::record(const TrialKey& key, std::uint64_t seed, const TrialR
   st_->clear_steps.run();
   st_->clear_shapes.bind(1, trial_id);
   st_->clear_shapes.run();
+  st_->clear_samples.bind(1, trial_id);
+  st_->clear_samples.run();
 
   Statement& p = st_->step;
   for (const StepSample& x : r.steps) {
@@ -93,6 +99,13 @@ void TrialRecorder::record(const TrialKey& key, std::uint64_t seed, const TrialR
     st_->shape.bind(1, trial_id).bind(2, sh.step).bind(3, sh.t).bind(4, static_cast<int>(sh.nodes.size()));
     st_->shape.bind_blob(5, blob.data(), static_cast<int>(blob.size()));
     st_->shape.run();
+  }
+  Statement& q = st_->sample;
+  for (const LearningSample& x : r.samples) {
+    q.bind(1, trial_id).bind(2, x.step);
+    for (int k = 0; k < 14; ++k) q.bind(3 + k, x.input[k]);
+    for (int k = 0; k < 6; ++k) q.bind(17 + k, x.output[k]);
+    q.run();
   }
   tx.commit();
 }

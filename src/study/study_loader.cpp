@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "study/cross_checks.hpp"
+#include "nn/model_file.hpp"
 #include "study/hash.hpp"
 #include "study/key_suggestion.hpp"
 #include "study/overrides.hpp"
@@ -151,6 +152,23 @@ Study load_study(const std::filesystem::path& file, const StudyOverrides& overri
   study.seed = settings.seed;
   study.trials = settings.trials;
   study.overrides = overrides.set;
+  // A learned controller's weights are part of the experiment: the model file's payload hash
+  // goes into the resolved study (so into the content hash: a retrained model is another study,
+  // refused on resume), and a missing or bad model file is an input error here, before any run.
+  for (const auto& v : study.variants) {
+    if (v.controller != "fcn" && v.controller != "rfcn") continue;
+    if (v.config.controller.model.empty())
+      throw InputError(file.string(), "variant '" + v.name + "': controller " + v.controller +
+                                          " needs controller.model (a .nsmodel file made by `needlesteer train`)");
+    std::filesystem::path model(v.config.controller.model);
+    if (model.is_relative()) model = file.parent_path() / model;
+    const nn::ModelFile m = nn::read_model_file(model);
+    if (m.arch.kind != v.controller)
+      throw InputError(model.string(), "holds an " + m.arch.kind + " network; variant '" + v.name +
+                                           "' has controller.kind " + v.controller);
+    study.resolved_yaml += "# model of variant " + v.name + ": " + v.config.controller.model + ", payload fnv1a64 " +
+                           m.payload_hash + "\n";
+  }
   study.content_hash = content_hash_hex(study.resolved_yaml);
   return study;
 }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -44,6 +45,40 @@ TEST(InsertionTrial, ShortStraightInsertionEndsDoneWithSensibleRecords) {
   EXPECT_EQ(static_cast<int>(r.shapes.back().nodes.size()), c.needle.nodes);
   // The base was pushed along x at the target speed (ideal robot): 2 mm/s.
   EXPECT_NEAR(last.eef_pose[0] - r.steps.front().eef_pose[0], (last.t - r.steps.front().t) * 2e-3, 1e-9);
+}
+
+// dataset.record: one learning sample per dataset.every-th step, holding what the controller saw
+// at the start of the step (the EEF pose where the previous step left it, T of that state with
+// the controller's aim) and the Delta X it returned.
+TEST(InsertionTrial, DatasetSamplesHoldTheControllersInputAndOutput) {
+  TrialConfig c = straight_config(0.01);
+  c.controller.kind = "obj-constraint";
+  c.controller.look_ahead = 0.0;  // the controller's theta_1 is then the stored one
+  c.record.every = 1;
+  c.dataset.record = true;
+  c.dataset.every = 3;
+  auto program = make_trial_program(c);
+  StopFlag stop{false};
+  const TrialResult r = program->run(0, 42, stop);
+  ASSERT_EQ(r.status, TrialStatus::kDone) << r.reason;
+  ASSERT_EQ(static_cast<int>(r.samples.size()), (r.n_steps + 2) / 3);
+  ASSERT_EQ(static_cast<int>(r.steps.size()), r.n_steps);
+  double moved = 0.0;
+  for (const LearningSample& x : r.samples) {
+    ASSERT_EQ(x.step % 3, 0);
+    const StepSample& now = r.steps[static_cast<size_t>(x.step)];
+    EXPECT_EQ((x.output - now.delta_x).norm(), 0.0) << x.step;
+    moved = std::max(moved, x.output.head<3>().norm());
+    if (x.step == 0) continue;
+    const StepSample& before = r.steps[static_cast<size_t>(x.step - 1)];
+    EXPECT_LT((x.input.head<6>() - before.eef_pose).norm(), 1e-12) << x.step;
+    // e_p = target - tip, the stored state at the end of the step before.
+    EXPECT_LT((x.input.segment<3>(6) - (before.target - before.tip)).norm(), 1e-12) << x.step;
+    EXPECT_NEAR(x.input[9], before.theta1, 1e-12) << x.step;
+    EXPECT_NEAR(x.input[10], before.theta2, 1e-12) << x.step;
+    EXPECT_NEAR(x.input.tail<3>().norm(), before.rcm_error, 1e-12) << x.step;
+  }
+  EXPECT_GT(moved, 1e-5);  // guard: the controller commanded motion
 }
 
 // The controllers' theta_1 reference (controller.look_ahead): the direction from the tip to the

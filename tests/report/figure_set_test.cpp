@@ -73,7 +73,7 @@ TEST_F(FigureSet, DrawsWhatIsPresentAndSaysWhatIsAbsent) {
     EXPECT_TRUE(fs::exists(out(f))) << f;
   EXPECT_FALSE(fs::exists(out("fig11_liver.png")));
   EXPECT_TRUE(has_message(*report_, "fig11: absent"));
-  EXPECT_TRUE(has_message(*report_, "table1: absent: no database has a training_run table"));
+  EXPECT_TRUE(has_message(*report_, "table1: absent: the training_run tables hold no rows"));
 }
 
 TEST_F(FigureSet, ErrorVsTimeCsvEqualsSqlAggregates) {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "core/error.hpp"
 #include "scene/gel_scene.hpp"
@@ -127,6 +128,66 @@ TEST(GelScene, ClampPoseFollowsTheMotion) {
   f.tissue.motion.period = 2.0;
   const GelScene scene(f.tissue, f.start);
   EXPECT_NEAR((scene.clamp_pose(0.5).p - Vec3(0, 0, 0.005)).norm(), 0.0, 1e-15);
+}
+
+TEST(TargetSampler, GridCellsAreABijectionAndEveryPrefixSpreads) {
+  for (int n : {1, 4, 20, 500}) {
+    std::vector<int> seen(static_cast<size_t>(n), 0);
+    for (int i = 0; i < n; ++i) ++seen[static_cast<size_t>(grid_cell(i, n))];
+    for (int k : seen) EXPECT_EQ(k, 1) << n;
+  }
+  // The first 100 of a 25 x 20 grid reach every fifth of the grid's rows and columns.
+  std::vector<int> rows(5, 0), cols(5, 0);
+  for (int i = 0; i < 100; ++i) {
+    const int c = grid_cell(i, 500);
+    ++cols[static_cast<size_t>((c % 25) / 5)];
+    ++rows[static_cast<size_t>((c / 25) / 4)];
+  }
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_GE(cols[static_cast<size_t>(k)], 12) << k;
+    EXPECT_GE(rows[static_cast<size_t>(k)], 12) << k;
+  }
+}
+
+TEST(TargetSampler, GridTargetsAreTheCellCentresOfTheAngleSquare) {
+  Fixture f;
+  const GelScene scene(f.tissue, f.start);
+  TrajectoryConfig traj;
+  TargetConfig targets;
+  targets.sampling = "grid";
+  targets.grid_u = 5;
+  targets.grid_v = 4;
+  targets.max_angle = 0.3;
+  const Vec3 d = scene.entry_direction().normalized(), u = d.unitOrthogonal(), w = d.cross(u);
+  std::vector<Vec3> ends;
+  for (int i = 0; i < 20; ++i) {
+    const PathShape p = grid_trajectory(traj, targets, scene, i);
+    const Vec3 r = p.end() - scene.entry_point();
+    EXPECT_NEAR(r.norm(), traj.length, 1e-12);
+    // Back to the grid angles: tan(a_u) = r.u / r.d, cell centres of [-0.3, 0.3] in 5 and 4 cells.
+    const double au = std::atan(r.dot(u) / r.dot(d)), av = std::atan(r.dot(w) / r.dot(d));
+    const int c = grid_cell(i, 20);
+    EXPECT_NEAR(au, -0.3 + 0.6 * ((c % 5) + 0.5) / 5, 1e-12) << i;
+    EXPECT_NEAR(av, -0.3 + 0.6 * ((c / 5) + 0.5) / 4, 1e-12) << i;
+    for (const Vec3& e : ends) EXPECT_GT((e - p.end()).norm(), 1e-3);
+    ends.push_back(p.end());
+  }
+  // Symmetric about the entry axis: the cells 0 and 19 are mirror images.
+  int first = -1, last = -1;
+  for (int i = 0; i < 20; ++i) {
+    if (grid_cell(i, 20) == 0) first = i;
+    if (grid_cell(i, 20) == 19) last = i;
+  }
+  ASSERT_GE(first, 0);
+  ASSERT_GE(last, 0);
+  EXPECT_NEAR((ends[first] - scene.entry_point()).dot(u), -(ends[last] - scene.entry_point()).dot(u), 1e-12);
+  EXPECT_NEAR((ends[first] - scene.entry_point()).dot(w), -(ends[last] - scene.entry_point()).dot(w), 1e-12);
+  EXPECT_THROW(grid_trajectory(traj, targets, scene, 20), InputError);
+  traj.shape = "arc";
+  EXPECT_THROW(grid_trajectory(traj, targets, scene, 0), InputError);
+  traj.shape = "straight";
+  targets.max_angle = 1.1;  // the corners leave the gel
+  EXPECT_THROW(grid_trajectory(traj, targets, scene, 0), InputError);
 }
 
 }  // namespace

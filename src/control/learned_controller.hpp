@@ -1,0 +1,31 @@
+#pragma once
+// fcn / rfcn (the paper's learned inverse model, III.B): Delta X = f(EEF pose, T) by a network
+// trained on an expert's insertions (`needlesteer train`), in place of the inverse-FE step.
+// The input is built exactly as the dataset's samples are (control/insertion_trial.cpp: the EEF
+// pose at the start of the step as position + rotation vector, T as the controller sees it);
+// the output goes through the inverse controllers' limits: the needle's roll is held (its
+// component about the base axis removed: no objective sees it, the experts never command it)
+// and the increment is clamped to the robot's speed limits over one period.
+#include <memory>
+#include <string>
+
+#include "control/controller.hpp"
+#include "nn/mlp.hpp"
+
+namespace needlesteer {
+
+class LearnedController final : public Controller {
+ public:
+  /// `kind` is fcn or rfcn and must be the model's architecture (InputError otherwise).
+  LearnedController(std::string kind, const nn::ModelFile& model, const ControllerSetup& setup);
+  std::string_view name() const override { return kind_; }
+  Vec6 command(const ControlContext& ctx) override;
+
+ private:
+  std::string kind_;
+  nn::InverseModel net_;
+  RobotConfig robot_;
+  double dt_;
+};
+
+}  // namespace needlesteer

@@ -1,0 +1,1 @@
+ns_add_layer(learn DEPS needlesteer::study needlesteer::nn Torch::Torch)

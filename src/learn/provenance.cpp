@@ -1,0 +1,100 @@
+#include "learn/provenance.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+
+#include "learn/json.hpp"
+#include "needlesteer/version.hpp"
+#include "nn/model_file.hpp"
+#include "store/results_db.hpp"
+
+namespace needlesteer::learn {
+namespace {
+
+// A word as the shell reads it back: plain when safe, else single-quoted.
+std::string shell_word(const std::string& w) {
+  const bool plain = !w.empty() && std::all_of(w.begin(), w.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+           std::string_view("-_./=+,:@%").find(c) != std::string_view::npos;
+  });
+  if (plain) return w;
+  std::string out = "'";
+  for (const char c : w) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
+std::string datasets_json(const std::vector<DatabaseUse>& databases) {
+  std::vector<std::string> items;
+  for (const auto& d : databases)
+    items.push_back(JsonObject()
+                        .str("path", d.path.string())
+                        .str("study", d.study_name)
+                        .str("study_source_path", d.study_source_path)
+                        .str("content_hash", d.content_hash)
+                        .integer("rows_read", d.rows_read)
+                        .integer("rows_used", d.rows_used)
+                        .integer("insertions", d.insertions)
+                        .dump());
+  return json_array(items);
+}
+
+std::string test_rmse_json(const Rmse& r, const nn::StandardScaler& output_scaler) {
+  JsonObject standardized, physical;
+  const auto& names = nn::default_output_names();
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    const auto i = static_cast<Eigen::Index>(j);
+    standardized.num(names[j], r.per_output[i]);
+    physical.num(names[j], r.per_output[i] * output_scaler.scale[i]);
+  }
+  return JsonObject()
+      .num("overall_standardized", r.overall)
+      .raw("standardized", standardized.dump())
+      .raw("physical", physical.dump())
+      .str("physical_units", "m (dx, dy, dz), rad (drx, dry, drz)")
+      .dump();
+}
+
+std::vector<std::string> provenance_commands(const std::vector<DatabaseUse>& databases,
+                                             const std::string& command_line) {
+  std::vector<std::string> out;
+  for (const auto& d : databases) {
+    const std::string c = "needlesteer study " + shell_word(d.study_source_path);
+    if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+  }
+  out.push_back(command_line);
+  return out;
+}
+
+std::string provenance_json(const std::vector<std::string>& commands, const std::string& training_json) {
+  std::vector<std::string> items;
+  for (const auto& c : commands) items.push_back(json_string(c));
+  return JsonObject()
+      .str("program_version", kVersion)
+      .str("git_revision", kGitRevision)
+      .str("created_at", utc_now_iso8601())
+      .raw("commands", json_array(items))
+      .raw("training", training_json)
+      .dump();
+}
+
+std::string this_command_line(const std::string& fallback) {
+  std::ifstream in("/proc/self/cmdline", std::ios::binary);
+  const std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (raw.empty()) return fallback;
+  std::vector<std::string> words;
+  std::size_t start = 0;
+  while (start < raw.size()) {
+    const std::size_t end = raw.find('\0', start);
+    words.push_back(raw.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  std::string out = "needlesteer";  // argv[0] is wherever the binary was; the command is what matters
+  for (std::size_t i = 1; i < words.size(); ++i) out.append(" ").append(shell_word(words[i]));
+  return out;
+}
+
+}  // namespace needlesteer::learn

@@ -1,0 +1,212 @@
+#pragma once
+// The training file (`needlesteer train FILE.yaml`, schema/train.md): typed sections described
+// once by visit_fields() (scalars, read by the study reader) and visit_lists() (the list keys,
+// which ConfigVisitor has no type for: read, written and documented by learn/ itself).
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/config.hpp"
+
+namespace needlesteer::learn {
+
+/// `train:` run identity and reproducibility.
+struct TrainSettings {
+  std::string name;         // empty: the training file's name without .yaml
+  std::string scenario;     // Table I row label; empty: the name
+  std::string description;
+  unsigned long long seed = 1;
+  int threads = 0;          // 0: all cores
+
+  void visit_fields(ConfigVisitor& v) {
+    v.text("name", name, {"run name (training_run.name); empty: the training file's name without .yaml"});
+    v.text("scenario", scenario, {"the Table I row this model belongs to (e.g. \"Deformable gel\"); empty: the name",
+                                  "paper Table I"});
+    v.text("description", description, {"free text stored with the run"});
+    v.seed("seed", seed, {"seeds the weight initialisation (torch::manual_seed), the split and the batch order"});
+    v.integer("threads", threads, Bounds::non_negative(),
+              {"libtorch threads (torch::set_num_threads); 0: all cores; --threads overrides it. The same data, "
+               "seed and threads give the same weights bit for bit"});
+  }
+};
+
+/// `data.split:` fractions of the insertions (trials) per part; they must sum to 1.
+struct SplitConfig {
+  double train = 0.70, validation = 0.15, test = 0.15;
+
+  void visit_fields(ConfigVisitor& v) {
+    v.quantity("train", train, Dimension::kDimensionless, Bounds::open(0, 1),
+               {"fraction of the insertions whose samples train the network"});
+    v.quantity("validation", validation, Dimension::kDimensionless, Bounds::open(0, 1),
+               {"fraction for early stopping and the plateau schedule"});
+    v.quantity("test", test, Dimension::kDimensionless, Bounds::open(0, 1),
+               {"fraction for the initial and final test RMSE"});
+  }
+};
+
+/// `data:` which samples of which results databases.
+struct DataConfig {
+  std::vector<std::string> databases;        // relative to the training file
+  std::vector<std::string> variants;         // empty: all
+  std::vector<std::string> statuses{"done"};
+  int every = 1;
+  int label_window = 1;                      // outputs averaged over this many consecutive samples
+  int max_samples = 0;                       // 0: all
+  SplitConfig split;
+
+  void visit_fields(ConfigVisitor& v) {
+    v.integer("every", every, Bounds::at_least(1),
+              {"use every k-th sample of each insertion (1: all; consecutive steps are nearly alike)"});
+    v.integer("label_window", label_window, Bounds::at_least(1),
+              {"each sample's output is the mean of the expert's Delta X over it and the next label_window - 1 "
+               "samples of its insertion (fewer at the end), before `every`; 1: the expert's own command (paper "
+               "III.A). iso-constraint's lateral commands flip sign from one period to the next, so a window "
+               "trains on the motion the expert makes rather than on its period-to-period noise"});
+    v.integer("max_samples", max_samples, Bounds::non_negative(),
+              {"keep at most this many samples, drawn at random (seeded) after `every`; 0: all",
+               "paper III.A: 1,000,000 samples"});
+    visit_section(v, "split", split, {"the split by insertion (all samples of one trial in the same part), seeded"});
+  }
+};
+
+/// `network:` the inverse model's architecture (schema/model_format.md).
+struct NetworkConfig {
+  std::string kind = "fcn";
+  std::vector<int> hidden{512, 512, 512};  // fcn
+  int width = 256;                         // rfcn
+  int blocks = 3;                          // rfcn
+
+  void visit_fields(ConfigVisitor& v) {
+    v.choice("kind", kind, {"fcn", "rfcn"},
+             {"fcn: ReLU layers of `hidden` widths; rfcn: an input layer of `width`, `blocks` residual blocks",
+              "paper III.B"});
+    v.integer("width", width, Bounds::at_least(1), {"rfcn: width of the input layer and of every block"});
+    v.integer("blocks", blocks, Bounds::at_least(1), {"rfcn: residual blocks x = relu(x + fc2(relu(fc1(x))))"});
+  }
+};
+
+/// `optimizer.schedule:` the learning rate per epoch.
+struct ScheduleConfig {
+  std::string kind = "none";
+  int step_epochs = 30;
+  double factor = 0.5;
+  int plateau_patience = 5;
+  double min_learning_rate = 0.0;
+
+  void visit_fields(ConfigVisitor& v) {
+    v.choice("kind", kind, {"none", "step", "plateau", "cosine"},
+             {"none: constant; step: x factor every step_epochs; plateau: x factor after plateau_patience epochs "
+              "without a better validation loss; cosine: half a cosine from learning_rate to min_learning_rate "
+              "over the epochs"});
+    v.integer("step_epochs", step_epochs, Bounds::at_least(1), {"step: epochs between two reductions"});
+    v.quantity("factor", factor, Dimension::kDimensionless, Bounds::open(0, 1), {"step, plateau: the reduction factor"});
+    v.integer("plateau_patience", plateau_patience, Bounds::at_least(1),
+              {"plateau: epochs without a better validation loss before a reduction"});
+    v.quantity("min_learning_rate", min_learning_rate, Dimension::kDimensionless, Bounds::non_negative(),
+               {"the floor of plateau and the end value of cosine"});
+  }
+};
+
+/// `optimizer:` Adam with mini-batches, early stopping and a schedule.
+struct OptimizerConfig {
+  double learning_rate = 1e-3;
+  double weight_decay = 0.0;
+  int batch_size = 256;
+  int epochs = 100;
+  int patience = 15;
+  ScheduleConfig schedule;
+
+  void visit_fields(ConfigVisitor& v) {
+    v.quantity("learning_rate", learning_rate, Dimension::kDimensionless, Bounds::positive(),
+               {"Adam's initial learning rate", "Adam's usual default"});
+    v.quantity("weight_decay", weight_decay, Dimension::kDimensionless, Bounds::non_negative(),
+               {"L2 penalty added to the gradients (PyTorch Adam's weight_decay)"});
+    v.integer("batch_size", batch_size, Bounds::at_least(1), {"samples per mini-batch (the last one may be smaller)"});
+    v.integer("epochs", epochs, Bounds::at_least(1), {"passes over the training split, at most"});
+    v.integer("patience", patience, Bounds::non_negative(),
+              {"stop after this many epochs without a better validation loss (the best model is kept); 0: never"});
+    visit_section(v, "schedule", schedule, {"the learning-rate schedule"});
+  }
+};
+
+/// `output:` where the model and the run go.
+struct OutputConfig {
+  std::string model;     // empty: <first database's folder>/<name>.nsmodel
+  std::string database;  // empty: the first data database
+
+  void visit_fields(ConfigVisitor& v) {
+    v.text("model", model, {"the .nsmodel file to write, relative to the training file; empty: <name>.nsmodel "
+                            "next to the first database"});
+    v.text("database", database, {"the results database that receives the training_run row, relative to the "
+                                  "training file; empty: the first of data.databases"});
+  }
+};
+
+struct TrainingConfig {
+  TrainSettings train;
+  DataConfig data;
+  NetworkConfig network;
+  OptimizerConfig optimizer;
+  OutputConfig output;
+};
+
+/// The trial statuses a `sample` row's trial may have (schema/results.sql).
+inline const std::vector<std::string>& trial_status_names() {
+  static const std::vector<std::string> names{"pending", "running", "done", "failed", "diverged", "interrupted"};
+  return names;
+}
+
+/// What a list key holds: the reader's checks and the reference's type column.
+enum class ListKind { kPaths, kNames, kStatuses, kWidths };
+
+/// A list key of a section. `after`: the scalar key of the section it is written after (in the
+/// resolved YAML and the reference); empty: first.
+struct ListKey {
+  std::string_view section, key;
+  ListKind kind;
+  std::string_view after;
+  Doc doc;
+};
+
+/// Visits the list keys of a training config with their values.
+class ListVisitor {
+ public:
+  virtual ~ListVisitor() = default;
+  virtual void strings(const ListKey& key, std::vector<std::string>& value) = 0;
+  virtual void integers(const ListKey& key, std::vector<int>& value) = 0;
+};
+
+inline void visit_lists(TrainingConfig& c, ListVisitor& v) {
+  v.strings({"data", "databases", ListKind::kPaths, "",
+             {"required: results databases made by `needlesteer study` (dataset.record: true), relative to the "
+              "training file; their samples are pooled (an insertion is a database, variant and trial index)"}},
+            c.data.databases);
+  v.strings({"data", "variants", ListKind::kNames, "",
+             {"variants whose trials are used; empty: all (a name no database has is an error)"}},
+            c.data.variants);
+  v.strings({"data", "statuses", ListKind::kStatuses, "",
+             {"trial statuses whose samples are used (done: only completed insertions)"}},
+            c.data.statuses);
+  v.integers({"network", "hidden", ListKind::kWidths, "kind", {"fcn: widths of the ReLU layers"}},
+             c.network.hidden);
+}
+
+using SectionBody = std::function<void(ConfigVisitor&)>;
+
+/// The top-level sections in file order, each with its scalar keys: f(key, doc, body).
+template <class F>
+void for_each_section(TrainingConfig& c, F&& f) {
+  f("train", Doc{"the run: name, Table I scenario, seed, threads"},
+    SectionBody([&](ConfigVisitor& v) { c.train.visit_fields(v); }));
+  f("data", Doc{"the samples: databases, variants, statuses, thinning, the split"},
+    SectionBody([&](ConfigVisitor& v) { c.data.visit_fields(v); }));
+  f("network", Doc{"the architecture (schema/model_format.md)"},
+    SectionBody([&](ConfigVisitor& v) { c.network.visit_fields(v); }));
+  f("optimizer", Doc{"Adam, mini-batches, early stopping, the learning-rate schedule"},
+    SectionBody([&](ConfigVisitor& v) { c.optimizer.visit_fields(v); }));
+  f("output", Doc{"the model file and the database of the run"},
+    SectionBody([&](ConfigVisitor& v) { c.output.visit_fields(v); }));
+}
+
+}  // namespace needlesteer::learn

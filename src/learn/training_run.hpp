@@ -1,0 +1,46 @@
+#pragma once
+// One `needlesteer train` run: data -> split -> scalers -> Adam epochs with early stopping ->
+// the model file and the training_run / training_epoch rows; or, with an import module, the
+// module's weights evaluated and stored instead of trained.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <ostream>
+#include <string>
+
+#include "core/trial.hpp"
+#include "learn/split.hpp"
+#include "learn/training_loader.hpp"
+#include "nn/model_file.hpp"
+
+namespace needlesteer::learn {
+
+struct RunOptions {
+  std::ostream* log = nullptr;          // progress and messages (stderr); null: quiet
+  const StopFlag* stop = nullptr;       // raised by SIGINT/SIGTERM: the epoch is abandoned
+  std::string command_line;             // the `needlesteer train ...` command, for the provenance
+  std::filesystem::path import_module;  // non-empty: --import MODULE.pt instead of training
+};
+
+struct RunOutcome {
+  std::int64_t run_id = 0;
+  std::string status;                    // done | interrupted | imported
+  std::filesystem::path database, model_path;
+  double initial_loss = 0.0;             // test RMSE (standardized) before training (NaN: imported)
+  double final_loss = 0.0;               // test RMSE (standardized) of the kept model
+  int best_epoch = 0;                    // 1-based; 0: no epoch finished (or imported)
+  int epochs_run = 0;
+  std::array<std::int64_t, kParts> samples{};
+  std::array<int, kParts> insertions{};
+  Eigen::VectorXd test_rmse;             // per output, physical units (m, rad)
+  nn::ModelFile model;                   // as written
+};
+
+/// Runs the training `spec` describes. InputError for bad input (no samples, a database that
+/// is not ours, a bad module); StoreError / other exceptions for runtime failures.
+RunOutcome run_training(const TrainingSpec& spec, const RunOptions& options);
+
+/// The architecture `network:` describes.
+nn::Architecture architecture_of(const NetworkConfig& network);
+
+}  // namespace needlesteer::learn

@@ -1,0 +1,1 @@
+ns_add_layer(nn DEPS needlesteer::core yaml-cpp::yaml-cpp)

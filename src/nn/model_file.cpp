@@ -1,0 +1,642 @@
+#include "nn/model_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <cctype>
+#include <charconv>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <string_view>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/error.hpp"
+#include "nn/json_writer.hpp"
+
+namespace needlesteer::nn {
+
+static_assert(std::endian::native == std::endian::little,
+              "the model file is little-endian and read with memcpy: add byte swaps for this host");
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr char kMagic[8] = {'N', 'S', 'M', 'O', 'D', 'E', 'L', '\0'};
+constexpr std::size_t kPreambleBytes = 16;  // magic, format_version, header_bytes
+constexpr char kFormatName[] = "needlesteer-model";
+constexpr int kMaxWidth = 1 << 16;          // keeps every size and byte count far from overflow
+constexpr int kMaxLayers = 1024;
+constexpr std::size_t kTensorAlign = 8;     // payload offsets: a float64 never straddles 8 bytes
+
+using Shape = std::vector<std::int64_t>;
+
+std::uint64_t fnv1a64(const unsigned char* p, std::size_t n) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= p[i];
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+std::string hex16(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+template <class Int>
+std::string shape_text(const std::vector<Int>& s) {
+  std::string t = "[";
+  for (std::size_t i = 0; i < s.size(); ++i) t += (i ? ", " : "") + std::to_string(s[i]);
+  return t + "]";
+}
+
+std::string hex_bytes(const unsigned char* p, std::size_t n) {
+  std::string t;
+  for (std::size_t i = 0; i < n; ++i) {
+    char buf[4];
+    std::snprintf(buf, sizeof buf, i ? " %02X" : "%02X", p[i]);
+    t += buf;
+  }
+  return t;
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);  // shortest exact text
+}
+
+void check_architecture(const Architecture& a, const std::string& where) {
+  if (a.kind != "fcn" && a.kind != "rfcn")
+    throw InputError(where, "architecture kind " + json_quote(a.kind) + " is not fcn or rfcn");
+  if (a.input_size != kModelInputs)
+    throw InputError(where, "input size " + std::to_string(a.input_size) + ", expected " + std::to_string(kModelInputs));
+  if (a.output_size != kModelOutputs)
+    throw InputError(where, "output size " + std::to_string(a.output_size) + ", expected " + std::to_string(kModelOutputs));
+  auto check_width = [&](int w, const std::string& what) {
+    if (w < 1 || w > kMaxWidth)
+      throw InputError(where, what + " " + std::to_string(w) + " is not in [1, " + std::to_string(kMaxWidth) + "]");
+  };
+  if (a.kind == "fcn") {
+    if (a.hidden.empty() || a.hidden.size() > static_cast<std::size_t>(kMaxLayers))
+      throw InputError(where, "architecture fcn has " + std::to_string(a.hidden.size()) +
+                                  " hidden layers, expected 1 to " + std::to_string(kMaxLayers));
+    for (const int w : a.hidden) check_width(w, "hidden width");
+  } else {
+    check_width(a.width, "rfcn width");
+    if (a.blocks < 0 || a.blocks > kMaxLayers)
+      throw InputError(where, "rfcn blocks " + std::to_string(a.blocks) + " is not in [0, " + std::to_string(kMaxLayers) + "]");
+  }
+}
+
+// The scalers, after the weights in the payload.
+std::vector<std::pair<std::string, std::vector<int>>> scaler_tensors(const Architecture& a) {
+  return {{"input_mean", {a.input_size}},
+          {"input_scale", {a.input_size}},
+          {"output_mean", {a.output_size}},
+          {"output_scale", {a.output_size}}};
+}
+
+void check_scaler(const StandardScaler& s, int n, const std::string& name, const std::string& where) {
+  if (s.mean.size() != n || s.scale.size() != n)
+    throw InputError(where, name + " has " + std::to_string(s.mean.size()) + " means and " +
+                                std::to_string(s.scale.size()) + " scales, expected " + std::to_string(n));
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(s.mean[i]))
+      throw InputError(where, name + " mean[" + std::to_string(i) + "] is not finite");
+    if (!(std::isfinite(s.scale[i]) && s.scale[i] > 0.0))
+      throw InputError(where, name + " scale[" + std::to_string(i) + "] is " + number_text(s.scale[i]) +
+                                  ", a scale must be positive and finite");
+  }
+}
+
+// ---- reading ---------------------------------------------------------------------------------
+
+std::vector<unsigned char> read_bytes(const fs::path& path, const std::string& where) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(where, "cannot open: is a directory");
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw InputError(where, std::string("cannot open: ") + std::strerror(errno));
+  std::vector<unsigned char> bytes;
+  unsigned char buf[1 << 16];
+  for (;;) {
+    const std::size_t n = std::fread(buf, 1, sizeof buf, f);
+    bytes.insert(bytes.end(), buf, buf + n);
+    if (n < sizeof buf) break;
+  }
+  const bool failed = std::ferror(f);
+  const int err = errno;
+  std::fclose(f);
+  if (failed) throw InputError(where, std::string("cannot read: ") + std::strerror(err));
+  return bytes;
+}
+
+std::uint32_t read_u32(const unsigned char* p) {
+  std::uint32_t v;
+  std::memcpy(&v, p, 4);
+  return v;
+}
+
+// The header's members, each parsed by yaml-cpp on its own (a YAML reader accepts JSON); the
+// provenance stays text.
+class Header {
+ public:
+  Header(std::string_view text, std::string where) : where_(std::move(where)) {
+    try {
+      members_ = json_object_members(text);
+    } catch (const JsonSyntaxError& e) {
+      throw InputError(where_, std::string("the header is not a JSON object: ") + e.what());
+    }
+    for (std::size_t i = 0; i < members_.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (members_[i].first == members_[j].first)
+          throw InputError(where_, "the header has \"" + std::string(members_[i].first) + "\" twice");
+  }
+
+  std::string_view text(const char* name) const {
+    for (const auto& [k, v] : members_)
+      if (k == name) return v;
+    throw InputError(where_, std::string("the header has no \"") + name + "\"");
+  }
+
+  YAML::Node node(const char* name) const {
+    const std::string_view t = text(name);
+    try {
+      return YAML::Load(std::string(t));
+    } catch (const YAML::Exception& e) {
+      throw InputError(where_, std::string("header field ") + name + ": " + e.msg);
+    }
+  }
+
+  const std::string& where() const { return where_; }
+
+ private:
+  std::string where_;
+  std::vector<std::pair<std::string_view, std::string_view>> members_;
+};
+
+// Typed access to a parsed JSON value; `field` names it in messages (architecture.hidden).
+class Field {
+ public:
+  Field(YAML::Node node, std::string field, const std::string& where)
+      : n_(std::move(node)), field_(std::move(field)), where_(where) {}
+
+  Field operator[](const char* key) const {
+    if (!n_.IsMap()) fail("is not an object");
+    const YAML::Node child = n_[key];
+    if (!child) throw InputError(where_, "header field " + field_ + "." + key + " is missing");
+    return Field(child, field_ + "." + key, where_);
+  }
+  std::size_t size() const { return n_.size(); }
+  Field at(std::size_t i) const { return Field(n_[i], field_ + "[" + std::to_string(i) + "]", where_); }
+
+  std::int64_t integer() const {
+    // JSON numbers load as plain scalars (tag "?"), JSON strings as quoted ones ("!").
+    if (!n_.IsScalar() || n_.Tag() != "?") fail("is not an integer");
+    try {
+      return n_.as<long long>();
+    } catch (const YAML::Exception&) {
+      fail("is not an integer");
+    }
+  }
+  std::string string() const {
+    if (!n_.IsScalar() || n_.Tag() != "!") fail("is not a string");
+    return n_.as<std::string>();
+  }
+  Field list() const {
+    if (!n_.IsSequence()) fail("is not a list");
+    return *this;
+  }
+  template <class Int>
+  std::vector<Int> integers(std::int64_t lo, std::int64_t hi) const {
+    list();
+    std::vector<Int> v;
+    for (std::size_t i = 0; i < size(); ++i) {
+      const std::int64_t x = at(i).integer();
+      if (x < lo || x > hi) at(i).fail("is " + std::to_string(x) + ", not in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      v.push_back(static_cast<Int>(x));
+    }
+    return v;
+  }
+  std::vector<std::string> strings() const {
+    list();
+    std::vector<std::string> v;
+    for (std::size_t i = 0; i < size(); ++i) v.push_back(at(i).string());
+    return v;
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(where_, "header field " + field_ + " " + what);
+  }
+
+ private:
+  YAML::Node n_;
+  std::string field_;
+  const std::string& where_;
+};
+
+int int_in(const Field& f, std::int64_t lo, std::int64_t hi) {
+  const std::int64_t v = f.integer();
+  if (v < lo || v > hi) f.fail("is " + std::to_string(v) + ", not in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return static_cast<int>(v);
+}
+
+Architecture read_architecture(const Field& a) {
+  Architecture arch;
+  arch.kind = a["kind"].string();
+  // Sizes are read loosely here and judged by check_architecture, for one message per problem.
+  constexpr std::int64_t kBig = 1LL << 30;
+  arch.input_size = int_in(a["input_size"], -kBig, kBig);
+  arch.output_size = int_in(a["output_size"], -kBig, kBig);
+  if (arch.kind == "fcn") {
+    arch.hidden = a["hidden"].integers<int>(-kBig, kBig);
+  } else if (arch.kind == "rfcn") {
+    arch.hidden.clear();
+    arch.width = int_in(a["width"], -kBig, kBig);
+    arch.blocks = int_in(a["blocks"], -kBig, kBig);
+  }
+  return arch;
+}
+
+struct TensorEntry {
+  std::string dtype;
+  Shape shape;
+  std::size_t offset = 0, bytes = 0;
+};
+
+std::size_t dtype_bytes(const std::string& dtype) { return dtype == "float32" ? 4 : dtype == "float64" ? 8 : 0; }
+
+std::map<std::string, TensorEntry> read_tensor_table(const Field& list, std::size_t payload_bytes,
+                                                     const std::string& where) {
+  std::map<std::string, TensorEntry> table;
+  list.list();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Field t = list.at(i);
+    const std::string name = t["name"].string();
+    TensorEntry e;
+    e.dtype = t["dtype"].string();
+    const std::size_t elem = dtype_bytes(e.dtype);
+    if (!elem) throw InputError(where, "tensor " + name + " has dtype " + json_quote(e.dtype) + ", expected float32 or float64");
+    // Every extent is bounded by the payload, so the products below cannot overflow.
+    const auto limit = static_cast<std::int64_t>(payload_bytes);
+    e.shape = t["shape"].integers<std::int64_t>(0, limit);
+    const std::int64_t offset = t["offset"].integer();
+    if (offset < 0 || offset > limit)
+      throw InputError(where, "tensor " + name + " has offset " + std::to_string(offset) + ", outside the " +
+                                  std::to_string(payload_bytes) + "-byte payload");
+    e.offset = static_cast<std::size_t>(offset);
+    std::size_t count = 1;
+    for (const std::int64_t d : e.shape) {
+      if (d != 0 && count > payload_bytes / static_cast<std::size_t>(d)) {
+        count = payload_bytes + 1;
+        break;
+      }
+      count *= static_cast<std::size_t>(d);
+    }
+    e.bytes = count * elem;
+    if (count > payload_bytes || e.offset + e.bytes > payload_bytes)
+      throw InputError(where, "tensor " + name + " of shape " + shape_text(e.shape) + " at offset " +
+                                  std::to_string(e.offset) + " runs past the " + std::to_string(payload_bytes) +
+                                  "-byte payload");
+    if (!table.emplace(name, std::move(e)).second) throw InputError(where, "tensor " + name + " is listed twice");
+  }
+  return table;
+}
+
+// Finds, checks (dtype, shape) and returns the entry of one expected tensor.
+const TensorEntry& expected_entry(const std::map<std::string, TensorEntry>& table, const std::string& name,
+                                  const std::vector<int>& shape, const char* dtype, const std::string& where) {
+  const auto it = table.find(name);
+  if (it == table.end()) throw InputError(where, "missing tensor " + name);
+  const TensorEntry& e = it->second;
+  if (e.dtype != dtype) throw InputError(where, "tensor " + name + " has dtype " + e.dtype + ", expected " + dtype);
+  if (!std::equal(e.shape.begin(), e.shape.end(), shape.begin(), shape.end()))
+    throw InputError(where, "tensor " + name + " has shape " + shape_text(e.shape) + ", expected " + shape_text(shape));
+  return e;
+}
+
+// ---- writing ---------------------------------------------------------------------------------
+
+// The (rows, cols) of a stored matrix as the file's shape: biases (n x 1) are 1-D.
+bool shape_matches(const Weights::mapped_type& m, const std::vector<int>& shape) {
+  if (shape.size() == 1) return m.rows() == shape[0] && m.cols() == 1;
+  return shape.size() == 2 && m.rows() == shape[0] && m.cols() == shape[1];
+}
+
+std::string matrix_shape_text(const Weights::mapped_type& m, const std::vector<int>& expected) {
+  if (expected.size() == 1 && m.cols() == 1) return shape_text(std::vector<Eigen::Index>{m.rows()});
+  return shape_text(std::vector<Eigen::Index>{m.rows(), m.cols()});
+}
+
+void append_le_u32(std::string& out, std::uint32_t v) {
+  char b[4];
+  std::memcpy(b, &v, 4);
+  out.append(b, 4);
+}
+
+std::string_view trim(std::string_view s) {
+  const auto ws = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  while (!s.empty() && ws(s.front())) s.remove_prefix(1);
+  while (!s.empty() && ws(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+// Writes `bytes` to a new temporary file beside `path`, flushes it to disk and renames it over
+// `path`: a reader sees the old file or the new one, never half of one.
+void write_atomically(const fs::path& path, const std::string& bytes, const std::string& where) {
+  static std::atomic<unsigned> counter{0};
+  std::error_code ec;
+  if (path.has_parent_path()) {
+    fs::create_directories(path.parent_path(), ec);
+    if (ec) throw InputError(where, "cannot create the directory: " + ec.message());
+  }
+  const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw InputError(where, std::string("cannot write: ") + std::strerror(errno));
+  auto fail = [&](const char* what, int err) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw InputError(where, std::string(what) + std::strerror(err));
+  };
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail("cannot write: ", errno);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) fail("cannot write: ", errno);
+  if (::close(fd) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw InputError(where, std::string("cannot write: ") + std::strerror(err));
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    ::unlink(tmp.c_str());
+    throw InputError(where, "cannot write: " + ec.message());
+  }
+}
+
+}  // namespace
+
+// ---- scaler ----------------------------------------------------------------------------------
+
+StandardScaler StandardScaler::fit(const Eigen::MatrixXd& data) {
+  if (data.rows() == 0) throw InputError("StandardScaler", "fit on 0 rows");
+  const auto n = static_cast<double>(data.rows());
+  StandardScaler s;
+  s.mean = data.colwise().mean().transpose();
+  const Eigen::VectorXd var = (data.rowwise() - s.mean.transpose()).array().square().colwise().mean().transpose();
+  s.scale = var.array().sqrt();
+  // A constant column: scikit-learn's test (_is_constant_feature), a variance within rounding
+  // of zero, so that a column of 0.1s (mean not exactly 0.1) also gets scale 1.
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  for (Eigen::Index j = 0; j < s.scale.size(); ++j) {
+    const double bound = n * eps * var[j] + std::pow(n * s.mean[j] * eps, 2);
+    if (var[j] <= bound || s.scale[j] == 0.0) s.scale[j] = 1.0;
+  }
+  return s;
+}
+
+Eigen::VectorXd StandardScaler::transform(const Eigen::VectorXd& x) const {
+  NS_CHECK(x.size() == mean.size() && x.size() == scale.size(), "StandardScaler::transform: size mismatch");
+  return (x - mean).cwiseQuotient(scale);
+}
+
+Eigen::VectorXd StandardScaler::inverse(const Eigen::VectorXd& z) const {
+  NS_CHECK(z.size() == mean.size() && z.size() == scale.size(), "StandardScaler::inverse: size mismatch");
+  return mean + scale.cwiseProduct(z);
+}
+
+// ---- layout ----------------------------------------------------------------------------------
+
+const std::vector<std::string>& default_input_names() {
+  static const std::vector<std::string> names{"x",   "y",   "z",      "rx",     "ry",    "rz",    "e_x",
+                                              "e_y", "e_z", "theta1", "theta2", "rcm_x", "rcm_y", "rcm_z"};
+  return names;
+}
+
+const std::vector<std::string>& default_output_names() {
+  static const std::vector<std::string> names{"dx", "dy", "dz", "drx", "dry", "drz"};
+  return names;
+}
+
+std::vector<std::pair<std::string, std::vector<int>>> expected_tensors(const Architecture& a) {
+  std::vector<std::pair<std::string, std::vector<int>>> t;
+  auto linear = [&](const std::string& name, int out, int in) {
+    t.push_back({name + ".weight", {out, in}});
+    t.push_back({name + ".bias", {out}});
+  };
+  int last = a.input_size;
+  if (a.kind == "fcn") {
+    for (std::size_t k = 0; k < a.hidden.size(); ++k) {
+      linear("hidden." + std::to_string(k), a.hidden[k], last);
+      last = a.hidden[k];
+    }
+  } else if (a.kind == "rfcn") {
+    linear("inp", a.width, last);
+    for (int k = 0; k < a.blocks; ++k) {
+      linear("blocks." + std::to_string(k) + ".fc1", a.width, a.width);
+      linear("blocks." + std::to_string(k) + ".fc2", a.width, a.width);
+    }
+    last = a.width;
+  } else {
+    throw InputError("architecture.kind", json_quote(a.kind) + " is not fcn or rfcn");
+  }
+  linear("out", a.output_size, last);
+  return t;
+}
+
+// ---- file ------------------------------------------------------------------------------------
+
+ModelFile read_model_file(const fs::path& path) {
+  const std::string where = path.string();
+  const std::vector<unsigned char> bytes = read_bytes(path, where);
+  const std::size_t size = bytes.size();
+
+  const std::size_t magic_n = std::min<std::size_t>(size, sizeof kMagic);
+  if (std::memcmp(bytes.data(), kMagic, magic_n) != 0)
+    throw InputError(where, "not a needlesteer model file (magic " + hex_bytes(bytes.data(), magic_n) +
+                                ", expected " + hex_bytes(reinterpret_cast<const unsigned char*>(kMagic), 8) + ")");
+  if (size < kPreambleBytes)
+    throw InputError(where, "truncated: " + std::to_string(size) + " bytes, shorter than the " +
+                                std::to_string(kPreambleBytes) + "-byte preamble");
+  const std::uint32_t version = read_u32(bytes.data() + 8);
+  if (version > kModelFormatVersion)
+    throw InputError(where, "format version " + std::to_string(version) + " is newer than this program reads (" +
+                                std::to_string(kModelFormatVersion) + ")");
+  if (version == 0) throw InputError(where, "format version 0 does not exist");
+  const std::size_t header_bytes = read_u32(bytes.data() + 12);
+  if (size < kPreambleBytes + header_bytes)
+    throw InputError(where, "truncated: " + std::to_string(size) + " bytes, the " + std::to_string(header_bytes) +
+                                "-byte header alone needs " + std::to_string(kPreambleBytes + header_bytes));
+
+  const Header header(std::string_view(reinterpret_cast<const char*>(bytes.data()) + kPreambleBytes, header_bytes), where);
+  const Field format(header.node("format"), "format", where);
+  if (format.string() != kFormatName)
+    throw InputError(where, "header format " + json_quote(format.string()) + " is not " + kFormatName);
+  const Field header_version(header.node("format_version"), "format_version", where);
+  if (header_version.integer() != version)
+    throw InputError(where, "header format_version " + std::to_string(header_version.integer()) +
+                                " differs from the file's " + std::to_string(version));
+
+  // Size and hash first: nothing else in a damaged file can be trusted.
+  const Field payload_field(header.node("payload_bytes"), "payload_bytes", where);
+  const std::int64_t payload_declared = payload_field.integer();
+  if (payload_declared < 0) payload_field.fail("is negative");
+  const auto payload_bytes = static_cast<std::size_t>(payload_declared);
+  const std::size_t expected_size = kPreambleBytes + header_bytes + payload_bytes;
+  if (size < expected_size)
+    throw InputError(where, "truncated: " + std::to_string(size) + " bytes, the header says " + std::to_string(expected_size));
+  if (size > expected_size)
+    throw InputError(where, "trailing bytes: " + std::to_string(size) + " bytes, the header says " + std::to_string(expected_size));
+  const unsigned char* payload = bytes.data() + kPreambleBytes + header_bytes;
+  std::string declared_hash = Field(header.node("payload_fnv1a64"), "payload_fnv1a64", where).string();
+  std::transform(declared_hash.begin(), declared_hash.end(), declared_hash.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string actual_hash = hex16(fnv1a64(payload, payload_bytes));
+  if (declared_hash != actual_hash)
+    throw InputError(where, "payload hash mismatch: the header says " + declared_hash + ", the payload hashes to " + actual_hash);
+
+  ModelFile m;
+  m.arch = read_architecture(Field(header.node("architecture"), "architecture", where));
+  check_architecture(m.arch, where);
+  m.inputs = Field(header.node("inputs"), "inputs", where).strings();
+  m.outputs = Field(header.node("outputs"), "outputs", where).strings();
+  if (static_cast<int>(m.inputs.size()) != m.arch.input_size)
+    throw InputError(where, "inputs has " + std::to_string(m.inputs.size()) + " names, expected " + std::to_string(m.arch.input_size));
+  if (static_cast<int>(m.outputs.size()) != m.arch.output_size)
+    throw InputError(where, "outputs has " + std::to_string(m.outputs.size()) + " names, expected " + std::to_string(m.arch.output_size));
+
+  const auto table = read_tensor_table(Field(header.node("tensors"), "tensors", where), payload_bytes, where);
+  const auto wanted = expected_tensors(m.arch);
+  const auto scalers = scaler_tensors(m.arch);
+  for (const auto& [name, shape] : wanted) {
+    const TensorEntry& e = expected_entry(table, name, shape, "float32", where);
+    Weights::mapped_type w(shape[0], shape.size() == 2 ? shape[1] : 1);
+    std::memcpy(w.data(), payload + e.offset, e.bytes);  // row-major in the file and in w
+    if (!w.allFinite()) throw InputError(where, "tensor " + name + " holds a value that is not finite");
+    m.weights.emplace(name, std::move(w));
+  }
+  Eigen::VectorXd* scaler_dst[] = {&m.input_scaler.mean, &m.input_scaler.scale, &m.output_scaler.mean,
+                                   &m.output_scaler.scale};
+  for (std::size_t i = 0; i < scalers.size(); ++i) {
+    const auto& [name, shape] = scalers[i];
+    const TensorEntry& e = expected_entry(table, name, shape, "float64", where);
+    scaler_dst[i]->resize(shape[0]);
+    std::memcpy(scaler_dst[i]->data(), payload + e.offset, e.bytes);
+  }
+  for (const auto& [name, e] : table) {
+    const auto known = [&](const auto& list) {
+      return std::any_of(list.begin(), list.end(), [&](const auto& t) { return t.first == name; });
+    };
+    if (!known(wanted) && !known(scalers)) throw InputError(where, "unexpected tensor " + name);
+  }
+  check_scaler(m.input_scaler, m.arch.input_size, "input_scaler", where);
+  check_scaler(m.output_scaler, m.arch.output_size, "output_scaler", where);
+
+  const std::string_view provenance = header.text("provenance");
+  if (provenance.front() != '{') throw InputError(where, "header field provenance is not an object");
+  m.provenance_json = std::string(provenance);
+  m.payload_hash = actual_hash;
+  return m;
+}
+
+void write_model_file(const fs::path& path, ModelFile& model) {
+  const std::string where = path.string();
+  const Architecture& a = model.arch;
+  check_architecture(a, where);
+  if (static_cast<int>(model.inputs.size()) != a.input_size)
+    throw InputError(where, "inputs has " + std::to_string(model.inputs.size()) + " names, expected " + std::to_string(a.input_size));
+  if (static_cast<int>(model.outputs.size()) != a.output_size)
+    throw InputError(where, "outputs has " + std::to_string(model.outputs.size()) + " names, expected " + std::to_string(a.output_size));
+  check_scaler(model.input_scaler, a.input_size, "input_scaler", where);
+  check_scaler(model.output_scaler, a.output_size, "output_scaler", where);
+  const auto wanted = expected_tensors(a);
+  for (const auto& [name, shape] : wanted) {
+    const auto it = model.weights.find(name);
+    if (it == model.weights.end()) throw InputError(where, "missing tensor " + name);
+    if (!shape_matches(it->second, shape))
+      throw InputError(where, "tensor " + name + " has shape " + matrix_shape_text(it->second, shape) + ", expected " + shape_text(shape));
+    if (!it->second.allFinite()) throw InputError(where, "tensor " + name + " holds a value that is not finite");
+  }
+  for (const auto& [name, w] : model.weights)
+    if (std::none_of(wanted.begin(), wanted.end(), [&](const auto& t) { return t.first == name; }))
+      throw InputError(where, "unexpected tensor " + name);
+  const std::string_view provenance = trim(model.provenance_json);
+  try {
+    json_object_members(provenance);
+  } catch (const JsonSyntaxError& e) {
+    throw InputError(where, std::string("provenance_json is not a JSON object: ") + e.what());
+  }
+
+  // Payload: the weights in expected_tensors order, then the scalers, each 8-byte aligned.
+  std::string payload;
+  JsonWriter tensors;
+  tensors.begin_array();
+  auto add = [&](const std::string& name, const char* dtype, const std::vector<int>& shape, const void* data,
+                 std::size_t n) {
+    payload.resize((payload.size() + kTensorAlign - 1) / kTensorAlign * kTensorAlign, '\0');
+    tensors.begin_object().key("name").string(name).key("dtype").string(dtype).key("shape").begin_array();
+    for (const int d : shape) tensors.integer(d);
+    tensors.end_array().key("offset").integer(static_cast<std::int64_t>(payload.size())).end_object();
+    payload.append(static_cast<const char*>(data), n);
+  };
+  for (const auto& [name, shape] : wanted) {
+    const auto& w = model.weights.at(name);
+    add(name, "float32", shape, w.data(), sizeof(float) * static_cast<std::size_t>(w.size()));
+  }
+  const Eigen::VectorXd* scaler_src[] = {&model.input_scaler.mean, &model.input_scaler.scale,
+                                         &model.output_scaler.mean, &model.output_scaler.scale};
+  const auto scalers = scaler_tensors(a);
+  for (std::size_t i = 0; i < scalers.size(); ++i)
+    add(scalers[i].first, "float64", scalers[i].second, scaler_src[i]->data(),
+        sizeof(double) * static_cast<std::size_t>(scaler_src[i]->size()));
+  tensors.end_array();
+  const std::string hash = hex16(fnv1a64(reinterpret_cast<const unsigned char*>(payload.data()), payload.size()));
+
+  JsonWriter h;
+  h.begin_object().key("format").string(kFormatName).key("format_version").integer(kModelFormatVersion);
+  h.key("architecture").begin_object().key("kind").string(a.kind);
+  h.key("input_size").integer(a.input_size).key("output_size").integer(a.output_size);
+  if (a.kind == "fcn") {
+    h.key("hidden").begin_array();
+    for (const int w : a.hidden) h.integer(w);
+    h.end_array();
+  } else {
+    h.key("width").integer(a.width).key("blocks").integer(a.blocks);
+  }
+  h.end_object();
+  h.key("inputs").begin_array();
+  for (const auto& s : model.inputs) h.string(s);
+  h.end_array().key("outputs").begin_array();
+  for (const auto& s : model.outputs) h.string(s);
+  h.end_array();
+  h.key("tensors").raw(tensors.str());
+  h.key("payload_bytes").integer(static_cast<std::int64_t>(payload.size()));
+  h.key("payload_fnv1a64").string(hash);
+  h.key("provenance").raw(provenance);
+  h.end_object();
+  const std::string& header = h.str();
+
+  std::string file(kMagic, sizeof kMagic);
+  append_le_u32(file, kModelFormatVersion);
+  append_le_u32(file, static_cast<std::uint32_t>(header.size()));
+  file += header;
+  file += payload;
+  write_atomically(path, file, where);
+  model.payload_hash = hash;
+}
+
+}  // namespace needlesteer::nn

@@ -1,0 +1,67 @@
+#pragma once
+// The model file (.nsmodel, schema/model_format.md): architecture, input/output layout, both
+// StandardScalers, weights and provenance in one file. Written by `needlesteer train`, read by
+// the fcn / rfcn controllers. No libtorch here: the controllers run a plain Eigen forward pass.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace needlesteer::nn {
+
+inline constexpr std::uint32_t kModelFormatVersion = 1;
+inline constexpr int kModelInputs = 14;   // EEF pose (6) + T (8), eq. 11-12
+inline constexpr int kModelOutputs = 6;   // Delta X, eq. 13
+
+/// fcn: ReLU layers of `hidden` widths then a linear output; rfcn: an input layer of `width` +
+/// ReLU, `blocks` residual blocks x = relu(x + fc2(relu(fc1(x)))), a linear output.
+struct Architecture {
+  std::string kind = "fcn";            // fcn | rfcn
+  int input_size = kModelInputs;
+  int output_size = kModelOutputs;
+  std::vector<int> hidden{512, 512, 512};  // fcn
+  int width = 256;                     // rfcn
+  int blocks = 3;                      // rfcn
+};
+
+/// z = (x - mean) / scale (scikit-learn's StandardScaler; a zero scale is stored as 1).
+struct StandardScaler {
+  Eigen::VectorXd mean, scale;
+  /// Fits on the rows of `data` (n x d): mean and population standard deviation (ddof 0).
+  static StandardScaler fit(const Eigen::MatrixXd& data);
+  Eigen::VectorXd transform(const Eigen::VectorXd& x) const;
+  Eigen::VectorXd inverse(const Eigen::VectorXd& z) const;
+};
+
+/// Row-major float32 matrices / vectors keyed by PyTorch state_dict names
+/// (hidden.0.weight [out x in], hidden.0.bias [out], ..., out.weight, out.bias).
+using Weights = std::map<std::string, Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
+
+struct ModelFile {
+  Architecture arch;
+  std::vector<std::string> inputs;     // names, kModelInputs of them (default_input_names())
+  std::vector<std::string> outputs;    // names (default_output_names())
+  StandardScaler input_scaler, output_scaler;
+  Weights weights;                     // biases are (n x 1) matrices
+  std::string provenance_json = "{}";  // a JSON object (commands, training run, datasets, revision)
+  std::string payload_hash;            // FNV-1a 64 of the payload as 16 hex digits (set by read/write)
+};
+
+const std::vector<std::string>& default_input_names();
+const std::vector<std::string>& default_output_names();
+
+/// The tensor names and shapes an architecture needs, in file order (without the scalers).
+std::vector<std::pair<std::string, std::vector<int>>> expected_tensors(const Architecture& arch);
+
+/// Reads and checks a model file. Throws InputError(path, what is wrong): missing, truncated,
+/// not a model file, newer format, hash mismatch, unknown architecture, input size != 14,
+/// output size != 6, a missing tensor or one of the wrong shape.
+ModelFile read_model_file(const std::filesystem::path& path);
+/// Writes atomically (a temporary file renamed); sets model.payload_hash. Checks the tensors
+/// against the architecture first (InputError).
+void write_model_file(const std::filesystem::path& path, ModelFile& model);
+
+}  // namespace needlesteer::nn

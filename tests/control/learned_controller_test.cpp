@@ -1,0 +1,97 @@
+// The fcn / rfcn controllers: the network's Delta X with the roll held and the speed limits, the
+// input built as the dataset's samples are, and a short insertion with a model file.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "control/insertion_trial.hpp"
+#include "control/learned_controller.hpp"
+#include "core/error.hpp"
+#include "nn/mlp.hpp"
+#include "nn/nn_test_models.hpp"
+
+namespace needlesteer {
+namespace {
+
+using nn::testing::random_model;
+
+ControlContext context() {
+  ControlContext ctx;
+  ctx.eef = Pose{Vec3(-0.05, 0.002, -0.001), so3_exp(Vec3(0.02, 0.1, -0.05))};
+  ctx.objectives.e_p = Vec3(1e-3, -2e-3, 0.5e-3);
+  ctx.objectives.theta1 = 0.03;
+  ctx.objectives.theta2 = 0.01;
+  ctx.objectives.e_rcm = Vec3(1e-4, 0.0, -2e-4);
+  return ctx;
+}
+
+TEST(LearnedController, CommandsThePredictionWithTheRollHeldWithinTheSpeedLimits) {
+  nn::ModelFile m = random_model(nn::testing::fcn({16, 16}), 3);
+  m.output_scaler.mean.setZero();
+  m.output_scaler.scale.setConstant(1e-5);  // well inside the limits: 0.1 mm and 4 mrad per period
+  ControllerSetup setup;
+  LearnedController c("fcn", m, setup);
+  const ControlContext ctx = context();
+  Eigen::Matrix<double, 14, 1> in;
+  in << ctx.eef.to_vector(), ctx.objectives.vector();
+  nn::InverseModel net(m);
+  const Vec6 raw = net.predict(in);
+  const Vec3 axis = ctx.eef.R.col(0);
+  ASSERT_GT(std::abs(raw.tail<3>().dot(axis)), 1e-9);  // guard: the network does command a roll
+  Vec6 expected = raw;
+  expected.tail<3>() -= raw.tail<3>().dot(axis) * axis;
+  const Vec6 got = c.command(ctx);
+  EXPECT_LT((got - expected).norm(), 1e-15 + 1e-12 * expected.norm());
+  EXPECT_NEAR(got.tail<3>().dot(axis), 0.0, 1e-15);
+
+  // Large outputs are clamped to the robot's speeds over one period, directions kept.
+  m.output_scaler.scale.setConstant(1.0);
+  LearnedController big("fcn", m, setup);
+  const Vec6 clamped = big.command(ctx);
+  EXPECT_NEAR(clamped.head<3>().norm(), setup.robot.max_linear_speed * setup.dt, 1e-15);
+  EXPECT_NEAR(clamped.tail<3>().norm(), setup.robot.max_angular_speed * setup.dt, 1e-15);
+}
+
+TEST(LearnedController, RefusesAModelOfTheOtherArchitecture) {
+  const nn::ModelFile m = random_model(nn::testing::rfcn(8, 2), 5);
+  EXPECT_THROW(LearnedController("fcn", m, ControllerSetup{}), InputError);
+  EXPECT_NO_THROW(LearnedController("rfcn", m, ControllerSetup{}));
+}
+
+class LearnedInsertion : public nn::testing::ScratchDir {};
+
+TEST_F(LearnedInsertion, RunsAShortInsertionFromAModelFileAndRefusesBadOnes) {
+  TrialConfig c;
+  c.tissue.mesh.cells_x = 6;
+  c.tissue.mesh.cells_y = 4;
+  c.tissue.mesh.cells_z = 4;
+  c.trajectory.length = 0.005;
+  c.targets.max_angle = 0.0;
+  c.controller.kind = "fcn";
+  c.controller.model = "missing.nsmodel";
+  try {
+    InsertionModel bad(c, dir_.string());
+    ADD_FAILURE() << "a missing model file was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.nsmodel"), std::string::npos) << e.what();
+  }
+  nn::ModelFile m = random_model(nn::testing::fcn({16, 16}), 9);
+  // Outputs centred on the open-loop push (2 mm/s along x: 0.04 mm per period), small spread.
+  m.output_scaler.mean << 4e-5, 0, 0, 0, 0, 0;
+  m.output_scaler.scale.setConstant(1e-6);
+  nn::write_model_file(dir_ / "m.nsmodel", m);
+  c.controller.model = "m.nsmodel";
+  c.controller.kind = "rfcn";
+  EXPECT_THROW(InsertionModel(c, dir_.string()), InputError);
+  c.controller.kind = "fcn";
+  auto program = make_trial_program(c, dir_.string());
+  StopFlag stop{false};
+  const TrialResult r = program->run(0, 1, stop);
+  ASSERT_EQ(r.status, TrialStatus::kDone) << r.reason;
+  ASSERT_FALSE(r.steps.empty());
+  EXPECT_GT(r.steps.back().depth, 0.002);  // the network's pushes inserted the needle
+  for (const StepSample& s : r.steps) EXPECT_GT(s.inv_ms, 0.0);
+}
+
+}  // namespace
+}  // namespace needlesteer

@@ -1,0 +1,1 @@
+ns_add_tests(nn DEPS needlesteer::nn)

@@ -1,0 +1,510 @@
+// The .nsmodel format (schema/model_format.md): bit-exact round trips, the byte layout a Python
+// reader relies on, and every kind of bad file refused with its path and its problem.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/error.hpp"
+#include "nn/model_file.hpp"
+#include "nn_test_models.hpp"
+
+namespace needlesteer::nn {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::fcn;
+using testing::random_model;
+using testing::rfcn;
+namespace fs = std::filesystem;
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_all(const fs::path& p, const std::string& bytes) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+std::uint32_t u32_at(const std::string& b, std::size_t at) {
+  std::uint32_t v;
+  std::memcpy(&v, b.data() + at, 4);
+  return v;
+}
+
+// Written here, independently of the library, from the published definition.
+std::uint64_t fnv1a64(std::string_view s) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (const char c : s) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+  return h;
+}
+
+struct Parts {
+  std::string header, payload;
+};
+
+Parts split(const std::string& file) {
+  const std::uint32_t h = u32_at(file, 12);
+  return {file.substr(16, h), file.substr(16 + h)};
+}
+
+// Replaces `from` by `to` in the header (which must contain it) and fixes header_bytes: the
+// payload and its hash stay valid, so the reader meets exactly the edited field.
+void edit_header(const fs::path& p, const std::string& from, const std::string& to) {
+  std::string file = read_all(p);
+  Parts parts = split(file);
+  const auto at = parts.header.find(from);
+  ASSERT_NE(at, std::string::npos) << "the header has no " << from << ":\n" << parts.header;
+  parts.header.replace(at, from.size(), to);
+  const auto h = static_cast<std::uint32_t>(parts.header.size());
+  file.replace(12, 4, reinterpret_cast<const char*>(&h), 4);
+  write_all(p, file.substr(0, 16) + parts.header + parts.payload);
+}
+
+void expect_refused(const fs::path& p, const std::string& problem) {
+  try {
+    read_model_file(p);
+    ADD_FAILURE() << "read " << p << " without complaint; expected: " << problem;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), p.string());
+    EXPECT_THAT(e.what(), HasSubstr(p.string()));
+    EXPECT_THAT(e.what(), HasSubstr(problem));
+  }
+}
+
+void expect_same(const ModelFile& a, const ModelFile& b) {
+  EXPECT_EQ(a.arch.kind, b.arch.kind);
+  EXPECT_EQ(a.arch.input_size, b.arch.input_size);
+  EXPECT_EQ(a.arch.output_size, b.arch.output_size);
+  if (a.arch.kind == "fcn") {
+    EXPECT_EQ(a.arch.hidden, b.arch.hidden);
+  } else {
+    EXPECT_EQ(a.arch.width, b.arch.width);
+    EXPECT_EQ(a.arch.blocks, b.arch.blocks);
+  }
+  EXPECT_EQ(a.inputs, b.inputs);
+  EXPECT_EQ(a.outputs, b.outputs);
+  auto bits_equal = [](const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+    return x.size() == y.size() && std::memcmp(x.data(), y.data(), sizeof(double) * x.size()) == 0;
+  };
+  EXPECT_TRUE(bits_equal(a.input_scaler.mean, b.input_scaler.mean));
+  EXPECT_TRUE(bits_equal(a.input_scaler.scale, b.input_scaler.scale));
+  EXPECT_TRUE(bits_equal(a.output_scaler.mean, b.output_scaler.mean));
+  EXPECT_TRUE(bits_equal(a.output_scaler.scale, b.output_scaler.scale));
+  ASSERT_EQ(a.weights.size(), b.weights.size());
+  for (const auto& [name, w] : a.weights) {
+    ASSERT_TRUE(b.weights.count(name)) << name;
+    const auto& v = b.weights.at(name);
+    ASSERT_EQ(w.rows(), v.rows()) << name;
+    ASSERT_EQ(w.cols(), v.cols()) << name;
+    EXPECT_EQ(std::memcmp(w.data(), v.data(), sizeof(float) * w.size()), 0) << name;
+  }
+  EXPECT_EQ(a.provenance_json, b.provenance_json);
+}
+
+class NnModelFile : public testing::ScratchDir {
+ protected:
+  // A small valid file (fcn 14-8-8-6) to damage.
+  fs::path good_file() {
+    ModelFile m = random_model(fcn({8, 8}), 7);
+    const fs::path p = dir_ / "good.nsmodel";
+    write_model_file(p, m);
+    return p;
+  }
+};
+
+// ---- round trips -----------------------------------------------------------------------------
+
+TEST_F(NnModelFile, SmallFcnRoundTripIsBitExact) {
+  ModelFile m = random_model(fcn({8, 8}), 1);
+  const fs::path p = dir_ / "fcn.nsmodel";
+  write_model_file(p, m);
+  EXPECT_EQ(m.payload_hash.size(), 16u);
+  const ModelFile back = read_model_file(p);
+  expect_same(m, back);
+  EXPECT_EQ(back.payload_hash, m.payload_hash);
+}
+
+TEST_F(NnModelFile, RfcnRoundTripIsBitExact) {
+  ModelFile m = random_model(rfcn(16, 3), 2);
+  const fs::path p = dir_ / "rfcn.nsmodel";
+  write_model_file(p, m);
+  const ModelFile back = read_model_file(p);
+  expect_same(m, back);
+  EXPECT_TRUE(back.arch.hidden.empty());  // fcn's field, meaningless for an rfcn
+}
+
+TEST_F(NnModelFile, FullSizeFcnRoundTripIsBitExact) {
+  ModelFile m = random_model(fcn({512, 512, 512}), 3);
+  const fs::path p = dir_ / "fcn512.nsmodel";
+  write_model_file(p, m);
+  const ModelFile back = read_model_file(p);
+  expect_same(m, back);
+  // 536070 float32 weights and 40 float64 scalers, a little padding, a header of a few KB.
+  EXPECT_GT(fs::file_size(p), 536070u * 4 + 40 * 8);
+  EXPECT_LT(fs::file_size(p), 536070u * 4 + 40 * 8 + 8192);
+}
+
+TEST_F(NnModelFile, WritingTwiceGivesTheSameBytesAndOverwrites) {
+  ModelFile m = random_model(fcn({8, 8}), 4);
+  const fs::path p = dir_ / "m.nsmodel";
+  write_model_file(p, m);
+  const std::string first = read_all(p);
+  write_model_file(p, m);
+  EXPECT_EQ(read_all(p), first);
+  m.weights.at("out.bias")(0, 0) += 1.0f;
+  write_model_file(p, m);
+  EXPECT_NE(read_all(p), first);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);  // no temporaries left
+}
+
+TEST_F(NnModelFile, WriteCreatesTheDirectory) {
+  ModelFile m = random_model(fcn({8}), 5);
+  const fs::path p = dir_ / "models" / "deep" / "m.nsmodel";
+  write_model_file(p, m);
+  expect_same(m, read_model_file(p));
+}
+
+// ---- the byte layout (what load_nsmodel in schema/model_format.md reads) ---------------------
+
+TEST(NnFnv1a64, KnownVectors) {  // the test's own hash, checked against the published values
+  EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ULL);
+  EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cULL);
+  EXPECT_EQ(fnv1a64("foobar"), 0x85944171f73967e8ULL);
+}
+
+TEST_F(NnModelFile, LayoutFollowsTheSchema) {
+  ModelFile m = random_model(rfcn(16, 2), 6);
+  const fs::path p = dir_ / "m.nsmodel";
+  write_model_file(p, m);
+  const std::string file = read_all(p);
+  ASSERT_GE(file.size(), 16u);
+  EXPECT_EQ(file.substr(0, 8), std::string("NSMODEL\0", 8));
+  EXPECT_EQ(u32_at(file, 8), 1u);
+  const Parts parts = split(file);
+  const YAML::Node h = YAML::Load(parts.header);
+  EXPECT_EQ(h["format"].as<std::string>(), "needlesteer-model");
+  EXPECT_EQ(h["format_version"].as<int>(), 1);
+  EXPECT_EQ(h["architecture"]["kind"].as<std::string>(), "rfcn");
+  EXPECT_EQ(h["architecture"]["width"].as<int>(), 16);
+  EXPECT_EQ(h["architecture"]["blocks"].as<int>(), 2);
+  EXPECT_EQ(h["inputs"].as<std::vector<std::string>>(), default_input_names());
+  EXPECT_EQ(h["outputs"].as<std::vector<std::string>>(), default_output_names());
+  EXPECT_EQ(h["payload_bytes"].as<std::size_t>(), parts.payload.size());
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(parts.payload)));
+  EXPECT_EQ(h["payload_fnv1a64"].as<std::string>(), hex);
+  EXPECT_EQ(m.payload_hash, hex);
+  EXPECT_EQ(h["provenance"]["training"]["epochs"].as<int>(), 200);
+
+  // Every tensor, read the way numpy's frombuffer does, is the one written; weights come first
+  // in state_dict order, as the schema's example shows.
+  const auto expected = expected_tensors(m.arch);
+  ASSERT_EQ(h["tensors"].size(), expected.size() + 4);
+  EXPECT_EQ(h["tensors"][0]["name"].as<std::string>(), "inp.weight");
+  EXPECT_EQ(h["tensors"][0]["offset"].as<int>(), 0);
+  for (const auto& t : h["tensors"]) {
+    const std::string name = t["name"].as<std::string>();
+    const auto shape = t["shape"].as<std::vector<int>>();
+    const auto offset = t["offset"].as<std::size_t>();
+    std::size_t n = 1;
+    for (const int d : shape) n *= static_cast<std::size_t>(d);
+    if (name.starts_with("input_") || name.starts_with("output_")) {
+      EXPECT_EQ(t["dtype"].as<std::string>(), "float64") << name;
+      const StandardScaler& s = name.starts_with("input_") ? m.input_scaler : m.output_scaler;
+      const Eigen::VectorXd& v = name.ends_with("_mean") ? s.mean : s.scale;
+      ASSERT_EQ(n, static_cast<std::size_t>(v.size())) << name;
+      EXPECT_EQ(parts.payload.compare(offset, 8 * n, reinterpret_cast<const char*>(v.data()), 8 * n), 0) << name;
+    } else {
+      EXPECT_EQ(t["dtype"].as<std::string>(), "float32") << name;
+      const auto& w = m.weights.at(name);
+      ASSERT_EQ(n, static_cast<std::size_t>(w.size())) << name;
+      EXPECT_EQ(shape[0], w.rows()) << name;
+      EXPECT_EQ(parts.payload.compare(offset, 4 * n, reinterpret_cast<const char*>(w.data()), 4 * n), 0) << name;
+    }
+  }
+}
+
+TEST(NnExpectedTensors, FollowPyTorchStateDictNames) {
+  const auto f = expected_tensors(fcn({32, 16}));
+  const std::vector<std::pair<std::string, std::vector<int>>> want_f{
+      {"hidden.0.weight", {32, 14}}, {"hidden.0.bias", {32}}, {"hidden.1.weight", {16, 32}},
+      {"hidden.1.bias", {16}},       {"out.weight", {6, 16}},  {"out.bias", {6}}};
+  EXPECT_EQ(f, want_f);
+  const auto r = expected_tensors(rfcn(8, 1));
+  const std::vector<std::pair<std::string, std::vector<int>>> want_r{
+      {"inp.weight", {8, 14}},          {"inp.bias", {8}},          {"blocks.0.fc1.weight", {8, 8}},
+      {"blocks.0.fc1.bias", {8}},       {"blocks.0.fc2.weight", {8, 8}}, {"blocks.0.fc2.bias", {8}},
+      {"out.weight", {6, 8}},           {"out.bias", {6}}};
+  EXPECT_EQ(r, want_r);
+  Architecture bad;
+  bad.kind = "cnn";
+  EXPECT_THROW(expected_tensors(bad), InputError);
+}
+
+TEST(NnDefaultNames, MatchTheSampleTableOrder) {
+  ASSERT_EQ(default_input_names().size(), static_cast<std::size_t>(kModelInputs));
+  ASSERT_EQ(default_output_names().size(), static_cast<std::size_t>(kModelOutputs));
+  EXPECT_EQ(default_input_names().front(), "x");
+  EXPECT_EQ(default_input_names()[9], "theta1");
+  EXPECT_EQ(default_input_names().back(), "rcm_z");
+  EXPECT_EQ(default_output_names().back(), "drz");
+}
+
+// ---- bad files -------------------------------------------------------------------------------
+
+TEST_F(NnModelFile, GoodFileReads) { EXPECT_NO_THROW(read_model_file(good_file())); }
+
+TEST_F(NnModelFile, RefusesAMissingFile) {
+  expect_refused(dir_ / "nope.nsmodel", "cannot open: No such file or directory");
+}
+
+TEST_F(NnModelFile, RefusesADirectory) { expect_refused(dir_, "cannot open"); }
+
+TEST_F(NnModelFile, RefusesAFileTruncatedByOneByte) {
+  const fs::path p = good_file();
+  const std::string b = read_all(p);
+  write_all(p, b.substr(0, b.size() - 1));
+  expect_refused(p, "truncated: " + std::to_string(b.size() - 1) + " bytes, the header says " + std::to_string(b.size()));
+}
+
+TEST_F(NnModelFile, RefusesAFileTruncatedInsideTheHeader) {
+  const fs::path p = good_file();
+  write_all(p, read_all(p).substr(0, 40));
+  expect_refused(p, "truncated: 40 bytes");
+  write_all(p, std::string("NSMODEL\0\1\0", 10));
+  expect_refused(p, "truncated: 10 bytes");
+  write_all(p, "");
+  expect_refused(p, "truncated: 0 bytes");
+}
+
+TEST_F(NnModelFile, RefusesATrailingByte) {
+  const fs::path p = good_file();
+  const std::string b = read_all(p);
+  write_all(p, b + '\0');
+  expect_refused(p, "trailing bytes: " + std::to_string(b.size() + 1) + " bytes, the header says " + std::to_string(b.size()));
+}
+
+TEST_F(NnModelFile, RefusesAPng) {
+  const fs::path p = dir_ / "image.nsmodel";
+  write_all(p, std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16) + std::string(100, '\0'));
+  expect_refused(p, "not a needlesteer model file (magic 89 50 4E 47 0D 0A 1A 0A");
+}
+
+TEST_F(NnModelFile, RefusesATextFile) {
+  const fs::path p = dir_ / "notes.txt";
+  write_all(p, "model: fcn\n");
+  expect_refused(p, "not a needlesteer model file");
+  write_all(p, "ns");  // shorter than the magic, and not its start either
+  expect_refused(p, "not a needlesteer model file");
+}
+
+TEST_F(NnModelFile, RefusesANewerFormatVersion) {
+  const fs::path p = good_file();
+  std::string b = read_all(p);
+  b[8] = 2;
+  write_all(p, b);
+  expect_refused(p, "format version 2 is newer than this program reads (1)");
+}
+
+TEST_F(NnModelFile, RefusesAFlippedPayloadByte) {
+  const fs::path p = good_file();
+  std::string b = read_all(p);
+  b[b.size() - 100] ^= 0x01;
+  write_all(p, b);
+  expect_refused(p, "payload hash mismatch");
+}
+
+TEST_F(NnModelFile, RefusesAHeaderThatIsNotJson) {
+  const fs::path p = good_file();
+  edit_header(p, "\"format\":", "format:");  // YAML would take it; JSON does not
+  expect_refused(p, "the header is not a JSON object");
+}
+
+TEST_F(NnModelFile, RefusesAnotherFormatName) {
+  const fs::path p = good_file();
+  edit_header(p, "\"needlesteer-model\"", "\"needlesteer-study\"");
+  expect_refused(p, "header format \"needlesteer-study\" is not needlesteer-model");
+}
+
+TEST_F(NnModelFile, RefusesArchitectureCnn) {
+  const fs::path p = good_file();
+  edit_header(p, "\"kind\":\"fcn\"", "\"kind\":\"cnn\"");
+  expect_refused(p, "architecture kind \"cnn\" is not fcn or rfcn");
+}
+
+TEST_F(NnModelFile, RefusesInputSize13) {
+  const fs::path p = good_file();
+  edit_header(p, "\"input_size\":14", "\"input_size\":13");
+  expect_refused(p, "input size 13, expected 14");
+}
+
+TEST_F(NnModelFile, RefusesOutputSize7) {
+  const fs::path p = good_file();
+  edit_header(p, "\"output_size\":6", "\"output_size\":7");
+  expect_refused(p, "output size 7, expected 6");
+}
+
+TEST_F(NnModelFile, RefusesAQuotedNumber) {
+  const fs::path p = good_file();
+  edit_header(p, "\"input_size\":14", "\"input_size\":\"14\"");
+  expect_refused(p, "header field architecture.input_size is not an integer");
+}
+
+TEST_F(NnModelFile, RefusesAMissingTensor) {
+  const fs::path p = good_file();
+  edit_header(p, "\"hidden.1.bias\"", "\"hidden.1.bais\"");
+  expect_refused(p, "missing tensor hidden.1.bias");
+}
+
+TEST_F(NnModelFile, RefusesAnUnexpectedTensor) {
+  const fs::path p = good_file();
+  edit_header(p, "{\"name\":\"out.bias\"", "{\"name\":\"extra\",\"dtype\":\"float32\",\"shape\":[1],\"offset\":0},{\"name\":\"out.bias\"");
+  expect_refused(p, "unexpected tensor extra");
+}
+
+TEST_F(NnModelFile, RefusesATensorOfTheWrongShape) {
+  const fs::path p = good_file();
+  edit_header(p, "\"name\":\"hidden.1.weight\",\"dtype\":\"float32\",\"shape\":[8,8]",
+              "\"name\":\"hidden.1.weight\",\"dtype\":\"float32\",\"shape\":[8,4]");
+  expect_refused(p, "tensor hidden.1.weight has shape [8, 4], expected [8, 8]");
+}
+
+TEST_F(NnModelFile, RefusesAnArchitectureThatDisagreesWithTheTensors) {
+  const fs::path p = good_file();
+  edit_header(p, "\"hidden\":[8,8]", "\"hidden\":[8,4]");
+  expect_refused(p, "tensor hidden.1.weight has shape [8, 8], expected [4, 8]");
+}
+
+TEST_F(NnModelFile, RefusesATensorOfTheWrongDtype) {
+  const fs::path p = good_file();
+  edit_header(p, "\"name\":\"out.weight\",\"dtype\":\"float32\"", "\"name\":\"out.weight\",\"dtype\":\"float64\"");
+  expect_refused(p, "tensor out.weight has dtype float64, expected float32");
+}
+
+TEST_F(NnModelFile, RefusesATensorPastThePayload) {
+  const fs::path p = good_file();
+  edit_header(p, "\"name\":\"hidden.0.weight\",\"dtype\":\"float32\",\"shape\":[8,14],\"offset\":0",
+              "\"name\":\"hidden.0.weight\",\"dtype\":\"float32\",\"shape\":[8,14],\"offset\":100000");
+  expect_refused(p, "tensor hidden.0.weight has offset 100000, outside the");
+}
+
+TEST_F(NnModelFile, RefusesAProvenanceThatIsNotAnObject) {
+  const fs::path p = good_file();
+  const std::string file = read_all(p);
+  const std::string header = split(file).header;
+  const auto at = header.find("\"provenance\":");
+  ASSERT_NE(at, std::string::npos);
+  edit_header(p, header.substr(at), "\"provenance\":[1]}");
+  expect_refused(p, "header field provenance is not an object");
+}
+
+// ---- refused writes --------------------------------------------------------------------------
+
+void expect_write_refused(const fs::path& p, ModelFile m, const std::string& problem) {
+  try {
+    write_model_file(p, m);
+    ADD_FAILURE() << "wrote " << p << " without complaint; expected: " << problem;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), p.string());
+    EXPECT_THAT(e.what(), HasSubstr(problem));
+  }
+  EXPECT_FALSE(fs::exists(p));
+}
+
+TEST_F(NnModelFile, WriteRefusesBadModels) {
+  const fs::path p = dir_ / "bad.nsmodel";
+  const ModelFile good = random_model(fcn({8, 8}), 9);
+
+  ModelFile m = good;
+  m.weights.at("hidden.1.weight") = Weights::mapped_type::Zero(8, 4);
+  expect_write_refused(p, m, "tensor hidden.1.weight has shape [8, 4], expected [8, 8]");
+  m = good;
+  m.weights.at("out.bias") = Weights::mapped_type::Zero(1, 6);
+  expect_write_refused(p, m, "tensor out.bias has shape [1, 6], expected [6]");
+  m = good;
+  m.weights.erase("hidden.0.bias");
+  expect_write_refused(p, m, "missing tensor hidden.0.bias");
+  m = good;
+  m.weights.emplace("hidden.2.weight", Weights::mapped_type::Zero(8, 8));
+  expect_write_refused(p, m, "unexpected tensor hidden.2.weight");
+  m = good;
+  m.weights.at("out.weight")(1, 2) = std::numeric_limits<float>::quiet_NaN();
+  expect_write_refused(p, m, "tensor out.weight holds a value that is not finite");
+  m = good;
+  m.arch.input_size = 13;
+  expect_write_refused(p, m, "input size 13, expected 14");
+  m = good;
+  m.arch.kind = "cnn";
+  expect_write_refused(p, m, "architecture kind \"cnn\" is not fcn or rfcn");
+  m = good;
+  m.inputs.pop_back();
+  expect_write_refused(p, m, "inputs has 13 names, expected 14");
+  m = good;
+  m.output_scaler.scale[2] = 0.0;
+  expect_write_refused(p, m, "output_scaler scale[2] is 0");
+  m = good;
+  m.provenance_json = "{commands: [1]}";  // YAML, not JSON
+  expect_write_refused(p, m, "provenance_json is not a JSON object");
+  m = good;
+  m.provenance_json = "[1, 2]";
+  expect_write_refused(p, m, "provenance_json is not a JSON object");
+  m = good;
+  m.provenance_json = "{\"a\": 1} {}";
+  expect_write_refused(p, m, "provenance_json is not a JSON object");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 0);  // no temporaries
+}
+
+TEST_F(NnModelFile, ProvenanceIsKeptVerbatimWithoutSurroundingSpace) {
+  ModelFile m = random_model(fcn({8}), 10);
+  m.provenance_json = "\n  {\"a\" :\t[ 1, 2.50 ],\n \"b\": {}}  \n";
+  const fs::path p = dir_ / "m.nsmodel";
+  write_model_file(p, m);
+  EXPECT_EQ(read_model_file(p).provenance_json, "{\"a\" :\t[ 1, 2.50 ],\n \"b\": {}}");
+}
+
+// ---- scaler ----------------------------------------------------------------------------------
+
+TEST(NnStandardScaler, FitMatchesAHandComputation) {
+  Eigen::MatrixXd data(4, 2);
+  data << 1.0, 0.1,  //
+      2.0, 0.1,      //
+      4.0, 0.1,      //
+      7.0, 0.1;
+  const StandardScaler s = StandardScaler::fit(data);
+  ASSERT_EQ(s.mean.size(), 2);
+  ASSERT_EQ(s.scale.size(), 2);
+  EXPECT_DOUBLE_EQ(s.mean[0], 3.5);
+  EXPECT_DOUBLE_EQ(s.mean[1], 0.1);
+  // Population std (ddof 0): deviations -2.5 -1.5 0.5 3.5, squares sum to 21, / 4.
+  EXPECT_DOUBLE_EQ(s.scale[0], std::sqrt(21.0 / 4.0));
+  EXPECT_EQ(s.scale[1], 1.0);  // a constant column (0.1 is inexact: the variance is only ~0)
+
+  const Eigen::Vector2d x(5.0, 0.3);
+  const Eigen::VectorXd z = s.transform(x);
+  EXPECT_DOUBLE_EQ(z[0], 1.5 / std::sqrt(5.25));
+  EXPECT_DOUBLE_EQ(z[1], 0.3 - s.mean[1]);
+  EXPECT_LT((s.inverse(z) - x).norm(), 1e-15);
+}
+
+TEST(NnStandardScaler, ZeroColumnGetsScaleOne) {
+  const StandardScaler s = StandardScaler::fit(Eigen::MatrixXd::Zero(3, 1));
+  EXPECT_EQ(s.mean[0], 0.0);
+  EXPECT_EQ(s.scale[0], 1.0);
+}
+
+TEST(NnStandardScaler, FitOnNoRowsIsRefused) { EXPECT_THROW(StandardScaler::fit(Eigen::MatrixXd(0, 3)), InputError); }
+
+}  // namespace
+}  // namespace needlesteer::nn
