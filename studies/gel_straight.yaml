@@ -91,6 +91,8 @@ variants:                         # identical trials (targets, seeds) for every 
     controller: {kind: obj-constraint}
   - name: iso-constraint          # Ha 2024 (paper ref. [20])
     controller: {kind: iso-constraint}
+  - name: fcn                     # the paper's learned controller (III.B), trained on
+    controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}   # studies/dataset_gel.yaml
 
 record:
   every: 1                        # every 20 ms step of the time series

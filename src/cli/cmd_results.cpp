@@ -11,6 +11,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "core/error.hpp"
+#include "core/quoted_text.hpp"
 #include "report/paired_comparison.hpp"
 #include "store/results_db.hpp"
 #include "store/results_summary.hpp"
@@ -20,28 +21,6 @@ namespace {
 
 using namespace needlesteer;
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
 std::string json_number(double v) {
   if (!std::isfinite(v)) return "null";
   char buf[32];
@@ -49,7 +28,7 @@ std::string json_number(double v) {
   return buf;
 }
 
-std::string json_optional(const std::optional<std::string>& s) { return s ? json_string(*s) : "null"; }
+std::string json_optional(const std::optional<std::string>& s) { return s ? json_quote(*s) : "null"; }
 
 std::string ms(double v) {
   if (!std::isfinite(v)) return "-";
@@ -59,19 +38,19 @@ std::string ms(double v) {
 }
 
 void print_json(std::ostream& out, const StudyRecord& s, const std::vector<VariantStats>& stats) {
-  out << "{\n  \"study\": {\"name\": " << json_string(s.name) << ", \"source_path\": " << json_string(s.source_path)
-      << ", \"content_hash\": " << json_string(s.content_hash) << ", \"trials\": " << s.trials
-      << ", \"seed\": " << s.seed << ", \"program_version\": " << json_string(s.program_version)
-      << ", \"git_revision\": " << json_string(s.git_revision) << ", \"host\": " << json_string(s.host)
+  out << "{\n  \"study\": {\"name\": " << json_quote(s.name) << ", \"source_path\": " << json_quote(s.source_path)
+      << ", \"content_hash\": " << json_quote(s.content_hash) << ", \"trials\": " << s.trials
+      << ", \"seed\": " << s.seed << ", \"program_version\": " << json_quote(s.program_version)
+      << ", \"git_revision\": " << json_quote(s.git_revision) << ", \"host\": " << json_quote(s.host)
       << ", \"threads\": " << s.threads << ", \"shard\": " << json_optional(s.shard)
-      << ", \"created_at\": " << json_string(s.created_at) << ", \"started_at\": " << json_optional(s.started_at)
+      << ", \"created_at\": " << json_quote(s.created_at) << ", \"started_at\": " << json_optional(s.started_at)
       << ", \"finished_at\": " << json_optional(s.finished_at) << "},\n  \"variants\": [";
   for (size_t i = 0; i < stats.size(); ++i) {
     const VariantStats& v = stats[i];
-    out << (i ? "," : "") << "\n    {\"name\": " << json_string(v.name) << ", \"controller\": " << json_string(v.controller)
+    out << (i ? "," : "") << "\n    {\"name\": " << json_quote(v.name) << ", \"controller\": " << json_quote(v.controller)
         << ", \"trials\": " << v.total << ", \"status\": {";
     for (int k = 0; k < 6; ++k)
-      out << (k ? ", " : "") << json_string(std::string(to_string(static_cast<TrialStatus>(k)))) << ": "
+      out << (k ? ", " : "") << json_quote(std::string(to_string(static_cast<TrialStatus>(k)))) << ": "
           << v.by_status[static_cast<size_t>(k)];
     out << "}, \"end_tip_error_m\": {\"mean\": " << json_number(v.end_error_mean)
         << ", \"std\": " << json_number(v.end_error_std) << ", \"median\": " << json_number(v.end_error_median)

@@ -19,6 +19,7 @@ struct TrialRow {
   std::int64_t id;
   std::string variant;
   int trial_index;
+  double end_tip_error;  // m (NaN when not stored)
 };
 
 std::string placeholders(std::size_t n) {
@@ -29,11 +30,12 @@ std::string placeholders(std::size_t n) {
 
 // The trials of the selected statuses, in (variant name, trial index) order.
 std::vector<TrialRow> matching_trials(Database& db, const std::vector<std::string>& statuses) {
-  Statement st(db, "SELECT t.id, v.name, t.trial_index FROM trial t JOIN variant v ON t.variant_id = v.id"
+  Statement st(db, "SELECT t.id, v.name, t.trial_index, t.end_tip_error FROM trial t JOIN variant v ON t.variant_id = v.id"
                    " WHERE t.status IN (" + placeholders(statuses.size()) + ") ORDER BY v.name, t.trial_index");
   for (std::size_t i = 0; i < statuses.size(); ++i) st.bind(static_cast<int>(i) + 1, statuses[i]);
   std::vector<TrialRow> out;
-  while (st.step()) out.push_back({st.column_int(0), st.column_text(1), static_cast<int>(st.column_int(2))});
+  while (st.step())
+    out.push_back({st.column_int(0), st.column_text(1), static_cast<int>(st.column_int(2)), st.column_double(3)});
   return out;
 }
 
@@ -94,6 +96,7 @@ Dataset load_dataset(const DataConfig& data, const std::vector<std::filesystem::
       if (!data.variants.empty() &&
           std::find(data.variants.begin(), data.variants.end(), t.variant) == data.variants.end())
         continue;
+      if (data.max_end_error > 0.0 && !(t.end_tip_error <= data.max_end_error)) continue;
       samples.reset();
       samples.bind(1, t.id);
       // The insertion's rows, then the label window and the thinning.

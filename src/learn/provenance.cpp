@@ -70,7 +70,7 @@ std::vector<std::string> provenance_commands(const std::vector<DatabaseUse>& dat
 
 std::string provenance_json(const std::vector<std::string>& commands, const std::string& training_json) {
   std::vector<std::string> items;
-  for (const auto& c : commands) items.push_back(json_string(c));
+  for (const auto& c : commands) items.push_back(json_quote(c));
   return JsonObject()
       .str("program_version", kVersion)
       .str("git_revision", kGitRevision)

@@ -4,35 +4,17 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 #include "core/error.hpp"
 #include "learn/key_filter.hpp"
 #include "study/key_suggestion.hpp"
 #include "study/overrides.hpp"
 #include "study/value_text.hpp"
+#include "study/yaml_file.hpp"
 #include "study/yaml_writer.hpp"
 
 namespace needlesteer::learn {
 namespace {
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "cannot read the training file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-YAML::Node parse_yaml(const std::string& text, const std::string& file) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
-                     "malformed YAML: " + e.msg);
-  }
-}
 
 // Names go into file names and Table I: one safe token, as study names.
 bool valid_name(const std::string& s) {
@@ -279,7 +261,7 @@ TrainingSpec load_training(const std::filesystem::path& file, const TrainingOver
   TrainingSpec spec;
   spec.source_path = file.string();
   spec.base_dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
-  spec.yaml_text = read_text(file);
+  spec.yaml_text = read_input_file(file, "training file");
   const YamlSource src{file.string(), true};
   const YAML::Node root = parse_yaml(spec.yaml_text, src.name);
   if (root.IsNull())

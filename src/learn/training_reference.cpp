@@ -4,9 +4,10 @@
 
 #include "learn/key_filter.hpp"
 #include "learn/training_config.hpp"
-#include "study/yaml_reader.hpp"
 #include "study/key_suggestion.hpp"
+#include "study/reference_table.hpp"
 #include "study/value_text.hpp"
+#include "study/yaml_reader.hpp"
 
 namespace needlesteer::learn {
 namespace {
@@ -100,92 +101,22 @@ writes the model file and a `training_run` row with status `imported`.
 Units are SI; "-" is a plain number. Defaults are in the unit shown.
 )";
 
-struct Row {
-  std::string key, type, unit, def, allowed, meaning, source;
-};
-
-struct Table {
-  std::string path, doc;
-  std::vector<Row> rows;
-};
-
-std::string cell(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n') out += ' ';
-    else out += c;
-  }
-  return out;
-}
-
-std::string code(const std::string& s) { return "`" + s + "`"; }
-
 // "[a, b]"; appended, not "[" + ...: GCC 12 warns falsely (-Wrestrict, bug 105329) on literal + string.
 std::string bracketed(const std::vector<std::string>& items) {
   std::string s = "[";
   return s.append(join(items)).append("]");
 }
 
-class ReferenceWriter final : public ConfigVisitor {
- public:
-  ReferenceWriter(std::vector<Table>& tables, std::size_t table, std::string prefix)
-      : tables_(tables), table_(table), prefix_(std::move(prefix)) {}
-
-  void quantity(std::string_view k, double& value, Dimension dim, Bounds b, Doc d) override {
-    const std::string unit(si_unit(dim));
-    add(k, "number", unit.empty() ? "-" : unit, format_number(value), format_bounds(b), d);
-  }
-  void vector3(std::string_view k, Vec3& value, Dimension dim, Doc d) override {
-    const std::string unit(si_unit(dim));
-    add(k, "[x, y, z]", unit.empty() ? "-" : unit, format_vector3(value), "any", d);
-  }
-  void integer(std::string_view k, int& value, Bounds b, Doc d) override {
-    add(k, "integer", "-", std::to_string(value), format_bounds(b), d);
-  }
-  void seed(std::string_view k, unsigned long long& value, Doc d) override {
-    add(k, "integer", "-", std::to_string(value), "in [0, 2^64)", d);
-  }
-  void flag(std::string_view k, bool& value, Doc d) override {
-    add(k, "flag", "-", value ? "true" : "false", "true, false", d);
-  }
-  void text(std::string_view k, std::string& value, Doc d) override {
-    add(k, "string", "-", value.empty() ? "\"\"" : yaml_string(value), "any", d);
-  }
-  void choice(std::string_view k, std::string& value, std::initializer_list<std::string_view> options,
-              Doc d) override {
-    std::vector<std::string> opts;
-    for (const auto o : options) opts.push_back(code(std::string(o)));
-    add(k, "choice", "-", yaml_string(value), join(opts), d);
-  }
-  void section(std::string_view k, Doc d, const std::function<void(ConfigVisitor&)>& body) override {
-    const std::string path = prefix_ + std::string(k);
-    tables_.push_back({path, std::string(d.text), {}});
-    ReferenceWriter child(tables_, tables_.size() - 1, path + ".");
-    body(child);
-  }
-
-  void add(std::string_view k, std::string type, std::string unit, std::string def, std::string allowed, Doc d) {
-    tables_[table_].rows.push_back({prefix_ + std::string(k), std::move(type), std::move(unit), std::move(def),
-                                    std::move(allowed), std::string(d.text), std::string(d.source)});
-  }
-
- private:
-  std::vector<Table>& tables_;
-  std::size_t table_;
-  std::string prefix_;
-};
-
 // The list keys of one section after scalar key `after`, as rows of that section's table.
 class ListRows final : public ListVisitor {
  public:
-  ListRows(std::string_view section, std::string_view after, std::vector<Row>& rows)
+  ListRows(std::string_view section, std::string_view after, std::vector<ReferenceRow>& rows)
       : section_(section), after_(after), rows_(rows) {}
   void strings(const ListKey& k, std::vector<std::string>& value) override {
     std::vector<std::string> items;
     for (const auto& x : value) items.push_back(yaml_string(x));
     std::vector<std::string> statuses;
-    for (const auto& x : trial_status_names()) statuses.push_back(code(x));
+    for (const auto& x : trial_status_names()) statuses.push_back(markdown_code(x));
     const std::string type = k.kind == ListKind::kPaths   ? "list of paths"
                              : k.kind == ListKind::kNames ? "list of names"
                                                           : "list of choices";
@@ -207,28 +138,14 @@ class ListRows final : public ListVisitor {
                      std::move(allowed), std::string(k.doc.text), std::string(k.doc.source)});
   }
   std::string_view section_, after_;
-  std::vector<Row>& rows_;
+  std::vector<ReferenceRow>& rows_;
 };
-
-std::string render(const std::vector<Table>& tables) {
-  std::string out;
-  for (const auto& t : tables) {
-    if (t.rows.empty()) continue;
-    out += "\n### " + code(t.path) + "\n\n" + t.doc + ".\n\n";
-    out += "| key | type | unit | default | allowed | meaning | default from |\n";
-    out += "|---|---|---|---|---|---|---|\n";
-    for (const auto& r : t.rows)
-      out += "| " + code(r.key) + " | " + r.type + " | " + cell(r.unit) + " | " + code(cell(r.def)) + " | " +
-             cell(r.allowed) + " | " + cell(r.meaning) + " | " + cell(r.source) + " |\n";
-  }
-  return out;
-}
 
 }  // namespace
 
 std::string training_reference_markdown() {
   TrainingConfig config;
-  std::vector<Table> tables;
+  std::vector<ReferenceTable> tables;
   for_each_section(config, [&](std::string_view key, Doc doc, const SectionBody& body) {
     tables.push_back({std::string(key), std::string(doc.text), {}});
     const std::size_t index = tables.size() - 1;
@@ -245,7 +162,7 @@ std::string training_reference_markdown() {
       lists_after(scalar);
     }
   });
-  return std::string(kIntro) + render(tables);
+  return std::string(kIntro) + render_reference_tables(tables);
 }
 
 }  // namespace needlesteer::learn

@@ -103,34 +103,6 @@ const std::string& JsonWriter::str() const {
   return out_;
 }
 
-std::string json_quote(std::string_view s) {
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string q;
-  q.reserve(s.size() + 2);
-  q += '"';
-  for (const char c : s) {
-    switch (c) {
-      case '"': q += "\\\""; break;
-      case '\\': q += "\\\\"; break;
-      case '\b': q += "\\b"; break;
-      case '\f': q += "\\f"; break;
-      case '\n': q += "\\n"; break;
-      case '\r': q += "\\r"; break;
-      case '\t': q += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          q += "\\u00";
-          q += kHex[(c >> 4) & 0xF];
-          q += kHex[c & 0xF];
-        } else {
-          q += c;
-        }
-    }
-  }
-  q += '"';
-  return q;
-}
-
 // ---- checker ---------------------------------------------------------------------------------
 
 namespace {

@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/quoted_text.hpp"
+
 namespace needlesteer::nn {
 
 /// Compact JSON, built in document order: w.begin_object().key("a").integer(1).end_object().
@@ -38,8 +40,7 @@ class JsonWriter {
   bool after_key_ = false;
 };
 
-/// `s` as a JSON string literal, quotes included.
-std::string json_quote(std::string_view s);
+using needlesteer::json_quote;  // `s` as a JSON string literal (core/quoted_text.hpp)
 
 /// Malformed JSON: what is wrong and the byte offset where it was noticed.
 class JsonSyntaxError : public std::runtime_error {

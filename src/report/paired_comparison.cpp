@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/quoted_text.hpp"
 
 namespace needlesteer::report {
 namespace {
@@ -47,23 +48,6 @@ std::string json_number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
 }
 
 // Cells padded to their column's width: the first column left-aligned, the others right-aligned.
@@ -187,19 +171,19 @@ std::string comparison_text(const PairedComparison& c) {
 
 std::string comparison_json(const PairedComparison& c) {
   std::ostringstream out;
-  out << "{\n  \"study\": " << json_string(c.study) << ",\n  \"a\": " << json_string(c.a)
-      << ",\n  \"b\": " << json_string(c.b) << ",\n  \"difference\": \"a - b\",\n  \"done\": {\"a\": " << c.done_a
+  out << "{\n  \"study\": " << json_quote(c.study) << ",\n  \"a\": " << json_quote(c.a)
+      << ",\n  \"b\": " << json_quote(c.b) << ",\n  \"difference\": \"a - b\",\n  \"done\": {\"a\": " << c.done_a
       << ", \"b\": " << c.done_b << "},\n  \"pairs\": " << c.pairs << ",\n  \"confidence_level\": 0.95,\n"
       << "  \"metrics\": {";
   for (size_t i = 0; i < c.metrics.size(); ++i) {
     const MetricComparison& m = c.metrics[i];
     const WilcoxonResult& w = m.wilcoxon;
-    out << (i ? "," : "") << "\n    " << json_string(m.key) << ": {\"unit\": " << json_string(m.unit)
+    out << (i ? "," : "") << "\n    " << json_quote(m.key) << ": {\"unit\": " << json_quote(m.unit)
         << ", \"n\": " << m.n << ", \"mean_a\": " << json_number(m.mean_a) << ", \"mean_b\": "
         << json_number(m.mean_b) << ", \"mean_diff\": " << json_number(m.diff.mean)
         << ", \"sd_diff\": " << json_number(m.diff.sd) << ", \"ci95\": [" << json_number(m.diff.lo) << ", "
         << json_number(m.diff.hi) << "],\n      \"wilcoxon\": {\"p\": " << json_number(w.p) << ", \"method\": "
-        << json_string(to_string(w.method)) << ", \"w_plus\": " << json_number(w.w_plus)
+        << json_quote(to_string(w.method)) << ", \"w_plus\": " << json_number(w.w_plus)
         << ", \"w_minus\": " << json_number(w.w_minus) << ", \"z\": " << json_number(w.z)
         << ", \"nonzero\": " << w.n << ", \"zeros\": " << w.zeros << ", \"tied_ranks\": " << (w.ties ? "true" : "false")
         << "},\n      \"a_better\": " << m.a_better << ", \"b_better\": " << m.b_better << ", \"ties\": " << m.ties

@@ -1,8 +1,5 @@
 // load_study: file -> YAML tree -> base TrialConfig (+ --set) -> variants (+ variant --set)
 // -> cross-field checks -> resolved YAML and content hash.
-#include <fstream>
-#include <sstream>
-
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "study/cross_checks.hpp"
@@ -12,28 +9,12 @@
 #include "study/overrides.hpp"
 #include "study/study.hpp"
 #include "study/study_document.hpp"
+#include "study/yaml_file.hpp"
 #include "study/yaml_reader.hpp"
 #include "study/yaml_writer.hpp"
 
 namespace needlesteer {
 namespace {
-
-std::string read_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "cannot read the study file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-YAML::Node parse_yaml(const std::string& text, const std::string& file) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
-                     "malformed YAML: " + e.msg);
-  }
-}
 
 // Names appear in `--set variants.<name>.k=v` and in file names: keep them to one safe token.
 bool valid_name(const std::string& s, bool allow_dot) {
@@ -89,7 +70,7 @@ std::vector<ParsedVariant> read_variants(const YAML::Node& root, const YamlSourc
 Study load_study(const std::filesystem::path& file, const StudyOverrides& overrides) {
   Study study;
   study.source_path = file.string();
-  study.yaml_text = read_file(file);
+  study.yaml_text = read_input_file(file, "study file");
   const YamlSource src{file.string(), true};
   const YAML::Node root = parse_yaml(study.yaml_text, src.name);
   if (root.IsNull())

@@ -2,9 +2,8 @@
 
 #include <vector>
 
-#include "study/key_suggestion.hpp"
+#include "study/reference_table.hpp"
 #include "study/study_document.hpp"
-#include "study/value_text.hpp"
 
 namespace needlesteer {
 namespace {
@@ -59,108 +58,23 @@ sets `study.trials`. Overrides are applied after the file and stored with the re
 Units are SI; "-" is a plain number. Defaults are in the unit shown.
 )";
 
-struct Row {
-  std::string key, type, unit, def, allowed, meaning, source;
-};
-
-struct Table {
-  std::string path;
-  std::string doc;
-  std::vector<Row> rows;
-};
-
-std::string cell(std::string s) {
-  std::string out;
-  for (const char c : s) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n') out += ' ';
-    else out += c;
-  }
-  return out;
-}
-
-std::string code(const std::string& s) { return "`" + s + "`"; }
-
-class ReferenceWriter final : public ConfigVisitor {
- public:
-  ReferenceWriter(std::vector<Table>& tables, std::size_t table, std::string prefix)
-      : tables_(tables), table_(table), prefix_(std::move(prefix)) {}
-
-  void quantity(std::string_view k, double& value, Dimension dim, Bounds b, Doc d) override {
-    const std::string unit(si_unit(dim));
-    add(k, "number", unit.empty() ? "-" : unit, format_number(value), format_bounds(b), d);
-  }
-  void vector3(std::string_view k, Vec3& value, Dimension dim, Doc d) override {
-    const std::string unit(si_unit(dim));
-    add(k, "[x, y, z]", unit.empty() ? "-" : unit, format_vector3(value), "any", d);
-  }
-  void integer(std::string_view k, int& value, Bounds b, Doc d) override {
-    add(k, "integer", "-", std::to_string(value), format_bounds(b), d);
-  }
-  void seed(std::string_view k, unsigned long long& value, Doc d) override {
-    add(k, "integer", "-", std::to_string(value), "in [0, 2^64)", d);
-  }
-  void flag(std::string_view k, bool& value, Doc d) override {
-    add(k, "flag", "-", value ? "true" : "false", "true, false", d);
-  }
-  void text(std::string_view k, std::string& value, Doc d) override {
-    add(k, "string", "-", value.empty() ? "\"\"" : yaml_string(value), "any", d);
-  }
-  void choice(std::string_view k, std::string& value, std::initializer_list<std::string_view> options,
-              Doc d) override {
-    std::vector<std::string> opts;
-    for (const auto o : options) opts.push_back(code(std::string(o)));
-    add(k, "choice", "-", yaml_string(value), join(opts), d);
-  }
-  void section(std::string_view k, Doc d, const std::function<void(ConfigVisitor&)>& body) override {
-    const std::string path = prefix_ + std::string(k);
-    tables_.push_back({path, std::string(d.text), {}});
-    ReferenceWriter child(tables_, tables_.size() - 1, path + ".");
-    body(child);
-  }
-
- private:
-  void add(std::string_view k, std::string type, std::string unit, std::string def, std::string allowed, Doc d) {
-    tables_[table_].rows.push_back({prefix_ + std::string(k), std::move(type), std::move(unit), std::move(def),
-                                    std::move(allowed), std::string(d.text), std::string(d.source)});
-  }
-
-  std::vector<Table>& tables_;
-  std::size_t table_;
-  std::string prefix_;
-};
-
-std::string render(const std::vector<Table>& tables) {
-  std::string out;
-  for (const auto& t : tables) {
-    if (t.rows.empty()) continue;
-    out += "\n### " + code(t.path) + "\n\n" + t.doc + ".\n\n";
-    out += "| key | type | unit | default | allowed | meaning | default from |\n";
-    out += "|---|---|---|---|---|---|---|\n";
-    for (const auto& r : t.rows)
-      out += "| " + code(r.key) + " | " + r.type + " | " + cell(r.unit) + " | " + code(cell(r.def)) + " | " +
-             cell(r.allowed) + " | " + cell(r.meaning) + " | " + cell(r.source) + " |\n";
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string study_reference_markdown() {
   StudySettings settings;
   TrialConfig base;
-  std::vector<Table> tables;
+  std::vector<ReferenceTable> tables;
   ReferenceWriter top(tables, 0, "");
   visit_study_document(top, settings, base);
 
   // variants[]: the name key; the rest of a variant is the trial sections above.
   std::string name;
-  std::vector<Table> variant_tables;
+  std::vector<ReferenceTable> variant_tables;
   variant_tables.push_back({"variants[]", "one entry of `variants`: its name, and any trial section above "
                                           "(tissue, needle, ...) with the keys it overrides", {}});
   ReferenceWriter vw(variant_tables, 0, "variants[].");
   vw.text("name", name, kVariantNameDoc);
-  return std::string(kIntro) + render(tables) + render(variant_tables);
+  return std::string(kIntro) + render_reference_tables(tables) + render_reference_tables(variant_tables);
 }
 
 }  // namespace needlesteer

@@ -3,7 +3,8 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
+
+#include "core/quoted_text.hpp"
 
 namespace needlesteer {
 
@@ -50,25 +51,7 @@ bool plain_safe(std::string_view s) {
 
 std::string yaml_string(std::string_view s) {
   if (plain_safe(s)) return std::string(s);
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char hex[8];
-          std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-          out += hex;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
+  return quoted(s, QuoteSyntax::kYaml);
 }
 
 std::string format_vector3(const Vec3& v) {

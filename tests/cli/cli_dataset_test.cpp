@@ -10,14 +10,9 @@
 namespace needlesteer {
 namespace {
 
+using testing::cat;
 using testing::CliScratch;
 using testing::run_cli;
-
-std::string cat(std::initializer_list<std::string_view> parts) {
-  std::string out;
-  for (std::string_view p : parts) out.append(p);
-  return out;
-}
 
 // The smoke gel with obj-constraint as the expert, a 2 x 2 target grid, 1 cm insertions.
 const std::string kStudy = cat({"study '", NEEDLESTEER_SOURCE_DIR, "/studies/smoke.yaml' --quiet",

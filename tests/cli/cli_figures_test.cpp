@@ -4,21 +4,12 @@
 
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
-#include <initializer_list>
 #include <string>
-#include <string_view>
 
 #include "cli_run.hpp"
 
 namespace needlesteer::testing {
 namespace {
-
-// Concatenation by append (GCC 12 warns falsely, -Wrestrict, on chains of string operator+).
-std::string cat(std::initializer_list<std::string_view> parts) {
-  std::string out;
-  for (std::string_view p : parts) out.append(p);
-  return out;
-}
 
 /// Fraction of pixels that are not (near) white.
 double ink_fraction(const cv::Mat& bgr) {

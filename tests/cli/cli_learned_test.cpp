@@ -10,14 +10,9 @@
 namespace needlesteer {
 namespace {
 
+using testing::cat;
 using testing::CliScratch;
 using testing::run_cli;
-
-std::string cat(std::initializer_list<std::string_view> parts) {
-  std::string out;
-  for (std::string_view p : parts) out.append(p);
-  return out;
-}
 
 TEST(CliLearned, BadModelFilesAreInputErrorsAndNothingRuns) {
   CliScratch dir("learned");

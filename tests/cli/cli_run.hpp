@@ -6,10 +6,19 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <string>
+#include <string_view>
 
 namespace needlesteer::testing {
+
+/// Concatenation by append (GCC 12 warns falsely, -Wrestrict, on chains of string operator+).
+inline std::string cat(std::initializer_list<std::string_view> parts) {
+  std::string out;
+  for (std::string_view p : parts) out.append(p);
+  return out;
+}
 
 struct CliResult {
   int code = -1;       // exit status (-1: killed by a signal)

@@ -10,15 +10,9 @@
 namespace needlesteer {
 namespace {
 
+using testing::cat;
 using testing::CliScratch;
 using testing::run_cli;
-
-// Concatenation by append (GCC 12 warns falsely, -Wrestrict, on chains of string operator+).
-std::string cat(std::initializer_list<std::string_view> parts) {
-  std::string out;
-  for (std::string_view p : parts) out.append(p);
-  return out;
-}
 
 const std::string kSmoke = cat({"'", NEEDLESTEER_SOURCE_DIR, "/studies/smoke.yaml'"});
 

@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "learn/dataset.hpp"
 #include "learn/split.hpp"
+#include "store/sqlite.hpp"
 #include "learn_test_util.hpp"
 
 namespace needlesteer::learn {
@@ -111,6 +112,29 @@ TEST(Dataset, LabelWindowAveragesTheNextOutputsOfTheSameInsertion) {
     EXPECT_EQ(w.inputs.row(r), raw.inputs.row(first)) << r;
   }
   EXPECT_GT((w.outputs.row(0) - raw.outputs.row(0)).norm(), 0.0);  // guard: the window changes the label
+}
+
+// data.max_end_error keeps the insertions whose expert ended within it of its target.
+TEST(Dataset, MaxEndErrorKeepsTheSuccessfulDemonstrations) {
+  ScratchDir dir("learn");
+  SyntheticStudy s;
+  s.trials = 5;
+  s.samples_per_trial = 4;
+  make_dataset_db(dir / "a.sqlite", s);
+  {
+    Database db(dir / "a.sqlite", Database::Mode::kReadWrite);
+    db.exec("UPDATE trial SET end_tip_error = 1e-3 * trial_index");  // 0, 1, 2, 3, 4 mm
+    db.exec("UPDATE trial SET end_tip_error = NULL WHERE trial_index = 1");  // not stored: left out
+  }
+  DataConfig data;
+  data.max_end_error = 2.5e-3;
+  const Dataset d = load_dataset(data, {dir / "a.sqlite"}, 1);
+  ASSERT_EQ(d.insertions.size(), 2u);
+  EXPECT_EQ(d.insertions[0].trial_index, 0);
+  EXPECT_EQ(d.insertions[1].trial_index, 2);
+  EXPECT_EQ(d.rows(), 8);
+  data.max_end_error = 0.0;
+  EXPECT_EQ(load_dataset(data, {dir / "a.sqlite"}, 1).rows(), 20);
 }
 
 TEST(Dataset, RefusesForeignDatabasesMissingVariantsAndNoSamples) {

@@ -26,6 +26,22 @@ std::string error_of(const std::filesystem::path& file, const TrainingOverrides&
   return "";
 }
 
+// The shipped training files (studies/train_*.yaml) load and write into the repository.
+TEST(TrainingLoader, EveryShippedTrainingFileLoads) {
+  const std::filesystem::path studies = std::filesystem::path(NEEDLESTEER_SOURCE_DIR) / "studies";
+  int n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(studies)) {
+    const std::string stem = entry.path().stem().string();
+    if (entry.path().extension() != ".yaml" || !stem.starts_with("train_")) continue;
+    SCOPED_TRACE(entry.path().string());
+    const TrainingSpec s = load_training(entry.path());
+    EXPECT_EQ(s.model_path().parent_path().filename(), "models");
+    EXPECT_FALSE(s.database_paths().empty());
+    ++n;
+  }
+  EXPECT_GE(n, 1);  // train_gel_fcn.yaml
+}
+
 TEST(TrainingLoader, DefaultsFillEveryKeyAndPathsResolveNextToTheFile) {
   ScratchDir dir("learn");
   const auto file = write_file(dir / "gel_fcn.yaml", "data:\n  databases: [../results/a.sqlite, /abs/b.sqlite]\n");

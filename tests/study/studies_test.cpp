@@ -17,6 +17,7 @@ TEST(Studies, EveryShippedStudyLoads) {
   int n = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kSource / "studies")) {
     if (entry.path().extension() != ".yaml") continue;
+    if (entry.path().stem().string().starts_with("train_")) continue;  // training files (tests/learn)
     SCOPED_TRACE(entry.path().string());
     const Study s = load_study(entry.path());
     EXPECT_FALSE(s.variants.empty());
