@@ -111,11 +111,15 @@ Dataset load_dataset(const DataConfig& data, const std::vector<std::filesystem::
       for (std::int64_t r = 0; r < count; r += data.every) {
         const double* row = rows.data() + r * kCols;
         in_rows.insert(in_rows.end(), row, row + kSampleInputs);
-        const std::int64_t end = std::min<std::int64_t>(count, r + data.label_window);
+        const std::int64_t w = data.label_window;
+        const std::int64_t from = data.label_align == "ahead"     ? r
+                                  : data.label_align == "centred" ? r - (w - 1) / 2
+                                                                  : r - (w - 1);
+        const std::int64_t lo = std::max<std::int64_t>(0, from), hi = std::min<std::int64_t>(count, from + w);
         for (int c = 0; c < kSampleOutputs; ++c) {
           double sum = 0.0;
-          for (std::int64_t q = r; q < end; ++q) sum += rows[static_cast<std::size_t>(q * kCols + kSampleInputs + c)];
-          out_rows.push_back(sum / static_cast<double>(end - r));
+          for (std::int64_t q = lo; q < hi; ++q) sum += rows[static_cast<std::size_t>(q * kCols + kSampleInputs + c)];
+          out_rows.push_back(sum / static_cast<double>(hi - lo));
         }
         d.insertion_of.push_back(static_cast<int>(d.insertions.size()));
         ++use.rows_used;

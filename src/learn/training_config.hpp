@@ -52,6 +52,7 @@ struct DataConfig {
   std::vector<std::string> statuses{"done"};
   int every = 1;
   int label_window = 1;                      // outputs averaged over this many consecutive samples
+  std::string label_align = "ahead";         // ahead | centred | behind: where the window lies
   double max_end_error = 0.0;                // m: only insertions the expert ended this close (0: all)
   int max_samples = 0;                       // 0: all
   SplitConfig split;
@@ -64,6 +65,10 @@ struct DataConfig {
                "samples of its insertion (fewer at the end), before `every`; 1: the expert's own command (paper "
                "III.A). iso-constraint's lateral commands flip sign from one period to the next, so a window "
                "trains on the motion the expert makes rather than on its period-to-period noise"});
+    v.choice("label_align", label_align, {"ahead", "centred", "behind"},
+             {"where the label window lies: ahead, the sample and the next label_window - 1 (what the expert does "
+              "from here on); centred, about the sample; behind, the sample and the previous ones. Windows are cut at "
+              "the insertion's ends"});
     v.quantity("max_end_error", max_end_error, Dimension::kLength, Bounds::non_negative(),
                {"use only the insertions whose expert ended within this distance of its target "
                 "(trial.end_tip_error): learn from the demonstrations that succeeded; 0: every insertion"});

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <set>
+#include <string>
 
 #include "core/error.hpp"
 #include "learn/dataset.hpp"
@@ -112,6 +113,20 @@ TEST(Dataset, LabelWindowAveragesTheNextOutputsOfTheSameInsertion) {
     EXPECT_EQ(w.inputs.row(r), raw.inputs.row(first)) << r;
   }
   EXPECT_GT((w.outputs.row(0) - raw.outputs.row(0)).norm(), 0.0);  // guard: the window changes the label
+
+  // centred: rows k-1 .. k+2 (window 4: (4 - 1) / 2 = 1 before); behind: rows k-3 .. k.
+  for (const char* align : {"centred", "behind"}) {
+    data.label_align = align;
+    const Dataset a = load_dataset(data, {dir / "a.sqlite"}, 1);
+    ASSERT_EQ(a.rows(), 15);
+    for (Eigen::Index r = 0; r < a.rows(); ++r) {
+      const Eigen::Index trial = r / 5, k = 2 * (r % 5);
+      const Eigen::Index from = std::string(align) == "centred" ? k - 1 : k - 3;
+      const Eigen::Index lo = std::max<Eigen::Index>(0, from), hi = std::min<Eigen::Index>(10, from + 4);
+      const Eigen::RowVectorXd mean = raw.outputs.middleRows(10 * trial + lo, hi - lo).colwise().mean();
+      EXPECT_LT((a.outputs.row(r) - mean).norm(), 1e-15 * (1.0 + mean.norm())) << align << " " << r;
+    }
+  }
 }
 
 // data.max_end_error keeps the insertions whose expert ended within it of its target.
