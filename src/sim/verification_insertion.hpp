@@ -3,8 +3,10 @@
 // pushed straight along the centre axis of a gel box whose mesh is mirror symmetric about the
 // two planes through that axis (mesh split "mirrored", far face clamped), so by symmetry the exact
 // answer has no lateral motion at all. Checks the lateral tip deviation, the shaft points created
-// every constraint_spacing, and that the insertion force grows with depth when friction is on;
-// then the same through a skin, a gap and the gel (sim/verification_insertion_bodies.hpp).
+// every constraint_spacing, the insertion force against the model's own law while the needle
+// slides (cutting force + shaft_grip * spacing per shaft point), the entry point's drag and the
+// depth against a static solve of the tissue alone under those forces; then the same through a
+// skin, a gap and the gel (sim/verification_insertion_bodies.hpp).
 // Run by `needlesteer verify` and by tests/sim/insertion_verification_test.cpp.
 #include "core/verification.hpp"
 

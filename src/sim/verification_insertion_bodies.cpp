@@ -66,8 +66,11 @@ SkinInsertionStats run_skin_insertion(const InsertionConfig& insertion) {
   SkinInsertionStats st;
   double gap_depth_lo = 1e300, gap_depth_hi = -1e300;
   const int steps = 500;
+  // Axial Coulomb bound of one shaft point without lateral force (0 without friction).
+  const double grip = insertion.friction == "coulomb" ? insertion.shaft_grip * insertion.constraint_spacing : 0.0;
   for (int k = 1; k <= steps; ++k) {
     const int tip_body_before = state.tip_body;
+    const double points_before = static_cast<double>(state.shaft_points.size());
     const StepReport r = s.step(state, base(k));
     st.punctures += r.punctured_now ? 1 : 0;
     const Vec3 tip = state.needle.tip();
@@ -77,6 +80,8 @@ SkinInsertionStats run_skin_insertion(const InsertionConfig& insertion) {
       ++st.gap_steps;
       st.skin_points = static_cast<int>(state.shaft_points.size());
       st.gap_force = std::max(st.gap_force, std::abs(r.insertion_force));
+      // Sliding: every shaft point (the skin's entry point) at its bound, nothing else acts.
+      if (grip > 0) st.gap_ratio_err = std::max(st.gap_ratio_err, std::abs(r.insertion_force / (grip * points_before) - 1.0));
       gap_depth_lo = std::min(gap_depth_lo, state.depth);
       gap_depth_hi = std::max(gap_depth_hi, state.depth);
       st.gap_x_lo = std::min(st.gap_x_lo, tip.x());
@@ -84,6 +89,12 @@ SkinInsertionStats run_skin_insertion(const InsertionConfig& insertion) {
     }
     if (state.tip_body >= 0 && !r.punctured_now && state.depth > 0.002)
       st.min_tissue_force = std::min(st.min_tissue_force, r.insertion_force);
+    // Tip inside a body through the step: the cutting force plus every shaft point's bound.
+    if (tip_body_before >= 0 && state.tip_body >= 0 && !r.punctured_now) {
+      const double expected = insertion.cutting_force + grip * points_before;
+      st.tissue_force_err = std::max(st.tissue_force_err, std::abs(r.insertion_force - expected) / expected);
+      ++st.tissue_steps;
+    }
   }
 
   // Where each shaft point is: rest x inside the skin or the gel, in the body of its tet.
@@ -119,12 +130,15 @@ void add_skin_insertion_rows(VerificationTable& table) {
   table.push_back({"insertion, skin + gap + gel: gel shaft points = floor(depth / spacing)",
                    std::floor(st.depth / spacing), static_cast<double>(st.gel_points), 0.0});
   table.push_back({"insertion, skin + gap + gel: max lateral tip deviation (m)", 0.0, st.lateral, 1e-5});
-  table.push_back({"insertion, skin + gap + gel: insertion force in the tissue positive (N, 0 when it is)", 0.0,
-                   std::min(0.0, st.min_tissue_force), 0.0});
-  // No tip constraint in the gap: what holds the needle back is the skin points' friction
-  // (lateral forces ~0 by symmetry, so the Coulomb bound is shaft_grip * spacing each).
-  table.push_back({"insertion, skin + gap + gel: max |force| in the gap / skin friction bound (<= 1)", 0.0,
-                   st.gap_force / st.friction_bound, 1.0 + 1e-6});
+  // Tip inside either body: the axial force is the cutting force plus each shaft point's
+  // Coulomb bound (lateral forces ~0 by symmetry). 404 steps sample it; fewer than 300 (the
+  // tip never got in) fails the row.
+  table.push_back({"insertion, skin + gap + gel: force = cutting + shaft points x grip x spacing, tip inside, max rel. err.",
+                   0.0, st.tissue_steps >= 300 ? st.tissue_force_err : 1.0, 1e-12});
+  // No tip constraint in the gap: what holds the needle back is the skin points' friction, and
+  // while the needle slides through the skin it is exactly at the Coulomb bound shaft_grip x spacing each.
+  table.push_back({"insertion, skin + gap + gel: |force| in the gap / skin friction bound (sliding: 1)", 1.0,
+                   st.gap_steps > 0 ? 1.0 + st.gap_ratio_err : 0.0, 1e-12});
 }
 
 }  // namespace needlesteer

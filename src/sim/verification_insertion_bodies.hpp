@@ -3,8 +3,9 @@
 // centre axis through a skin slab (8 mm, E 20 kPa, nu 0.3, held at its rim), a 5 mm gap and a
 // gel (15 kPa), all mirror symmetric about the two planes through the axis. Checks two puncture
 // events, no shaft point made in the gap (the 10 mm grid depth falls there), each shaft point in
-// the body holding it, the lateral tip deviation, and the insertion force: positive in the
-// tissue, in the gap no more than the skin's shaft friction bound (no tip constraint there).
+// the body holding it, the lateral tip deviation, and the insertion force: with the tip in
+// either body the cutting force plus each shaft point's Coulomb bound, in the gap (no tip
+// constraint) exactly the skin's shaft friction bound, as the needle slides.
 // Rows of `needlesteer verify --only insertion`.
 #include <limits>
 #include <memory>
@@ -28,6 +29,11 @@ struct SkinInsertionStats {
   double lateral = 0.0;         // m: largest lateral tip deviation
   double min_tissue_force = std::numeric_limits<double>::infinity();  // N: smallest insertion force, tip inside
   double depth = 0.0;           // m at the end
+  // Against the insertion model's forces while sliding (grip = shaft_grip * spacing per shaft
+  // point with Coulomb friction, 0 without):
+  double gap_ratio_err = 0.0;     // max | |force| / (grip x shaft points) - 1 | in the gap
+  double tissue_force_err = 0.0;  // max |force - (cutting + grip x shaft points)| / that, tip inside
+  int tissue_steps = 0;           // steps that sampled tissue_force_err
 };
 
 /// The set-up: gel x in [0, 60] mm clamped at x+, skin x in [-13, -5] mm held at its rim, both

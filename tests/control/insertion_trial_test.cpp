@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -130,6 +131,7 @@ TEST(InsertionTrial, NaNProducingConfigDivergesInsteadOfCrashing) {
 
 TEST(InsertionTrial, StraightOpenLoopStaysStraightWithPointsEvery10mmAndGrowingForce) {
   TrialConfig c = straight_config(0.035);
+  c.tissue.clamp = "x+";  // symmetric about the axis (the bottom clamp y- is not)
   const InsertionModel model(c);
   InsertionRun run(model, 0, 7);
   double max_lateral = 0.0, force_at_15 = kNaN, force_at_32 = kNaN;
@@ -140,17 +142,21 @@ TEST(InsertionTrial, StraightOpenLoopStaysStraightWithPointsEvery10mmAndGrowingF
     if (std::isnan(force_at_15) && s.depth >= 0.015) force_at_15 = fx;
     if (std::isnan(force_at_32) && s.depth >= 0.032) force_at_32 = fx;
   }
-  // Issue 3 asks < 0.01 mm; measured 0.05-0.1 mm set at puncture and 0.63 mm at 35 mm on this
-  // mesh (the Kuhn-split tets are not symmetric about the axis). Checked here against gross
-  // bending only until the coupling's puncture is symmetric; the base stays exactly on axis.
-  EXPECT_LT(max_lateral, 1.5e-3);
+  // Issue 3's specification: < 0.01 mm. The mesh (mirrored split, 4 x 4 cells across) and the
+  // x+ clamp are mirror symmetric about both planes through the axis, so the exact answer has no
+  // lateral motion at all.
+  EXPECT_LT(max_lateral, 1e-5);  // measured 1.4e-17 m; the Kuhn split gives 0.11 mm
   // Shaft points: the entry point, then one every 10 mm of depth.
   const auto& pts = run.state().shaft_points;
   ASSERT_GE(pts.size(), 3u);
   for (size_t i = 1; i < pts.size(); ++i)
     EXPECT_NEAR(pts[i].created_at_depth - pts[i - 1].created_at_depth, c.insertion.constraint_spacing, 2.5e-3);
-  EXPECT_GT(force_at_15, 0.0);
-  EXPECT_GT(force_at_32, force_at_15);  // friction grows with the inserted length
+  // Friction grows with the inserted length: while the needle slides the axial force is the
+  // cutting force plus shaft_grip x spacing per shaft point (lateral forces 0 by symmetry):
+  // 2 points at 15 mm, 4 at 32 mm (measured to 1e-16 N).
+  const double grip = c.insertion.shaft_grip * c.insertion.constraint_spacing;
+  EXPECT_NEAR(force_at_15, c.insertion.cutting_force + 2 * grip, 1e-12);
+  EXPECT_NEAR(force_at_32, c.insertion.cutting_force + 4 * grip, 1e-12);
 }
 
 // Through a skin (tissue.skin): the trajectory starts on the skin, the needle punctures it,
@@ -178,7 +184,7 @@ TEST(InsertionTrial, StraightOpenLoopThroughTheSkinEndsDoneInTheGel) {
     (model.sim_model()->tissue().body_of_tet(p.at.tet) == 1 ? in_skin : in_gel)++;
   EXPECT_EQ(in_skin, 1);
   EXPECT_GE(in_gel, 2);  // its entry point and the 20 mm one
-  EXPECT_LT(max_lateral, 1e-5);  // skin and gel mirror symmetric about the axis
+  EXPECT_LT(max_lateral, 1e-5);  // measured 1.4e-17 m; the Kuhn split gives 0.11 mm  // skin and gel mirror symmetric about the axis
 }
 
 TEST(StateVtu, WritesTheFourFiles) {

@@ -20,14 +20,22 @@ TEST(Rng, SameSeedSameSequence) {
   EXPECT_TRUE(differs);
 }
 
-TEST(Rng, KnownFirstValueIsPlatformIndependent) {
-  // xoshiro256** seeded by SplitMix64(0): a fixed value, so a change of the generator shows.
-  Rng r(0);
-  const std::uint64_t first = r.next_u64();
-  Rng again(0);
-  EXPECT_EQ(first, again.next_u64());
+TEST(Rng, KnownFirstValuesArePublishedOnes) {
+  // SplitMix64 from 0, published first outputs (Vigna's splitmix64.c; the state Rng(0) seeds).
   std::uint64_t x = 0;
-  EXPECT_EQ(splitmix64(x), 0xE220A8397B1DCDAFULL);  // SplitMix64 reference output for seed 0
+  EXPECT_EQ(splitmix64(x), 0xE220A8397B1DCDAFULL);
+  EXPECT_EQ(splitmix64(x), 0x6E789E6AA1B965F4ULL);
+  EXPECT_EQ(splitmix64(x), 0x06C45D188009454FULL);
+  EXPECT_EQ(splitmix64(x), 0xF88BB8A8724C81ECULL);
+  // xoshiro256** 1.0 from that state: the first outputs of Blackman and Vigna's reference
+  // algorithm (xoshiro256starstar.c), from a Python transcription of it that reproduces the
+  // published outputs from the state {1, 2, 3, 4} (11520, 0, 1509978240, 1215971899390074240);
+  // other xoshiro256** ports seeded through SplitMix64(0) pin the same values. Not a value this
+  // generator made itself: a change of the generator or of its seeding fails here.
+  Rng r(0);
+  EXPECT_EQ(r.next_u64(), 11091344671253066420ULL);  // 0x99EC5F36CB75F2B4
+  EXPECT_EQ(r.next_u64(), 13793997310169335082ULL);  // 0xBF6E1F784956452A
+  EXPECT_EQ(r.next_u64(), 1900383378846508768ULL);   // 0x1A5F849D4933E6E0
 }
 
 TEST(Rng, ForTrialSeparatesStreamsAndTrials) {

@@ -4,6 +4,10 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
 
 #include "mesh/box_mesh.hpp"
 #include "mesh/tet_locator.hpp"
@@ -36,9 +40,12 @@ TEST(VtuWriter, WholeStateInOneFile) {
   ASSERT_EQ(grid.num_points(), mesh.num_nodes() + 6);
   ASSERT_EQ(grid.num_cells(), mesh.num_tets() + 1 + 2);
 
-  const std::string path = (std::filesystem::temp_directory_path() / "needlesteer_state.vtu").string();
+  // A name of this process's own: two test runs on one machine do not write the same file.
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("needlesteer_state_" + std::to_string(::getpid()) + ".vtu")).string();
   grid.write(path);
   const std::string text = read(path);
+  std::filesystem::remove(path);
   // XML-ish: balanced tags, one piece with the right counts.
   EXPECT_EQ(text.rfind("<?xml", 0), 0u);
   for (const char* tag : {"VTKFile", "UnstructuredGrid", "Piece", "Points", "Cells", "PointData", "CellData"})
@@ -62,11 +69,25 @@ TEST(VtuWriter, WholeStateInOneFile) {
   // The displacement array covers all points (zero-filled for needle and constraint points).
   const auto disp_at = text.find("Name=\"displacement\"");
   ASSERT_NE(disp_at, std::string::npos);
+  // Its values: node 0 moved 1 mm along y, every other point not at all.
   std::istringstream disp(text.substr(text.find('>', disp_at) + 1));
-  double v;
-  int values = 0;
-  while (disp >> v) ++values;
-  EXPECT_EQ(values, 3 * grid.num_points());
+  std::vector<double> u;
+  for (double v; disp >> v;) u.push_back(v);
+  ASSERT_EQ(static_cast<int>(u.size()), 3 * grid.num_points());
+  EXPECT_NEAR(u[1], 1e-3, 1e-12);  // written with 10 significant digits
+  for (std::size_t i = 0; i < u.size(); ++i)
+    if (i != 1) EXPECT_EQ(u[i], 0.0) << i;
+  // The points: the tissue's moved node 0, then the needle polyline and the two constraint points.
+  const auto points_at = text.find("<Points>");
+  ASSERT_NE(points_at, std::string::npos);
+  std::istringstream pts(text.substr(text.find('>', text.find("<DataArray", points_at)) + 1));
+  std::vector<double> p;
+  for (double v; pts >> v;) p.push_back(v);
+  ASSERT_EQ(static_cast<int>(p.size()), 3 * grid.num_points());
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(p[a], mesh.nodes[0][a] + (a == 1 ? 1e-3 : 0.0), 1e-11) << a;
+  const std::size_t needle0 = 3 * static_cast<std::size_t>(mesh.num_nodes());
+  const std::vector<double> tail{-0.01, 0, 0, 0.0, 0, 0, 0.01, 0, 0, 0.02, 0, 0, 0.01, 0, 0, 0.02, 0, 0};
+  for (std::size_t i = 0; i < tail.size(); ++i) EXPECT_NEAR(p[needle0 + i], tail[i], 1e-15) << i;
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 namespace needlesteer {
 namespace {
 
@@ -11,6 +13,7 @@ TEST(RobotVerification, AllRowsPass) {
   ASSERT_GE(t.size(), 10u);
   int non_zero_references = 0;
   for (const auto& row : t) {
+    std::printf("ROW %-90s %.12g %.12g %.3e %.1e\n", row.name.c_str(), row.reference, row.computed, row.relative_error(), row.tolerance);
     EXPECT_TRUE(row.pass()) << row.name << ": reference " << row.reference << ", computed " << row.computed;
     non_zero_references += row.reference != 0.0;
   }

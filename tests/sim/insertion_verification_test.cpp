@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <cstdio>
 
 #include "sim/verification_insertion.hpp"
 
@@ -7,6 +8,7 @@ namespace needlesteer {
 TEST(InsertionVerification, EveryRowPasses) {
   const VerificationTable table = verify_insertion();
   ASSERT_EQ(table.size(), 15u);
+  for (const auto& row : table) std::printf("ROW %-100s %.9g %.9g %.3e %.1e\n", row.name.c_str(), row.reference, row.computed, row.relative_error(), row.tolerance);
   for (const auto& row : table) EXPECT_TRUE(row.pass()) << row.name << ": reference " << row.reference
                                                         << " computed " << row.computed;
 }

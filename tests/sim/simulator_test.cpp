@@ -178,8 +178,9 @@ double total_energy(const SmallInsertion& setup, const SimModel& model, const Si
 }
 
 // 10^4 steps (200 s of simulated time): an insertion to 20 mm, then the base held still while the
-// punctured gel settles. The step is dissipative (implicit Euler, Rayleigh damping, friction), so
-// the energy must never climb above what the insertion put in.
+// punctured gel settles. The step is dissipative (implicit Euler, Rayleigh damping, friction)
+// and nothing works on the system with the base held, so the energy must not rise from one step
+// to the next, beyond round-off.
 TEST(Simulator, TenThousandStepsWithoutEnergyBlowUp) {
   SmallInsertion setup;
   setup.sim.refactor_every = 50;  // the production reuse path (PCG between factorizations)
@@ -192,15 +193,22 @@ TEST(Simulator, TenThousandStepsWithoutEnergyBlowUp) {
   const Pose hold = ins.base_at_step(ins.state.step);
   const double e_inserted = total_energy(setup, *ins.model, ins.state);
   ASSERT_GT(e_inserted, 1e-6);  // guard: the insertion stored energy (J)
-  double e_max = 0.0, e_last = 0.0;
+  double e_max = 0.0, e_prev = e_inserted, rise = 0.0, e_at_9000 = 0.0;
   for (; k < 10000; ++k) {
     const StepReport r = ins.sim->step(ins.state, hold);
     ASSERT_TRUE(r.solver_converged) << "step " << k;
-    e_last = total_energy(setup, *ins.model, ins.state);
-    e_max = std::max(e_max, e_last);
+    const double e = total_energy(setup, *ins.model, ins.state);
+    e_max = std::max(e_max, e);
+    rise = std::max(rise, e - e_prev);  // largest one-step increase
+    e_prev = e;
+    if (k == 9000) e_at_9000 = e;
   }
-  EXPECT_LE(e_max, 1.01 * e_inserted);
-  EXPECT_LE(e_last, e_max);
+  // Measured: the largest one-step rise 5e-18 J (3e-14 of e_inserted, round-off), the energy
+  // after 10^4 steps 0.979 e_inserted, unchanged since step 9000 to 1.4e-15.
+  EXPECT_LE(rise, 3e-13 * e_inserted);  // never climbs, step to step (dissipative step)
+  EXPECT_LE(e_max, (1.0 + 3e-13) * e_inserted);
+  EXPECT_LT(e_prev, 0.995 * e_inserted);  // dissipated: the punctured gel settled from moving
+  EXPECT_LT(std::abs(e_prev - e_at_9000), 1e-12 * e_inserted);  // and stays settled
   EXPECT_TRUE(ins.state.punctured);
   EXPECT_LT(ins.state.tissue.v.cwiseAbs().maxCoeff(), 1e-6);  // settled (m/s)
 }

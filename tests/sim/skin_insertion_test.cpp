@@ -17,6 +17,10 @@ TEST(SkinInsertion, WithoutFrictionTheGapForceIsZero) {
   EXPECT_GE(st.gap_steps, 10);
   EXPECT_LT(st.gap_force, 1e-9);  // lateral rows only, normal to the straight shaft
   EXPECT_GT(st.min_tissue_force, 0.9 * ins.cutting_force);  // the tip cuts inside either body
+  // Inside, the force is the cutting force alone (measured 1e-15 relative; the Coulomb case is a
+  // row of needlesteer verify).
+  EXPECT_GE(st.tissue_steps, 300);
+  EXPECT_LT(st.tissue_force_err, 1e-12);
   EXPECT_EQ(st.in_gap, 0);
   EXPECT_EQ(st.wrong_body, 0);
 }
