@@ -50,14 +50,16 @@ void cantilever(const BeamModel& m, VerificationTable& t) {
   const double P = 1e-4 * EI / (L * L);  // small: linear theory holds to ~1e-8
   const BeamState s = solve_tip_load(m, base, P * base.R.col(1), 1);
   const double w = (s.tip() - base.apply(Vec3(L, 0, 0))).dot(base.R.col(1));
-  t.push_back({"beam: cantilever tip deflection, PL^3/(3EI), PL^2/EI = 1e-4", P * L * L * L / (3 * EI), w, 0.01});
+  // Reached 1.1e-9 (the 1e-8 nonlinear part of the load); EI x 1.01 is off by 1e-2.
+  t.push_back({"beam: cantilever tip deflection, PL^3/(3EI), PL^2/EI = 1e-4", P * L * L * L / (3 * EI), w, 1e-8});
 }
 
 void end_moment(const BeamModel& m, VerificationTable& t) {
   const Pose base = tilted_base();
   const double EI = m.bending_stiffness(), L = m.length();
   const Vec3 z = base.R.col(2);
-  for (double frac : {0.25, 0.5, 0.75, 1.0}) {
+  // Not a full turn (M = 2 pi EI / L): a closed loop puts the tip on the base for any radius.
+  for (double frac : {0.25, 0.5, 0.75, 0.9}) {
     const double M = frac * 2 * kPi * EI / L;
     BeamState s = make_rest_state(m, base);
     Eigen::VectorXd load = Eigen::VectorXd::Zero(m.dofs());
@@ -66,7 +68,7 @@ void end_moment(const BeamModel& m, VerificationTable& t) {
     opt.load_steps = static_cast<int>(std::ceil(frac * 16));
     if (!solve_static(m, s, load, opt).converged) throw NumericalError("beam verification: end moment did not converge");
     const std::string tag = " (M = " + fmt(frac) + " x 2 pi EI/L)";
-    t.push_back({"beam: end moment, tip rotation ML/EI" + tag, M * L / EI, accumulated_rotation(s, z), 0.01});
+    t.push_back({"beam: end moment, tip rotation ML/EI" + tag, M * L / EI, accumulated_rotation(s, z), 1e-12});  // reached 6e-16
     // The tip lies on the circle of radius EI/M through the base, centre on the base y axis.
     const double R = EI / M;
     const Vec3 centre = base.p + R * base.R.col(1);
@@ -77,13 +79,18 @@ void end_moment(const BeamModel& m, VerificationTable& t) {
 void elastica_cases(const BeamModel& m, VerificationTable& t) {
   const Pose base = tilted_base();
   const double EI = m.bending_stiffness(), L = m.length();
+  // Tolerances about 10x the discretization error reached (5.5e-5 .. 1.05e-3 deflection,
+  // 2.2e-5 .. 1.6e-4 axial), so EI x 1.01 (deflection off by ~1e-2 at small loads) fails.
+  const double tol_deflection[] = {5e-4, 2e-3, 5e-3, 1e-2, 1.5e-2}, tol_axial[] = {2.5e-4, 1e-3, 2e-3, 2e-3, 1e-3};
+  int row = 0;
   for (double alpha : {0.5, 1.0, 2.0, 5.0, 10.0}) {
     const ElasticaTip ref = elastica_cantilever_tip(alpha);
     const BeamState s = solve_tip_load(m, base, alpha * EI / (L * L) * base.R.col(1), static_cast<int>(2 + 2 * alpha));
     const Vec3 tip = base.R.transpose() * (s.tip() - base.p) / L;
     const std::string tag = " (PL^2/EI = " + fmt(alpha) + ")";
-    t.push_back({"beam: large tip load vs elastica, deflection / L" + tag, ref.deflection, tip.y(), 0.02});
-    t.push_back({"beam: large tip load vs elastica, axial tip position / L" + tag, ref.axial, tip.x(), 0.02});
+    t.push_back({"beam: large tip load vs elastica, deflection / L" + tag, ref.deflection, tip.y(), tol_deflection[row]});
+    t.push_back({"beam: large tip load vs elastica, axial tip position / L" + tag, ref.axial, tip.x(), tol_axial[row]});
+    ++row;
   }
 }
 
@@ -138,7 +145,7 @@ void derivatives(const BeamModel& m, VerificationTable& t) {
   // Tangent stiffness vs -df/dq: material tangent at a small deformation, consistent at a large one.
   const BeamState small = solve_tip_load(m, base, 1e-3 * EI / (L * L) * base.R.col(1), 1);
   for (const auto& [state, kind, name, tol] :
-       {std::tuple{&small, BeamTangent::kMaterial, "material tangent, small deflection", 1e-3},
+       {std::tuple{&small, BeamTangent::kMaterial, "material tangent, small deflection", 1e-7},  // reached 8e-9
         std::tuple{&big, BeamTangent::kConsistent, "consistent tangent, large deflection", 1e-6}}) {
     Eigen::MatrixXd K, Kfd(m.dofs(), m.dofs());
     beam_stiffness(m, *state, kind, K);

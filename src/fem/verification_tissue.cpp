@@ -109,8 +109,9 @@ void uniaxial_rows(VerificationTable& table) {
       zhi = std::max(zhi, state.x[3 * i + 2]);
     }
   const double eps_lat = 0.5 * ((yhi - ylo) + (zhi - zlo)) / w - 1.0;
-  table.push_back({"tissue: uniaxial tension, E = sigma / eps_x (Pa)", E, sigma / eps_x, 0.02});
-  table.push_back({"tissue: uniaxial tension, nu = -eps_lat / eps_x", nu, -eps_lat / eps_x, 0.02});
+  // Reached 6.2e-5 (E) and 3.1e-5 (nu): E x 1.01 or nu x 1.01 fails.
+  table.push_back({"tissue: uniaxial tension, E = sigma / eps_x (Pa)", E, sigma / eps_x, 1e-3});
+  table.push_back({"tissue: uniaxial tension, nu = -eps_lat / eps_x", nu, -eps_lat / eps_x, 5e-4});
 }
 
 // Boundary nodes on a homogeneous deformation x = F X + c (F = rotation * stretch); the
