@@ -6,6 +6,10 @@
 #include <sqlite3.h>
 #include <sys/wait.h>
 
+#include <cstdio>
+#include <string>
+#include <vector>
+
 #include "runner_test_util.hpp"
 #include "study/signals.hpp"
 
@@ -29,13 +33,31 @@ std::int64_t count_status(const std::filesystem::path& db, const std::string& st
 }
 
 // Blocks (up to 20 s) until `n` trials are committed with `status`: makes "finished (or marked
-// running) before the signal" exact instead of a race with the writer thread.
+// running) before the signal" exact instead of a race with the writer thread. It runs in the
+// forked child, where a gtest failure would not reach the parent: on a timeout it says so on
+// stderr and the child exits with kTimedOut, which the parent's exit-code checks report.
+constexpr int kTimedOut = 98;
 void wait_status(const std::filesystem::path& db, const std::string& status, int n) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (count_status(db, status) < n && std::chrono::steady_clock::now() < deadline)
+  while (count_status(db, status) < n) {
+    if (std::chrono::steady_clock::now() >= deadline) {
+      std::fprintf(stderr, "runner_signals_test: timed out after 20 s waiting for %d trials '%s' (have %lld)\n", n,
+                   status.c_str(), static_cast<long long>(count_status(db, status)));
+      _exit(kTimedOut);
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
 }
 void wait_done(const std::filesystem::path& db, int n) { wait_status(db, "done", n); }
+
+// "the child timed out" rather than a bare exit code mismatch.
+std::string child_status_text(int status) {
+  if (WIFEXITED(status) && WEXITSTATUS(status) == kTimedOut)
+    return "the child timed out waiting for the database (see its stderr)";
+  if (WIFEXITED(status)) return "the child exited with " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return "the child was killed by signal " + std::to_string(WTERMSIG(status));
+  return "the child ended with status " + std::to_string(status);
+}
 
 // Runs the study in a child process that exits as the CLI does (130 when interrupted).
 pid_t spawn_runner(const std::filesystem::path& db, StepHook hook, double step_sleep_s = 0.0) {
@@ -110,8 +132,8 @@ TEST(RunnerSignals, SigintInterruptsTheRunningTrialAndExits130) {
       raise(SIGINT);
     }
   }));
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  ASSERT_TRUE(WIFEXITED(status)) << child_status_text(status);
+  ASSERT_EQ(WEXITSTATUS(status), 130) << child_status_text(status);
   EXPECT_EQ(integrity(db), "ok");
   EXPECT_EQ(count_status(db, "done"), 2);
   EXPECT_EQ(count_status(db, "interrupted"), 1);
@@ -131,8 +153,8 @@ TEST(RunnerSignals, ASecondSignalExitsAtOnce) {
       std::this_thread::sleep_for(std::chrono::seconds(20));  // never reached: the handler exits
     }
   }));
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  ASSERT_TRUE(WIFEXITED(status)) << child_status_text(status);
+  ASSERT_EQ(WEXITSTATUS(status), 130) << child_status_text(status);
   EXPECT_EQ(integrity(db), "ok");
   EXPECT_EQ(count_status(db, "done"), 2);
   EXPECT_EQ(count_status(db, "interrupted"), 0);  // no time to record it: it reruns as running/pending
@@ -150,8 +172,8 @@ TEST(RunnerSignals, KillNineKeepsEveryFinishedTrialAndResumes) {
       raise(SIGKILL);
     }
   }));
-  ASSERT_TRUE(WIFSIGNALED(status));
-  EXPECT_EQ(WTERMSIG(status), SIGKILL);
+  ASSERT_TRUE(WIFSIGNALED(status)) << child_status_text(status);
+  ASSERT_EQ(WTERMSIG(status), SIGKILL) << child_status_text(status);
   EXPECT_EQ(integrity(db), "ok");
   EXPECT_EQ(count_status(db, "done"), 3);
   EXPECT_EQ(count_status(db, "running"), 1);
@@ -164,15 +186,26 @@ TEST(RunnerSignals, KillNineAtArbitraryMomentsNeverCorrupts) {
   RunnerScratch dir("kill9any");
   const auto db = dir / "r.sqlite";
   // Kill a slow run at several moments (wherever it is: inside a commit, between trials, ...).
-  for (int delay_ms : {1, 7, 19, 43, 97}) {
+  // A kill before the schema is committed checks nothing; on a loaded machine the early ones
+  // may all land there, so later kills wait longer (doubling from 97 ms, up to 6 more) until
+  // at least 3 kills have found a database to check.
+  std::vector<int> delays{1, 7, 19, 43, 97};
+  int checked = 0;
+  for (std::size_t i = 0; i < delays.size(); ++i) {
+    const int delay_ms = delays[i];
     const pid_t pid = spawn_runner(db, {}, 0.003);
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
     kill(pid, SIGKILL);
     wait_child(pid);
+    if (i + 1 == delays.size() && checked + (has_trials_table(db) ? 1 : 0) < 3 && delays.size() < 11)
+      delays.push_back(2 * delay_ms);
     if (!has_trials_table(db)) continue;  // killed before the schema was committed
     ASSERT_EQ(integrity(db), "ok") << "after a kill at " << delay_ms << " ms";
     EXPECT_EQ(incomplete_done_trials(db), 0);
+    ++checked;
   }
+  ASSERT_GE(checked, 3) << "only " << checked << " of " << delays.size()
+                        << " kills found a database to check (the last after " << delays.back() << " ms)";
   const bool any = has_trials_table(db);
   const std::int64_t done_before = any ? count_status(db, "done") : 0;
   const std::int64_t diverged_before = any ? count_status(db, "diverged") : 0;

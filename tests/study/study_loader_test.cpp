@@ -163,7 +163,14 @@ TEST(StudyLoader, ContentHashIsStableAndSensitive) {
 }
 
 TEST(TrialSeed, DeterministicAndDistinct) {
-  EXPECT_EQ(trial_seed(1, 0), trial_seed(1, 0));
+  // Pinned: stored results and resume depend on these values (a changed mixing reruns every
+  // stored trial with other targets). From a Python transcription of SplitMix64:
+  // splitmix64(splitmix64(seed) ^ index * 0x8CB92BA72F3D8DD7), the seed state advanced first.
+  EXPECT_EQ(trial_seed(1, 0), 0x5E41AB087439611EULL);
+  EXPECT_EQ(trial_seed(1, 1), 0x6D9B0F37F786C4DFULL);
+  EXPECT_EQ(trial_seed(2, 0), 0x64684C4F0FD784B4ULL);
+  EXPECT_EQ(trial_seed(0, 0), 0xA706DD2F4D197E6FULL);
+  EXPECT_EQ(trial_seed(7, 123), 0xE32EA907166EFD96ULL);
   std::set<std::uint64_t> seen;
   for (int i = 0; i < 1000; ++i) seen.insert(trial_seed(1, i));
   for (int i = 0; i < 1000; ++i) seen.insert(trial_seed(2, i));
