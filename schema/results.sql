@@ -1,11 +1,14 @@
--- needlesteer results database, schema version 2 (2: learning samples, training runs).
+-- needlesteer results database, schema version 3 (2: learning samples, training runs; 3: the
+-- executed command of relabelled samples, sample.exec_*). A version-2 file is upgraded in place
+-- when needlesteer's store opens it (study, merge, results; the new columns are NULL there: the
+-- label was executed).
 -- PRAGMA application_id = 1314018379 (0x4E52544B) marks the file as needlesteer's;
 -- PRAGMA user_version carries the schema version below. The store refuses a foreign file
 -- (another application_id) or a newer schema. All quantities SI (m, rad, s) unless the column
 -- name ends in _ms (milliseconds). Tables are STRICT; foreign keys are enforced.
 
 PRAGMA application_id = 1314018379;
-PRAGMA user_version = 2;
+PRAGMA user_version = 3;
 
 -- One row: the study this database holds (one study per database; shards of one study share
 -- content_hash and are merged with `needlesteer merge`).
@@ -98,8 +101,11 @@ CREATE TABLE shape (
 -- study with dataset.record: true. Input: the EEF pose at the start of the step as the
 -- controller saw it (position m, rotation vector rad: core/pose.hpp's X = (x, y, z, rx, ry, rz))
 -- and T as the controller saw it (eq. 12: e_p m, theta_1 rad with the controllers' aim, see
--- controller.look_ahead, theta_2 rad, e_rcm m). Output: the expert's commanded Delta X (m, rad;
--- world frame), the study's controller (dataset.label_with: the same).
+-- controller.look_ahead, theta_2 rad, e_rcm m). Output: the label, the Delta X (m, rad; world
+-- frame) commanded by the labelling controller: the study's controller, or the expert of
+-- dataset.label_with asked in the state the study's controller reached (expert relabelling).
+-- exec_*: what the study's controller commanded in that step when another one labels (NULL:
+-- the label is what was executed).
 CREATE TABLE sample (
   trial_id INTEGER NOT NULL REFERENCES trial(id) ON DELETE CASCADE,
   step     INTEGER NOT NULL,
@@ -107,6 +113,7 @@ CREATE TABLE sample (
   e_x REAL NOT NULL, e_y REAL NOT NULL, e_z REAL NOT NULL, theta1 REAL NOT NULL, theta2 REAL NOT NULL,
   rcm_x REAL NOT NULL, rcm_y REAL NOT NULL, rcm_z REAL NOT NULL,
   dx REAL NOT NULL, dy REAL NOT NULL, dz REAL NOT NULL, drx REAL NOT NULL, dry REAL NOT NULL, drz REAL NOT NULL,
+  exec_dx REAL, exec_dy REAL, exec_dz REAL, exec_drx REAL, exec_dry REAL, exec_drz REAL,
   PRIMARY KEY (trial_id, step)
 ) STRICT, WITHOUT ROWID;
 

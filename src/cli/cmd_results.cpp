@@ -2,6 +2,7 @@
 // counts by status, end-of-insertion errors (mean, std, median, max) and mean phase timings.
 // With --compare A B: a paired comparison of two variants instead (report/paired_comparison.hpp).
 // Data on stdout (a text table, or JSON); read-only, and never blocks a running study (WAL).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -57,7 +58,10 @@ void print_json(std::ostream& out, const StudyRecord& s, const std::vector<Varia
         << ", \"max\": " << json_number(v.end_error_max) << "}, \"end_theta1_mean_rad\": "
         << json_number(v.end_theta1_mean) << ", \"end_theta2_mean_rad\": " << json_number(v.end_theta2_mean)
         << ", \"timings_ms\": {\"mm\": " << json_number(v.end_mm_ms) << ", \"inv\": " << json_number(v.end_inv_ms)
-        << ", \"fe\": " << json_number(v.end_fe_ms) << ", \"step\": " << json_number(v.mean_step_ms) << "}}";
+        << ", \"fe\": " << json_number(v.end_fe_ms) << ", \"step\": " << json_number(v.mean_step_ms) << "}"
+        << ", \"samples\": {\"total\": " << v.samples << ", \"relabelled\": " << v.relabelled
+        << ", \"off_label_share\": " << json_number(v.off_label_share)
+        << ", \"mean_relative_difference\": " << json_number(v.mean_relative_difference) << "}}";
   }
   out << "\n  ]\n}\n";
 }
@@ -82,6 +86,15 @@ void print_text(std::ostream& out, const StudyRecord& s, const std::vector<Varia
       out << std::string(t.size() < 10 ? 10 - t.size() : 0, ' ') << t;
     }
     out << "\n";
+  }
+  if (std::none_of(stats.begin(), stats.end(), [](const VariantStats& v) { return v.relabelled > 0; })) return;
+  out << "\nexpert relabelling (dataset.label_with): executed Delta X against the expert's label\n"
+      << "variant" << std::string(w - 7, ' ') << "   samples  relabelled  off >10%  mean |exec-label|/|label|\n";
+  for (const auto& v : stats) {
+    char line[128];
+    std::snprintf(line, sizeof line, "%10lld  %10lld  %7.1f%%  %8.3f\n", v.samples, v.relabelled,
+                  100.0 * v.off_label_share, v.mean_relative_difference);
+    out << v.name << std::string(w - v.name.size(), ' ') << line;
   }
 }
 

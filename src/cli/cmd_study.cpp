@@ -1,5 +1,5 @@
 // needlesteer study FILE.yaml [--db PATH] [--threads N] [--trials N] [--shard I/N]
-//                  [--set key.path=value ...] [--fresh] [--quiet]
+//                  [--variant NAME ...] [--set key.path=value ...] [--fresh] [--quiet]
 // Runs a study into its results database (default results/<study name>.sqlite), resuming what a
 // previous run left (see study/runner.hpp for the rules). Progress and the closing table go to
 // stderr; SIGINT/SIGTERM stop cleanly with exit code 130 (a second signal exits at once).
@@ -25,7 +25,7 @@ using namespace needlesteer;
 
 struct StudyArgs {
   std::string file, db, shard;
-  std::vector<std::string> set;
+  std::vector<std::string> set, variants;
   int threads = 0;
   int trials = 0;
   bool fresh = false;
@@ -48,6 +48,7 @@ int run(const StudyArgs& args, bool trials_given) {
   overrides.set = args.set;
   if (trials_given) overrides.trials = args.trials;
   const Study study = load_study(args.file, overrides);
+  select_variants(study, args.variants);  // an unknown name fails before anything is touched
   const std::optional<Shard> shard = args.shard.empty() ? std::nullopt : std::optional(Shard::parse(args.shard));
   const int threads = resolve_threads(args.threads);
   std::filesystem::path db = args.db;
@@ -68,6 +69,7 @@ int run(const StudyArgs& args, bool trials_given) {
   RunOptions options;
   options.threads = threads;
   options.shard = shard;
+  options.variants = args.variants;
   options.stop = &stop;
   options.observer = &progress;
   const RunReport report = run_study(study, programs, db, options);
@@ -90,6 +92,8 @@ const cli::Registrar kRegister{"study", 10, [](CLI::App& app, int& result) {
   cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
   auto* trials = cmd->add_option("--trials", args->trials, "trials per variant (overrides study.trials)");
   cmd->add_option("--shard", args->shard, "run only trials with index % N == I (I/N, e.g. 0/4)");
+  cmd->add_option("--variant", args->variants,
+                  "run only this variant (by name; repeatable); a later run without it resumes the others");
   cmd->add_option("--set", args->set, "override a key: key.path=value (repeatable)");
   cmd->add_flag("--fresh", args->fresh, "delete the database first and start over");
   cmd->add_flag("--quiet", args->quiet, "no progress or summary on stderr");

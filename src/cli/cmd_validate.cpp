@@ -1,10 +1,14 @@
-// needlesteer validate FILE.yaml [--set k=v ...] [--trials N]: parse and check a study, print
-// the resolved study (every default filled in, SI values) as YAML on stdout.
+// needlesteer validate FILE.yaml [--set k=v ...] [--trials N]: parse and check a study, build
+// what `study` builds before its first trial (each variant's mesh, FE model, learned model), and
+// print the resolved study (every default filled in, SI values) as YAML on stdout.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "control/insertion_trial.hpp"
+#include "study/runner.hpp"
 #include "study/study.hpp"
 
 namespace {
@@ -26,6 +30,11 @@ const needlesteer::cli::Registrar kRegister{"validate", 20, [](CLI::App& app, in
     o.set = args->set;
     if (trials->count() > 0) o.trials = args->trials;
     const needlesteer::Study s = needlesteer::load_study(args->file, o);
+    // A Gmsh file that does not load, a tag the study names that the mesh lacks, a bad model
+    // file: the errors `study` would stop at, before it touches a database.
+    const std::string base_dir = std::filesystem::path(args->file).parent_path().string();
+    needlesteer::build_programs(
+        s, [&](const needlesteer::VariantSpec& v) { return needlesteer::make_trial_program(v.config, base_dir); });
     std::cout << "# resolved study from " << s.source_path << " (content hash " << s.content_hash << ", "
               << s.variants.size() << " variant(s) x " << s.trials << " trials)\n"
               << s.resolved_yaml;

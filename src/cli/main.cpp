@@ -1,5 +1,6 @@
 // needlesteer: the command-line front end. Data goes to stdout, messages and progress to stderr.
 #include <algorithm>
+#include <csignal>
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -16,6 +17,10 @@ std::vector<Registration>& registry() {
 
 int main(int argc, char** argv) {
   using namespace needlesteer;
+  // Over a file-size limit (ulimit -f, like a full disk) write() would raise SIGXFSZ and kill
+  // the process without a word; ignored, the write fails with EFBIG, SQLite reports it and the
+  // command ends with its error message (exit 1). Finished trials stay committed either way.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"needlesteer: robotic flexible-needle steering in deformable, moving tissue"};
   app.set_version_flag("--version", std::string("needlesteer ") + kVersion + " (git " + kGitRevision + ")");
   app.require_subcommand(1);

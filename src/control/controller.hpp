@@ -69,6 +69,10 @@ class Controller {
   virtual std::string_view name() const = 0;
   /// Delta X for this step (6: m, rad).
   virtual Vec6 command(const ControlContext& ctx) = 0;
+  /// The Delta X the robot was sent this step, after command(). It is the returned one unless
+  /// another controller drives (dataset.label_with): a labelling expert then follows the motion
+  /// actually made (iso-constraint linearizes about it).
+  virtual void executed(const Vec6& /*delta*/) {}
 };
 
 /// Clamps a pose increment to the robot's speed limits over one period: translation to

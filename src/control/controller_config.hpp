@@ -154,6 +154,7 @@ struct RunConfig {
 struct DatasetConfig {
   bool record = false;
   int every = 1;
+  std::string label_with = "self";  // self | iso-constraint | obj-constraint
 
   void visit_fields(ConfigVisitor& v) {
     v.flag("record", record,
@@ -162,6 +163,14 @@ struct DatasetConfig {
     v.integer("every", every, Bounds::at_least(1),
               {"store the sample of every N-th control step (N > 1 thins a dataset; consecutive steps are close)",
                "chosen: 1 (the training file can thin or subsample: data.every, data.max_samples)"});
+    v.choice("label_with", label_with, {"self", "iso-constraint", "obj-constraint"},
+             {"who labels the samples: self, the study's controller (its commands are the labels: behaviour "
+              "cloning); iso-constraint / obj-constraint, that expert is asked at every step what it would command "
+              "in the state the study's controller reached, and its answer is the label while the study's "
+              "controller (e.g. a learned fcn) drives (expert relabelling, DAgger); the sample table keeps the "
+              "executed command beside the label (exec_dx..exec_drz). The expert uses controller.weights, "
+              "controller.look_ahead and its own section (controller.iso / controller.obj)",
+              "chosen: self (the paper's dataset: the expert drives and labels)"});
   }
 };
 

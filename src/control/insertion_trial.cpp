@@ -51,6 +51,9 @@ InsertionModel::InsertionModel(const TrialConfig& config, const std::string& bas
       throw InputError(file.string(), "holds an " + learned_->arch.kind + " network; controller.kind is " +
                                           config.controller.kind);
   }
+  const std::string& label_with = config.dataset.label_with;
+  if (label_with != "self" && !config.dataset.record)
+    throw InputError("dataset.label_with", "labels are for recorded samples: set dataset.record: true");
   if (!(config.trajectory.length < config.needle.length))
     throw InputError("trajectory.length", "must be shorter than the needle (needle.length)");
   if (config.run.max_steps > 0) {
@@ -82,6 +85,11 @@ InsertionRun::InsertionRun(const InsertionModel& model, int trial_index, std::ui
   setup.robot = c.robot;
   setup.model = model.learned_model();
   controller_ = make_controller(c.controller, setup);
+  if (c.dataset.record && c.dataset.label_with != "self" && c.dataset.label_with != c.controller.kind) {
+    ControllerConfig expert = c.controller;  // the same weights, aim and expert sections
+    expert.kind = c.dataset.label_with;
+    labeller_ = make_controller(expert, setup);
+  }
 }
 
 Vec3 InsertionRun::entry_point() const { return entry_reference(t_); }
@@ -198,6 +206,17 @@ StepSample InsertionRun::step() {
   sample_.step = step_;
   sample_.input << ctx.eef.to_vector(), ctx.objectives.vector();
   sample_.output = delta;
+  if (labeller_) {
+    // The expert answers for the state the driving controller reached; the probes finish the
+    // prepared step into scratch, so the step below is the same as without the expert.
+    const Vec6 label = labeller_->command(ctx);
+    if (!label.allFinite()) throw NumericalError("the labelling expert (dataset.label_with) returned a non-finite Delta X");
+    labeller_->executed(delta);
+    sample_.output = label;
+    sample_.relabelled = true;
+    sample_.executed = delta;
+  }
+  controller_->executed(delta);
 
   const Pose cmd = robot_->commanded_pose().moved_by(delta);
   robot_->command(cmd, t);

@@ -68,7 +68,8 @@ class InsertionRun {
 
   int steps_done() const { return step_; }
   /// The learning sample of the last step (paper eq. 11-13): the EEF pose and T the controller
-  /// saw, the Delta X it commanded.
+  /// saw, the Delta X it commanded (dataset.label_with: the expert's Delta X for that state,
+  /// and the command actually executed beside it).
   const LearningSample& last_sample() const { return sample_; }
   double time() const { return t_; }
   const SimState& state() const { return state_; }
@@ -109,6 +110,7 @@ class InsertionRun {
   SimState probe_scratch_;        // the iso-constraint probe's perturbed step (reused)
   std::unique_ptr<Robot> robot_;
   std::unique_ptr<Controller> controller_;
+  std::unique_ptr<Controller> labeller_;  // dataset.label_with: the expert asked at every step
   LearningSample sample_;
   int step_ = 0;
   double t_ = 0.0;                // s: time of the current state (step_ * dt)

@@ -25,6 +25,8 @@ class IsoConstraintController final : public Controller {
   std::string_view name() const override { return "iso-constraint"; }
   /// Throws NumericalError without a probe in the context or for a non-finite Jacobian.
   Vec6 command(const ControlContext& ctx) override;
+  /// The next operating point (linearize_at: previous-step) is the increment actually sent.
+  void executed(const Vec6& delta) override { previous_ = delta; }
 
   /// The last step's Jacobian and predicted E (tests, diagnostics).
   const FdJacobian& last_jacobian() const { return last_; }

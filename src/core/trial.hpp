@@ -55,7 +55,9 @@ using Vec14 = Eigen::Matrix<double, 14, 1>;
 struct LearningSample {
   int step = 0;
   Vec14 input = Vec14::Zero();
-  Vec6 output = Vec6::Zero();
+  Vec6 output = Vec6::Zero();    // the label: the labelling controller's Delta X
+  bool relabelled = false;       // dataset.label_with: another controller drove
+  Vec6 executed = Vec6::Zero();  // relabelled: the Delta X the driving controller commanded
 };
 
 /// Needle node positions at one instant (for rendering an insertion).

@@ -79,6 +79,6 @@ class RunDatabase {
 
 /// The schema's application_id ('NSTK') and the newest schema version this code reads.
 inline constexpr long long kResultsApplicationId = 1314018379;
-inline constexpr long long kResultsSchemaVersion = 2;
+inline constexpr long long kResultsSchemaVersion = 3;
 
 }  // namespace needlesteer::report

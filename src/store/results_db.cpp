@@ -65,6 +65,13 @@ ResultsDb::ResultsDb(const std::filesystem::path& path, Open mode) : db_(path, d
     throw InputError(path.string(), "written by a newer needlesteer (results schema " + std::to_string(version) +
                                         "; this program reads up to " + std::to_string(kResultsSchemaVersion) +
                                         "): use a newer needlesteer or another --db");
+  } else if (version == 2) {
+    // 2 -> 3: the executed command of relabelled samples (NULL in older rows: they were not).
+    Transaction tx(db_);
+    for (const char* c : {"exec_dx", "exec_dy", "exec_dz", "exec_drx", "exec_dry", "exec_drz"})
+      db_.exec(std::string("ALTER TABLE sample ADD COLUMN ") + c + " REAL");
+    db_.exec("PRAGMA user_version = 3");
+    tx.commit();
   } else if (version < kResultsSchemaVersion) {
     throw InputError(path.string(), "results schema " + std::to_string(version) + " is older than " +
                                         std::to_string(kResultsSchemaVersion) + " and cannot be read");

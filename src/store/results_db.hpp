@@ -18,7 +18,7 @@ namespace needlesteer {
 
 /// PRAGMA application_id of our files (0x4E52544B) and the schema version this program writes.
 inline constexpr std::int64_t kResultsApplicationId = 0x4E52544B;
-inline constexpr int kResultsSchemaVersion = 2;
+inline constexpr int kResultsSchemaVersion = 3;
 
 /// The `study` row. Seeds are stored as the signed 64-bit reinterpretation of the uint64.
 struct StudyRecord {

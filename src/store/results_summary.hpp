@@ -23,6 +23,13 @@ struct VariantStats {
   // Mean over done trials of the end-of-insertion phase timings (ms).
   double end_mm_ms = kNaN, end_inv_ms = kNaN, end_fe_ms = kNaN, mean_step_ms = kNaN;
 
+  // Expert relabelling (dataset.label_with), over the samples of all trials: how many, how many
+  // relabelled, and among those the share where the executed Delta X is more than 10% away
+  // from the expert's label, |exec - label| > 0.1 |label| (6-vector norm in m and rad), and the
+  // mean of |exec - label| / |label|.
+  long long samples = 0, relabelled = 0;
+  double off_label_share = kNaN, mean_relative_difference = kNaN;
+
   int count(TrialStatus s) const { return by_status[static_cast<size_t>(s)]; }
 };
 

@@ -36,7 +36,7 @@ struct TrialRecorder::Statements {
         clear_samples(db, "DELETE FROM sample WHERE trial_id = ?1"),
         sample(db,
                "INSERT INTO sample VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16,"
-               " ?17, ?18, ?19, ?20, ?21, ?22)") {}
+               " ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28)") {}
   Statement running, trial, clear_steps, clear_shapes, step, shape, clear_samples, sample;
 };
 
@@ -105,6 +105,7 @@ void TrialRecorder::record(const TrialKey& key, std::uint64_t seed, const TrialR
     q.bind(1, trial_id).bind(2, x.step);
     for (int k = 0; k < 14; ++k) q.bind(3 + k, x.input[k]);
     for (int k = 0; k < 6; ++k) q.bind(17 + k, x.output[k]);
+    for (int k = 0; k < 6; ++k) x.relabelled ? q.bind(23 + k, x.executed[k]) : q.bind_null(23 + k);
     q.run();
   }
   tx.commit();

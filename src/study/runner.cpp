@@ -7,6 +7,7 @@
 #include <tbb/task_arena.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <map>
@@ -87,6 +88,22 @@ std::vector<TrialTask> expand_trials(const Study& study, const std::optional<Sha
   return tasks;
 }
 
+std::vector<int> select_variants(const Study& study, const std::vector<std::string>& names) {
+  std::vector<int> out;
+  for (int v = 0; v < static_cast<int>(study.variants.size()); ++v)
+    if (names.empty() || std::find(names.begin(), names.end(), study.variants[static_cast<size_t>(v)].name) != names.end())
+      out.push_back(v);
+  for (const std::string& n : names) {
+    const bool known = std::any_of(study.variants.begin(), study.variants.end(),
+                                   [&](const VariantSpec& v) { return v.name == n; });
+    if (known) continue;
+    std::string list;
+    for (const VariantSpec& v : study.variants) list += (list.empty() ? "" : ", ") + v.name;
+    throw InputError("--variant", "the study has no variant '" + n + "' (its variants: " + list + ")");
+  }
+  return out;
+}
+
 void prepare_database(const std::filesystem::path& db_path, const Study& study, const std::optional<Shard>& shard,
                       int threads) {
   ResultsDb db(db_path, ResultsDb::Open::kCreate);
@@ -149,7 +166,11 @@ RunReport run_study(const Study& study, const std::vector<std::unique_ptr<TrialP
   std::map<std::int64_t, int> idx_of_id;
   for (const VariantRecord& v : variants) idx_of_id[v.id] = v.idx;
 
-  const std::vector<TrialTask> all = expand_trials(study, options.shard);
+  std::vector<TrialTask> all = expand_trials(study, options.shard);
+  if (!options.variants.empty()) {
+    const std::vector<int> keep = select_variants(study, options.variants);
+    std::erase_if(all, [&](const TrialTask& t) { return std::find(keep.begin(), keep.end(), t.variant_idx) == keep.end(); });
+  }
   const std::map<TrialKey, TrialStatus> stored = db.trial_statuses();
   std::vector<TrialTask> todo;
   std::vector<std::pair<TrialKey, std::uint64_t>> missing;

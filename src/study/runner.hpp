@@ -50,6 +50,7 @@ class RunObserver {
 struct RunOptions {
   int threads = 0;                    // worker threads; 0: all cores
   std::optional<Shard> shard;
+  std::vector<std::string> variants;  // run only these variants (by name; empty: all)
   const StopFlag* stop = nullptr;     // set by the signal handler: start no more trials
   RunObserver* observer = nullptr;
 };
@@ -68,6 +69,10 @@ struct TrialTask {
   std::uint64_t seed = 0;
 };
 std::vector<TrialTask> expand_trials(const Study& study, const std::optional<Shard>& shard);
+
+/// Study indices of the named variants (`--variant`), in study order; all when `names` is empty.
+/// InputError naming the study's variants for an unknown name.
+std::vector<int> select_variants(const Study& study, const std::vector<std::string>& names);
 
 /// Whether a stored status is kept on resume (a result) or run again.
 bool is_final(TrialStatus s);

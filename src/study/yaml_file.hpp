@@ -11,7 +11,12 @@ namespace needlesteer {
 /// The file's bytes. Throws InputError(file, "cannot read the <what>").
 std::string read_input_file(const std::filesystem::path& file, std::string_view what);
 
-/// YAML::Load; a syntax error is an InputError "file:line:column: malformed YAML: ...".
+/// Offset of the first byte that is not part of well-formed UTF-8 (no overlong forms, no
+/// surrogates, nothing above U+10FFFF), or std::string_view::npos when the text is UTF-8.
+std::size_t first_invalid_utf8(std::string_view text);
+
+/// YAML::Load; a syntax error is an InputError "file:line:column: malformed YAML: ...", and so
+/// is text that is not UTF-8 (the study's strings go into the database's TEXT columns).
 YAML::Node parse_yaml(const std::string& text, const std::string& file);
 
 }  // namespace needlesteer

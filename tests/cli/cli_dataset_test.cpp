@@ -77,5 +77,39 @@ TEST(CliDataset, AGridTooSmallForTheTrialsFailsThoseTrials) {
             1);
 }
 
+// dataset.label_with: the open-loop insertion drives, obj-constraint labels. The sample table
+// keeps the executed command beside the label (exec_*: NULL in a plain dataset), and `results`
+// reports how often the two differ.
+TEST(CliDataset, RelabelledSamplesKeepTheExecutedCommandAndResultsReportTheDisagreement) {
+  CliScratch dir("dataset_relabel");
+  const std::string db = (dir / "r.sqlite").string(), plain = (dir / "p.sqlite").string();
+  const std::string relabel = cat({"study '", NEEDLESTEER_SOURCE_DIR, "/studies/smoke.yaml' --quiet --trials 2",
+                                   " --set controller.kind=open-loop --set trajectory.length=1cm",
+                                   " --set targets.max_angle=0.2 --set dataset.record=true --set record.every=1"});
+  const auto r = run_cli(cat({relabel, " --set dataset.label_with=obj-constraint --db '", db, "'"}), dir.path());
+  ASSERT_EQ(r.code, exit_code::kOk) << r.err;
+  ASSERT_EQ(run_cli(cat({relabel, " --db '", plain, "'"}), dir.path()).code, exit_code::kOk);
+  {
+    Database d(db, Database::Mode::kReadWrite);
+    const auto n = d.query_int("SELECT COUNT(*) FROM sample");
+    EXPECT_GT(n, 0);
+    EXPECT_EQ(d.query_int("SELECT COUNT(*) FROM sample WHERE exec_dx IS NOT NULL AND exec_drz IS NOT NULL"), n);
+    // The executed command is the time series' Delta X (record.every 1).
+    EXPECT_EQ(d.query_int("SELECT COUNT(*) FROM sample s JOIN step x ON x.trial_id = s.trial_id AND x.step = s.step"
+                          " WHERE s.exec_dx = x.dx_x AND s.exec_dy = x.dx_y AND s.exec_drz = x.dx_rz"),
+              n);
+    EXPECT_GT(d.query_int("SELECT COUNT(*) FROM sample WHERE abs(exec_dy - dy) > 1e-9"), 0);
+    Database q(plain, Database::Mode::kReadWrite);
+    EXPECT_EQ(q.query_int("SELECT COUNT(*) FROM sample WHERE exec_dx IS NOT NULL"), 0);
+    EXPECT_GT(q.query_int("SELECT COUNT(*) FROM sample"), 0);
+  }
+  const auto text = run_cli(cat({"results '", db, "'"}), dir.path());
+  ASSERT_EQ(text.code, exit_code::kOk) << text.err;
+  EXPECT_NE(text.out.find("expert relabelling"), std::string::npos) << text.out;
+  const auto json = run_cli(cat({"results --json '", db, "'"}), dir.path());
+  EXPECT_NE(json.out.find("\"off_label_share\": "), std::string::npos) << json.out;
+  EXPECT_EQ(run_cli(cat({"results '", plain, "'"}), dir.path()).out.find("expert relabelling"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace needlesteer

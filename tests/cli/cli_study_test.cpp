@@ -2,10 +2,13 @@
 // refusals, and exit codes for usage errors and bad studies.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 #include "cli/exit_codes.hpp"
 #include "cli_run.hpp"
+#include "store/sqlite.hpp"
 
 namespace needlesteer {
 namespace {
@@ -79,6 +82,71 @@ TEST(CliStudy, ExitCodesForUsageErrorsAndBadStudies) {
       run_cli(cat({"study ", kSmoke, " --trials 1 --fresh --quiet --db '", (dir / "empty.sqlite").string(), "'"}),
               dir.path());
   EXPECT_EQ(empty.code, exit_code::kOk) << empty.err;
+}
+
+// validate checks what study builds: a garbage Gmsh mesh file is bad input there too (issue 14).
+TEST(CliStudy, ValidateRefusesAMeshFileThatDoesNotLoad) {
+  CliScratch dir("validate_mesh");
+  { std::ofstream(dir / "garbage.msh") << "this is not a mesh\n$MeshFormat\nnonsense\n"; }
+  const auto v = run_cli(cat({"validate ", kSmoke, " --set tissue.mesh.source=gmsh --set 'tissue.mesh.file=",
+                              (dir / "garbage.msh").string(), "'"}),
+                         dir.path());
+  EXPECT_EQ(v.code, exit_code::kBadInput) << v.err;
+  EXPECT_NE(v.err.find("garbage.msh"), std::string::npos) << v.err;
+  EXPECT_NE(v.err.find("Gmsh cannot read"), std::string::npos) << v.err;
+  EXPECT_EQ(run_cli(cat({"validate ", kSmoke}), dir.path()).code, exit_code::kOk);
+}
+
+// Under a file-size limit (a stand-in for a full disk) the write error is reported (exit 1),
+// not a death by SIGXFSZ (exit 153), and the trials committed before it are intact.
+TEST(CliStudy, AFileSizeLimitIsAReportedErrorNotASignal) {
+  CliScratch dir("fsize");
+  const std::string db = (dir / "f.sqlite").string();
+  const std::string cmd = cat({"(ulimit -f 400; exec '", NEEDLESTEER_EXE, "' study ", kSmoke,
+                               " --quiet --set record.every=1 --set dataset.record=true --db '", db, "') 2>'",
+                               (dir / "err.txt").string(), "'"});
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by a signal";
+  EXPECT_EQ(WEXITSTATUS(status), exit_code::kRuntimeFailure);
+  std::ifstream in(dir / "err.txt");
+  std::stringstream err;
+  err << in.rdbuf();
+  EXPECT_NE(err.str().find("error: "), std::string::npos) << err.str();
+  Database d(db, Database::Mode::kReadWrite);
+  Statement check(d, "PRAGMA integrity_check");
+  ASSERT_TRUE(check.step());
+  EXPECT_EQ(check.column_text(0), "ok");
+  EXPECT_LT(d.query_int("SELECT COUNT(*) FROM trial WHERE status = 'done'"), 3);  // guard: the limit was hit
+}
+
+// --variant runs only the named variants; a later run without it resumes the others, and an
+// unknown name is bad input that lists the study's variants.
+TEST(CliStudy, VariantRunsOnlyTheNamedVariantsAndALaterRunTheRest) {
+  CliScratch dir("variant");
+  {
+    std::ifstream smoke(std::string(NEEDLESTEER_SOURCE_DIR) + "/studies/smoke.yaml");
+    std::ofstream out(dir / "two.yaml");
+    out << smoke.rdbuf() << "\nvariants:\n  - name: push\n    controller: {kind: open-loop}\n"
+        << "  - name: slow\n    trajectory: {target_speed: 1 mm/s}\n";
+  }
+  const std::string db = (dir / "v.sqlite").string();
+  const std::string study = cat({"study '", (dir / "two.yaml").string(), "' --quiet --trials 2 --set trajectory.length=1cm --db '", db, "'"});
+  const auto first = run_cli(cat({study, " --variant slow"}), dir.path());
+  ASSERT_EQ(first.code, exit_code::kOk) << first.err;
+  {
+    Database d(db, Database::Mode::kReadWrite);
+    EXPECT_EQ(d.query_int("SELECT COUNT(*) FROM trial t JOIN variant v ON t.variant_id = v.id WHERE v.name = 'slow'"
+                          " AND t.status = 'done'"),
+              2);
+    EXPECT_EQ(d.query_int("SELECT COUNT(*) FROM trial t JOIN variant v ON t.variant_id = v.id WHERE v.name = 'push'"), 0);
+  }
+  const auto unknown = run_cli(cat({study, " --variant fast"}), dir.path());
+  EXPECT_EQ(unknown.code, exit_code::kBadInput);
+  EXPECT_NE(unknown.err.find("no variant 'fast' (its variants: push, slow)"), std::string::npos) << unknown.err;
+  const auto rest = run_cli(study, dir.path());
+  ASSERT_EQ(rest.code, exit_code::kOk) << rest.err;
+  Database d(db, Database::Mode::kReadWrite);
+  EXPECT_EQ(d.query_int("SELECT COUNT(*) FROM trial WHERE status = 'done'"), 4);
 }
 
 }  // namespace

@@ -157,5 +157,30 @@ TEST(ResultsDb, PendingRowsAreAddedOnce) {
   for (const auto& [key, status] : st) EXPECT_EQ(status, TrialStatus::kPending);
 }
 
+
+TEST(ResultsDb, UpgradesASchema2FileInPlaceAndRefusesSchema1) {
+  ScratchDir dir("store");
+  { ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kCreate); }
+  {
+    // Make it a schema-2 file: the sample table without the executed-command columns, one row.
+    Database raw(dir / "r.sqlite", Database::Mode::kReadWrite);
+    for (const char* c : {"exec_dx", "exec_dy", "exec_dz", "exec_drx", "exec_dry", "exec_drz"})
+      raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
+    raw.exec("PRAGMA foreign_keys = OFF");
+    raw.exec("INSERT INTO sample VALUES (7, 0, 1,2,3,4,5,6, 7,8,9,10,11,12,13,14, 15,16,17,18,19,20)");
+    raw.exec("PRAGMA user_version = 2");
+  }
+  {
+    ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kExisting);
+    EXPECT_EQ(db.db().query_int("PRAGMA user_version"), 3);
+    EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM sample WHERE exec_dx IS NULL AND exec_drz IS NULL AND drz = 20"), 1);
+  }
+  {
+    Database raw(dir / "r.sqlite", Database::Mode::kReadWrite);
+    raw.exec("PRAGMA user_version = 1");
+  }
+  EXPECT_NE(error_of(dir / "r.sqlite", ResultsDb::Open::kExisting).find("older"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace needlesteer

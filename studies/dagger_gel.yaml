@@ -1,0 +1,105 @@
+# Expert relabelling (DAgger) for the gel's learned controller: the fcn drives the insertions
+# and at every control step iso-constraint, the expert of studies/dataset_gel.yaml, is asked what
+# it would command in the state the fcn reached; its answer is the sample's label, the fcn's own
+# command is kept beside it (sample.exec_*). Training on the expert's insertions and on these
+# together teaches the network the states its own errors lead to (behaviour cloning never sees
+# them). One round (studies/dagger_gel.sh runs them all):
+#
+#   needlesteer study studies/dagger_gel.yaml --db results/dagger_gel_1.sqlite \
+#       --set controller.model=../models/gel_fcn.nsmodel --set study.seed=101
+#   needlesteer results results/dagger_gel_1.sqlite      # how often the fcn is off the label
+#   needlesteer train studies/train_gel_fcn_dagger.yaml --set 'data.databases=[...]' ...
+#
+# Everything but the controller, the targets and the trial count is studies/dataset_gel.yaml's.
+# The targets are drawn at random in the evaluation studies' cone with a seed of the round's own
+# (study.seed), so no round rolls out on the evaluation trials of studies/gel_*.yaml (seed 2024).
+
+study:
+  description: "Expert relabelling: fcn insertions labelled by iso-constraint, two start poses"
+  seed: 101                       # a round's own targets (studies/dagger_gel.sh: 100 + round)
+  trials: 125                     # per variant: 250 insertions, ~600,000 samples a round
+
+tissue:
+  mesh:
+    source: box
+    size: [12 cm, 8 cm, 8 cm]     # x is the insertion axis; the entry face is x = 0
+    origin: [0, -4 cm, -4 cm]
+    cells_x: 10                   # 10 x 4 x 4 cells x 6 tets = 960 tets (Table II: ~1000)
+    cells_y: 4                    # even: the entry point is a node on a mirror plane
+    cells_z: 4
+    split: mirrored               # the mesh is mirror symmetric about y = 0 and z = 0
+  material:
+    young_modulus: 15 kPa         # soft gelatin
+    poisson_ratio: 0.45
+    density: 1000 kg/m^3
+  clamp: y-                       # the gel rests on its bottom face
+  motion:
+    waveform: none                # static gel (gel_moving uses a sine here)
+
+needle:
+  length: 15 cm
+  nodes: 13                       # paper IV.B
+  young_modulus: 200 GPa
+  poisson_ratio: 0.3
+  outer_radius: 0.723 mm
+
+start:
+  entry_point: [0, 0, 0]          # centre of the entry face
+  direction: [1, 0, 0]
+  orientation: trajectory         # the variants below run both start poses of paper III.A.1
+  tip_offset: 2 mm                # the tip starts just outside the gel
+
+trajectory:
+  shape: straight
+  length: 10 cm                   # paper IV.B
+  target_speed: 2 mm/s            # the virtual target slides along the path
+
+targets:
+  sampling: random                # in the cone of the evaluation studies, this round's seed
+  max_angle: 20 deg
+
+simulation:
+  dt: 20 ms                       # 50 Hz control period
+
+insertion:
+  constraint_spacing: 10 mm       # paper IV.C
+  friction: coulomb
+  friction_coefficient: 0.3
+
+robot:
+  kind: ideal                     # gel experiments: the EEF reaches the command within the limits
+  max_linear_speed: 5 mm/s
+  max_angular_speed: 0.2 rad/s
+
+controller:
+  kind: fcn                       # the learner drives (the model of the previous round)
+  model: ../models/gel_fcn.nsmodel
+  weights:
+    position: 1                   # e_p (m)
+    theta1: 0.02                  # m per rad: 1 rad of tip misalignment counts like 20 mm
+    theta2: 0.005                 # m per rad: base axis vs entry-point vector
+    rcm: 0.1                      # e_rcm (m): soft; the controllers steer by pushing the tissue at
+                                  # the entry. Measured, 8 trials, iso end error / entry push (mm),
+                                  # straight and curved: rcm 5 0.26 / 0.00, 1.29 / -; 0.1 0.05 / 0.19,
+                                  # 0.29 / 0.64; 0.05 0.03 / 0.25, 0.24 / 2.4
+    rcm_radius: 1 mm              # the RCM weight doubles at a 1 mm entry push, x10 at 3 mm: keeps
+                                  # the push small (without it iso swung the base on targets near
+                                  # the clamped bottom: the worst 8 straight trials pushed 2-7 mm)
+  look_ahead: 20 mm               # theta_1 aims 20 mm down the path from the tip (pure pursuit)
+                                  # (weights and aim: what the expert minimizes; the fcn's input T
+                                  # uses the same aim)
+
+variants:                         # the two start poses of studies/dataset_gel.yaml
+  - name: along-trajectory        # the needle on the line of the trajectory: straight insertion
+    start: {orientation: trajectory}
+  - name: normal-to-face          # the needle normal to the entry face: bending and non-linearity
+    start: {orientation: normal}
+
+record:
+  every: 25                       # the time series every 0.5 s (the samples hold every step)
+  shape_every: 0                  # no needle shapes
+
+dataset:
+  record: true                    # one sample per control step
+  every: 1
+  label_with: iso-constraint      # the expert labels, the fcn drives

@@ -1,0 +1,111 @@
+// dataset.label_with (expert relabelling, DAgger): the study's controller drives, another one
+// labels every recorded sample with what it would command in the state reached.
+#include <gtest/gtest.h>
+
+#include "control/insertion_trial.hpp"
+#include "core/error.hpp"
+
+namespace needlesteer {
+namespace {
+
+// The default gel on a coarse mesh, a 1 cm straight trajectory tilted 10 degrees off the entry
+// axis, so that the open-loop push and the expert's correction differ.
+TrialConfig tilted_config() {
+  TrialConfig c;
+  c.tissue.mesh.cells_x = 6;
+  c.tissue.mesh.cells_y = 4;
+  c.tissue.mesh.cells_z = 4;
+  c.trajectory.length = 0.01;
+  c.targets.max_angle = 0.17;
+  c.record.every = 1;
+  c.record.shape_every = 0;
+  c.dataset.record = true;
+  return c;
+}
+
+TrialResult run_trial(const TrialConfig& c) {
+  auto program = make_trial_program(c);
+  StopFlag stop{false};
+  TrialResult r = program->run(3, 42, stop);
+  EXPECT_EQ(r.status, TrialStatus::kDone) << r.reason;
+  return r;
+}
+
+TEST(ExpertRelabelling, LabelsAreTheExpertsTheMotionIsTheDriversUnchanged) {
+  TrialConfig plain = tilted_config();
+  plain.controller.kind = "open-loop";
+  TrialConfig relabelled = plain;
+  relabelled.dataset.label_with = "iso-constraint";
+  TrialConfig expert = plain;
+  expert.controller.kind = "iso-constraint";
+
+  const TrialResult p = run_trial(plain), r = run_trial(relabelled), e = run_trial(expert);
+  ASSERT_EQ(r.n_steps, p.n_steps);
+  ASSERT_EQ(r.samples.size(), r.steps.size());
+  ASSERT_GT(r.samples.size(), 10u);
+  // The expert's probes finish the prepared step into scratch: the driven insertion is the
+  // plain one, bit for bit.
+  for (size_t k = 0; k < r.steps.size(); ++k) {
+    ASSERT_EQ((r.steps[k].tip - p.steps[k].tip).norm(), 0.0) << k;
+    ASSERT_EQ((r.steps[k].delta_x - p.steps[k].delta_x).norm(), 0.0) << k;
+  }
+  int differ = 0;
+  for (const LearningSample& x : r.samples) {
+    const StepSample& s = r.steps[static_cast<size_t>(x.step)];
+    EXPECT_TRUE(x.relabelled);
+    EXPECT_EQ((x.executed - s.delta_x).norm(), 0.0) << x.step;  // what was executed
+    differ += (x.output - x.executed).norm() > 0.1 * x.output.norm();
+  }
+  // The labels are not the driver's commands (open-loop only pushes along its axis; the expert
+  // turns the needle towards the tilted target).
+  EXPECT_GT(differ, static_cast<int>(r.samples.size()) / 2);
+  // At the first step both runs are in the same state: the label is the expert's own command.
+  ASSERT_FALSE(e.samples.empty());
+  EXPECT_FALSE(e.samples[0].relabelled);
+  EXPECT_EQ((r.samples[0].output - e.samples[0].output).norm(), 0.0);
+  EXPECT_EQ((r.samples[0].input - e.samples[0].input).norm(), 0.0);
+  EXPECT_GT(e.samples[0].output.norm(), 0.0);
+  // After it, the expert's later labels differ from its own insertion's commands (other states).
+  EXPECT_GT((r.samples.back().output - e.samples.back().output).norm(), 0.0);
+}
+
+TEST(ExpertRelabelling, ObjConstraintLabelsToo) {
+  TrialConfig c = tilted_config();
+  c.controller.kind = "open-loop";
+  c.dataset.label_with = "obj-constraint";
+  c.dataset.every = 4;
+  const TrialResult r = run_trial(c);
+  ASSERT_EQ(static_cast<int>(r.samples.size()), (r.n_steps + 3) / 4);
+  for (const LearningSample& x : r.samples) {
+    EXPECT_TRUE(x.relabelled);
+    EXPECT_GT((x.output - x.executed).norm(), 0.0) << x.step;
+  }
+}
+
+TEST(ExpertRelabelling, SelfOrTheDriversOwnKindIsPlainCloning) {
+  TrialConfig c = tilted_config();
+  c.controller.kind = "obj-constraint";
+  c.dataset.label_with = "obj-constraint";
+  c.dataset.every = 5;
+  const TrialResult r = run_trial(c);
+  ASSERT_FALSE(r.samples.empty());
+  for (const LearningSample& x : r.samples) {
+    EXPECT_FALSE(x.relabelled);
+    EXPECT_EQ((x.output - r.steps[static_cast<size_t>(x.step)].delta_x).norm(), 0.0);
+  }
+}
+
+TEST(ExpertRelabelling, LabelsNeedRecordedSamples) {
+  TrialConfig c = tilted_config();
+  c.dataset.record = false;
+  c.dataset.label_with = "iso-constraint";
+  try {
+    const InsertionModel model(c);
+    FAIL() << "accepted label_with without dataset.record";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("dataset.label_with"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace needlesteer
