@@ -53,7 +53,7 @@ TextTable phase_timing_table(const std::vector<PhaseTimings>& timings, bool for_
 
 std::optional<TextTable> training_table(const FigureInputs& inputs, std::string& why) {
   TextTable t;
-  t.header = {"Scenario", "Initial Loss", "Final Loss", "Best Epoch", "Study"};
+  t.header = {"Scenario", "Model", "Initial Loss", "Final Loss", "Best Epoch", "Study"};
   int tables = 0;
   for (const auto& db : inputs.databases()) {
     const auto& r = db->reader();
@@ -71,10 +71,14 @@ std::optional<TextTable> training_table(const FigureInputs& inputs, std::string&
         label = c;
         break;
       }
-    auto st = r.prepare("SELECT " + label + ", initial_loss, final_loss, best_epoch FROM training_run ORDER BY 1, 2");
+    const std::string model = has("name") ? "name" : "''";
+    // Interrupted runs are not results (their model is the best so far, not the run's).
+    const std::string where = has("status") ? " WHERE status IN ('done', 'imported')" : "";
+    auto st = r.prepare("SELECT " + label + ", " + model + ", initial_loss, final_loss, best_epoch FROM training_run" +
+                        where + " ORDER BY 1, 2");
     while (st.step())
-      t.rows.push_back({st.text_at(0), fixed_number(st.real_at(1), 4), fixed_number(st.real_at(2), 4),
-                        st.is_null(3) ? "-" : std::to_string(st.int_at(3)), db->study_name()});
+      t.rows.push_back({st.text_at(0), st.text_at(1), fixed_number(st.real_at(2), 4), fixed_number(st.real_at(3), 4),
+                        st.is_null(4) ? "-" : std::to_string(st.int_at(4)), db->study_name()});
   }
   if (!t.rows.empty()) return t;
   if (why.empty())

@@ -76,6 +76,36 @@ TEST_F(FigureSet, DrawsWhatIsPresentAndSaysWhatIsAbsent) {
   EXPECT_TRUE(has_message(*report_, "table1: absent: the training_run tables hold no rows"));
 }
 
+// Table I: one row per finished (or imported) training run, labelled by scenario and model name;
+// an interrupted run is not a result.
+TEST(FigureTable1, ListsFinishedTrainingRunsOnly) {
+  const fs::path dir = scratch("table1");
+  const fs::path db = dir / "dataset_gel.sqlite";
+  test::make_study_db(db, gel("dataset_gel", "none", "straight"));
+  {
+    test::Sqlite s(db);
+    const std::string cols =
+        "INSERT INTO training_run(name,scenario,source_path,yaml,resolved_yaml,architecture,datasets_json,"
+        "program_version,git_revision,host,threads,seed,n_train,n_validation,n_test,trials_train,trials_validation,"
+        "trials_test,initial_loss,final_loss,best_epoch,status,started_at) VALUES ";
+    const std::string rest = ",'s.yaml','','','fcn','[]','0.1.0','test','host',1,1,7,2,2,3,1,1,";
+    s.exec(cols + "('gel_fcn','Deformable gel'" + rest + "0.952,0.462,15,'done','2026-01-01T00:00:00Z')");
+    s.exec(cols + "('gel_fcn_dagger1','Deformable gel (relabelled)'" + rest + "0.98,0.45,1,'interrupted','2026-01-01T00:00:00Z')");
+    s.exec(cols + "('gel_fcn_dagger1','Deformable gel (relabelled)'" + rest + "0.97974,0.41,9,'done','2026-01-01T00:00:00Z')");
+  }
+  FigureOptions o;
+  o.out_dir = dir / "out";
+  o.only = {"table1"};
+  const FigureReport r = make_figures({db}, o);
+  EXPECT_EQ(r.drawn, 1);
+  const auto rows = test::read_csv(dir / "out" / "table1_training.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].at("Scenario"), "Deformable gel");
+  EXPECT_EQ(rows[0].at("Model"), "gel_fcn");
+  EXPECT_EQ(rows[1].at("Model"), "gel_fcn_dagger1");
+  EXPECT_EQ(rows[1].at("Best Epoch"), "9");
+}
+
 TEST_F(FigureSet, ErrorVsTimeCsvEqualsSqlAggregates) {
   const auto rows = test::read_csv(out("fig8_error_vs_time.csv"));
   ASSERT_GT(rows.size(), 500u);  // 2 scenarios x 3 controllers x 101 times
