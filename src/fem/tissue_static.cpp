@@ -1,5 +1,9 @@
 #include "fem/tissue_static.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "core/error.hpp"
 #include "fem/sparse_solver.hpp"
 #include "fem/tissue_forces.hpp"
@@ -24,6 +28,7 @@ StaticResult solve_static(const TissueModel& model, TissueState& state, const Ei
   Eigen::VectorXd f(model.num_dofs()), r(nf), dx(nf), ext(nf), step = Eigen::VectorXd::Zero(model.num_dofs());
   model.gather_free(f_ext, ext);
   const double scale = ext.norm() > 0 ? ext.norm() : 1.0;
+  double floor = 0.0;  // N: the residual's round-off floor (set at the first iterate)
   for (int it = 0; it <= options.max_iterations; ++it) {
     update_rotations(model, state.x, state.rotations);
     internal_force(model, state.x, state.rotations, f);
@@ -32,12 +37,21 @@ StaticResult solve_static(const TissueModel& model, TissueState& state, const Ei
     result.residual = r.norm();
     result.iterations = it;
     if (!(result.residual == result.residual)) throw NumericalError("static solve: non-finite residual");
-    if (result.residual <= options.tolerance * scale) {
+    assemble_free_system(model, state.rotations, 0.0, 1.0, K);
+    if (it == 0) {
+      // The internal forces are sums of element terms computed from absolute positions, so the
+      // residual cannot fall below about eps x stiffness x coordinate size per DOF, whatever the
+      // load: a tolerance relative to |f_ext| alone is under that floor for small loads (0.01 N
+      // on the default gel: floor 1.8e-13 N, tolerance 1.45e-13 N) and never met.
+      const double k_max = Eigen::VectorXd(K.diagonal()).cwiseAbs().maxCoeff();
+      const double size = state.x.cwiseAbs().maxCoeff();
+      floor = 10.0 * std::numeric_limits<double>::epsilon() * std::sqrt(static_cast<double>(nf)) * k_max * size;
+    }
+    if (result.residual <= std::max(options.tolerance * scale, floor)) {
       result.converged = true;
       return result;
     }
     if (it == options.max_iterations) break;
-    assemble_free_system(model, state.rotations, 0.0, 1.0, K);
     solver.factorize(K);
     solver.solve(r, dx);
     model.scatter_free(dx, step);

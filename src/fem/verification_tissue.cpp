@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/error.hpp"
 #include "core/rng.hpp"
 #include "fem/tissue_forces.hpp"
 #include "fem/tissue_model.hpp"
@@ -86,7 +87,8 @@ void uniaxial_rows(VerificationTable& table) {
     for (int id : f.nodes) f_ext[3 * id] += sigma * area / 3.0;
   }
   TissueState state = TissueState::at_rest(model);
-  solve_static(model, state, f_ext);
+  if (!solve_static(model, state, f_ext).converged)
+    throw NumericalError("tissue verification: static solve did not converge");
   auto plane_mean_ux = [&](double xp) {
     double s = 0;
     int n = 0;
@@ -143,7 +145,8 @@ void patch_test_rows(VerificationTable& table) {
   StaticOptions opt;
   opt.tolerance = 1e-13;
   opt.max_iterations = 100;
-  solve_static(model, state, Eigen::VectorXd::Zero(model.num_dofs()), opt);
+  if (!solve_static(model, state, Eigen::VectorXd::Zero(model.num_dofs()), opt).converged)
+    throw NumericalError("tissue verification: static solve did not converge");
   double err = 0, disp = 0;
   for (int i : model.free_nodes()) {
     const Vec3 exact = F * mesh.nodes[i] + c;
@@ -163,7 +166,8 @@ void gravity_convergence_rows(VerificationTable& table) {
     TetMesh mesh = make_box_mesh(box({side, side, side}, n, n, n));
     const TissueModel model(mesh, material(20e3, 0.3), mesh.nodes_with_tag("z-"));
     TissueState state = TissueState::at_rest(model);
-    solve_static(model, state, gravity_force(model, Vec3(-9.81, 0, 0)));
+    if (!solve_static(model, state, gravity_force(model, Vec3(-9.81, 0, 0))).converged)
+      throw NumericalError("tissue verification: static solve did not converge");
     int centre = -1;
     for (int i = 0; i < model.num_nodes(); ++i)
       if ((mesh.nodes[i] - Vec3(side / 2, side / 2, side)).norm() < 1e-9) centre = i;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/error.hpp"
 #include "fem/tissue_forces.hpp"
 #include "fem/tissue_model.hpp"
 #include "fem/tissue_state.hpp"
@@ -65,7 +66,8 @@ Eigen::VectorXd static_sag(const std::shared_ptr<const TissueModel>& model) {
   TissueState s = TissueState::at_rest(*model);
   StaticOptions o;
   o.tolerance = 1e-13;
-  solve_static(*model, s, gravity_force(*model, Vec3(0, -9.81, 0)), o);
+  if (!solve_static(*model, s, gravity_force(*model, Vec3(0, -9.81, 0)), o).converged)
+    throw NumericalError("two-body verification: static solve did not converge");
   return s.x;
 }
 
@@ -106,7 +108,8 @@ void uniaxial_rows(VerificationTable& table) {
     for (int id : f.nodes) f_ext[3 * id] += sigma * 0.5 * (b - a).cross(c - a).norm() / 3.0;
   }
   TissueState state = TissueState::at_rest(model);
-  solve_static(model, state, f_ext);
+  if (!solve_static(model, state, f_ext).converged)
+    throw NumericalError("two-body verification: static solve did not converge");
   for (int b = 0; b < 2; ++b) {
     auto plane_mean_ux = [&](double xp) {
       double s = 0;

@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "fem/tissue_forces.hpp"
+#include "fem/tissue_static.hpp"
 #include "mesh/box_mesh.hpp"
 
 namespace needlesteer {
@@ -99,6 +100,37 @@ TEST(TissueForces, InvertedElementIsNumericalError) {
     FAIL();
   } catch (const NumericalError& e) {
     EXPECT_NE(std::string(e.what()).find("element"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace needlesteer
+
+namespace needlesteer {
+namespace {
+
+// solve_static converges under a small load: the residual's round-off floor (about eps x
+// stiffness x coordinate size) is above a tolerance relative to a 0.01 N load, so without an
+// absolute floor every Newton iteration ran and `converged` stayed false.
+TEST(TissueStatic, SmallLoadsConvergeInAFewIterations) {
+  const TetMesh mesh = make_box_mesh(MeshConfig{});  // the default 12 x 8 x 8 cm gel, 960 tets
+  std::vector<int> bottom;
+  for (int i = 0; i < static_cast<int>(mesh.nodes.size()); ++i)
+    if (mesh.nodes[static_cast<size_t>(i)].y() < -0.04 + 1e-9) bottom.push_back(i);
+  const TissueModel model(mesh, TissueMaterial{}, bottom);
+  for (double load : {1e-2, 1e-5}) {
+    Eigen::VectorXd f_ext = Eigen::VectorXd::Zero(model.num_dofs());
+    int top = 0;
+    for (int i = 0; i < model.num_nodes(); ++i)
+      if (mesh.nodes[static_cast<size_t>(i)].y() > 0.04 - 1e-9) ++top;
+    for (int i = 0; i < model.num_nodes(); ++i)
+      if (mesh.nodes[static_cast<size_t>(i)].y() > 0.04 - 1e-9) f_ext[3 * i] = load / top;  // shear the top face
+    TissueState state = TissueState::at_rest(model);
+    const StaticResult r = solve_static(model, state, f_ext);
+    EXPECT_TRUE(r.converged) << load << " N: residual " << r.residual;
+    EXPECT_LE(r.iterations, 6) << load;
+    // Linear response: the top moves in proportion to the load (guard: the load was applied).
+    EXPECT_GT((state.x - model.rest_positions()).cwiseAbs().maxCoeff(), 0.0);
   }
 }
 
