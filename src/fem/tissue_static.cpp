@@ -37,8 +37,8 @@ StaticResult solve_static(const TissueModel& model, TissueState& state, const Ei
     result.residual = r.norm();
     result.iterations = it;
     if (!(result.residual == result.residual)) throw NumericalError("static solve: non-finite residual");
-    assemble_free_system(model, state.rotations, 0.0, 1.0, K);
     if (it == 0) {
+      assemble_free_system(model, state.rotations, 0.0, 1.0, K);
       // The internal forces are sums of element terms computed from absolute positions, so the
       // residual cannot fall below about eps x stiffness x coordinate size per DOF, whatever the
       // load: a tolerance relative to |f_ext| alone is under that floor for small loads (0.01 N
@@ -52,6 +52,7 @@ StaticResult solve_static(const TissueModel& model, TissueState& state, const Ei
       return result;
     }
     if (it == options.max_iterations) break;
+    if (it > 0) assemble_free_system(model, state.rotations, 0.0, 1.0, K);  // the first was assembled above
     solver.factorize(K);
     solver.solve(r, dx);
     model.scatter_free(dx, step);

@@ -17,6 +17,7 @@
 #include "needlesteer/version.hpp"
 #include "store/results_db.hpp"
 #include "store/trial_writer.hpp"
+#include "study/key_suggestion.hpp"
 #include "study/runner_math_threads.hpp"
 
 namespace needlesteer {
@@ -97,9 +98,9 @@ std::vector<int> select_variants(const Study& study, const std::vector<std::stri
     const bool known = std::any_of(study.variants.begin(), study.variants.end(),
                                    [&](const VariantSpec& v) { return v.name == n; });
     if (known) continue;
-    std::string list;
-    for (const VariantSpec& v : study.variants) list += (list.empty() ? "" : ", ") + v.name;
-    throw InputError("--variant", "the study has no variant '" + n + "' (its variants: " + list + ")");
+    std::vector<std::string> list;
+    for (const VariantSpec& v : study.variants) list.push_back(v.name);
+    throw InputError("--variant", "the study has no variant '" + n + "' (its variants: " + join(list) + ")");
   }
   return out;
 }
