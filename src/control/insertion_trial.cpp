@@ -16,7 +16,7 @@ bool finite(const Vec3& v) { return v.allFinite(); }
 
 /// The entry face the simulator's contact model uses: start.entry_face, or else the tag of the
 /// boundary face nearest to the given entry point.
-std::string entry_face_name(const GelScene& scene, const NeedleStartConfig& start) {
+std::string entry_face_name(const TissueScene& scene, const NeedleStartConfig& start) {
   if (!start.entry_face.empty()) return start.entry_face;
   const TetMesh& mesh = scene.mesh();
   double best = std::numeric_limits<double>::infinity();
@@ -37,10 +37,11 @@ std::string entry_face_name(const GelScene& scene, const NeedleStartConfig& star
 }  // namespace
 
 InsertionModel::InsertionModel(const TrialConfig& config, const std::string& base_dir) : config_(config) {
-  scene_ = std::make_unique<GelScene>(config.tissue, config.start, base_dir);
+  scene_ = std::make_unique<TissueScene>(config.tissue, config.start, base_dir);
   needle_ = std::make_shared<const BeamModel>(config.needle);
-  sim_ = SimModel::create(scene_->tissue_ptr(), needle_, config.simulation, config.insertion,
-                          entry_face_name(*scene_, config.start));
+  std::vector<std::string> faces = scene_->puncture_faces();
+  faces.front() = entry_face_name(*scene_, config.start);
+  sim_ = SimModel::create(scene_->tissue_ptr(), needle_, config.simulation, config.insertion, faces);
   if (config.controller.kind == "fcn" || config.controller.kind == "rfcn") {
     if (config.controller.model.empty())
       throw InputError("controller.model", "controller " + config.controller.kind + " needs a model file (.nsmodel)");
@@ -54,12 +55,14 @@ InsertionModel::InsertionModel(const TrialConfig& config, const std::string& bas
   const std::string& label_with = config.dataset.label_with;
   if (label_with != "self" && !config.dataset.record)
     throw InputError("dataset.label_with", "labels are for recorded samples: set dataset.record: true");
-  if (!(config.trajectory.length < config.needle.length))
-    throw InputError("trajectory.length", "must be shorter than the needle (needle.length)");
+  const double longest = longest_path(config.trajectory, config.targets, *scene_);
+  if (!(longest < config.needle.length))
+    throw InputError(config.targets.sampling.rfind("region", 0) == 0 ? "targets.radius" : "trajectory.length",
+                     "the longest path (" + std::to_string(longest) + " m) must be shorter than the needle (needle.length)");
   if (config.run.max_steps > 0) {
     max_steps_ = config.run.max_steps;
   } else {
-    const double t_end = (config.trajectory.length + config.start.tip_offset) / config.trajectory.target_speed +
+    const double t_end = (longest + config.start.tip_offset) / config.trajectory.target_speed +
                          config.run.settle_time;
     max_steps_ = static_cast<int>(std::ceil(2.0 * t_end / config.simulation.dt)) + 1;
   }
@@ -67,10 +70,8 @@ InsertionModel::InsertionModel(const TrialConfig& config, const std::string& bas
 
 InsertionRun::InsertionRun(const InsertionModel& model, int trial_index, std::uint64_t seed) : model_(&model) {
   const TrialConfig& c = model.config();
-  const GelScene& scene = model.scene();
-  Rng rng = trajectory_rng(seed, trial_index);
-  path_ = c.targets.sampling == "grid" ? grid_trajectory(c.trajectory, c.targets, scene, trial_index)
-                                       : sample_trajectory(c.trajectory, c.targets, scene, rng);
+  const TissueScene& scene = model.scene();
+  path_ = trial_trajectory(c.trajectory, c.targets, scene, seed, trial_index);
   trajectory_ = std::make_unique<EmbeddedTrajectory>(path_, scene.mesh(), scene.rest_locator());
   const Pose start = scene.needle_start_pose(c.start, c.needle.length, path_);
   sim_ = std::make_unique<Simulator>(model.sim_model());
@@ -95,12 +96,12 @@ InsertionRun::InsertionRun(const InsertionModel& model, int trial_index, std::ui
 Vec3 InsertionRun::entry_point() const { return entry_reference(t_); }
 
 Vec3 InsertionRun::entry_reference(double t) const {
-  return model_->scene().clamp_pose(t).apply(model_->scene().entry_point());
+  return model_->scene().entry_point() + model_->scene().entry_displacement(t);
 }
 
 Vec3 InsertionRun::virtual_target() const {
   const TrajectoryConfig& tc = model_->config().trajectory;
-  return trajectory_->point(virtual_target_abscissa(t_, tc.target_speed, tc.length), state_.tissue.x);
+  return trajectory_->point(virtual_target_abscissa(t_, tc.target_speed, path_.length()), state_.tissue.x);
 }
 
 double InsertionRun::depth() const { return trajectory_->abscissa_of(state_.needle.tip(), state_.tissue.x); }
@@ -109,7 +110,8 @@ Objectives InsertionRun::objectives(Aim aim) const { return objectives_of(state_
 
 ObjectiveReferences InsertionRun::references(const SimState& state, double t, Aim aim) const {
   const TrajectoryConfig& tc = model_->config().trajectory;
-  const double s = virtual_target_abscissa(t, tc.target_speed, tc.length);
+  const double length = path_.length();  // trajectory.length, or the tumour's distance (region targets)
+  const double s = virtual_target_abscissa(t, tc.target_speed, length);
   ObjectiveReferences r;
   r.target = trajectory_->point(s, state.tissue.x);
   r.target_tangent = trajectory_->tangent(s, state.tissue.x);
@@ -120,9 +122,9 @@ ObjectiveReferences InsertionRun::references(const SimState& state, double t, Ai
     // the target: then pushing on would steepen the aim and the step would hold the insertion
     // back), continued straight past the end of the path.
     const double s_tip = std::max(trajectory_->abscissa_of(state.needle.tip(), state.tissue.x), 0.0);
-    const double sa = std::min(s_tip + ahead, tc.length);
+    const double sa = std::min(s_tip + ahead, length);
     const Vec3 aim_point = trajectory_->point(sa, state.tissue.x) +
-                           (s_tip + ahead - sa) * trajectory_->tangent(tc.length, state.tissue.x).normalized();
+                           (s_tip + ahead - sa) * trajectory_->tangent(length, state.tissue.x).normalized();
     const Vec3 to_aim = aim_point - state.needle.tip();
     if (to_aim.norm() > 1e-3 * ahead) r.target_tangent = to_aim.normalized();
   }
@@ -172,7 +174,7 @@ bool InsertionRun::finished(std::string* why) const {
     if (why) *why = w;
     return true;
   };
-  if (depth() >= c.trajectory.length) return say("inserted the trajectory length");
+  if (depth() >= path_.length()) return say("inserted the trajectory length");
   if (end_reached_at_ >= 0.0 && t_ >= end_reached_at_ + c.run.settle_time - 1e-12)
     return say("virtual target at the end for the settle time");
   if (step_ >= model_->max_steps()) return say("step cap reached");
@@ -182,7 +184,7 @@ bool InsertionRun::finished(std::string* why) const {
 StepSample InsertionRun::step() {
   const TrialConfig& c = model_->config();
   const double dt = c.simulation.dt, t = t_;
-  sim_->set_clamp_pose(state_, model_->scene().clamp_pose(t + dt));
+  sim_->set_clamp_targets(state_, model_->scene().fixed_targets(t + dt));
   const Pose base_now = robot_->actual_pose();
   sim_->prepare(state_, base_now);
 
@@ -225,7 +227,7 @@ StepSample InsertionRun::step() {
   const StepReport rep = sim_->finish(state_, actual, state_);
   ++step_;
   t_ = step_ * dt;
-  if (end_reached_at_ < 0.0 && c.trajectory.target_speed * t_ >= c.trajectory.length - 1e-12)
+  if (end_reached_at_ < 0.0 && c.trajectory.target_speed * t_ >= path_.length() - 1e-12)
     end_reached_at_ = t_;
 
   StepSample s;

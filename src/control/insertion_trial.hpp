@@ -25,7 +25,7 @@
 #include "core/trial.hpp"
 #include "robot/robot.hpp"
 #include "scene/embedded_trajectory.hpp"
-#include "scene/gel_scene.hpp"
+#include "scene/tissue_scene.hpp"
 #include "sim/simulator.hpp"
 
 namespace needlesteer {
@@ -37,7 +37,7 @@ class InsertionModel {
   explicit InsertionModel(const TrialConfig& config, const std::string& base_dir = "");
 
   const TrialConfig& config() const { return config_; }
-  const GelScene& scene() const { return *scene_; }
+  const TissueScene& scene() const { return *scene_; }
   const std::shared_ptr<const SimModel>& sim_model() const { return sim_; }
   const BeamModel& needle() const { return *needle_; }
   /// fcn / rfcn: the model file of controller.model, read once (null for other controllers).
@@ -47,7 +47,7 @@ class InsertionModel {
 
  private:
   TrialConfig config_;
-  std::unique_ptr<GelScene> scene_;
+  std::unique_ptr<TissueScene> scene_;
   std::shared_ptr<const BeamModel> needle_;
   std::shared_ptr<const SimModel> sim_;
   std::shared_ptr<const nn::ModelFile> learned_;

@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "mesh/box_mesh.hpp"
+#include "mesh/liver_phantom.hpp"
 
 namespace needlesteer {
 namespace {
@@ -32,25 +33,63 @@ GmshSession::GmshSession() : lock_(gmsh_mutex()) {
 
 GmshSession::~GmshSession() { gmsh::finalize(); }
 
-TetMesh tet_mesh_from_gmsh_model(const std::string& where, double scale) {
+namespace {
+
+/// The model's physical groups of dimension `dim`, by name ("physical <tag>" when unnamed).
+std::vector<std::pair<std::string, int>> named_groups(int dim) {
+  gmsh::vectorpair groups;
+  gmsh::model::getPhysicalGroups(groups, dim);
+  std::vector<std::pair<std::string, int>> out;
+  for (const auto& [d, ptag] : groups) {
+    std::string name;
+    gmsh::model::getPhysicalName(d, ptag, name);
+    out.emplace_back(name.empty() ? "physical " + std::to_string(ptag) : name, ptag);
+  }
+  return out;
+}
+
+/// Entities of the 3D group `volume`; InputError listing the volume groups when absent.
+std::vector<int> volume_entities(const std::string& where, const std::string& volume) {
+  const auto groups = named_groups(3);
+  std::string names;
+  for (const auto& [name, ptag] : groups) {
+    if (name == volume) {
+      std::vector<int> entities;
+      gmsh::model::getEntitiesForPhysicalGroup(3, ptag, entities);
+      return entities;
+    }
+    names += (names.empty() ? "" : ", ") + name;
+  }
+  throw InputError(where, "the mesh has no volume (3D physical group) named '" + volume +
+                              "'; it has: " + (names.empty() ? "none" : names));
+}
+
+}  // namespace
+
+TetMesh tet_mesh_from_gmsh_model(const std::string& where, double scale, const std::string& volume) {
   std::vector<std::size_t> node_tags;
   std::vector<double> coords, params;
   gmsh::model::mesh::getNodes(node_tags, coords, params, -1, -1, false, false);
   std::unordered_map<std::size_t, std::size_t> coord_index;
   for (std::size_t i = 0; i < node_tags.size(); ++i) coord_index[node_tags[i]] = i;
 
-  std::vector<int> types;
-  std::vector<std::vector<std::size_t>> elem_tags, elem_nodes;
-  gmsh::model::mesh::getElements(types, elem_tags, elem_nodes, 3, -1);
   std::vector<std::array<std::size_t, 4>> raw_tets;
-  for (std::size_t k = 0; k < types.size(); ++k) {
-    const int per = types[k] == kTet4 ? 4 : types[k] == kTet10 ? 10 : 0;
-    if (per == 0) continue;
-    for (std::size_t e = 0; e * per < elem_nodes[k].size(); ++e)
-      raw_tets.push_back({elem_nodes[k][e * per], elem_nodes[k][e * per + 1], elem_nodes[k][e * per + 2],
-                          elem_nodes[k][e * per + 3]});
+  const std::vector<int> entities = volume.empty() ? std::vector<int>{-1} : volume_entities(where, volume);
+  for (int entity : entities) {
+    std::vector<int> types;
+    std::vector<std::vector<std::size_t>> elem_tags, elem_nodes;
+    gmsh::model::mesh::getElements(types, elem_tags, elem_nodes, 3, entity);
+    for (std::size_t k = 0; k < types.size(); ++k) {
+      const int per = types[k] == kTet4 ? 4 : types[k] == kTet10 ? 10 : 0;
+      if (per == 0) continue;
+      for (std::size_t e = 0; e * per < elem_nodes[k].size(); ++e)
+        raw_tets.push_back({elem_nodes[k][e * per], elem_nodes[k][e * per + 1], elem_nodes[k][e * per + 2],
+                            elem_nodes[k][e * per + 3]});
+    }
   }
-  if (raw_tets.empty()) throw InputError(where, "the mesh has no tetrahedra (a 3D mesh is required)");
+  if (raw_tets.empty())
+    throw InputError(where, volume.empty() ? std::string("the mesh has no tetrahedra (a 3D mesh is required)")
+                                           : "volume '" + volume + "' has no tetrahedra");
 
   // Compact numbering: the nodes used by tets, in increasing Gmsh tag order (deterministic).
   std::vector<std::size_t> used;
@@ -80,17 +119,12 @@ TetMesh tet_mesh_from_gmsh_model(const std::string& where, double scale) {
     std::sort(key.begin(), key.end());
     outward[key] = tri;
   }
-  gmsh::vectorpair groups;
-  gmsh::model::getPhysicalGroups(groups, 2);
-  for (const auto& [dim, ptag] : groups) {
-    std::string name;
-    gmsh::model::getPhysicalName(dim, ptag, name);
-    if (name.empty()) name = "physical " + std::to_string(ptag);
+  for (const auto& [name, ptag] : named_groups(2)) {
     const int tag = static_cast<int>(mesh.tag_names.size());
     mesh.tag_names.push_back(name);
-    std::vector<int> entities;
-    gmsh::model::getEntitiesForPhysicalGroup(dim, ptag, entities);
-    for (int entity : entities) {
+    std::vector<int> surfaces;
+    gmsh::model::getEntitiesForPhysicalGroup(2, ptag, surfaces);
+    for (int entity : surfaces) {
       std::vector<int> ftypes;
       std::vector<std::vector<std::size_t>> ftags, fnodes;
       gmsh::model::mesh::getElements(ftypes, ftags, fnodes, 2, entity);
@@ -108,8 +142,9 @@ TetMesh tet_mesh_from_gmsh_model(const std::string& where, double scale) {
           if (!ok) continue;  // a surface triangle not on the tet mesh: nothing to tag
           std::array<int, 3> key = tri;
           std::sort(key.begin(), key.end());
-          if (const auto it = outward.find(key); it != outward.end()) tri = it->second;
-          mesh.faces.push_back({tri, tag});
+          const auto it = outward.find(key);
+          if (it == outward.end()) continue;  // not on this body's boundary (an interface inside it)
+          mesh.faces.push_back({it->second, tag});
         }
       }
     }
@@ -118,30 +153,64 @@ TetMesh tet_mesh_from_gmsh_model(const std::string& where, double scale) {
   return mesh;
 }
 
-TetMesh import_gmsh(const std::string& path, double scale) {
+namespace {
+
+void open_gmsh_file(const std::string& path, double scale) {
   if (!(scale > 0)) throw InputError(path, "mesh scale must be positive");
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "mesh file not found");
-  GmshSession session;
   try {
     gmsh::open(path);
   } catch (const std::exception& e) {
     throw InputError(path, std::string("Gmsh cannot read the mesh file: ") + e.what());
+  } catch (const std::string& e) {
+    throw InputError(path, "Gmsh cannot read the mesh file: " + e);
   } catch (...) {
     throw InputError(path, "Gmsh cannot read the mesh file");
   }
+}
+
+}  // namespace
+
+TetMesh import_gmsh(const std::string& path, double scale) {
+  GmshSession session;
+  open_gmsh_file(path, scale);
   return tet_mesh_from_gmsh_model(path, scale);
 }
 
-TetMesh load_mesh(const MeshConfig& config, const std::string& base_dir) {
-  if (config.source == "box") return make_box_mesh(config);
+std::vector<TetMesh> load_mesh_volumes(const MeshConfig& config, const std::vector<std::string>& volumes,
+                                       const std::string& base_dir) {
+  std::vector<TetMesh> meshes;
+  if (config.source == "box") {
+    for (const std::string& v : volumes) {
+      if (!v.empty())
+        throw InputError("tissue.mesh.volume", "a box mesh has no volume groups (got '" + v + "'): leave it empty");
+      meshes.push_back(make_box_mesh(config));
+    }
+    return meshes;
+  }
+  GmshSession session;
+  std::string where;
+  double scale = 1.0;
   if (config.source == "gmsh") {
     if (config.file.empty()) throw InputError("mesh.file", "a Gmsh mesh file is required for source: gmsh");
     std::filesystem::path p(config.file);
     if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
-    return import_gmsh(p.string(), config.scale);
+    where = p.string();
+    scale = config.scale;
+    open_gmsh_file(where, scale);
+  } else if (config.source == "liver_phantom") {
+    where = "liver_phantom";
+    make_liver_phantom_model(config);
+  } else {
+    throw InputError("mesh.source", "unknown mesh source \"" + config.source + "\" (box | gmsh | liver_phantom)");
   }
-  throw InputError("mesh.source", "unknown mesh source \"" + config.source + "\" (box | gmsh)");
+  for (const std::string& v : volumes) meshes.push_back(tet_mesh_from_gmsh_model(where, scale, v));
+  return meshes;
+}
+
+TetMesh load_mesh(const MeshConfig& config, const std::string& base_dir) {
+  return std::move(load_mesh_volumes(config, {config.volume}, base_dir).front());
 }
 
 }  // namespace needlesteer

@@ -1,5 +1,6 @@
 #pragma once
-// Where a tissue mesh comes from: the structured box generator (the gel) or a Gmsh .msh file.
+// Where a tissue mesh comes from: the structured box generator (the gel), a Gmsh .msh file, or
+// the liver phantom generated with the Gmsh API (mesh/liver_phantom.hpp).
 #include <string>
 
 #include "core/config.hpp"
@@ -7,17 +8,22 @@
 namespace needlesteer {
 
 struct MeshConfig {
-  std::string source = "box";      // box | gmsh
+  std::string source = "box";      // box | gmsh | liver_phantom
   Vec3 size{0.12, 0.08, 0.08};     // box edge lengths along x, y, z (m)
   Vec3 origin{0.0, -0.04, -0.04};  // box corner with the smallest coordinates (m)
   int cells_x = 10, cells_y = 4, cells_z = 4;  // hexahedral cells, 6 tetrahedra each
   std::string split = "mirrored";  // kuhn | mirrored (symmetric about the mid-planes)
   std::string file;                // .msh path (source: gmsh), relative to the study file
   double scale = 1.0;              // multiplies file coordinates into metres
+  std::string volume;              // 3D physical group taken as this body ("": every tet)
+  double mesh_size = 0.024;        // liver_phantom: liver element size (m)
+  double skin_mesh_size = 0.010;   // liver_phantom: abdominal-wall element size (m)
 
   void visit_fields(ConfigVisitor& v) {
-    v.choice("source", source, {"box", "gmsh"},
-             {"mesh origin: the structured box generator, or a Gmsh .msh file"});
+    v.choice("source", source, {"box", "gmsh", "liver_phantom"},
+             {"mesh origin: the structured box generator, a Gmsh .msh file, or the liver phantom made with the Gmsh "
+              "API (volumes liver and skin; surfaces diaphragm, liver_surface, skin_outer, skin_inner, skin_rim; "
+              "schema/study.md, Liver phantom)"});
     v.vector3("size", size, Dimension::kLength,
               {"box edge lengths (x: insertion axis, y: up, z)", "chosen: 12 x 8 x 8 cm gel, targets 10 cm deep fit inside"});
     v.vector3("origin", origin, Dimension::kLength, {"box corner with the smallest coordinates; the default puts the entry face x = 0 centred on the axis"});
@@ -33,6 +39,15 @@ struct MeshConfig {
     v.text("file", file, {"Gmsh .msh file (source: gmsh), relative to the study file"});
     v.quantity("scale", scale, Dimension::kDimensionless, Bounds::positive(),
                {"factor from file coordinates to metres (0.001 for a mesh in mm)"});
+    v.text("volume", volume,
+           {"3D physical group of the Gmsh mesh (or phantom) that is this body; empty: every tetrahedron",
+            "liver studies: liver"});
+    v.quantity("mesh_size", mesh_size, Dimension::kLength, Bounds::positive(),
+               {"liver_phantom: target element size in the liver (smaller: finer)",
+                "chosen: 24 mm, about 500 liver surface triangles (paper IV.D: 498)"});
+    v.quantity("skin_mesh_size", skin_mesh_size, Dimension::kLength, Bounds::positive(),
+               {"liver_phantom: target element size in the abdominal wall",
+                "chosen: 10 mm (paper IV.D: 1836 skin triangles at about 8.5 mm)"});
   }
 };
 

@@ -89,7 +89,7 @@ ScenarioInfo classify_scenario(std::string_view variant_yaml, std::string_view s
                                              name.find("moving") != std::string::npos);
   const bool curved = shape == "arc" || (!child(root, {"trajectory", "shape"}) &&
                                          (name.find("curve") != std::string::npos || name.find("arc") != std::string::npos));
-  if (info.mesh_source == "gmsh" || name.find("liver") != std::string::npos)
+  if (info.mesh_source == "gmsh" || info.mesh_source == "liver_phantom" || name.find("liver") != std::string::npos)
     info.kind = ScenarioKind::kLiver;
   else if (moving)
     info.kind = curved ? ScenarioKind::kMovingCurved : ScenarioKind::kMovingStraight;

@@ -10,12 +10,15 @@
 
 namespace needlesteer {
 
-/// Prescribed periodic motion of the clamped nodes (the moving gel; respiration later).
+/// Prescribed periodic motion of the clamped nodes (the moving gel; respiration on the liver's
+/// diaphragm-side surface).
 struct MotionConfig {
   std::string waveform = "none";   // none | sine | lujan
   double amplitude = 0.0;          // m (peak-to-peak for lujan, peak for sine)
   double period = 4.0;             // s
   Vec3 direction{0.0, 0.0, 1.0};   // unit axis of the motion
+  Vec3 axis_amplitudes{0.0, 0.0, 0.0};  // m per axis; non-zero: replaces amplitude * direction
+  double phase = 0.0;              // rad: Lujan's phi (sine: added to the argument)
   int lujan_exponent = 2;          // n of cos^{2n}
 
   void visit_fields(ConfigVisitor& v) {
@@ -24,6 +27,14 @@ struct MotionConfig {
     v.quantity("amplitude", amplitude, Dimension::kLength, Bounds::non_negative(), {"motion amplitude"});
     v.quantity("period", period, Dimension::kTime, Bounds::positive(), {"motion period", "REFERENCES.md: about 4 s"});
     v.vector3("direction", direction, Dimension::kDimensionless, {"motion direction (normalized)"});
+    v.vector3("axis_amplitudes", axis_amplitudes, Dimension::kLength,
+              {"amplitude per axis (peak-to-peak for lujan), all in phase; non-zero: used instead of amplitude and "
+               "direction. Liver phantom axes: x left-right, y superior-inferior, z anterior-posterior",
+               "REFERENCES.md, liver free breathing: 1.3, 11.9, 3.8 mm"});
+    v.quantity("phase", phase, Dimension::kAngle, Bounds::closed(-6.2832, 6.2832),
+               {"Lujan's phi: where in the cycle the trial starts (pi/2: mid-cycle); the displacement is taken "
+                "relative to t = 0, so the tissue starts at rest in its mesh configuration",
+                "chosen: 0 (end of exhale)"});
     v.integer("lujan_exponent", lujan_exponent, Bounds::closed(1, 3), {"n of Lujan's cos^2n model", "REFERENCES.md"});
   }
 };
@@ -32,11 +43,15 @@ struct MotionConfig {
 /// entry face (start.entry_face), separated from it by a gap, with the box's lateral extent and
 /// cells, its own material, clamped around its rim (or on the tissue's clamp face tag) and moving
 /// with the tissue's clamp.
+/// Or (skin.volume) the skin is a volume group of the tissue's own Gmsh mesh or phantom, held on
+/// the face group skin.clamp. Its held nodes move by motion_gain (per axis) times tissue.motion.
 struct SkinConfig {
   double thickness = 0.0;          // m; 0: no skin
   double gap = 5e-3;               // m between the skin's inner face and the tissue's entry face
   int cells = 2;                   // cells through the thickness
-  std::string clamp = "rim";       // rim | tissue
+  std::string volume;              // 3D physical group of the tissue mesh that is the skin ("": none)
+  std::string clamp = "rim";       // box skin: rim | tissue; mesh skin: a face group
+  Vec3 motion_gain{1.0, 1.0, 1.0}; // per axis, times the tissue's clamp motion
   TissueMaterial material{20e3, 0.3};
 
   void visit_fields(ConfigVisitor& v) {
@@ -50,11 +65,20 @@ struct SkinConfig {
                 "chosen: 5 mm"});
     v.integer("cells", cells, Bounds::at_least(1),
               {"skin cells through the thickness (6 tetrahedra each; lateral cells: the tissue box's)", "chosen: 2"});
-    v.choice("clamp", clamp, {"rim", "tissue"},
-             {"skin Dirichlet nodes, moving with tissue.motion: rim (its four faces around the entry axis, skin held "
-              "at its edges) or tissue (its face with the tissue.clamp tag)",
-              "chosen: rim (measured: a 5 mm, 20 kPa slab held only on its y- face bends 10 mm under 0.3 N, "
-              "through the gap into the tissue, before the tip punctures it)"});
+    v.text("volume", volume,
+           {"the skin as a 3D physical group of the tissue's Gmsh mesh or liver phantom (thickness must be 0); "
+            "empty: the generated box slab (thickness > 0) or no skin",
+            "liver studies: skin"});
+    v.text("clamp", clamp,
+           {"skin Dirichlet nodes, moving with tissue.motion times motion_gain. Box slab: rim (its four faces around "
+            "the entry axis, skin held at its edges) or tissue (its face with the tissue.clamp tag); mesh skin "
+            "(volume): the name of its held face group",
+            "chosen: rim (measured: a 5 mm, 20 kPa slab held only on its y- face bends 10 mm under 0.3 N, "
+            "through the gap into the tissue, before the tip punctures it); liver phantom: skin_rim"});
+    v.vector3("motion_gain", motion_gain, Dimension::kDimensionless,
+              {"the skin's held nodes move by these factors (per axis) times the tissue's clamp motion",
+               "chosen: 1, 1, 1 (the gel: skin and gel move together); liver: 0, 0, 0.5 (the abdominal wall "
+               "moves anterior-posterior only, less than the liver)"});
     v.section("material", {"skin material"}, [this](ConfigVisitor& inner) {
       material.visit_fields(inner, {"paper IV.D: skin 20 kPa", "paper IV.D: skin 0.3"});
     });
@@ -64,14 +88,18 @@ struct SkinConfig {
 struct TissueConfig {
   MeshConfig mesh;
   TissueMaterial material;
-  std::string clamp = "y-";        // tagged boundary face held by Dirichlet conditions
+  std::string clamp = "y-";        // tagged boundary face held by Dirichlet conditions, moving
+  std::string held;                // tagged boundary face held still ("": none)
   MotionConfig motion;
   SkinConfig skin;
 
   void visit_fields(ConfigVisitor& v) {
     visit_section(v, "mesh", mesh, {"tissue mesh"});
     visit_section(v, "material", material, {"tissue material"});
-    v.text("clamp", clamp, {"clamped boundary face: box faces are x-, x+, y-, y+, z-, z+; Gmsh meshes use their physical group names"});
+    v.text("clamp", clamp, {"clamped boundary face, moved by tissue.motion: box faces are x-, x+, y-, y+, z-, z+; Gmsh "
+                            "meshes use their physical group names (the liver: diaphragm, driven by respiration)"});
+    v.text("held", held, {"a boundary face group held still at its rest position (ligaments); empty: none. A node "
+                          "on both clamp and held moves with the clamp", "chosen: none"});
     visit_section(v, "motion", motion, {"prescribed motion of the clamped face"});
     visit_section(v, "skin", skin, {"optional skin layer in front of the entry face: a second body with its own material"});
   }
@@ -116,19 +144,25 @@ struct TrajectoryConfig {
 };
 
 struct TargetConfig {
-  std::string sampling = "random"; // random | grid
+  std::string sampling = "random"; // random | grid | region | region_grid
   int grid_u = 25;                 // grid: directions across the first axis normal to the entry direction
   int grid_v = 20;                 //       and across the second
   double max_angle = 0.35;         // rad: half-angle of the cone around the entry direction
   double boundary_margin = 5e-3;   // m: targets keep at least this far from the mesh boundary
+  Vec3 centre{0.0, 0.0, 0.0};      // m: region sampling: centre of the ball of targets (tumours)
+  double radius = 0.015;           // m: region sampling: its radius
   int max_attempts = 1000;         // rejection-sampling draws before giving up
 
   void visit_fields(ConfigVisitor& v) {
-    v.choice("sampling", sampling, {"random", "grid"},
+    v.choice("sampling", sampling, {"random", "grid", "region", "region_grid"},
              {"random: each trial draws its target (uniform on the cone's cap; evaluation studies); grid: trial i "
               "takes cell c = (i s) mod n of a grid_u x grid_v = n grid of directions, s ~ n / golden ratio coprime with n, "
               "so that any first trials spread over the grid (straight trajectories; dataset studies, paper III.A.1: "
-              "targets equally distributed in the far part of the gel)"});
+              "targets equally distributed in the far part of the gel); region: a tumour drawn uniformly in the ball "
+              "(centre, radius), the path the straight line from the entry point to it, trajectory.length unused "
+              "(the liver, paper IV.D); region_grid: the cell centres of a grid_u^3 lattice over the ball's cube that "
+              "lie in the ball, trial i taking point (i s) mod m as grid does (the liver dataset's pseudo-tumours, "
+              "paper III.A.2)"});
     v.integer("grid_u", grid_u, Bounds::at_least(1),
               {"grid: number of directions across the angle range [-max_angle, max_angle] about the first axis "
                "normal to the entry direction", "chosen: 25 x 20 = 500 targets (paper III.A.1)"});
@@ -139,6 +173,11 @@ struct TargetConfig {
                {"targets (the chord entry -> target for arcs) lie within this angle of the entry direction", "paper Fig. 4: far part of the gel"});
     v.quantity("boundary_margin", boundary_margin, Dimension::kLength, Bounds::non_negative(),
                {"smallest distance from a target to the tissue boundary", "chosen: 5 mm"});
+    v.vector3("centre", centre, Dimension::kLength,
+              {"region sampling: centre of the ball the tumours lie in (rest frame)",
+               "liver studies: (-30, -5, 0) mm, 25 mm inside the phantom's right lobe"});
+    v.quantity("radius", radius, Dimension::kLength, Bounds::positive(),
+               {"region sampling: radius of that ball", "chosen: 15 mm"});
     v.integer("max_attempts", max_attempts, Bounds::at_least(1),
               {"rejection-sampling draws per trial before the settings are reported as impossible"});
   }

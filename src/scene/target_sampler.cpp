@@ -64,7 +64,7 @@ PathShape sample_trajectory(const TrajectoryConfig& trajectory, const TargetConf
                                   " draws: the trajectory length, cone angle and boundary margin leave no room inside the mesh");
 }
 
-PathShape sample_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets, const GelScene& scene,
+PathShape sample_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets, const TissueScene& scene,
                             Rng& rng) {
   return sample_trajectory(trajectory, targets, scene.rest_locator(), scene.clearance(), scene.entry_point(),
                            scene.entry_direction(), rng, scene.target_body_locator());
@@ -77,7 +77,7 @@ int grid_cell(int trial_index, int cells) {
   return static_cast<int>((static_cast<long long>(trial_index) * stride) % cells);
 }
 
-PathShape grid_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets, const GelScene& scene,
+PathShape grid_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets, const TissueScene& scene,
                           int trial_index) {
   if (trajectory.shape != "straight")
     throw InputError("targets.sampling", "grid needs trajectory.shape straight (got '" + trajectory.shape + "')");
@@ -101,6 +101,77 @@ PathShape grid_trajectory(const TrajectoryConfig& trajectory, const TargetConfig
                                     std::to_string(av) + " rad) lies outside the tissue or within boundary_margin of "
                                     "its boundary: reduce targets.max_angle or trajectory.length");
   return p;
+}
+
+namespace {
+
+bool region_path_ok(const PathShape& p, const TargetConfig& targets, const TissueScene& scene) {
+  return acceptable(p, targets, scene.rest_locator(), scene.clearance(), scene.entry_direction(),
+                    scene.target_body_locator());
+}
+
+PathShape path_to(const TissueScene& scene, const Vec3& target) {
+  const Vec3 chord = target - scene.entry_point();
+  if (!(chord.norm() > 0.0)) throw InputError("targets.centre", "a target coincides with the entry point");
+  return PathShape::straight(scene.entry_point(), chord.normalized(), chord.norm());
+}
+
+}  // namespace
+
+PathShape region_trajectory(const TargetConfig& targets, const TissueScene& scene, Rng& rng) {
+  for (int attempt = 0; attempt < targets.max_attempts; ++attempt) {
+    const Vec3 q(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+    if (q.squaredNorm() > 1.0) continue;  // uniform in the ball by rejection from the cube
+    const PathShape p = path_to(scene, targets.centre + targets.radius * q);
+    if (region_path_ok(p, targets, scene)) return p;
+  }
+  throw InputError("targets", "no acceptable tumour in " + std::to_string(targets.max_attempts) +
+                                  " draws: the ball (targets.centre, targets.radius) lies outside the target body or "
+                                  "within boundary_margin of its boundary, or beyond max_angle");
+}
+
+std::vector<Vec3> region_lattice(const TargetConfig& targets) {
+  const int n = targets.grid_u;
+  std::vector<Vec3> points;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const Vec3 q((2.0 * (i + 0.5) / n - 1.0), (2.0 * (j + 0.5) / n - 1.0), (2.0 * (k + 0.5) / n - 1.0));
+        if (q.squaredNorm() <= 1.0) points.push_back(targets.centre + targets.radius * q);
+      }
+  return points;
+}
+
+PathShape region_grid_trajectory(const TargetConfig& targets, const TissueScene& scene, int trial_index) {
+  const std::vector<Vec3> lattice = region_lattice(targets);
+  const int m = static_cast<int>(lattice.size());
+  if (trial_index < 0 || trial_index >= m)
+    throw InputError("targets.sampling", "trial " + std::to_string(trial_index) + " is beyond the " +
+                                             std::to_string(m) + " lattice points of the region (grid_u " +
+                                             std::to_string(targets.grid_u) + "; study.trials must be <= " +
+                                             std::to_string(m) + ")");
+  const Vec3& q = lattice[static_cast<size_t>(grid_cell(trial_index, m))];
+  PathShape p = path_to(scene, q);
+  if (!region_path_ok(p, targets, scene))
+    throw InputError("targets", "region lattice point " + std::to_string(trial_index) +
+                                    " lies outside the target body, within boundary_margin of its boundary or beyond "
+                                    "max_angle: reduce targets.radius or move targets.centre");
+  return p;
+}
+
+PathShape trial_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets, const TissueScene& scene,
+                           std::uint64_t trial_seed, int trial_index) {
+  Rng rng = trajectory_rng(trial_seed, trial_index);
+  if (targets.sampling == "grid") return grid_trajectory(trajectory, targets, scene, trial_index);
+  if (targets.sampling == "region") return region_trajectory(targets, scene, rng);
+  if (targets.sampling == "region_grid") return region_grid_trajectory(targets, scene, trial_index);
+  return sample_trajectory(trajectory, targets, scene, rng);
+}
+
+double longest_path(const TrajectoryConfig& trajectory, const TargetConfig& targets, const TissueScene& scene) {
+  if (targets.sampling == "region" || targets.sampling == "region_grid")
+    return (targets.centre - scene.entry_point()).norm() + targets.radius;
+  return trajectory.length;
 }
 
 }  // namespace needlesteer

@@ -11,10 +11,12 @@
 //   arc:      tangent at the entry = the entry direction (the needle starts along it); curvature
 //             uniform in [min_curvature, max_curvature]; plane through the entry tangent at a
 //             uniform angle around it; the chord entry -> target must lie within the cone.
+#include <vector>
+
 #include "core/rng.hpp"
 #include "mesh/tet_locator.hpp"
 #include "scene/boundary_clearance.hpp"
-#include "scene/gel_scene.hpp"
+#include "scene/tissue_scene.hpp"
 #include "scene/path_shape.hpp"
 #include "scene/scene_config.hpp"
 
@@ -29,7 +31,7 @@ PathShape sample_trajectory(const TrajectoryConfig& trajectory, const TargetConf
                             const Vec3& entry, const Vec3& direction, Rng& rng,
                             const TetLocator* target_body = nullptr);
 /// The same for a scene: its locators, clearance, entry point and direction.
-PathShape sample_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets, const GelScene& scene,
+PathShape sample_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets, const TissueScene& scene,
                             Rng& rng);
 
 /// The grid cell of trial i among `cells`: (i * s) mod cells, s the integer nearest cells / phi
@@ -44,8 +46,26 @@ int grid_cell(int trial_index, int cells);
 /// axes normal to d. InputError for an arc trajectory, an index beyond the grid, or a grid point
 /// outside the mesh or nearer than boundary_margin to its boundary (no cone check: the grid is a
 /// square of angles).
-PathShape grid_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets, const GelScene& scene,
+PathShape grid_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets, const TissueScene& scene,
                           int trial_index);
+
+/// targets.sampling region: the tumour uniform in the ball (targets.centre, targets.radius),
+/// rejected until it lies in the target body, boundary_margin clear of its boundary, and the
+/// straight path from the entry point to it is acceptable as for random targets (inside the
+/// target body from where it enters it; chord within max_angle). region_grid: trial i's point is
+/// lattice point grid_cell(i, m) of the m cell centres of a grid_u^3 lattice over the ball's cube
+/// that lie in the ball (InputError beyond m, or for a point the path checks reject).
+PathShape region_trajectory(const TargetConfig& targets, const TissueScene& scene, Rng& rng);
+PathShape region_grid_trajectory(const TargetConfig& targets, const TissueScene& scene, int trial_index);
+/// The region lattice points (rest frame), in lattice order.
+std::vector<Vec3> region_lattice(const TargetConfig& targets);
+
+/// Trial `trial_index`'s rest-frame path for any targets.sampling.
+PathShape trial_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets, const TissueScene& scene,
+                           std::uint64_t trial_seed, int trial_index);
+/// An upper bound of the path length over all trials (the step cap): trajectory.length, or for
+/// region sampling the distance from the entry point to the ball's far side.
+double longest_path(const TrajectoryConfig& trajectory, const TargetConfig& targets, const TissueScene& scene);
 
 /// The generator of trial `trial_index`'s trajectory from the trial's own seed (the runner's
 /// per-trial seed already depends on study seed and index; the stream keeps it apart from other uses).

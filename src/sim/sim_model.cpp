@@ -1,12 +1,16 @@
 #include "sim/sim_model.hpp"
 
+#include <algorithm>
+
 #include "core/error.hpp"
 
 namespace needlesteer {
 
 std::shared_ptr<const SimModel> SimModel::create(std::shared_ptr<const TissueModel> tissue,
                                                  std::shared_ptr<const BeamModel> needle, const SimConfig& sim,
-                                                 const InsertionConfig& insertion, const std::string& entry_face) {
+                                                 const InsertionConfig& insertion,
+                                                 const std::vector<std::string>& entry_faces) {
+  NS_CHECK(!entry_faces.empty(), "SimModel: at least one entry face");
   NS_CHECK(tissue && needle, "SimModel: tissue and needle models are required");
   if (insertion.friction != "none" && insertion.friction != "coulomb" && insertion.friction != "viscous")
     throw InputError("insertion.friction", "unknown friction model '" + insertion.friction + "'");
@@ -16,13 +20,18 @@ std::shared_ptr<const SimModel> SimModel::create(std::shared_ptr<const TissueMod
   m->sim_ = sim;
   m->insertion_ = insertion;
   const TetMesh& mesh = m->tissue_->mesh();
-  const int tag = mesh.tag_id(entry_face);  // InputError naming the known tags
+  const std::string& entry_face = entry_faces.front();
+  std::vector<int> tags{mesh.tag_id(entry_face)};  // InputError naming the known tags
+  for (std::size_t k = 1; k < entry_faces.size(); ++k) {
+    const auto it = std::find(mesh.tag_names.begin(), mesh.tag_names.end(), entry_faces[k]);
+    if (it != mesh.tag_names.end()) tags.push_back(static_cast<int>(it - mesh.tag_names.begin()));
+  }
   m->entry_triangles_.resize(static_cast<std::size_t>(m->tissue_->num_bodies()));
   bool any = false;
   for (const auto& f : mesh.faces)
-    if (f.tag == tag) {
+    if (std::find(tags.begin(), tags.end(), f.tag) != tags.end()) {
       m->entry_triangles_[static_cast<std::size_t>(m->tissue_->body_of_node(f.nodes[0]))].push_back(f.nodes);
-      any = true;
+      any = any || f.tag == tags.front();
     }
   if (!any) throw InputError("entry face", "face tag '" + entry_face + "' has no triangles");
   m->locator_ = std::make_unique<TetLocator>(mesh);  // references the model's mesh (kept alive by tissue_)

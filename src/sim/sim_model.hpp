@@ -17,13 +17,20 @@ namespace needlesteer {
 
 class SimModel {
  public:
-  /// `entry_face`: tag of the tissue boundary faces the needle tip may touch and puncture
-  /// ("x-" for the default gel), in every body that has it. InputError when the tag is unknown
-  /// or no body has faces with it.
+  /// `entry_faces`: tags of the tissue boundary faces the needle tip may touch and puncture
+  /// ("x-" for the default gel; the skin's outer face and the liver's surface groups), in every
+  /// body that has them. InputError when the first tag is unknown or has no triangles (the
+  /// others may be absent).
   static std::shared_ptr<const SimModel> create(std::shared_ptr<const TissueModel> tissue,
                                                 std::shared_ptr<const BeamModel> needle,
                                                 const SimConfig& sim, const InsertionConfig& insertion,
-                                                const std::string& entry_face);
+                                                const std::vector<std::string>& entry_faces);
+  static std::shared_ptr<const SimModel> create(std::shared_ptr<const TissueModel> tissue,
+                                                std::shared_ptr<const BeamModel> needle,
+                                                const SimConfig& sim, const InsertionConfig& insertion,
+                                                const std::string& entry_face) {
+    return create(std::move(tissue), std::move(needle), sim, insertion, std::vector<std::string>{entry_face});
+  }
 
   const TissueModel& tissue() const { return *tissue_; }
   const std::shared_ptr<const TissueModel>& tissue_ptr() const { return tissue_; }

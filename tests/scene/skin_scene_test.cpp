@@ -7,7 +7,7 @@
 
 #include "core/error.hpp"
 #include "scene/embedded_trajectory.hpp"
-#include "scene/gel_scene.hpp"
+#include "scene/tissue_scene.hpp"
 #include "scene/skin_layer.hpp"
 #include "scene/target_sampler.hpp"
 
@@ -27,7 +27,7 @@ TissueConfig with_skin(const std::string& clamp = "rim") {
 
 TEST(SkinScene, SkinIsASecondBodyInFrontOfTheEntryFaceWithItsOwnMaterial) {
   const TissueConfig t = with_skin();
-  const GelScene scene(t, NeedleStartConfig{});
+  const TissueScene scene(t, NeedleStartConfig{});
   const TissueModel& m = scene.tissue();
   ASSERT_EQ(m.num_bodies(), 2);
   EXPECT_EQ(m.material(1).young_modulus, 20e3);
@@ -55,7 +55,7 @@ TEST(SkinScene, SkinIsASecondBodyInFrontOfTheEntryFaceWithItsOwnMaterial) {
 TEST(SkinScene, RimClampHoldsTheSkinAtItsEdgesTissueClampOnTheTissuesFace) {
   for (const std::string clamp : {"rim", "tissue"}) {
     SCOPED_TRACE(clamp);
-    const GelScene scene(with_skin(clamp), NeedleStartConfig{});
+    const TissueScene scene(with_skin(clamp), NeedleStartConfig{});
     const TissueModel& m = scene.tissue();
     int skin_fixed = 0;
     for (int i : m.fixed_nodes()) {
@@ -75,14 +75,14 @@ TEST(SkinScene, SkinOnAnotherBoxFace) {
   NeedleStartConfig start;
   start.entry_face = "y+";
   start.direction = Vec3(0, -1, 0);
-  const GelScene scene(t, start);
+  const TissueScene scene(t, start);
   EXPECT_NEAR((scene.entry_point() - Vec3(0.06, 0.04 + 0.005 + 0.006, 0)).norm(), 0.0, 1e-12);
 }
 
 TEST(SkinScene, ConfigurationErrorsNameTheKey) {
   auto error = [](const TissueConfig& t, const NeedleStartConfig& s) {
     try {
-      GelScene scene(t, s);
+      TissueScene scene(t, s);
     } catch (const InputError& e) {
       return std::string(e.what());
     }
@@ -101,7 +101,7 @@ TEST(SkinScene, ConfigurationErrorsNameTheKey) {
 }
 
 TEST(SkinScene, TrajectoriesCrossTheGapAndStayInTheTissueFromItsSurfaceOn) {
-  const GelScene scene(with_skin(), NeedleStartConfig{});
+  const TissueScene scene(with_skin(), NeedleStartConfig{});
   TrajectoryConfig traj;
   TargetConfig targets;
   for (int i = 0; i < 20; ++i) {
@@ -122,7 +122,7 @@ TEST(SkinScene, TrajectoriesCrossTheGapAndStayInTheTissueFromItsSurfaceOn) {
 }
 
 TEST(SkinScene, EmbeddedTrajectoryCarriesTheGapBetweenTheBodies) {
-  const GelScene scene(with_skin(), NeedleStartConfig{});
+  const TissueScene scene(with_skin(), NeedleStartConfig{});
   const PathShape path = PathShape::straight(scene.entry_point(), Vec3(1, 0.1, 0).normalized(), 0.05);
   const EmbeddedTrajectory traj(path, scene.mesh(), scene.rest_locator());
   const Eigen::VectorXd& X0 = scene.tissue().rest_positions();
@@ -145,7 +145,7 @@ TEST(SkinScene, EmbeddedTrajectoryCarriesTheGapBetweenTheBodies) {
 TEST(SkinScene, NoSkinIsOneBody) {
   TissueConfig t = with_skin();
   t.skin.thickness = 0.0;
-  const GelScene scene(t, NeedleStartConfig{});
+  const TissueScene scene(t, NeedleStartConfig{});
   EXPECT_EQ(scene.tissue().num_bodies(), 1);
   EXPECT_EQ(scene.target_body_locator(), nullptr);
   EXPECT_NEAR(scene.entry_point().norm(), 0.0, 1e-12);

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "scene/gel_scene.hpp"
+#include "scene/tissue_scene.hpp"
 #include "scene/target_sampler.hpp"
 
 namespace needlesteer {
@@ -24,7 +24,7 @@ double angle(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm()
 
 TEST(TargetSampler, StraightTargetsAreTenCentimetresAwayInsideTheConeAndTheGel) {
   Fixture f;
-  const GelScene scene(f.tissue, f.start);
+  const TissueScene scene(f.tissue, f.start);
   TrajectoryConfig traj;
   TargetConfig targets;
   double widest = 0.0;
@@ -46,7 +46,7 @@ TEST(TargetSampler, StraightTargetsAreTenCentimetresAwayInsideTheConeAndTheGel) 
 
 TEST(TargetSampler, ArcsHaveTheTrajectoryLengthAndSampledCurvature) {
   Fixture f;
-  const GelScene scene(f.tissue, f.start);
+  const TissueScene scene(f.tissue, f.start);
   TrajectoryConfig traj;
   traj.shape = "arc";
   TargetConfig targets;
@@ -65,7 +65,7 @@ TEST(TargetSampler, ArcsHaveTheTrajectoryLengthAndSampledCurvature) {
 
 TEST(TargetSampler, IsDeterministicPerSeedAndDiffersBetweenSeeds) {
   Fixture f;
-  const GelScene scene(f.tissue, f.start);
+  const TissueScene scene(f.tissue, f.start);
   TrajectoryConfig traj;
   TargetConfig targets;
   auto draw = [&](std::uint64_t seed, int index) {
@@ -81,7 +81,7 @@ TEST(TargetSampler, IsDeterministicPerSeedAndDiffersBetweenSeeds) {
 
 TEST(TargetSampler, ImpossibleSettingsAreAnInputError) {
   Fixture f;
-  const GelScene scene(f.tissue, f.start);
+  const TissueScene scene(f.tissue, f.start);
   TrajectoryConfig traj;
   traj.length = 0.5;  // longer than the gel
   TargetConfig targets;
@@ -92,23 +92,23 @@ TEST(TargetSampler, ImpossibleSettingsAreAnInputError) {
                InputError);
 }
 
-TEST(GelScene, EntryAtTheCentreOfTheEntryFaceAndTheClampOnItsFace) {
+TEST(TissueScene, EntryAtTheCentreOfTheEntryFaceAndTheClampOnItsFace) {
   Fixture f;
-  const GelScene scene(f.tissue, f.start);
+  const TissueScene scene(f.tissue, f.start);
   EXPECT_NEAR(scene.entry_point().norm(), 0.0, 1e-12);  // default box: face x- centred on the axis
   const auto clamped = scene.mesh().nodes_with_tag("y-");
   EXPECT_EQ(scene.tissue().fixed_nodes(), clamped);
   EXPECT_EQ(static_cast<int>(clamped.size()), (6 + 1) * (4 + 1));
-  EXPECT_THROW(GelScene(f.tissue, [] { NeedleStartConfig s; s.entry_face = "nope"; return s; }()), InputError);
+  EXPECT_THROW(TissueScene(f.tissue, [] { NeedleStartConfig s; s.entry_face = "nope"; return s; }()), InputError);
   TissueConfig bad = f.tissue;
   bad.clamp = "w+";
-  EXPECT_THROW(GelScene(bad, f.start), InputError);
+  EXPECT_THROW(TissueScene(bad, f.start), InputError);
 }
 
-TEST(GelScene, NeedleStartPoseNormalAndAlongTheTrajectory) {
+TEST(TissueScene, NeedleStartPoseNormalAndAlongTheTrajectory) {
   Fixture f;
   f.start.tip_offset = 0.002;
-  const GelScene scene(f.tissue, f.start);
+  const TissueScene scene(f.tissue, f.start);
   const Vec3 d = Vec3(1, 0.2, 0).normalized();
   const PathShape path = PathShape::straight(scene.entry_point(), d, 0.1);
   const Pose normal = scene.needle_start_pose(f.start, 0.15, path);
@@ -121,12 +121,12 @@ TEST(GelScene, NeedleStartPoseNormalAndAlongTheTrajectory) {
   EXPECT_NEAR((aligned.p + 0.152 * d - scene.entry_point()).norm(), 0.0, 1e-12);
 }
 
-TEST(GelScene, ClampPoseFollowsTheMotion) {
+TEST(TissueScene, ClampPoseFollowsTheMotion) {
   Fixture f;
   f.tissue.motion.waveform = "sine";
   f.tissue.motion.amplitude = 0.005;
   f.tissue.motion.period = 2.0;
-  const GelScene scene(f.tissue, f.start);
+  const TissueScene scene(f.tissue, f.start);
   EXPECT_NEAR((scene.clamp_pose(0.5).p - Vec3(0, 0, 0.005)).norm(), 0.0, 1e-15);
 }
 
@@ -151,7 +151,7 @@ TEST(TargetSampler, GridCellsAreABijectionAndEveryPrefixSpreads) {
 
 TEST(TargetSampler, GridTargetsAreTheCellCentresOfTheAngleSquare) {
   Fixture f;
-  const GelScene scene(f.tissue, f.start);
+  const TissueScene scene(f.tissue, f.start);
   TrajectoryConfig traj;
   TargetConfig targets;
   targets.sampling = "grid";

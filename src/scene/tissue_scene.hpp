@@ -1,13 +1,15 @@
 #pragma once
 // The scenario's immutable part (DESIGN.md 5.4): the tissue built from TissueConfig (mesh from
-// the box generator or a Gmsh file, clamped face = Dirichlet nodes, its prescribed motion; with
-// tissue.skin a second body, the skin slab, held at its rim or on the tissue's clamp face tag
-// and moving alike), the
-// rest-frame point locator over every body, the entry point and entry direction. Built once per
-// variant and shared read-only by all trials (the per-trial trajectory is drawn by
-// scene/target_sampler.hpp).
+// the box generator, a Gmsh file or the liver phantom; the clamped face = Dirichlet nodes moving
+// with the prescribed motion (the moving gel, respiration on the liver's diaphragm surface), the
+// held face = Dirichlet nodes at rest; with tissue.skin a second body, the generated slab or a
+// volume group of the mesh, held at its rim / on its skin.clamp group and moving by motion_gain
+// times the clamp motion), the rest-frame point locator over every body, the entry point and
+// entry direction. Built once per variant and shared read-only by all trials (the per-trial
+// trajectory is drawn by scene/target_sampler.hpp).
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "fem/tissue_model.hpp"
 #include "mesh/tet_locator.hpp"
@@ -18,13 +20,13 @@
 
 namespace needlesteer {
 
-class GelScene {
+class TissueScene {
  public:
   /// Builds mesh, tissue model and locators. `base_dir` resolves a relative Gmsh file.
   /// InputError on a bad mesh, an unknown clamp or entry face, or a zero start direction.
-  GelScene(const TissueConfig& tissue, const NeedleStartConfig& start, const std::string& base_dir = "");
-  GelScene(const GelScene&) = delete;
-  GelScene& operator=(const GelScene&) = delete;
+  TissueScene(const TissueConfig& tissue, const NeedleStartConfig& start, const std::string& base_dir = "");
+  TissueScene(const TissueScene&) = delete;
+  TissueScene& operator=(const TissueScene&) = delete;
 
   const TissueModel& tissue() const { return *tissue_; }
   const std::shared_ptr<const TissueModel>& tissue_ptr() const { return tissue_; }
@@ -41,6 +43,14 @@ class GelScene {
 
   /// Rigid pose of the clamped nodes at time t (translation by the boundary motion).
   Pose clamp_pose(double t) const { return {motion_.displacement(t), Mat3::Identity()}; }
+  /// Positions of every Dirichlet node at time t ((3 n_fixed) m, TissueModel::fixed_nodes()
+  /// order): rest + gain * d(t), gain 1 on the clamp, 0 on the held face, skin.motion_gain on the skin.
+  Eigen::VectorXd fixed_targets(double t) const;
+  /// Displacement of the entry point at time t: the skin's held-node motion with a skin, else the clamp's.
+  Vec3 entry_displacement(double t) const { return entry_gain_.cwiseProduct(motion_.displacement(t)); }
+  /// Face tags the needle may touch and puncture (sim/sim_model.hpp): the entry face; with a mesh
+  /// skin also every face group of body 0 (the liver may be entered anywhere on its surface).
+  const std::vector<std::string>& puncture_faces() const { return puncture_faces_; }
 
   /// The needle base (EEF) pose at the start of a trial: the needle axis (the base frame's
   /// local x, fem/beam_model.hpp) is start.direction (orientation normal) or the trajectory's
@@ -55,6 +65,9 @@ class GelScene {
   std::unique_ptr<TetLocator> target_locator_;
   BoundaryClearance clearance_;
   BoundaryMotion motion_;
+  std::vector<Vec3> fixed_gain_;  // per Dirichlet node (fixed_nodes() order)
+  Vec3 entry_gain_ = Vec3::Ones();
+  std::vector<std::string> puncture_faces_;
   Vec3 entry_ = Vec3::Zero(), direction_ = Vec3::UnitX();
 };
 
