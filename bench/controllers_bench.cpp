@@ -1,5 +1,7 @@
 // Table II with the controllers (issue 5): studies/gel_straight.yaml's trial 0 run by each
-// inverse controller to 8.5 cm depth (setup), then 300 timed steps (to about 9.7 cm):
+// inverse controller to 8.5 cm depth (setup), then 300 timed steps (to about 9.7 cm); and the
+// liver (issue 12): studies/liver_respiration.yaml's trial 0 (abdominal wall, breathing liver,
+// UR3e) to 5 cm from the skin, then 300 timed steps (to about 6 cm):
 // per-step medians of MM (matrices), Inv (the controller: 12 perturbed finishes and the
 // least squares for iso-constraint, one constraint-space solve for obj-constraint, the network's
 // forward pass for fcn) and FE
@@ -9,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,18 +30,26 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-void BM_ControllerStep(benchmark::State& st, const std::string& variant) {
-  const Study study = load_study(std::string(NS_SOURCE_DIR) + "/studies/gel_straight.yaml");
+void controller_step(benchmark::State& st, const std::string& study_file, const std::string& variant,
+                     double setup_depth) {
+  const Study study = load_study(std::string(NS_SOURCE_DIR) + "/studies/" + study_file);
   const VariantSpec* spec = nullptr;
   for (const VariantSpec& v : study.variants)
     if (v.name == variant) spec = &v;
   if (!spec) {
-    st.SkipWithError("variant not in studies/gel_straight.yaml");
+    st.SkipWithError(("variant not in studies/" + study_file).c_str());
     return;
   }
-  const InsertionModel model(spec->config, std::string(NS_SOURCE_DIR) + "/studies");
+  std::unique_ptr<InsertionModel> made;
+  try {
+    made = std::make_unique<InsertionModel>(spec->config, std::string(NS_SOURCE_DIR) + "/studies");
+  } catch (const std::exception& e) {
+    st.SkipWithError(e.what());  // e.g. a model file not trained yet
+    return;
+  }
+  const InsertionModel& model = *made;
   InsertionRun run(model, 0, trial_seed(study.seed, 0));
-  while (run.depth() < 0.085 && !run.finished()) run.step();  // setup: not timed
+  while (run.depth() < setup_depth && !run.finished()) run.step();  // setup: not timed
   std::vector<double> mm, inv, fe, total;
   StepSample last;
   for (auto _ : st) {
@@ -61,12 +72,25 @@ void BM_ControllerStep(benchmark::State& st, const std::string& variant) {
   st.counters["FE_ms"] = median(fe);
   st.counters["total_ms"] = median(total);
 }
+void BM_ControllerStep(benchmark::State& st, const std::string& variant) {
+  controller_step(st, "gel_straight.yaml", variant, 0.085);
+}
+void BM_LiverStep(benchmark::State& st, const std::string& variant) {
+  controller_step(st, "liver_respiration.yaml", variant, 0.05);
+}
 BENCHMARK_CAPTURE(BM_ControllerStep, iso_constraint, std::string("iso-constraint"))
     ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ControllerStep, obj_constraint, std::string("obj-constraint"))
     ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
 // The paper's MLP row: the shipped FCN (models/gel_fcn.nsmodel); Inv is its forward pass.
 BENCHMARK_CAPTURE(BM_ControllerStep, fcn, std::string("fcn"))
+    ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
+// The liver rows: the shipped RFCN (models/liver_rfcn.nsmodel) against the inverse-FE controllers.
+BENCHMARK_CAPTURE(BM_LiverStep, rfcn, std::string("rfcn"))
+    ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LiverStep, iso_constraint, std::string("iso-constraint"))
+    ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LiverStep, obj_constraint, std::string("obj-constraint"))
     ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "mesh/gmsh_import.hpp"
 #include "report/figure_inputs.hpp"
 #include "report/nice_ticks.hpp"
 #include "report/plot_axes.hpp"
@@ -29,9 +30,18 @@ struct Projection {
   }
 };
 
+/// A tissue body's rest boundary (a Gmsh mesh or the liver phantom, rebuilt from the study).
+struct BodyOutline {
+  std::string name;
+  std::vector<Vec3> nodes;
+  std::vector<Tri> triangles;
+  cv::Scalar color;
+};
+
 struct Scene {
   std::string title;
   const ScenarioInfo* scenario = nullptr;
+  std::vector<BodyOutline> bodies;
   std::vector<StepRow> steps;
   std::vector<ShapeRow> shapes;
   Vec3 final_target = Vec3::Zero();
@@ -64,6 +74,26 @@ Figure draw_background(const Scene& s, const Projection& P, const RenderOptions&
   Figure fig(o.width, o.height, s.title, caption);
   std::vector<LegendEntry> legend;
   cv::Mat& img = fig.canvas();
+  for (const BodyOutline& b : s.bodies) {
+    // The body's silhouette: its boundary triangles filled into a mask, the mask's outer contours
+    // filled translucent and stroked.
+    cv::Mat mask = cv::Mat::zeros(img.size(), CV_8U);
+    for (const Tri& t : b.triangles) {
+      std::vector<cv::Point> tri;
+      for (int k : t) {
+        const cv::Point2d q = P(b.nodes[static_cast<size_t>(k)]);
+        tri.emplace_back(static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y)));
+      }
+      cv::fillConvexPoly(mask, tri, cv::Scalar(255), cv::LINE_8);
+    }
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    cv::Mat overlay = img.clone();
+    cv::drawContours(overlay, contours, -1, b.color, cv::FILLED, cv::LINE_AA);
+    cv::addWeighted(overlay, 0.5, img, 0.5, 0.0, img);
+    cv::drawContours(img, contours, -1, b.color * 0.6, 2, cv::LINE_AA);
+    legend.push_back({b.name + " at rest", b.color, true});
+  }
   if (s.scenario->has_box) {
     const Vec3 lo = s.scenario->box_origin, hi = s.scenario->box_origin + s.scenario->box_size;
     const cv::Point2d pa = P(lo), pb = P(hi);
@@ -160,9 +190,25 @@ RenderReport render_insertion(const std::filesystem::path& database, const Rende
                                             "' has no stored steps or shapes (status " + trial->status + ")");
   if (trial->status != "done") rep.messages.push_back("trial status is '" + trial->status + "': drawing what is stored");
   if (s.shapes.empty()) rep.messages.push_back("no needle shapes stored (record.shape_every: 0): needle not drawn");
-  if (!s.scenario->has_box)
-    rep.messages.push_back("tissue outline not drawn: the " + s.scenario->mesh_source +
-                           " mesh is not stored in the database, only the box generator's size is");
+  if (!s.scenario->has_box) {
+    // Rebuild the mesh the study used: the phantom from its settings, a Gmsh file relative to
+    // the folder the study file was in (the stored source path), else as written.
+    MeshConfig mesh = s.scenario->mesh;
+    std::string base_dir;
+    if (mesh.source == "gmsh" && std::filesystem::path(mesh.file).is_relative())
+      base_dir = std::filesystem::path(db.study_source_path()).parent_path().string();
+    std::vector<std::string> volumes{mesh.volume};
+    if (!s.scenario->skin_volume.empty()) volumes.push_back(s.scenario->skin_volume);
+    try {
+      const std::vector<TetMesh> meshes = load_mesh_volumes(mesh, volumes, base_dir);
+      const cv::Scalar colors[] = {cv::Scalar(120, 135, 200), cv::Scalar(190, 200, 240)};  // liver, skin (BGR)
+      for (std::size_t b = 0; b < meshes.size(); ++b)
+        s.bodies.push_back({b == 0 ? (mesh.volume.empty() ? std::string("tissue") : mesh.volume) : volumes[b],
+                            meshes[b].nodes, boundary_triangles(meshes[b].tets), colors[std::min<std::size_t>(b, 1)]});
+    } catch (const InputError& e) {
+      rep.messages.push_back(std::string("tissue outline not drawn: ") + e.what());
+    }
+  }
 
   Projection P;
   P.h = o.view[0] - 'x';
@@ -178,6 +224,7 @@ RenderReport render_insertion(const std::filesystem::path& database, const Rende
     if (std::isfinite(r.target.x())) all.push_back(r.target);
   }
   for (const auto& sh : s.shapes) all.insert(all.end(), sh.nodes.begin(), sh.nodes.end());
+  for (const auto& b : s.bodies) all.insert(all.end(), b.nodes.begin(), b.nodes.end());
   double h0 = 1e30, h1 = -1e30, v0 = 1e30, v1 = -1e30;
   for (const auto& p : all) {
     if (!std::isfinite(p[P.h]) || !std::isfinite(p[P.v])) continue;

@@ -1,6 +1,7 @@
 #pragma once
-// `needlesteer render`: one stored insertion drawn as the paper's Fig. 7 shows it: the tissue
-// outline (the box of tissue.mesh at rest), the needle at several instants (shape table), the
+// `needlesteer render`: one stored insertion drawn as the paper's Fig. 7 and Fig. 10 show it: the
+// tissue at rest (the box of tissue.mesh; a Gmsh mesh or the liver phantom rebuilt from the
+// stored study, each body's silhouette: liver and skin), the needle at several instants (shape table), the
 // path of the virtual target (step.target_*) and the tip, and the trial's target, projected on
 // a coordinate plane, with a scale bar in mm. Optionally a numbered PNG frame per stored shape
 // (a video without OpenCV's videoio: `ffmpeg -i frame_%04d.png` makes one).

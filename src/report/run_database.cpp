@@ -28,8 +28,11 @@ RunDatabase::RunDatabase(const std::filesystem::path& file) : db_(std::make_uniq
                                         " is newer than this program reads (" + std::to_string(kResultsSchemaVersion) + ")");
   if (!has_study) return;
   {
-    auto st = db_->prepare("SELECT name FROM study ORDER BY id LIMIT 1");
-    if (st.step()) study_name_ = st.text_at(0);
+    auto st = db_->prepare("SELECT name, source_path FROM study ORDER BY id LIMIT 1");
+    if (st.step()) {
+      study_name_ = st.text_at(0);
+      study_source_path_ = st.text_at(1);
+    }
   }
   auto vs = db_->prepare("SELECT id, idx, name, controller, resolved_yaml FROM variant ORDER BY idx");
   while (vs.step()) {

@@ -58,6 +58,8 @@ class RunDatabase {
 
   bool empty() const { return study_name_.empty() && variants_.empty(); }
   const std::string& study_name() const { return study_name_; }
+  /// The study file's path as given when it was run (study.source_path).
+  const std::string& study_source_path() const { return study_source_path_; }
   const std::filesystem::path& path() const { return db_->path(); }
   const std::vector<VariantRow>& variants() const { return variants_; }
   int done_count() const;
@@ -73,7 +75,7 @@ class RunDatabase {
 
  private:
   std::unique_ptr<SqliteReader> db_;
-  std::string study_name_;
+  std::string study_name_, study_source_path_;
   std::vector<VariantRow> variants_;
 };
 

@@ -78,6 +78,26 @@ ScenarioInfo classify_scenario(std::string_view variant_yaml, std::string_view s
   ScenarioInfo info;
   info.mesh_source = text_or(child(root, {"tissue", "mesh", "source"}), mesh_defaults.source);
   info.mesh_file = text_or(child(root, {"tissue", "mesh", "file"}), "");
+  info.mesh.source = info.mesh_source;
+  info.mesh.file = info.mesh_file;
+  info.mesh.volume = text_or(child(root, {"tissue", "mesh", "volume"}), "");
+  info.skin_volume = text_or(child(root, {"tissue", "skin", "volume"}), "");
+  const auto length_or = [&](std::initializer_list<const char*> path, double fallback) {
+    const YAML::Node n = child(root, path);
+    if (!n || !n.IsScalar()) return fallback;
+    try {
+      return parse_quantity(n.as<std::string>(), Dimension::kLength);
+    } catch (const std::exception& e) {
+      throw InputError("resolved YAML", std::string("bad length in tissue.mesh: ") + e.what());
+    }
+  };
+  info.mesh.mesh_size = length_or({"tissue", "mesh", "mesh_size"}, mesh_defaults.mesh_size);
+  info.mesh.skin_mesh_size = length_or({"tissue", "mesh", "skin_mesh_size"}, mesh_defaults.skin_mesh_size);
+  try {
+    info.mesh.scale = std::stod(text_or(child(root, {"tissue", "mesh", "scale"}), "1"));
+  } catch (const std::exception&) {
+    throw InputError("resolved YAML", "bad tissue.mesh.scale");
+  }
   info.has_box = info.mesh_source == "box";
   info.box_origin = vec3_or(child(root, {"tissue", "mesh", "origin"}), mesh_defaults.origin);
   info.box_size = vec3_or(child(root, {"tissue", "mesh", "size"}), mesh_defaults.size);

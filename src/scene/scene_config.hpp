@@ -77,8 +77,8 @@ struct SkinConfig {
             "through the gap into the tissue, before the tip punctures it); liver phantom: skin_rim"});
     v.vector3("motion_gain", motion_gain, Dimension::kDimensionless,
               {"the skin's held nodes move by these factors (per axis) times the tissue's clamp motion",
-               "chosen: 1, 1, 1 (the gel: skin and gel move together); liver: 0, 0, 0.5 (the abdominal wall "
-               "moves anterior-posterior only, less than the liver)"});
+               "chosen: 1, 1, 1 (the gel: skin and gel move together); liver studies: 1, 1, 0.5 (the abdominal "
+               "wall moves with the liver, anterior-posterior at half its amplitude)"});
     v.section("material", {"skin material"}, [this](ConfigVisitor& inner) {
       material.visit_fields(inner, {"paper IV.D: skin 20 kPa", "paper IV.D: skin 0.3"});
     });

@@ -23,7 +23,7 @@ TrialConfig short_liver_config() {
   t.motion.period = 4.0;
   t.skin.volume = "skin";
   t.skin.clamp = "skin_rim";
-  t.skin.motion_gain = Vec3(0, 0, 0.5);
+  t.skin.motion_gain = Vec3(1, 1, 0.5);
   c.start.entry_face = "skin_outer";
   c.start.direction = Vec3(0, 0, -1);
   c.start.orientation = "trajectory";

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.hpp"
 #include "scene/boundary_motion.hpp"
 
@@ -50,6 +52,37 @@ TEST(BoundaryMotion, VelocityIsTheDerivativeOfTheDisplacement) {
       EXPECT_NEAR((b.velocity(t) - fd).norm(), 0.0, 1e-8) << w << " " << t;
     }
   }
+}
+
+// Respiration (liver studies): per-axis peak-to-peak amplitudes b_k and Lujan's phase phi.
+// Lujan's z_k(t) = z0 - b_k cos^{2n}(pi t / tau - phi) (REFERENCES.md), written out here from the
+// formula; the displacement is z(t) - z(0).
+TEST(BoundaryMotion, LujanWithAxisAmplitudesAndPhaseFollowsTheFormula) {
+  MotionConfig c;
+  c.waveform = "lujan";
+  c.axis_amplitudes = Vec3(0.0013, -0.0119, 0.0038);
+  c.period = 4.2;
+  c.phase = 0.7;
+  c.lujan_exponent = 3;
+  c.direction = Vec3::Zero();  // unused with axis amplitudes
+  const BoundaryMotion b(c);
+  ASSERT_TRUE(b.moving());
+  const auto z = [&](double t) -> Vec3 {
+    const double k = std::cos(3.141592653589793 * t / 4.2 - 0.7);
+    return Vec3(-0.0013, 0.0119, -0.0038) * (k * k * k * k * k * k);  // - b cos^6, z0 = 0
+  };
+  for (double t : {0.0, 0.4, 1.3, 2.1, 3.77, 8.0}) {
+    EXPECT_NEAR((b.displacement(t) - (z(t) - z(0.0))).norm(), 0.0, 1e-15) << t;
+    const double h = 1e-6;
+    EXPECT_NEAR((b.velocity(t) - (z(t + h) - z(t - h)) / (2 * h)).norm(), 0.0, 1e-9) << t;
+  }
+  // Peak to peak: the largest minus the smallest displacement over a period is b, per axis.
+  Vec3 lo = Vec3::Constant(1.0), hi = Vec3::Constant(-1.0);
+  for (int i = 0; i <= 4200; ++i) {
+    const Vec3 d = b.displacement(i * 1e-3);
+    lo = lo.cwiseMin(d), hi = hi.cwiseMax(d);
+  }
+  EXPECT_NEAR(((hi - lo) - c.axis_amplitudes.cwiseAbs()).norm(), 0.0, 1e-8);  // sampled every 1 ms
 }
 
 TEST(BoundaryMotion, RejectsAZeroDirection) {

@@ -101,10 +101,13 @@ TEST(LiverScene, TheTumourMovesWithTheLiverTheEntryWithTheWall) {
   const EmbeddedTrajectory trajectory(path, scene.mesh(), scene.rest_locator());
   const TissueModel& m = scene.tissue();
   TissueState state = TissueState::at_rest(m);
-  const double t = 2.0;  // peak inhale: w = 1
-  state.set_fixed_targets(scene.fixed_targets(t));
-  const StaticResult r = solve_static(m, state, Eigen::VectorXd::Zero(m.num_dofs()));
-  ASSERT_TRUE(r.converged);
+  // Up to peak inhale (t = 2 s, w = 1) in 10 load steps: one 12 mm jump of the diaphragm nodes
+  // would invert the first layer of 24 mm elements in the first Newton iterate.
+  for (int k = 1; k <= 10; ++k) {
+    state.set_fixed_targets(scene.fixed_targets(0.2 * k));
+    const StaticResult r = solve_static(m, state, Eigen::VectorXd::Zero(m.num_dofs()));
+    ASSERT_TRUE(r.converged) << k;
+  }
   const Vec3 d(0.0013, -0.0119, 0.0038);
   const Vec3 tumour_moved = trajectory.point(path.length(), state.x) - trajectory.point(path.length(), m.rest_positions());
   EXPECT_NEAR((tumour_moved - d).norm(), 0.0, 1e-9);
