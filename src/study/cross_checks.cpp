@@ -29,6 +29,9 @@ void check_cross_fields(const TrialConfig& c, const std::string& where, const st
     fail("tissue.motion.direction must be a non-zero vector when tissue.motion.waveform is " + c.tissue.motion.waveform);
   if (c.tissue.mesh.source == "gmsh" && c.tissue.mesh.file.empty())
     fail("tissue.mesh.file must name a .msh file when tissue.mesh.source is gmsh");
+  if (c.tissue.skin.volume.empty() && c.tissue.skin.clamp != "rim" && c.tissue.skin.clamp != "tissue")
+    fail("tissue.skin.clamp ('" + c.tissue.skin.clamp + "') must be rim or tissue for the generated skin slab (a face "
+         "group name is for a skin from the mesh, tissue.skin.volume)");
   if (!c.tissue.skin.volume.empty() && c.tissue.mesh.source == "box")
     fail("tissue.skin.volume names a volume group of a Gmsh mesh or the liver phantom: it needs tissue.mesh.source "
          "gmsh or liver_phantom (a box tissue: a generated skin slab, tissue.skin.thickness > 0)");
