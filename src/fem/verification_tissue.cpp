@@ -1,8 +1,12 @@
 #include "fem/verification_tissue.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
@@ -156,32 +160,65 @@ void patch_test_rows(VerificationTable& table) {
   table.push_back({"tissue: constant-strain patch test, max |x - (F X + c)| / max |u|", 0.0, err / disp, 1e-10});
 }
 
-// Cube clamped at z-, gravity along -x; x-displacement of the top-face centre at 3 resolutions.
-// The finest is compared with the Richardson extrapolation of the observed order.
-void gravity_convergence_rows(VerificationTable& table) {
-  const double side = 0.04;
-  double u[3];
-  for (int r = 0; r < 3; ++r) {
-    const int n = 2 << r;  // 2, 4, 8 cells per edge
-    TetMesh mesh = make_box_mesh(box({side, side, side}, n, n, n));
-    const TissueModel model(mesh, material(20e3, 0.3), mesh.nodes_with_tag("z-"));
+// A block clamped at its base z = 0 hanging under its own weight along -z, nu = 0: the exact
+// solution is u = (0, 0, w(z)), w = -(rho g / E) (L z - z^2 / 2), top u_top = -rho g L^2 / (2 E)
+// (sigma_zz = E w' is the only stress, the sides are free of traction). For this discretization
+// the mean of u_z over each node plane z_j equals w(z_j) exactly (linear problem): tested with
+// v = (0, 0, hat_j(z)), which the layered mesh holds, the Galerkin equations involve only those
+// plane means (with nu = 0 only sigma_zz works on v, and the divergence theorem over each layer
+// of cells leaves the plane integrals of u_z), and they are the 1D linear-element equations of
+// a bar whose plane loads (the lumped masses summed over a plane: a layer's mass split in half)
+// are the consistent ones, for which those elements are exact at the nodes. A single node is
+// not: the lumped masses differ from node to node in a plane (a tet's mass goes to its 4
+// nodes), so the top centre is off by 3.8e-2, 2.6e-2, 1.2e-2, 4.3e-3 at 2, 4, 8, 16 cells.
+// Reached: 5.8e-6 (cube, 4^3 cells, the profile 5.8e-6) and 3.3e-5 (3 x 2 x 5 cells): the
+// corotational model's geometric nonlinearity (the base strain is 2%; g / 100 gives 100x less).
+// E x 1.01 or the density x 1.01 fails every row (9.9e-3 and 1.0e-2). This replaces a cube loaded
+// across its clamp (gravity along -x, clamp z-), a stubby shear-bending case with no closed-form
+// answer that was checked by ratios of its own refinements only.
+void gravity_column_rows(VerificationTable& table) {
+  const double E = 20e3, rho = 1000.0, g = 9.81;
+  struct Case {
+    Vec3 size;
+    int nx, ny, nz;
+    double tolerance;
+    bool profile;
+  };
+  for (const Case& c : {Case{{0.04, 0.04, 0.04}, 4, 4, 4, 5e-5, true}, Case{{0.03, 0.02, 0.04}, 3, 2, 5, 3e-4, false}}) {
+    TissueMaterial m = material(E, 0.0);
+    m.density = rho;
+    TetMesh column = make_box_mesh(box(c.size, c.nx, c.ny, c.nz));
+    const std::vector<int> base = column.nodes_with_tag("z-");
+    const TissueModel model(std::move(column), m, base);
     TissueState state = TissueState::at_rest(model);
-    if (!solve_static(model, state, gravity_force(model, Vec3(-9.81, 0, 0))).converged)
+    if (!solve_static(model, state, gravity_force(model, Vec3(0, 0, -g))).converged)
       throw NumericalError("tissue verification: static solve did not converge");
-    int centre = -1;
-    for (int i = 0; i < model.num_nodes(); ++i)
-      if ((mesh.nodes[i] - Vec3(side / 2, side / 2, side)).norm() < 1e-9) centre = i;
-    u[r] = state.x[3 * centre] - mesh.nodes[centre].x();
+    // Plane means: each triangle of plane j is the top face of one tet below it.
+    const double L = c.size.z(), h = L / c.nz;
+    std::vector<double> integral(c.nz + 1, 0.0), area(c.nz + 1, 0.0);
+    const auto& X = model.mesh().nodes;
+    for (const Tet& t : model.mesh().tets)
+      for (int apex = 0; apex < 4; ++apex) {
+        std::array<int, 3> f{};
+        for (int a = 0, k = 0; a < 4; ++a)
+          if (a != apex) f[k++] = t[a];
+        const double z = X[f[0]].z();
+        if (std::abs(X[f[1]].z() - z) > 1e-12 || std::abs(X[f[2]].z() - z) > 1e-12 || X[t[apex]].z() > z) continue;
+        const auto j = static_cast<std::size_t>(std::lround(z / h));
+        const double A = 0.5 * (X[f[1]] - X[f[0]]).cross(X[f[2]] - X[f[0]]).norm();
+        for (int id : f) integral[j] += A * (state.x[3 * id + 2] - X[id].z()) / 3.0;
+        area[j] += A;
+      }
+    auto w = [&](double z) { return -rho * g / E * (L * z - z * z / 2); };
+    const std::string mesh = std::to_string(c.nx) + "x" + std::to_string(c.ny) + "x" + std::to_string(c.nz);
+    table.push_back({"tissue: column under its own weight (" + mesh + ", nu 0), mean top u_z vs -rho g L^2 / 2E (m)",
+                     w(L), integral[c.nz] / area[c.nz], c.tolerance});
+    if (!c.profile) continue;
+    double err = 0;
+    for (int j = 1; j <= c.nz; ++j) err = std::max(err, std::abs(integral[j] / area[j] - w(j * h)));
+    table.push_back({"tissue: column under its own weight (" + mesh + "), max |mean u_z - w(z)| / |u_top| over node planes",
+                     0.0, err / std::abs(w(L)), c.tolerance});
   }
-  // Linear tets in bending are pre-asymptotic at these resolutions (observed order ~0.7, below
-  // the asymptotic 2), so the check is that successive differences contract:
-  // |u8 - u4| / |u4 - u2| = 2^-order < 0.8, with all three displacements of the load's sign.
-  const double ratio = std::abs(u[2] - u[1]) / std::abs(u[1] - u[0]);
-  const bool same_sign = u[0] < 0 && u[1] < 0 && u[2] < 0;
-  table.push_back({"tissue: gravity block, |u8 - u4| / |u4 - u2| of the top displacement (converging: < 0.8)", 0.0,
-                   same_sign ? ratio : 1.0, 0.8});
-  table.push_back({"tissue: gravity block, top displacement |u4| / |u8| near 1 (refined meshes agree)", 1.0,
-                   std::abs(u[1]) / std::abs(u[2]), 0.2});
 }
 
 // K w against the central difference of f along w, at a strongly rotated, slightly strained
@@ -208,7 +245,7 @@ VerificationTable verify_tissue() {
   rigid_motion_rows(table);
   uniaxial_rows(table);
   patch_test_rows(table);
-  gravity_convergence_rows(table);
+  gravity_column_rows(table);
   stiffness_fd_rows(table);
   add_tissue_bodies_rows(table);
   return table;

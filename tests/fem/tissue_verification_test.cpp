@@ -7,7 +7,7 @@ namespace {
 
 TEST(TissueVerification, EveryRowPassesAndIsNonTrivial) {
   const VerificationTable table = verify_tissue();
-  ASSERT_EQ(table.size(), 13u);
+  ASSERT_EQ(table.size(), 14u);
   for (const VerificationRow& row : table) {
     EXPECT_TRUE(row.pass()) << row.name << ": reference " << row.reference << ", computed " << row.computed
                             << ", relative error " << row.relative_error() << " > " << row.tolerance;
