@@ -18,6 +18,11 @@ Mat86 forward_difference(const ObjectiveProbe& probe, const Pose& x, double dt, 
   return J;
 }
 
+// The real step against itself: no independent derivative of the whole step here (the
+// obj-constraint linearization is one, and matches these central differences to 4e-12 on the
+// tip rows: obj_constraint_test.cpp; the FD code itself meets the closed form on a rigid needle
+// below). What this checks is that the central differences at the iso controller's operating
+// steps have converged, so they are the derivative and not a secant across a kink.
 TEST(JacobianFd, CentralMatchesOneSidedOnThePreparedGelStep) {
   test::PreparedGelStep gel;
   ASSERT_TRUE(gel.state.punctured);
@@ -30,10 +35,20 @@ TEST(JacobianFd, CentralMatchesOneSidedOnThePreparedGelStep) {
   // the objectives depend on every EEF axis.
   EXPECT_GT((c.J.block<3, 3>(0, 0).norm()), 0.1);
   for (int i : {0, 1, 2, 4, 5}) EXPECT_GT(c.J.col(i).norm(), 1e-4) << "column " << i;  // (3: twist about the axis)
-  EXPECT_LT((c.J - f).norm(), 0.05 * c.J.norm()) << "central\n" << c.J << "\nforward\n" << f;
-  // The centre estimates E at the unperturbed pose.
+  // The one-sided difference is off by its first-order truncation h/2 E'' (measured 7.9e-4 of
+  // |J|, proportional to the steps: 3.2e-3 at 4x, 8.0e-5 at 0.1x), so it can only be compared that
+  // far: 8e-3. A wrong scale of the central differences fails it (their / 2h x 1.01: 1.0e-2).
+  EXPECT_LT((c.J - f).norm(), 8e-3 * c.J.norm()) << "central\n" << c.J << "\nforward\n" << f;
+  // Halving the steps moves the central difference by its second-order truncation only: 1.6e-6
+  // of |J| measured (4x smaller per halving: the shaft slides, the step is smooth here; a kink
+  // between the probes leaves a first-order change: about the base held one step back, where
+  // the axial probes straddle the shaft friction's stick-slip, it reads 8.4e-5). 2e-5 allowed.
+  const FdJacobian half = central_difference_jacobian(gel, gel.base, dt / 2, dr / 2, w);
+  EXPECT_LT((c.J - half.J).norm(), 2e-5 * c.J.norm()) << "h\n" << c.J << "\nh/2\n" << half.J;
+  // The centre estimates E at the unperturbed pose to second order in the steps: 4.0e-7
+  // measured, 4e-6 allowed.
   const Vec8 e0 = weighted_objectives(gel.evaluate(gel.base), w);
-  EXPECT_LT((c.center - e0).norm(), 1e-3 * e0.norm());
+  EXPECT_LT((c.center - e0).norm(), 4e-6 * e0.norm());
 }
 
 TEST(JacobianFd, RigidNeedleMatchesTheAnalyticDerivative) {

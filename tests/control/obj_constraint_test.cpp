@@ -19,18 +19,23 @@ TEST(ObjConstraint, LinearizedRowsMatchTheRealStep) {
   const ObjectiveWeights w;
   ObjConstraintController c(ObjConstraintConfig{}, w, setup_with(1.0, 10.0));
   c.command(gel.context(w));
-  // At u = 0 the tip-error rows are the finished step's (same law as the PGS found).
+  // At u = 0 the tip-error rows are the finished step's (same law as the PGS found): 1.7e-16
+  // and 4.3e-16 measured, round-off; 1e-12 allowed.
   const Objectives held = gel.evaluate(gel.base);
   ASSERT_GT(held.e_p.norm(), 1e-3);  // guard
-  EXPECT_LT((c.rows_value().head<3>() - w.position * held.e_p).norm(), 1e-3 * held.e_p.norm());
+  EXPECT_LT((c.rows_value().head<3>() - w.position * held.e_p).norm(), 1e-12 * held.e_p.norm());
   EXPECT_NEAR(c.rows_value().tail<3>().norm(), weighted_rcm(held.e_rcm, w).norm(),
-              1e-3 * weighted_rcm(held.e_rcm, w).norm() + 1e-9);
-  // Their Jacobian matches the finite-difference one of the real step (tip rows).
+              1e-12 * weighted_rcm(held.e_rcm, w).norm());
+  // Their Jacobian (the linearized constraint problem, an analytic derivative) matches the
+  // central differences of the real step (tip rows). While the shaft slides the PGS keeps its
+  // law, so the step is affine in the base increment and the two agree to round-off: 3.8e-12
+  // measured, the same from 0.1x to 4x the steps; 1e-10 allowed (the compliance W_aa of the
+  // frozen rows x 1.01 fails it).
   const FdJacobian fd = central_difference_jacobian(gel, gel.base, 1e-5, 1e-4, w);
   const Eigen::MatrixXd Jp = c.rows_jacobian().topRows<3>();
   ASSERT_GT(fd.J.topRows<3>().norm(), 0.1);
-  EXPECT_LT((Jp - fd.J.topRows<3>()).norm(), 0.05 * fd.J.topRows<3>().norm()) << "obj\n" << Jp << "\nfd\n"
-                                                                              << fd.J.topRows<3>();
+  EXPECT_LT((Jp - fd.J.topRows<3>()).norm(), 1e-10 * fd.J.topRows<3>().norm()) << "obj\n" << Jp << "\nfd\n"
+                                                                               << fd.J.topRows<3>();
 }
 
 TEST(ObjConstraint, RcmRowsFollowTheGrowingWeight) {
@@ -42,11 +47,21 @@ TEST(ObjConstraint, RcmRowsFollowTheGrowingWeight) {
   w.rcm_radius = 0.3 * held.e_rcm.norm();
   ObjConstraintController c(ObjConstraintConfig{}, w, setup_with(1.0, 10.0));
   c.command(gel.context(w));
-  EXPECT_LT((c.rows_value().tail<3>() - weighted_rcm(held.e_rcm, w)).norm(), 1e-3 * weighted_rcm(held.e_rcm, w).norm());
+  // 1.9e-15 measured; 1e-12 allowed.
+  EXPECT_LT((c.rows_value().tail<3>() - weighted_rcm(held.e_rcm, w)).norm(), 1e-12 * weighted_rcm(held.e_rcm, w).norm());
+  // The floor here is the controller's linearization, not the differences (the same from 0.1x
+  // to 4x the steps): the rows take the closest shaft point, the shaft tangent and the weight's
+  // derivative at the step's start, while the finished step has advanced the needle, and keep
+  // only the closest point's motion normal to the shaft (dropping e_rcm . d(tangent): with the
+  // default radius the differences' axial entry is 6.9e-4 of |J| 0.12, the rows' 0). Measured
+  // 5.2e-3 here (7.0e-3 with the default radius), the rows 0.4% below the differences; 1e-2
+  // allowed. So a 2% error either way fails (the weight's derivative D x 1.02: 1.6e-2, x 0.98:
+  // 2.4e-2), and a 1% one that adds to the deficit (the differences' / 2h x 0.99: 1.44e-2); a
+  // 1% one that cancels it (/ 2h x 1.01: 6.8e-3) passes.
   const FdJacobian fd = central_difference_jacobian(gel, gel.base, 1e-5, 1e-4, w);
   const Eigen::MatrixXd Jr = c.rows_jacobian().bottomRows<3>();
   ASSERT_GT(fd.J.bottomRows<3>().norm(), 1e-3);
-  EXPECT_LT((Jr - fd.J.bottomRows<3>()).norm(), 0.05 * fd.J.bottomRows<3>().norm()) << "obj\n" << Jr << "\nfd\n"
+  EXPECT_LT((Jr - fd.J.bottomRows<3>()).norm(), 1e-2 * fd.J.bottomRows<3>().norm()) << "obj\n" << Jr << "\nfd\n"
                                                                                    << fd.J.bottomRows<3>();
 }
 
