@@ -26,8 +26,13 @@ TrialConfig straight_config(double length) {
   return c;
 }
 
+// On the symmetric gel (clamp x+, as the straight tests below) the exact end state is known:
+// the tip on the axis at the path's end. (With the default bottom clamp y-, which is not
+// symmetric about the axis, 0.21 mm remain: the dented tissue carries the target 0.13 mm up and
+// the tip runs 0.08 mm down; no requirement bounds that.)
 TEST(InsertionTrial, ShortStraightInsertionEndsDoneWithSensibleRecords) {
-  const TrialConfig c = straight_config(0.01);
+  TrialConfig c = straight_config(0.01);
+  c.tissue.clamp = "x+";
   auto program = make_trial_program(c);
   StopFlag stop{false};
   const TrialResult r = program->run(0, 42, stop);
@@ -36,10 +41,20 @@ TEST(InsertionTrial, ShortStraightInsertionEndsDoneWithSensibleRecords) {
   EXPECT_EQ(r.steps.back().step, r.n_steps - 1);  // the last step is kept
   EXPECT_NEAR((r.target - Vec3(0.01, 0, 0)).norm(), 0.0, 1e-12);
   const StepSample& last = r.steps.back();
-  EXPECT_GE(last.depth, 0.5 * c.trajectory.length);
+  // The trial's done rule: the tip's abscissa along the path, which stops at the path's end,
+  // reached the trajectory length (not the settle time after the target's end, nor the step
+  // cap, which leave it short: the tip lags the target by 0.7-0.85 mm while inserting; a cap of
+  // 200 steps ends 2.6 mm short and fails).
+  EXPECT_NEAR(last.depth, c.trajectory.length, 1e-12);
   EXPECT_NEAR(last.t, r.n_steps * c.simulation.dt, 1e-12);
-  EXPECT_LT(last.tip_error, 3e-3);   // open loop lags only by the puncture
-  EXPECT_LT(last.theta1, 0.02);     // measured 0.008 rad: the tip tilts at puncture (see below)
+  // The end error the requirements allow: issue 3's 0.01 mm off the axis, plus at most one
+  // step's advance past the end (the run stops at the first step at the end: 2 mm/s x 20 ms =
+  // 0.04 mm). Measured 7.4e-7 m. The Kuhn split (0.22 mm) or the y- clamp (0.21 mm) fail it.
+  EXPECT_LT(last.tip_error, 1e-5 + c.trajectory.target_speed * c.simulation.dt);
+  // The tip's direction stays on the axis: issue 3's 0.01 mm over the 10 mm inserted. Measured
+  // 8e-17 rad; the Kuhn split (6.7e-3 rad) or the y- clamp (3.7e-3 rad, the tip tilts at the
+  // puncture) fail it.
+  EXPECT_LT(last.theta1, 1e-5 / c.trajectory.length);
   EXPECT_TRUE(std::isnan(last.joints[0]));  // the ideal robot has no joints
   EXPECT_GT(last.n_constraints, 0);
   EXPECT_FALSE(r.shapes.empty());

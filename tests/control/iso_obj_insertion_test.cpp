@@ -6,14 +6,15 @@
 namespace needlesteer {
 namespace {
 
-// A coarse default gel, a 2 cm straight trajectory 10 deg off the needle's initial axis (the
-// needle starts normal to the face: the controller must steer).
+// A coarse default gel, a 4 cm straight trajectory up to 10 deg off the needle's initial axis
+// (trial 3: 5 deg, its end 3.5 mm off the axis; the needle starts normal to the face: the
+// controller must steer).
 TrialConfig steering_config(const char* kind) {
   TrialConfig c;
   c.tissue.mesh.cells_x = 6;
   c.tissue.mesh.cells_y = 4;
   c.tissue.mesh.cells_z = 4;
-  c.trajectory.length = 0.02;
+  c.trajectory.length = 0.04;
   c.targets.max_angle = 0.17;
   c.start.tip_offset = 1e-3;
   c.controller.kind = kind;
@@ -27,7 +28,12 @@ TrialResult run_trial(const TrialConfig& c) {
   return program->run(3, 11, stop);
 }
 
-// Measured with the defaults (2 cm, ~4 deg off axis): iso 1.12 mm, obj 1.48 mm, open loop more.
+// The requirement: the end error the paper reports for each controller on the straight gel (the
+// README's results table: iso-constraint 0.12 mm, obj-constraint 0.24 mm). Measured: iso
+// 0.055 mm, obj 0.062 mm, open loop 3.7 mm. Any of these fails both: the commanded step x 0.5
+// (controller.*.solve.gain: 0.50 and 1.19 mm), no theta_1 weight (2.1 and 0.85 mm), no
+// look-ahead (0.78 and 0.91 mm), the RCM weight x 10 (0.27 and 0.29 mm); gain 0.9, the RCM
+// weight x 2 or the damping x 10 pass. (Over 2 cm the tip cannot turn enough: 0.68, 1.05 mm.)
 void expect_reaches_target(const char* kind, double max_end_error) {
   const TrialConfig c = steering_config(kind);
   const TrialResult r = run_trial(c);
@@ -49,8 +55,8 @@ void expect_reaches_target(const char* kind, double max_end_error) {
   }
 }
 
-TEST(InverseInsertion, IsoConstraintReachesTheTarget) { expect_reaches_target("iso-constraint", 1.5e-3); }
-TEST(InverseInsertion, ObjConstraintReachesTheTarget) { expect_reaches_target("obj-constraint", 2e-3); }
+TEST(InverseInsertion, IsoConstraintReachesTheTarget) { expect_reaches_target("iso-constraint", 0.12e-3); }
+TEST(InverseInsertion, ObjConstraintReachesTheTarget) { expect_reaches_target("obj-constraint", 0.24e-3); }
 
 }  // namespace
 }  // namespace needlesteer
