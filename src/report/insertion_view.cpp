@@ -251,7 +251,7 @@ RenderReport render_insertion(const std::filesystem::path& database, const Rende
   }
   const std::string caption = "needle at " + std::to_string(picks.size()) +
                               " instants (labels: time); dashed: virtual target sliding along the trajectory; "
-                              "circle: final target";
+                              "circle: the final target at t = 0";
   Figure still = draw_background(s, P, o, t_last, caption);
   for (size_t i = 0; i < picks.size(); ++i) {
     const double f = picks.size() == 1 ? 1.0 : static_cast<double>(i) / static_cast<double>(picks.size() - 1);
