@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "control/insertion_trial.hpp"
+#include "core/error.hpp"
 #include "study/study.hpp"
 
 #ifndef NS_SOURCE_DIR
@@ -31,7 +32,7 @@ double median(std::vector<double> v) {
 }
 
 void controller_step(benchmark::State& st, const std::string& study_file, const std::string& variant,
-                     double setup_depth) {
+                     double setup_depth, int trial = 0) {
   const Study study = load_study(std::string(NS_SOURCE_DIR) + "/studies/" + study_file);
   const VariantSpec* spec = nullptr;
   for (const VariantSpec& v : study.variants)
@@ -48,8 +49,13 @@ void controller_step(benchmark::State& st, const std::string& study_file, const 
     return;
   }
   const InsertionModel& model = *made;
-  InsertionRun run(model, 0, trial_seed(study.seed, 0));
-  while (run.depth() < setup_depth && !run.finished()) run.step();  // setup: not timed
+  InsertionRun run(model, trial, trial_seed(study.seed, trial));
+  try {
+    while (run.depth() < setup_depth && !run.finished()) run.step();  // setup: not timed
+  } catch (const NumericalError& e) {
+    st.SkipWithError((std::string("the trial diverged in the set-up: ") + e.what()).c_str());
+    return;
+  }
   std::vector<double> mm, inv, fe, total;
   StepSample last;
   for (auto _ : st) {
@@ -57,7 +63,12 @@ void controller_step(benchmark::State& st, const std::string& study_file, const 
       st.SkipWithError("the trial ended before the timed steps");
       break;
     }
-    last = run.step();
+    try {
+      last = run.step();
+    } catch (const NumericalError& e) {
+      st.SkipWithError((std::string("the trial diverged: ") + e.what()).c_str());
+      break;
+    }
     mm.push_back(last.mm_ms);
     inv.push_back(last.inv_ms);
     fe.push_back(last.fe_ms);
@@ -75,8 +86,12 @@ void controller_step(benchmark::State& st, const std::string& study_file, const 
 void BM_ControllerStep(benchmark::State& st, const std::string& variant) {
   controller_step(st, "gel_straight.yaml", variant, 0.085);
 }
+// The rfcn row times trial 150 from 2 cm on, one the network finishes (its trial 0 diverges at
+// 19 s, 17 mm deep: 149 of 200 rfcn trials diverge, README; trial 150 runs away and ends 21 s
+// in). Read its rows counter beside the others': the per-step cost grows with the constraint rows.
 void BM_LiverStep(benchmark::State& st, const std::string& variant) {
-  controller_step(st, "liver_respiration.yaml", variant, 0.05);
+  const bool rfcn = variant == "rfcn";
+  controller_step(st, "liver_respiration.yaml", variant, rfcn ? 0.02 : 0.05, rfcn ? 150 : 0);
 }
 BENCHMARK_CAPTURE(BM_ControllerStep, iso_constraint, std::string("iso-constraint"))
     ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
