@@ -44,10 +44,10 @@ struct MeshConfig {
             "liver studies: liver"});
     v.quantity("mesh_size", mesh_size, Dimension::kLength, Bounds::positive(),
                {"liver_phantom: target element size in the liver (smaller: finer)",
-                "chosen: 24 mm, about 500 liver surface triangles (paper IV.D: 498)"});
+                "chosen: 24 mm, 456 liver surface triangles (paper IV.D: 498)"});
     v.quantity("skin_mesh_size", skin_mesh_size, Dimension::kLength, Bounds::positive(),
                {"liver_phantom: target element size in the abdominal wall",
-                "chosen: 10 mm (paper IV.D: 1836 skin triangles at about 8.5 mm)"});
+                "chosen: 10 mm, 890 skin triangles (paper IV.D: 1836, about 7 mm)"});
   }
 };
 
