@@ -14,34 +14,13 @@ namespace {
 
 bool finite(const Vec3& v) { return v.allFinite(); }
 
-/// The entry face the simulator's contact model uses: start.entry_face, or else the tag of the
-/// boundary face nearest to the given entry point.
-std::string entry_face_name(const TissueScene& scene, const NeedleStartConfig& start) {
-  if (!start.entry_face.empty()) return start.entry_face;
-  const TetMesh& mesh = scene.mesh();
-  double best = std::numeric_limits<double>::infinity();
-  int tag = -1;
-  for (const BoundaryFace& f : mesh.faces) {
-    const double d = point_triangle_distance(scene.entry_point(), mesh.nodes[static_cast<size_t>(f.nodes[0])],
-                                             mesh.nodes[static_cast<size_t>(f.nodes[1])],
-                                             mesh.nodes[static_cast<size_t>(f.nodes[2])]);
-    if (d < best) {
-      best = d;
-      tag = f.tag;
-    }
-  }
-  if (tag < 0) throw InputError("start.entry_point", "the tissue mesh has no boundary faces");
-  return mesh.tag_names[static_cast<size_t>(tag)];
-}
-
 }  // namespace
 
 InsertionModel::InsertionModel(const TrialConfig& config, const std::string& base_dir) : config_(config) {
   scene_ = std::make_unique<TissueScene>(config.tissue, config.start, base_dir);
   needle_ = std::make_shared<const BeamModel>(config.needle);
-  std::vector<std::string> faces = scene_->puncture_faces();
-  faces.front() = entry_face_name(*scene_, config.start);
-  sim_ = SimModel::create(scene_->tissue_ptr(), needle_, config.simulation, config.insertion, faces);
+  sim_ = SimModel::create(scene_->tissue_ptr(), needle_, config.simulation, config.insertion,
+                          scene_->puncture_faces());
   if (config.controller.kind == "fcn" || config.controller.kind == "rfcn") {
     if (config.controller.model.empty())
       throw InputError("controller.model", "controller " + config.controller.kind + " needs a model file (.nsmodel)");
@@ -57,7 +36,7 @@ InsertionModel::InsertionModel(const TrialConfig& config, const std::string& bas
     throw InputError("dataset.label_with", "labels are for recorded samples: set dataset.record: true");
   const double longest = longest_path(config.trajectory, config.targets, *scene_);
   if (!(longest < config.needle.length))
-    throw InputError(config.targets.sampling.rfind("region", 0) == 0 ? "targets.radius" : "trajectory.length",
+    throw InputError(region_targets(config.targets) ? "targets.radius" : "trajectory.length",
                      "the longest path (" + std::to_string(longest) + " m) must be shorter than the needle (needle.length)");
   if (config.run.max_steps > 0) {
     max_steps_ = config.run.max_steps;

@@ -76,10 +76,8 @@ ScenarioInfo classify_scenario(std::string_view variant_yaml, std::string_view s
   const MeshConfig mesh_defaults;
   const std::string name = lower(study_name);
   ScenarioInfo info;
-  info.mesh_source = text_or(child(root, {"tissue", "mesh", "source"}), mesh_defaults.source);
-  info.mesh_file = text_or(child(root, {"tissue", "mesh", "file"}), "");
-  info.mesh.source = info.mesh_source;
-  info.mesh.file = info.mesh_file;
+  info.mesh.source = text_or(child(root, {"tissue", "mesh", "source"}), mesh_defaults.source);
+  info.mesh.file = text_or(child(root, {"tissue", "mesh", "file"}), "");
   info.mesh.volume = text_or(child(root, {"tissue", "mesh", "volume"}), "");
   info.skin_volume = text_or(child(root, {"tissue", "skin", "volume"}), "");
   const auto length_or = [&](std::initializer_list<const char*> path, double fallback) {
@@ -98,7 +96,7 @@ ScenarioInfo classify_scenario(std::string_view variant_yaml, std::string_view s
   } catch (const std::exception&) {
     throw InputError("resolved YAML", "bad tissue.mesh.scale");
   }
-  info.has_box = info.mesh_source == "box";
+  info.has_box = info.mesh.source == "box";
   info.box_origin = vec3_or(child(root, {"tissue", "mesh", "origin"}), mesh_defaults.origin);
   info.box_size = vec3_or(child(root, {"tissue", "mesh", "size"}), mesh_defaults.size);
 
@@ -109,7 +107,7 @@ ScenarioInfo classify_scenario(std::string_view variant_yaml, std::string_view s
                                              name.find("moving") != std::string::npos);
   const bool curved = shape == "arc" || (!child(root, {"trajectory", "shape"}) &&
                                          (name.find("curve") != std::string::npos || name.find("arc") != std::string::npos));
-  if (info.mesh_source == "gmsh" || info.mesh_source == "liver_phantom" || name.find("liver") != std::string::npos)
+  if (info.mesh.source == "gmsh" || info.mesh.source == "liver_phantom" || name.find("liver") != std::string::npos)
     info.kind = ScenarioKind::kLiver;
   else if (moving)
     info.kind = curved ? ScenarioKind::kMovingCurved : ScenarioKind::kMovingStraight;

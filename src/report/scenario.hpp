@@ -14,9 +14,8 @@ enum class ScenarioKind { kStaticStraight, kStaticCurved, kMovingStraight, kMovi
 
 struct ScenarioInfo {
   ScenarioKind kind = ScenarioKind::kStaticStraight;
-  std::string mesh_source = "box";  // box | gmsh | liver_phantom
-  std::string mesh_file;            // .msh path as written in the study (gmsh only)
-  MeshConfig mesh;                  // tissue.mesh as resolved (render rebuilds a phantom or Gmsh mesh)
+  MeshConfig mesh;                  // tissue.mesh as resolved: source box | gmsh | liver_phantom, the
+                                    // .msh path as written (render rebuilds a phantom or Gmsh mesh)
   std::string skin_volume;          // tissue.skin.volume: the skin as a volume of that mesh
   bool has_box = false;             // the tissue is the generated box below
   Vec3 box_origin = Vec3::Zero();   // smallest corner (m)

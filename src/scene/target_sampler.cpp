@@ -169,7 +169,7 @@ PathShape trial_trajectory(const TrajectoryConfig& trajectory, const TargetConfi
 }
 
 double longest_path(const TrajectoryConfig& trajectory, const TargetConfig& targets, const TissueScene& scene) {
-  if (targets.sampling == "region" || targets.sampling == "region_grid")
+  if (region_targets(targets))
     return (targets.centre - scene.entry_point()).norm() + targets.radius;
   return trajectory.length;
 }

@@ -49,6 +49,12 @@ int grid_cell(int trial_index, int cells);
 PathShape grid_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets, const TissueScene& scene,
                           int trial_index);
 
+/// targets.sampling region or region_grid: the path runs to a tumour in a ball, its length is the
+/// tumour's distance (trajectory.length unused).
+inline bool region_targets(const TargetConfig& targets) {
+  return targets.sampling == "region" || targets.sampling == "region_grid";
+}
+
 /// targets.sampling region: the tumour uniform in the ball (targets.centre, targets.radius),
 /// rejected until it lies in the target body, boundary_margin clear of its boundary, and the
 /// straight path from the entry point to it is acceptable as for random targets (inside the

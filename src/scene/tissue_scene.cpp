@@ -6,6 +6,7 @@
 #include "scene/skin_layer.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace needlesteer {
 
@@ -36,6 +37,23 @@ std::vector<int> group_nodes(const TetMesh& mesh, const std::string& name, const
     if (!e.where().empty()) throw;
     throw InputError(key, e.what());
   }
+}
+
+/// The tag of the boundary face nearest to `p` (the entry face when only an entry point is given).
+std::string nearest_face_tag(const TetMesh& mesh, const Vec3& p) {
+  double best = std::numeric_limits<double>::infinity();
+  int tag = -1;
+  for (const BoundaryFace& f : mesh.faces) {
+    const double d = point_triangle_distance(p, mesh.nodes[static_cast<size_t>(f.nodes[0])],
+                                             mesh.nodes[static_cast<size_t>(f.nodes[1])],
+                                             mesh.nodes[static_cast<size_t>(f.nodes[2])]);
+    if (d < best) {
+      best = d;
+      tag = f.tag;
+    }
+  }
+  if (tag < 0) throw InputError("start.entry_point", "the tissue mesh has no boundary faces");
+  return mesh.tag_names[static_cast<size_t>(tag)];
 }
 
 std::vector<int> merged(std::vector<int> a, const std::vector<int>& b) {
@@ -96,6 +114,7 @@ TissueScene::TissueScene(const TissueConfig& tissue, const NeedleStartConfig& st
   }
   for (int id : tissue_->fixed_nodes())  // body 0's merged ids are its own
     fixed_gain_.push_back(tissue_->body_of_node(id) == 0 ? gain0[static_cast<size_t>(id)] : tissue.skin.motion_gain);
+  if (start.entry_face.empty()) puncture_faces_.front() = nearest_face_tag(tissue_->mesh(), entry_);
   locator_ = std::make_unique<TetLocator>(tissue_->mesh());
   clearance_ = BoundaryClearance(tissue_->mesh());
 }

@@ -48,7 +48,8 @@ class TissueScene {
   Eigen::VectorXd fixed_targets(double t) const;
   /// Displacement of the entry point at time t: the skin's held-node motion with a skin, else the clamp's.
   Vec3 entry_displacement(double t) const { return entry_gain_.cwiseProduct(motion_.displacement(t)); }
-  /// Face tags the needle may touch and puncture (sim/sim_model.hpp): the entry face; with a mesh
+  /// Face tags the needle may touch and puncture (sim/sim_model.hpp): the entry face
+  /// (start.entry_face, or the tag of the boundary face nearest to start.entry_point); with a mesh
   /// skin also every face group of body 0 (the liver may be entered anywhere on its surface).
   const std::vector<std::string>& puncture_faces() const { return puncture_faces_; }
 

@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "mesh/box_mesh.hpp"
+#include "scene/target_sampler.hpp"
 #include "study/value_text.hpp"
 
 namespace needlesteer {
@@ -18,7 +19,7 @@ void check_cross_fields(const TrialConfig& c, const std::string& where, const st
          " 1/m) must not exceed trajectory.max_curvature (" + format_number(c.trajectory.max_curvature) + " 1/m)");
   // The robot holds the base outside the tissue: the needle must reach the end of the path
   // (region targets: checked against the longest path once the scene is built).
-  const bool region = c.targets.sampling == "region" || c.targets.sampling == "region_grid";
+  const bool region = region_targets(c.targets);
   if (!region && !(c.needle.length > c.trajectory.length + c.start.tip_offset))
     fail("needle.length (" + m(c.needle.length) + ") must exceed trajectory.length + start.tip_offset (" +
          m(c.trajectory.length + c.start.tip_offset) + ")");
