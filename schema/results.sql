@@ -1,14 +1,16 @@
--- needlesteer results database, schema version 3 (2: learning samples, training runs; 3: the
--- executed command of relabelled samples, sample.exec_*). A version-2 file is upgraded in place
--- when needlesteer's store opens it (study, merge, results; the new columns are NULL there: the
--- label was executed).
+-- needlesteer results database, schema version 4 (2: learning samples, training runs; 3: the
+-- executed command of relabelled samples, sample.exec_*; 4: trial claims, trial.owner and
+-- trial.heartbeat). A version-2 or -3 file is upgraded in place when needlesteer's store opens it
+-- (study, merge, results): 2 -> 3 adds sample.exec_* (NULL there: the label was executed),
+-- 3 -> 4 adds trial.owner and trial.heartbeat (NULL: no claim; a `running` row without an owner
+-- is taken over at once, as before).
 -- PRAGMA application_id = 1314018379 (0x4E52544B) marks the file as needlesteer's;
 -- PRAGMA user_version carries the schema version below. The store refuses a foreign file
 -- (another application_id) or a newer schema. All quantities SI (m, rad, s) unless the column
 -- name ends in _ms (milliseconds). Tables are STRICT; foreign keys are enforced.
 
 PRAGMA application_id = 1314018379;
-PRAGMA user_version = 3;
+PRAGMA user_version = 4;
 
 -- One row: the study this database holds (one study per database; shards of one study share
 -- content_hash and are merged with `needlesteer merge`).
@@ -65,6 +67,14 @@ CREATE TABLE trial (
   mean_step_ms  REAL,
   wall_s        REAL,
   finished_at   TEXT,
+  -- The claim of a `running` trial (several `needlesteer study` processes on one database, one
+  -- machine; src/store/trial_claim.hpp): owner 'host:pid:start:nonce' of the run that claimed it
+  -- (start: the process's start time in clock ticks since boot; nonce: random, per run), and
+  -- heartbeat, the unix time (s) the owner last refreshed it (every 5 s). Another process skips a
+  -- live claim and takes over one whose heartbeat is older than 60 s, or whose owner on this host
+  -- has exited. NULL once the trial's result (or `interrupted`) is stored.
+  owner         TEXT,
+  heartbeat     REAL,
   UNIQUE (variant_id, trial_index)
 ) STRICT;
 

@@ -66,8 +66,10 @@ MergeReport merge_databases(const std::filesystem::path& out, const std::vector<
       s.shard.reset();
       merged.insert_study(s, variants);
       Database& db = merged.db();
-      const std::string trial_cols = columns(db, "trial", {"id", "variant_id"}, "");
-      const std::string trial_src = columns(db, "trial", {"id", "variant_id"}, "t.");
+      // Claims stay behind: a merged database holds none (a trial a shard left `running` is
+      // taken over by the next run at once).
+      const std::string trial_cols = columns(db, "trial", {"id", "variant_id", "owner", "heartbeat"}, "");
+      const std::string trial_src = columns(db, "trial", {"id", "variant_id", "owner", "heartbeat"}, "t.");
       const std::string step_src = columns(db, "step", {"trial_id"}, "x.");
       const std::string shape_src = columns(db, "shape", {"trial_id"}, "x.");
       const std::string sample_src = columns(db, "sample", {"trial_id"}, "x.");

@@ -47,34 +47,49 @@ void configure_connection(Database& db) {
 
 ResultsDb::ResultsDb(const std::filesystem::path& path, Open mode) : db_(path, db_mode(path, mode)) {
   sqlite3_busy_timeout(db_.handle(), 10000);
-  const std::int64_t app_id = read_pragma(db_, "PRAGMA application_id");
-  const std::int64_t version = read_pragma(db_, "PRAGMA user_version");
-  const std::int64_t objects = read_pragma(db_, "SELECT COUNT(*) FROM sqlite_schema");
-  if (app_id == 0 && version == 0 && objects == 0) {
-    if (mode == Open::kExisting) throw InputError(path.string(), "empty SQLite file, not a needlesteer results database");
-    db_.exec("PRAGMA journal_mode = WAL");
+  // Several processes may open one file at once (a new database, an old schema): creating and
+  // upgrading check again inside their write transaction and then start over.
+  for (;;) {
+    const std::int64_t app_id = read_pragma(db_, "PRAGMA application_id");
+    const std::int64_t version = read_pragma(db_, "PRAGMA user_version");
+    const std::int64_t objects = read_pragma(db_, "SELECT COUNT(*) FROM sqlite_schema");
+    if (app_id == 0 && version == 0 && objects == 0) {
+      if (mode == Open::kExisting)
+        throw InputError(path.string(), "empty SQLite file, not a needlesteer results database");
+      db_.exec("PRAGMA journal_mode = WAL");
+      Transaction tx(db_);
+      if (db_.query_int("SELECT COUNT(*) FROM sqlite_schema") != 0) continue;  // another process made it
+      db_.exec(kResultsSchemaSql);
+      tx.commit();
+      continue;
+    }
+    if (app_id != kResultsApplicationId) {
+      char hex[32];
+      std::snprintf(hex, sizeof hex, "0x%08llX", static_cast<unsigned long long>(app_id));
+      throw InputError(path.string(), std::string("a SQLite file of another program (application_id ") + hex +
+                                          "), not a needlesteer results database");
+    }
+    if (version > kResultsSchemaVersion)
+      throw InputError(path.string(), "written by a newer needlesteer (results schema " + std::to_string(version) +
+                                          "; this program reads up to " + std::to_string(kResultsSchemaVersion) +
+                                          "): use a newer needlesteer or another --db");
+    if (version == kResultsSchemaVersion) break;
+    if (version < 2)
+      throw InputError(path.string(), "results schema " + std::to_string(version) + " is older than " +
+                                          std::to_string(kResultsSchemaVersion) + " and cannot be read");
     Transaction tx(db_);
-    db_.exec(kResultsSchemaSql);
+    if (db_.query_int("PRAGMA user_version") != version) continue;  // another process upgraded it
+    if (version == 2) {
+      // 2 -> 3: the executed command of relabelled samples (NULL in older rows: they were not).
+      for (const char* c : {"exec_dx", "exec_dy", "exec_dz", "exec_drx", "exec_dry", "exec_drz"})
+        db_.exec(std::string("ALTER TABLE sample ADD COLUMN ") + c + " REAL");
+    } else {
+      // 3 -> 4: trial claims (NULL: nobody holds the trial).
+      db_.exec("ALTER TABLE trial ADD COLUMN owner TEXT");
+      db_.exec("ALTER TABLE trial ADD COLUMN heartbeat REAL");
+    }
+    db_.exec("PRAGMA user_version = " + std::to_string(version + 1));
     tx.commit();
-  } else if (app_id != kResultsApplicationId) {
-    char hex[32];
-    std::snprintf(hex, sizeof hex, "0x%08llX", static_cast<unsigned long long>(app_id));
-    throw InputError(path.string(), std::string("a SQLite file of another program (application_id ") + hex +
-                                        "), not a needlesteer results database");
-  } else if (version > kResultsSchemaVersion) {
-    throw InputError(path.string(), "written by a newer needlesteer (results schema " + std::to_string(version) +
-                                        "; this program reads up to " + std::to_string(kResultsSchemaVersion) +
-                                        "): use a newer needlesteer or another --db");
-  } else if (version == 2) {
-    // 2 -> 3: the executed command of relabelled samples (NULL in older rows: they were not).
-    Transaction tx(db_);
-    for (const char* c : {"exec_dx", "exec_dy", "exec_dz", "exec_drx", "exec_dry", "exec_drz"})
-      db_.exec(std::string("ALTER TABLE sample ADD COLUMN ") + c + " REAL");
-    db_.exec("PRAGMA user_version = 3");
-    tx.commit();
-  } else if (version < kResultsSchemaVersion) {
-    throw InputError(path.string(), "results schema " + std::to_string(version) + " is older than " +
-                                        std::to_string(kResultsSchemaVersion) + " and cannot be read");
   }
   db_.exec("PRAGMA journal_mode = WAL");
   configure_connection(db_);
@@ -115,8 +130,13 @@ std::vector<VariantRecord> ResultsDb::variants() {
 }
 
 void ResultsDb::insert_study(const StudyRecord& s, std::vector<VariantRecord>& variants) {
-  NS_CHECK(!study().has_value(), "insert_study: the database already holds a study");
+  NS_CHECK(!insert_study_unless_present(s, variants).has_value(), "insert_study: the database already holds a study");
+}
+
+std::optional<StudyRecord> ResultsDb::insert_study_unless_present(const StudyRecord& s,
+                                                                  std::vector<VariantRecord>& variants) {
   Transaction tx(db_);
+  if (auto stored = study()) return stored;
   Statement st(db_,
                "INSERT INTO study (name, source_path, yaml, resolved_yaml, content_hash, trials, seed,"
                " program_version, git_revision, host, threads, shard, created_at, started_at, finished_at)"
@@ -137,6 +157,7 @@ void ResultsDb::insert_study(const StudyRecord& s, std::vector<VariantRecord>& v
     v.id = db_.last_insert_rowid();
   }
   tx.commit();
+  return std::nullopt;
 }
 
 void ResultsDb::begin_run(int threads, const std::string& host) {
@@ -158,6 +179,18 @@ std::map<TrialKey, TrialStatus> ResultsDb::trial_statuses() {
     const auto status = trial_status_from_string(st.column_text(2));
     NS_CHECK(status.has_value(), "unknown trial status in the database");
     out[{st.column_int(0), static_cast<int>(st.column_int(1))}] = *status;
+  }
+  return out;
+}
+
+std::map<TrialKey, TrialState> ResultsDb::trial_states() {
+  Statement st(db_, "SELECT variant_id, trial_index, status, owner, heartbeat FROM trial");
+  std::map<TrialKey, TrialState> out;
+  while (st.step()) {
+    const auto status = trial_status_from_string(st.column_text(2));
+    NS_CHECK(status.has_value(), "unknown trial status in the database");
+    out[{st.column_int(0), static_cast<int>(st.column_int(1))}] = {*status, st.column_optional_text(3),
+                                                                   st.column_double(4)};
   }
   return out;
 }

@@ -18,7 +18,7 @@ namespace needlesteer {
 
 /// PRAGMA application_id of our files (0x4E52544B) and the schema version this program writes.
 inline constexpr std::int64_t kResultsApplicationId = 0x4E52544B;
-inline constexpr int kResultsSchemaVersion = 3;
+inline constexpr int kResultsSchemaVersion = 4;
 
 /// The `study` row. Seeds are stored as the signed 64-bit reinterpretation of the uint64.
 struct StudyRecord {
@@ -44,6 +44,14 @@ struct TrialKey {
   std::int64_t variant_id = 0;
   int trial_index = 0;
   auto operator<=>(const TrialKey&) const = default;
+};
+
+/// A stored trial's status and claim (store/trial_claim.hpp): owner and heartbeat (unix s, NaN
+/// for NULL) are set while another run (or a crashed one) holds it `running`.
+struct TrialState {
+  TrialStatus status = TrialStatus::kPending;
+  std::optional<std::string> owner;
+  double heartbeat = 0.0;
 };
 
 /// Current UTC time as "2024-05-01T12:34:56Z".
@@ -74,12 +82,17 @@ class ResultsDb {
   std::vector<VariantRecord> variants();
   /// Inserts the study and its variants (filling their ids). The database must hold no study.
   void insert_study(const StudyRecord& s, std::vector<VariantRecord>& variants);
+  /// The same in one transaction with the check, for processes that may race on a new database:
+  /// returns the stored study (and inserts nothing) when there is one already.
+  std::optional<StudyRecord> insert_study_unless_present(const StudyRecord& s, std::vector<VariantRecord>& variants);
   /// Records the start of a run (threads, host, start time; clears finished_at).
   void begin_run(int threads, const std::string& host);
   void finish_run();
 
   /// Status of every stored trial.
   std::map<TrialKey, TrialStatus> trial_statuses();
+  /// Status and claim of every stored trial.
+  std::map<TrialKey, TrialState> trial_states();
   /// Inserts `pending` rows for trials not stored yet (one transaction).
   void add_pending(const std::vector<std::pair<TrialKey, std::uint64_t>>& trials_with_seed);
 

@@ -10,6 +10,12 @@ struct TrialRecorder::Statements {
       : running(db,
                 "INSERT INTO trial (variant_id, trial_index, seed, status) VALUES (?1, ?2, ?3, 'running')"
                 " ON CONFLICT (variant_id, trial_index) DO UPDATE SET status = 'running', reason = NULL"),
+        claim_read(db, "SELECT status, owner, heartbeat FROM trial WHERE variant_id = ?1 AND trial_index = ?2"),
+        claim_write(db,
+                    "INSERT INTO trial (variant_id, trial_index, seed, status, owner, heartbeat)"
+                    " VALUES (?1, ?2, ?3, 'running', ?4, ?5) ON CONFLICT (variant_id, trial_index) DO UPDATE SET"
+                    " status = 'running', reason = NULL, owner = excluded.owner, heartbeat = excluded.heartbeat"),
+        beat(db, "UPDATE trial SET heartbeat = ?1 WHERE owner = ?2 AND status = 'running'"),
         trial(db,
               "INSERT INTO trial (variant_id, trial_index, seed, status, reason, target_x, target_y, target_z,"
               " n_steps, end_tip_error, end_theta1, end_theta2, end_rcm_error, mean_tip_error, max_tip_error,"
@@ -25,7 +31,10 @@ struct TrialRecorder::Statements {
               " mean_theta2 = excluded.mean_theta2, mean_rcm_error = excluded.mean_rcm_error,"
               " end_depth = excluded.end_depth, end_mm_ms = excluded.end_mm_ms, end_inv_ms = excluded.end_inv_ms,"
               " end_fe_ms = excluded.end_fe_ms, mean_step_ms = excluded.mean_step_ms, wall_s = excluded.wall_s,"
-              " finished_at = excluded.finished_at RETURNING id"),
+              " finished_at = excluded.finished_at, owner = NULL, heartbeat = NULL"
+              " WHERE trial.status NOT IN ('done', 'failed', 'diverged') AND"
+              " (excluded.status IN ('done', 'failed', 'diverged') OR trial.owner IS NULL OR trial.owner = ?26)"
+              " RETURNING id"),
         clear_steps(db, "DELETE FROM step WHERE trial_id = ?1"),
         clear_shapes(db, "DELETE FROM shape WHERE trial_id = ?1"),
         step(db,
@@ -37,10 +46,11 @@ struct TrialRecorder::Statements {
         sample(db,
                "INSERT INTO sample VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16,"
                " ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28)") {}
-  Statement running, trial, clear_steps, clear_shapes, step, shape, clear_samples, sample;
+  Statement running, claim_read, claim_write, beat, trial, clear_steps, clear_shapes, step, shape, clear_samples, sample;
 };
 
-TrialRecorder::TrialRecorder(Database& db) : db_(db), st_(std::make_unique<Statements>(db)) {}
+TrialRecorder::TrialRecorder(Database& db, std::string owner, ClaimTiming timing)
+    : db_(db), owner_(std::move(owner)), timing_(timing), st_(std::make_unique<Statements>(db)) {}
 TrialRecorder::~TrialRecorder() = default;
 
 void TrialRecorder::mark_running(const TrialKey& key, std::uint64_t seed) {
@@ -48,7 +58,37 @@ void TrialRecorder::mark_running(const TrialKey& key, std::uint64_t seed) {
   st_->running.run();
 }
 
-void TrialRecorder::record(const TrialKey& key, std::uint64_t seed, const TrialResult& r) {
+bool TrialRecorder::claim(const TrialKey& key, std::uint64_t seed) {
+  Transaction tx(db_);  // BEGIN IMMEDIATE: no other process writes between the look and the claim
+  Statement& rd = st_->claim_read;
+  rd.bind(1, key.variant_id).bind(2, key.trial_index);
+  if (rd.step()) {
+    const auto status = trial_status_from_string(rd.column_text(0));
+    const std::optional<std::string> owner = rd.column_optional_text(1);
+    const double heartbeat = rd.column_double(2);
+    rd.reset();
+    if (!status || status == TrialStatus::kDone || status == TrialStatus::kFailed || status == TrialStatus::kDiverged)
+      return false;
+    if (status == TrialStatus::kRunning && owner != owner_ && claim_is_live(owner, heartbeat, unix_now(), timing_))
+      return false;
+  } else {
+    rd.reset();
+  }
+  Statement& w = st_->claim_write;
+  w.bind(1, key.variant_id).bind(2, key.trial_index).bind(3, seed_to_db(seed));
+  if (owner_.empty()) w.bind_null(4).bind_null(5); else w.bind(4, owner_).bind(5, unix_now());
+  w.run();
+  tx.commit();
+  return true;
+}
+
+void TrialRecorder::heartbeat() {
+  if (owner_.empty()) return;
+  st_->beat.bind(1, unix_now()).bind(2, owner_);
+  st_->beat.run();
+}
+
+bool TrialRecorder::record(const TrialKey& key, std::uint64_t seed, const TrialResult& r) {
   const TrialSummary s = summarize(r);
   Transaction tx(db_);
   Statement& t = st_->trial;
@@ -60,7 +100,11 @@ void TrialRecorder::record(const TrialKey& key, std::uint64_t seed, const TrialR
   t.bind(14, s.mean_tip_error).bind(15, s.max_tip_error).bind(16, s.mean_theta1).bind(17, s.mean_theta2);
   t.bind(18, s.mean_rcm_error).bind(19, s.end_depth).bind(20, s.end_mm_ms).bind(21, s.end_inv_ms);
   t.bind(22, s.end_fe_ms).bind(23, s.mean_step_ms).bind(24, r.wall_s).bind(25, utc_now_iso8601());
-  if (!t.step()) db_.fail(0, "trial upsert returned no id");
+  if (owner_.empty()) t.bind_null(26); else t.bind(26, owner_);
+  if (!t.step()) {  // the row holds a result, or another run's claim: leave it
+    t.reset();
+    return false;
+  }
   const std::int64_t trial_id = t.column_int(0);
   t.reset();
   st_->clear_steps.bind(1, trial_id);
@@ -109,6 +153,7 @@ void TrialRecorder::record(const TrialKey& key, std::uint64_t seed, const TrialR
     q.run();
   }
   tx.commit();
+  return true;
 }
 
 std::string encode_shape_nodes(const NeedleShape& shape) {

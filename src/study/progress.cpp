@@ -41,7 +41,7 @@ Progress::Style Progress::style_for_stderr(bool quiet) {
   return isatty(STDERR_FILENO) ? Style::kBar : Style::kLines;
 }
 
-void Progress::begin(int to_run, int already_final) {
+void Progress::begin(int to_run, int already_final, int held_by_others) {
   std::lock_guard lock(mutex_);
   total_ = to_run;
   done_ = failures_ = 0;
@@ -49,8 +49,28 @@ void Progress::begin(int to_run, int already_final) {
   if (every_ <= 0) every_ = std::max(1, (to_run + 19) / 20);
   if (style_ == Style::kQuiet) return;
   out_ << "needlesteer: " << to_run << " trial(s) to run";
-  if (already_final > 0) out_ << " (" << already_final << " already in the database)";
+  if (already_final > 0 || held_by_others > 0) {
+    out_ << " (";
+    if (already_final > 0) out_ << already_final << " already in the database";
+    if (already_final > 0 && held_by_others > 0) out_ << ", ";
+    if (held_by_others > 0) out_ << held_by_others << " held by other live workers";
+    out_ << ")";
+  }
   out_ << "\n" << std::flush;
+}
+
+void Progress::claimed_elsewhere() {
+  std::lock_guard lock(mutex_);
+  if (total_ > 0) --total_;
+}
+
+void Progress::took_over() {
+  std::lock_guard lock(mutex_);
+  ++total_;
+  if (style_ == Style::kQuiet) return;
+  if (style_ == Style::kBar) out_ << "\n";
+  out_ << "needlesteer: took over a trial whose worker stopped (its heartbeat is stale or its process is gone)\n"
+       << std::flush;
 }
 
 void Progress::committed(int, TrialStatus status) {

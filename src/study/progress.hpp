@@ -21,8 +21,10 @@ class Progress : public RunObserver {
   /// kBar if stderr is a terminal, else kLines (kQuiet when `quiet`).
   static Style style_for_stderr(bool quiet);
 
-  void begin(int to_run, int already_final) override;
+  void begin(int to_run, int already_final, int held_by_others) override;
   void committed(int variant_idx, TrialStatus status) override;
+  void claimed_elsewhere() override;
+  void took_over() override;
   void end() override;
 
  private:

@@ -23,12 +23,6 @@
 namespace needlesteer {
 namespace {
 
-std::string host_name() {
-  char buf[256] = {};
-  if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
-  return buf;
-}
-
 bool parse_int(std::string_view s, int& out) {
   const auto* end = s.data() + s.size();
   const auto [p, ec] = std::from_chars(s.data(), end, out);
@@ -109,7 +103,7 @@ void prepare_database(const std::filesystem::path& db_path, const Study& study, 
                       int threads) {
   ResultsDb db(db_path, ResultsDb::Open::kCreate);
   const std::optional<std::string> shard_text = shard ? std::optional(shard->to_string()) : std::nullopt;
-  if (auto stored = db.study()) {
+  const auto check_stored = [&](const StudyRecord* stored) {
     if (stored->content_hash != study.content_hash)
       throw InputError(db_path.string(),
                        "holds a different version of study '" + stored->name + "' (content hash " +
@@ -121,8 +115,8 @@ void prepare_database(const std::filesystem::path& db_path, const Study& study, 
                                              ", this run asks for " +
                                              (shard_text ? "shard " + *shard_text : "the whole study") +
                                              ": use another --db (merge shards with `needlesteer merge`)");
-    return;
-  }
+  };
+  if (auto stored = db.study()) return check_stored(&*stored);
   StudyRecord s;
   s.name = study.name;
   s.source_path = study.source_path;
@@ -133,7 +127,7 @@ void prepare_database(const std::filesystem::path& db_path, const Study& study, 
   s.seed = study.seed;
   s.program_version = kVersion;
   s.git_revision = kGitRevision;
-  s.host = host_name();
+  s.host = this_host_name();
   s.threads = threads;
   s.shard = shard_text;
   s.created_at = utc_now_iso8601();
@@ -142,7 +136,9 @@ void prepare_database(const std::filesystem::path& db_path, const Study& study, 
     const VariantSpec& v = study.variants[i];
     variants.push_back({0, static_cast<int>(i), v.name, v.controller, v.overrides_yaml, v.resolved_yaml});
   }
-  db.insert_study(s, variants);
+  // Another process may have created the study since the look above: then it is checked as one
+  // found there.
+  if (auto stored = db.insert_study_unless_present(s, variants)) check_stored(&*stored);
 }
 
 std::vector<std::unique_ptr<TrialProgram>> build_programs(const Study& study, const ProgramFactory& make_program) {
@@ -172,52 +168,83 @@ RunReport run_study(const Study& study, const std::vector<std::unique_ptr<TrialP
     const std::vector<int> keep = select_variants(study, options.variants);
     std::erase_if(all, [&](const TrialTask& t) { return std::find(keep.begin(), keep.end(), t.variant_idx) == keep.end(); });
   }
-  const std::map<TrialKey, TrialStatus> stored = db.trial_statuses();
-  std::vector<TrialTask> todo;
+  // Trials to run: not final, those held by another live run last (claim_is_live).
+  const std::map<TrialKey, TrialState> stored = db.trial_states();
+  const double now = unix_now();
+  std::vector<TrialTask> todo, held;
   std::vector<std::pair<TrialKey, std::uint64_t>> missing;
   for (const TrialTask& t : all) {
     const TrialKey key{variants[t.variant_idx].id, t.trial_index};
     const auto it = stored.find(key);
-    if (it == stored.end()) missing.push_back({key, t.seed});
-    if (it == stored.end() || !is_final(it->second)) todo.push_back(t);
+    if (it == stored.end()) {
+      missing.push_back({key, t.seed});
+      todo.push_back(t);
+    } else if (!is_final(it->second.status)) {
+      const bool live = it->second.status == TrialStatus::kRunning &&
+                        claim_is_live(it->second.owner, it->second.heartbeat, now, options.claims);
+      (live ? held : todo).push_back(t);
+    }
   }
   db.add_pending(missing);
-  db.begin_run(report.threads, host_name());
-  report.skipped = static_cast<int>(all.size() - todo.size());
+  db.begin_run(report.threads, this_host_name());
+  report.skipped = static_cast<int>(all.size() - todo.size() - held.size());
+  report.held_by_others = static_cast<int>(held.size());
+  const size_t n_free = todo.size();
+  todo.insert(todo.end(), held.begin(), held.end());
 
   RunObserver* observer = options.observer;
-  if (observer) observer->begin(static_cast<int>(todo.size()), report.skipped);
+  if (observer) observer->begin(static_cast<int>(n_free), report.skipped, report.held_by_others);
   const StopFlag never_stop{false};
   const StopFlag& stop = options.stop ? *options.stop : never_stop;
-  std::atomic<int> ran{0};
+  std::atomic<int> ran{0}, claimed_elsewhere{0}, taken_over{0};
+  const ClaimRun claim_run;  // this run's owner, live in this process until the run returns
   {
-    TrialWriter writer(db_path, 2 * static_cast<size_t>(report.threads) + 2,
-                       [&](const TrialKey& key, TrialStatus status) {
-                         if (observer) observer->committed(idx_of_id.at(key.variant_id), status);
-                       });
-    const auto run_one = [&](const TrialTask& t) {
+    TrialWriter writer(
+        db_path, 2 * static_cast<size_t>(report.threads) + 2,
+        [&](const TrialKey& key, TrialStatus status) {
+          if (observer) observer->committed(idx_of_id.at(key.variant_id), status);
+        },
+        claim_run.owner_text(), options.claims);
+    const auto run_one = [&](size_t i) {
+      const TrialTask& t = todo[i];
       if (stop.load() || writer.failed()) return;  // not started: stays pending for the next run
-      pin_math_threads_in_this_thread();
+      const bool was_held = i >= n_free;
       const TrialKey key{variants[t.variant_idx].id, t.trial_index};
-      writer.started(key, t.seed);
+      if (!writer.claim(key, t.seed)) {  // another run holds it, or stored it meanwhile
+        if (!was_held) {
+          claimed_elsewhere.fetch_add(1);
+          if (observer) observer->claimed_elsewhere();
+        }
+        return;
+      }
+      if (was_held) {
+        taken_over.fetch_add(1);
+        if (observer) observer->took_over();
+      }
+      pin_math_threads_in_this_thread();
       writer.finished(key, t.seed, run_guarded(*programs[t.variant_idx], t, stop));
       ran.fetch_add(1);
     };
     if (report.threads == 1) {
-      for (const TrialTask& t : todo) run_one(t);  // the calling thread is the one worker
+      for (size_t i = 0; i < todo.size(); ++i) run_one(i);  // the calling thread is the one worker
     } else {
       tbb::task_arena arena(report.threads);
       arena.execute([&] {
         tbb::parallel_for(
             tbb::blocked_range<size_t>(0, todo.size(), 1),
             [&](const tbb::blocked_range<size_t>& r) {
-              for (size_t i = r.begin(); i != r.end(); ++i) run_one(todo[i]);
+              for (size_t i = r.begin(); i != r.end(); ++i) run_one(i);
             },
             tbb::simple_partitioner());
       });
     }
     writer.close();
+    // A trial run here whose result another worker stored first (it took this run's claim over):
+    // the stored result is the same; count it as run elsewhere.
+    claimed_elsewhere.fetch_add(writer.lost());
   }
+  report.claimed_elsewhere = claimed_elsewhere.load();
+  report.taken_over = taken_over.load();
   report.ran = ran.load();
   report.interrupted = stop.load();
   db.finish_run();

@@ -10,6 +10,14 @@
 // Resume rules: `done`, `failed` and `diverged` are results and are kept; `pending`, `running`
 // (left by a crash) and `interrupted` trials are run again. A database holding another study
 // (content hash) or another shard is refused.
+//
+// Several processes on one database (one machine; store/trial_claim.hpp): each run claims a
+// trial in a transaction just before running it (the writer thread does it, and refreshes the
+// heartbeat of this run's claims), so two runs never hold one trial at once. A `running` trial
+// with a live claim of another run is left to it; one whose claim is not live (its heartbeat
+// older than ClaimTiming::stale_after_s, or its owner on this host gone) is taken over. Trials
+// held by others go to the end of this run's list: by the time a worker reaches them they are
+// finished, or their owner died. The stored results are the same whichever process runs what.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -19,6 +27,7 @@
 #include <vector>
 
 #include "core/trial.hpp"
+#include "store/trial_claim.hpp"
 #include "study/study.hpp"
 
 namespace needlesteer {
@@ -40,10 +49,15 @@ using ProgramFactory = std::function<std::unique_ptr<TrialProgram>(const Variant
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
-  /// Before the first trial: how many will run now, how many the database already held.
-  virtual void begin(int to_run, int already_final) = 0;
+  /// Before the first trial: how many will run now, how many the database already held, and how
+  /// many are held (`running`) by other live workers.
+  virtual void begin(int to_run, int already_final, int held_by_others) = 0;
   /// After a finished trial was committed.
   virtual void committed(int variant_idx, TrialStatus status) = 0;
+  /// A trial counted in to_run that another worker claimed (or stored) first: one fewer to run.
+  virtual void claimed_elsewhere() {}
+  /// A trial counted as held by others whose claim went stale: taken over, one more to run.
+  virtual void took_over() {}
   virtual void end() = 0;
 };
 
@@ -53,12 +67,16 @@ struct RunOptions {
   std::vector<std::string> variants;  // run only these variants (by name; empty: all)
   const StopFlag* stop = nullptr;     // set by the signal handler: start no more trials
   RunObserver* observer = nullptr;
+  ClaimTiming claims;                 // heartbeat period and stale limit (tests shorten them)
 };
 
 struct RunReport {
   int threads = 0;           // workers used
   int ran = 0;               // trials run by this call
   int skipped = 0;           // trials already final in the database
+  int held_by_others = 0;    // at the start: trials `running` under a live claim of another run
+  int claimed_elsewhere = 0; // trials another run claimed or stored before this one could
+  int taken_over = 0;        // trials this run took over from a claim that was not live
   bool interrupted = false;  // the stop flag was raised: some trials did not run
 };
 

@@ -1,14 +1,17 @@
 // End-to-end: `needlesteer study` on the smoke study with the real insertion program, resume,
-// refusals, and exit codes for usage errors and bad studies.
+// refusals, exit codes for usage errors and bad studies, two processes on one database, and the
+// network file system check.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "cli/exit_codes.hpp"
 #include "cli_run.hpp"
 #include "store/sqlite.hpp"
+#include "study/runner_test_util.hpp"
 
 namespace needlesteer {
 namespace {
@@ -147,6 +150,91 @@ TEST(CliStudy, VariantRunsOnlyTheNamedVariantsAndALaterRunTheRest) {
   ASSERT_EQ(rest.code, exit_code::kOk) << rest.err;
   Database d(db, Database::Mode::kReadWrite);
   EXPECT_EQ(d.query_int("SELECT COUNT(*) FROM trial WHERE status = 'done'"), 4);
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// "this run ran N trial(s)" of a run's stderr, or -1.
+int trials_ran(const std::string& err) {
+  std::smatch m;
+  return std::regex_search(err, m, std::regex("this run ran ([0-9]+) trial")) ? std::stoi(m[1]) : -1;
+}
+
+// Two processes started together on one (new) database share the trials: every trial runs once
+// (their counts add up), and the stored metrics equal a single process's run.
+TEST(CliStudy, TwoProcessesOnOneDatabaseRunEachTrialOnce) {
+  CliScratch dir("workers");
+  const std::string db = (dir / "w.sqlite").string();
+  const std::string run = cat({"'", NEEDLESTEER_EXE, "' study ", kSmoke, " --trials 4 --threads 1 --db '", db, "'"});
+  const std::string cmd = cat({"cd '", dir.path().string(), "' && { ", run, " 2>a.err & a=$!; ", run,
+                               " 2>b.err; b=$?; wait $a; exit $(( $? * 16 + b )); }"});
+  const int status = std::system(cmd.c_str());
+  const std::string a = slurp(dir / "a.err"), b = slurp(dir / "b.err");
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status << "\n" << a << "\n" << b;
+  EXPECT_EQ(trials_ran(a) + trials_ran(b), 4) << a << "\n" << b;
+  EXPECT_GE(trials_ran(a), 0) << a;
+  EXPECT_GE(trials_ran(b), 0) << b;
+  const auto single = run_cli(cat({"study ", kSmoke, " --trials 4 --threads 2 --quiet --db '",
+                                   (dir / "single.sqlite").string(), "'"}), dir.path());
+  ASSERT_EQ(single.code, exit_code::kOk) << single.err;
+  const std::string shared = testing::dump_metrics(db);
+  EXPECT_NE(shared.find("0 open-loop 3|"), std::string::npos) << "guard: trial 3 is stored\n" << shared;
+  EXPECT_EQ(shared, testing::dump_metrics(dir / "single.sqlite"));
+  Database d(db, Database::Mode::kReadWrite);
+  EXPECT_EQ(d.query_int("SELECT COUNT(*) FROM trial WHERE status = 'done' AND owner IS NULL"), 4);
+}
+
+// While another live worker holds trials of the database, --fresh (which deletes it) is refused.
+TEST(CliStudy, FreshIsRefusedWhileAnotherLiveWorkerHoldsTrials) {
+  CliScratch dir("fresh_live");
+  const std::string db = (dir / "f.sqlite").string();
+  const std::string study = cat({"study ", kSmoke, " --trials 1 --quiet --db '", db, "'"});
+  ASSERT_EQ(run_cli(study, dir.path()).code, exit_code::kOk);
+  {
+    Database d(db, Database::Mode::kReadWrite);
+    d.exec("UPDATE trial SET status = 'running', owner = 'another-host:1:2:abc', heartbeat = strftime('%s', 'now')");
+  }
+  const auto fresh = run_cli(cat({study, " --fresh"}), dir.path());
+  EXPECT_EQ(fresh.code, exit_code::kBadInput);
+  EXPECT_NE(fresh.err.find("another live worker (another-host:1:2:abc)"), std::string::npos) << fresh.err;
+  EXPECT_TRUE(std::filesystem::exists(db));
+  {
+    Database d(db, Database::Mode::kReadWrite);  // an old heartbeat: the worker is gone
+    d.exec("UPDATE trial SET heartbeat = strftime('%s', 'now') - 3600");
+  }
+  EXPECT_EQ(run_cli(cat({study, " --fresh"}), dir.path()).code, exit_code::kOk);
+}
+
+// A database on a network file system is refused with the reason (the file system type comes
+// from the test seam NEEDLESTEER_TEST_FS_TYPE, an f_type as statfs reports it); FUSE and
+// --allow-network-fs warn.
+TEST(CliStudy, ADatabaseOnANetworkFileSystemIsRefused) {
+  CliScratch dir("nfs");
+  const std::string db = (dir / "n.sqlite").string();
+  const std::string study = cat({"study ", kSmoke, " --trials 1 --quiet --set trajectory.length=5mm --db '", db, "'"});
+  setenv("NEEDLESTEER_TEST_FS_TYPE", "0x6969", 1);
+  const auto nfs = run_cli(study, dir.path());
+  const bool refused_left_nothing = !std::filesystem::exists(db);
+  const auto allowed = run_cli(cat({study, " --allow-network-fs"}), dir.path());
+  setenv("NEEDLESTEER_TEST_FS_TYPE", "0x65735546", 1);
+  const auto fuse = run_cli(cat({study, " --fresh"}), dir.path());
+  unsetenv("NEEDLESTEER_TEST_FS_TYPE");
+  EXPECT_EQ(nfs.code, exit_code::kBadInput) << nfs.err;
+  EXPECT_NE(nfs.err.find("is on a network file system (nfs), which is not supported"), std::string::npos) << nfs.err;
+  EXPECT_NE(nfs.err.find("--shard I/N"), std::string::npos) << nfs.err;
+  EXPECT_TRUE(refused_left_nothing);
+  EXPECT_EQ(allowed.code, exit_code::kOk) << allowed.err;
+  EXPECT_NE(allowed.err.find("warning: " + db + " is on a network file system (nfs)"), std::string::npos) << allowed.err;
+  EXPECT_EQ(fuse.code, exit_code::kOk) << fuse.err;
+  EXPECT_NE(fuse.err.find("is on a FUSE file system"), std::string::npos) << fuse.err;
+  const auto local = run_cli(study, dir.path());
+  EXPECT_EQ(local.code, exit_code::kOk);
+  EXPECT_EQ(local.err, "");  // this machine's scratch folder is local: no warning
 }
 
 }  // namespace

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <fstream>
 #include <regex>
 
@@ -166,20 +169,112 @@ TEST(ResultsDb, UpgradesASchema2FileInPlaceAndRefusesSchema1) {
     Database raw(dir / "r.sqlite", Database::Mode::kReadWrite);
     for (const char* c : {"exec_dx", "exec_dy", "exec_dz", "exec_drx", "exec_dry", "exec_drz"})
       raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
+    raw.exec("ALTER TABLE trial DROP COLUMN owner");
+    raw.exec("ALTER TABLE trial DROP COLUMN heartbeat");
     raw.exec("PRAGMA foreign_keys = OFF");
     raw.exec("INSERT INTO sample VALUES (7, 0, 1,2,3,4,5,6, 7,8,9,10,11,12,13,14, 15,16,17,18,19,20)");
     raw.exec("PRAGMA user_version = 2");
   }
   {
     ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kExisting);
-    EXPECT_EQ(db.db().query_int("PRAGMA user_version"), 3);
+    EXPECT_EQ(db.db().query_int("PRAGMA user_version"), kResultsSchemaVersion);
     EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM sample WHERE exec_dx IS NULL AND exec_drz IS NULL AND drz = 20"), 1);
+    EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM pragma_table_info('trial') WHERE name IN ('owner', 'heartbeat')"), 2);
   }
   {
     Database raw(dir / "r.sqlite", Database::Mode::kReadWrite);
     raw.exec("PRAGMA user_version = 1");
   }
   EXPECT_NE(error_of(dir / "r.sqlite", ResultsDb::Open::kExisting).find("older"), std::string::npos);
+}
+
+// 3 -> 4 adds the claim columns to the trial table; a schema-4 file made fresh has the same
+// trial columns in the same order (merge and the figures read columns by name, but a difference
+// would mean the DDL and the upgrade disagree). Two processes opening one old file at once both
+// succeed (the second finds it upgraded).
+TEST(ResultsDb, UpgradesASchema3FileToTheClaimColumns) {
+  ScratchDir dir("store");
+  const auto columns = [](Database& db) {
+    Statement st(db, "SELECT name, type FROM pragma_table_info('trial') ORDER BY cid");
+    std::string out;
+    while (st.step()) out += st.column_text(0) + " " + st.column_text(1) + ",";
+    return out;
+  };
+  std::string fresh;
+  {
+    ResultsDb db(dir / "fresh.sqlite", ResultsDb::Open::kCreate);
+    fresh = columns(db.db());
+  }
+  for (const char* name : {"a.sqlite", "b.sqlite"}) {
+    { ResultsDb db(dir / name, ResultsDb::Open::kCreate); }
+    Database raw(dir / name, Database::Mode::kReadWrite);
+    raw.exec("INSERT INTO study (name, source_path, yaml, resolved_yaml, content_hash, trials, seed, program_version,"
+             " git_revision, host, threads, created_at) VALUES ('s', 's', '', '', 'h', 1, 1, '', '', '', 1, '')");
+    raw.exec("INSERT INTO variant (study_id, idx, name, controller, overrides_yaml, resolved_yaml) VALUES (1, 0, 'v', 'c', '', '')");
+    raw.exec("ALTER TABLE trial DROP COLUMN owner");
+    raw.exec("ALTER TABLE trial DROP COLUMN heartbeat");
+    raw.exec("INSERT INTO trial (variant_id, trial_index, seed, status) VALUES (1, 0, 3, 'running')");
+    raw.exec("PRAGMA user_version = 3");
+  }
+  {
+    ResultsDb db(dir / "a.sqlite", ResultsDb::Open::kExisting);
+    EXPECT_EQ(db.db().query_int("PRAGMA user_version"), 4);
+    EXPECT_EQ(columns(db.db()), fresh);
+    const auto states = db.trial_states();
+    ASSERT_EQ(states.size(), 1u);
+    EXPECT_EQ(states.begin()->second.status, TrialStatus::kRunning);
+    EXPECT_FALSE(states.begin()->second.owner.has_value());  // a crash's row: taken over at once
+  }
+  // Several processes upgrading one file at once.
+  std::vector<pid_t> kids;
+  for (int k = 0; k < 3; ++k) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      try {
+        ResultsDb db(dir / "b.sqlite", ResultsDb::Open::kExisting);
+        _exit(db.db().query_int("PRAGMA user_version") == 4 ? 0 : 2);
+      } catch (...) {
+        _exit(3);
+      }
+    }
+    kids.push_back(pid);
+  }
+  for (pid_t pid : kids) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
+  }
+  Database raw(dir / "b.sqlite", Database::Mode::kReadWrite);
+  EXPECT_EQ(columns(raw), fresh);
+}
+
+// Several processes creating one new database at once: one creates it, the others use it, and
+// one study row results (insert_study_unless_present).
+TEST(ResultsDb, ProcessesCreatingOneDatabaseAtOnceAgreeOnOneStudy) {
+  ScratchDir dir("store");
+  std::vector<pid_t> kids;
+  for (int k = 0; k < 4; ++k) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      try {
+        ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kCreate);
+        std::vector<VariantRecord> variants = {{0, 0, "a", "open-loop", "", ""}};
+        const auto stored = db.insert_study_unless_present(sample_study(), variants);
+        _exit(stored && stored->content_hash != sample_study().content_hash ? 2 : 0);
+      } catch (...) {
+        _exit(3);
+      }
+    }
+    kids.push_back(pid);
+  }
+  for (pid_t pid : kids) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
+  }
+  ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kExisting);
+  EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM study"), 1);
+  EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM variant"), 1);
 }
 
 }  // namespace

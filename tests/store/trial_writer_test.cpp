@@ -1,13 +1,20 @@
-// The trial recorder (one transaction per finished trial) and the writer thread.
+// The trial recorder (one transaction per finished trial), the writer thread, trial claims
+// (several processes on one database) and the file-system check.
 #include "store/trial_writer.hpp"
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <cmath>
 #include <cstring>
 #include <thread>
 
+#include "store/file_system.hpp"
 #include "store/results_db.hpp"
+#include "store/trial_claim.hpp"
 #include "store/trial_recorder.hpp"
 #include "store_test_util.hpp"
 
@@ -116,7 +123,7 @@ TEST(TrialWriter, WritesEverythingFromManyThreadsThroughASmallQueue) {
     for (int t = 0; t < 4; ++t)
       workers.emplace_back([&, t] {
         for (int i = t; i < 40; i += 4) {
-          w.started(f.key(i), i);
+          EXPECT_TRUE(w.claim(f.key(i), i));
           w.finished(f.key(i), i, synthetic_result(i, 3 + i % 4));
         }
       });
@@ -142,6 +149,171 @@ TEST(TrialWriter, AFailureReachesTheWorkersAndClose) {
       StoreError);
   EXPECT_TRUE(w.failed());
   EXPECT_THROW(w.close(), StoreError);
+}
+
+// --- Claims -------------------------------------------------------------------------------
+
+// A claim row written by hand: status running, `owner`, heartbeat `age_s` seconds ago.
+void forge_claim(Fixture& f, int trial, const std::string& owner, double age_s) {
+  Statement st(f.db.db(),
+               "INSERT INTO trial (variant_id, trial_index, seed, status, owner, heartbeat) VALUES (?1, ?2, 5,"
+               " 'running', ?3, ?4) ON CONFLICT (variant_id, trial_index) DO UPDATE SET status = 'running',"
+               " owner = excluded.owner, heartbeat = excluded.heartbeat");
+  st.bind(1, f.variants[0].id).bind(2, trial).bind(3, owner).bind(4, unix_now() - age_s);
+  st.run();
+}
+
+std::string owner_of(Fixture& f, int trial) {
+  Statement st(f.db.db(), "SELECT owner FROM trial WHERE trial_index = ?1");
+  st.bind(1, trial);
+  return st.step() ? st.column_optional_text(0).value_or("NULL") : "no row";
+}
+
+// A process of this host that has exited (forked and reaped): its pid is not alive.
+long dead_pid() {
+  const pid_t pid = fork();
+  if (pid == 0) _exit(0);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return static_cast<long>(pid);
+}
+
+TEST(ClaimOwner, RoundTripsAndRefusesOtherText) {
+  const ClaimRun run;
+  const auto back = ClaimOwner::parse(run.owner_text());
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->host, this_host_name());
+  EXPECT_EQ(back->pid, static_cast<long>(getpid()));
+  EXPECT_NE(back->start, "-");  // Linux: /proc/self/stat
+  EXPECT_EQ(back->nonce.size(), 16u);
+  EXPECT_EQ(back->to_string(), run.owner_text());
+  const ClaimRun other;
+  EXPECT_NE(other.owner().nonce, run.owner().nonce);
+  const auto odd = ClaimOwner::parse("a:b:c:1:2:n");  // a host name with ':' still parses
+  ASSERT_TRUE(odd.has_value());
+  EXPECT_EQ(odd->host, "a:b:c");
+  EXPECT_EQ(odd->pid, 1);
+  for (const char* bad : {"", "host", "host:12:3", "host:x:3:n", ":1:2:n", "host:1:2:", "host:-1:2:n"})
+    EXPECT_FALSE(ClaimOwner::parse(bad).has_value()) << bad;
+}
+
+TEST(ClaimIsLive, HeartbeatAgeOwnerProcessAndRunDecide) {
+  const ClaimTiming timing{1.0, 10.0};
+  const double now = unix_now();
+  // No owner (a row of schema 3), or no heartbeat: nobody to wait for.
+  EXPECT_FALSE(claim_is_live(std::nullopt, now, now, timing));
+  EXPECT_FALSE(claim_is_live(std::string("elsewhere:1:2:abc"), std::nan(""), now, timing));
+  // Another host: only the heartbeat's age tells.
+  EXPECT_TRUE(claim_is_live(std::string("elsewhere:1:2:abc"), now - 9.0, now, timing));
+  EXPECT_FALSE(claim_is_live(std::string("elsewhere:1:2:abc"), now - 11.0, now, timing));
+  // This host: a process that exited is taken over at once, even with a fresh heartbeat.
+  const std::string host = this_host_name();
+  EXPECT_FALSE(claim_is_live(host + ":" + std::to_string(dead_pid()) + ":-:abc", now, now, timing));
+  // A live process (the parent of this one) is live; with another start time it is a reused pid.
+  const ClaimRun run;
+  const long parent = static_cast<long>(getppid());
+  EXPECT_TRUE(claim_is_live(host + ":" + std::to_string(parent) + ":-:abc", now, now, timing));
+  EXPECT_FALSE(claim_is_live(host + ":" + std::to_string(parent) + ":1:abc", now, now, timing));
+  // This process: live while its run lasts, not after.
+  std::string ended;
+  {
+    const ClaimRun earlier;
+    ended = earlier.owner_text();
+    EXPECT_TRUE(claim_is_live(ended, now, now, timing));
+  }
+  EXPECT_FALSE(claim_is_live(ended, now, now, timing));
+  EXPECT_TRUE(claim_is_live(run.owner_text(), now, now, timing));
+  // A stale heartbeat is taken over whoever holds it.
+  EXPECT_FALSE(claim_is_live(run.owner_text(), now - 11.0, now, timing));
+}
+
+TEST(TrialRecorder, ClaimsSkipLiveOnesTakeOverStaleOnesAndNeverOverwriteAResult) {
+  ScratchDir dir("claims");
+  Fixture f(dir);
+  const ClaimRun run;
+  const ClaimTiming timing{1.0, 10.0};
+  TrialRecorder rec(f.db.db(), run.owner_text(), timing);
+  // A new trial, a pending one, an unowned running one (a crash before schema 4): claimed.
+  EXPECT_TRUE(rec.claim(f.key(0), 1));
+  EXPECT_EQ(owner_of(f, 0), run.owner_text());
+  f.db.add_pending({{f.key(1), 2}});
+  EXPECT_TRUE(rec.claim(f.key(1), 2));
+  TrialRecorder plain(f.db.db());
+  plain.mark_running(f.key(2), 3);
+  EXPECT_EQ(owner_of(f, 2), "NULL");
+  EXPECT_TRUE(rec.claim(f.key(2), 3));
+  // Another machine's live claim is skipped; its stale one is taken over.
+  forge_claim(f, 3, "elsewhere:7:8:feed", 2.0);
+  EXPECT_FALSE(rec.claim(f.key(3), 4));
+  EXPECT_EQ(owner_of(f, 3), "elsewhere:7:8:feed");
+  forge_claim(f, 4, "elsewhere:7:8:feed", 30.0);
+  EXPECT_TRUE(rec.claim(f.key(4), 5));
+  EXPECT_EQ(owner_of(f, 4), run.owner_text());
+  // A result is never claimed, and storing one releases the claim.
+  EXPECT_TRUE(rec.record(f.key(0), 1, synthetic_result(1, 3)));
+  EXPECT_EQ(owner_of(f, 0), "NULL");
+  EXPECT_FALSE(rec.claim(f.key(0), 1));
+  // A second result for the same trial (a worker that was taken over and came back) is dropped.
+  EXPECT_FALSE(rec.record(f.key(0), 1, synthetic_result(99, 5)));
+  EXPECT_EQ(f.db.db().query_int("SELECT n_steps FROM trial WHERE trial_index = 0"), 3);
+  EXPECT_EQ(f.db.db().query_int("SELECT COUNT(*) FROM step"), 3);
+  // An interrupted attempt does not release a claim another run took over; a result is stored.
+  forge_claim(f, 1, "elsewhere:7:8:feed", 0.0);
+  EXPECT_FALSE(rec.record(f.key(1), 2, synthetic_result(2, 2, TrialStatus::kInterrupted)));
+  EXPECT_EQ(owner_of(f, 1), "elsewhere:7:8:feed");
+  EXPECT_TRUE(rec.record(f.key(1), 2, synthetic_result(2, 2)));
+  EXPECT_EQ(f.db.trial_statuses().at(f.key(1)), TrialStatus::kDone);
+  // The heartbeat moves this run's claims only.
+  Statement back(f.db.db(), "UPDATE trial SET heartbeat = 1 WHERE status = 'running'");
+  back.run();
+  rec.heartbeat();
+  EXPECT_EQ(f.db.db().query_int("SELECT COUNT(*) FROM trial WHERE status = 'running' AND heartbeat > 1"), 2);  // 2, 4
+  EXPECT_EQ(f.db.db().query_int("SELECT COUNT(*) FROM trial WHERE status = 'running' AND heartbeat = 1"), 1);  // 3
+  const auto states = f.db.trial_states();
+  EXPECT_EQ(states.at(f.key(3)).owner, std::optional<std::string>("elsewhere:7:8:feed"));
+  EXPECT_GT(states.at(f.key(4)).heartbeat, unix_now() - 5.0);
+}
+
+TEST(TrialWriter, RefreshesTheHeartbeatWhileIdle) {
+  ScratchDir dir("beat");
+  Fixture f(dir);
+  const ClaimRun run;
+  TrialWriter w(f.path, 4, {}, run.owner_text(), ClaimTiming{0.05, 10.0});
+  ASSERT_TRUE(w.claim(f.key(0), 1));
+  Statement back(f.db.db(), "UPDATE trial SET heartbeat = 1");
+  back.run();
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (f.db.db().query_int("SELECT COUNT(*) FROM trial WHERE heartbeat > 1") == 0 &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_EQ(f.db.db().query_int("SELECT COUNT(*) FROM trial WHERE heartbeat > 1"), 1)
+      << "no heartbeat within 10 s at a 50 ms period";
+  w.finished(f.key(0), 1, synthetic_result(1, 2));
+  w.close();
+  EXPECT_EQ(owner_of(f, 0), "NULL");
+  EXPECT_EQ(w.lost(), 0);
+}
+
+TEST(FileSystem, NetworkFileSystemsAreNamedAndLocalOnesAreNot) {
+  for (const auto& [magic, name] : std::vector<std::pair<unsigned long long, std::string>>{
+           {0x6969, "nfs"}, {0xFF534D42, "cifs"}, {0xFE534D42, "smb2"}, {0x517B, "smb"}, {0x0BD00BD0, "lustre"}}) {
+    const auto k = remote_file_system_kind(magic);
+    ASSERT_TRUE(k.has_value()) << name;
+    EXPECT_EQ(k->name, name);
+    EXPECT_TRUE(k->network) << name;
+  }
+  const auto fuse = remote_file_system_kind(0x65735546);
+  ASSERT_TRUE(fuse.has_value());
+  EXPECT_FALSE(fuse->network);  // may be local: a warning, not an error
+  for (unsigned long long local : {0xEF53ULL /*ext4*/, 0x01021994ULL /*tmpfs*/, 0x58465342ULL /*xfs*/,
+                                   0x794C7630ULL /*overlayfs*/})
+    EXPECT_FALSE(remote_file_system_kind(local).has_value()) << std::hex << local;
+  ScratchDir dir("fs");
+  if (!std::getenv("NEEDLESTEER_TEST_FS_TYPE")) {
+    // The scratch folder is local (on this machine's build disk); a file not yet there is
+    // judged by its folder.
+    EXPECT_FALSE(remote_file_system(dir / "not_yet" / "r.sqlite").has_value());
+  }
 }
 
 }  // namespace

@@ -1,16 +1,21 @@
-// Signals and crashes: SIGINT marks the running trial interrupted and exits 130; a second signal
-// exits at once; kill -9 at any moment leaves an intact database with every finished trial, and
-// the next run resumes to the same stored metrics as an uninterrupted run.
+// Signals, crashes and several processes: SIGINT marks the running trial interrupted and exits
+// 130; a second signal exits at once; kill -9 at any moment leaves an intact database with every
+// finished trial, and the next run resumes to the same stored metrics as an uninterrupted run.
+// Two processes on one database run every trial once; a stopped or killed worker's trials are
+// left to it while its claim is live and taken over once it is not (store/trial_claim.hpp).
 // Each case runs the runner in a forked child (one worker thread: no TBB scheduler in the child).
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "runner_test_util.hpp"
+#include "study/progress.hpp"
 #include "study/signals.hpp"
 
 namespace needlesteer {
@@ -102,6 +107,7 @@ std::int64_t incomplete_done_trials(const std::filesystem::path& db) {
 bool has_trials_table(const std::filesystem::path& db) {
   if (!std::filesystem::exists(db)) return false;
   Database d(db, Database::Mode::kReadWrite);
+  sqlite3_busy_timeout(d.handle(), 5000);  // a worker may be creating it
   return d.query_int("SELECT COUNT(*) FROM sqlite_schema WHERE name = 'trial'") == 1;
 }
 
@@ -210,6 +216,191 @@ TEST(RunnerSignals, KillNineAtArbitraryMomentsNeverCorrupts) {
   const std::int64_t done_before = any ? count_status(db, "done") : 0;
   const std::int64_t diverged_before = any ? count_status(db, "diverged") : 0;
   EXPECT_EQ(resume(db), kTrials - done_before - diverged_before);
+  EXPECT_EQ(dump_metrics(db), reference_dump(dir));
+}
+
+// --- Several processes on one database ------------------------------------------------------
+
+Study workers_study() { return double_study(12, 2, 11, "hash-workers"); }
+
+// A worker process: runs `study` on `db` (one thread), writes how many trials its programs ran
+// to `calls_file`, exits 0 (130 when interrupted, 99 on an error).
+pid_t spawn_worker(const std::filesystem::path& db, const Study& study, const std::filesystem::path& calls_file,
+                   StepHook hook, double step_sleep_s, ClaimTiming timing = {}) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  int code = 1;
+  try {
+    std::atomic<int> calls{0};
+    RunOptions o;
+    o.threads = 1;
+    o.claims = timing;
+    const RunReport r = run_study(study, double_programs(study, &calls, hook, step_sleep_s), db, o);
+    std::ofstream(calls_file) << calls.load() << "\n";
+    code = r.interrupted ? 130 : 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "worker: %s\n", e.what());
+    code = 99;
+  }
+  _exit(code);
+}
+
+int read_calls(const std::filesystem::path& f) {
+  std::ifstream in(f);
+  int n = -1;
+  in >> n;
+  return n;
+}
+
+// In the parent: waits (up to 20 s) until the database exists and holds `n` done trials.
+bool parent_wait_done(const std::filesystem::path& db, int n) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (std::chrono::steady_clock::now() < deadline) {
+    try {
+      if (has_trials_table(db) && count_status(db, "done") >= n) return true;
+    } catch (const StoreError&) {  // the worker holds the file while it makes the schema
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+std::string reference_dump_of(const RunnerScratch& dir, const Study& s) {
+  RunOptions o;
+  o.threads = 1;
+  run_study(s, double_programs(s, nullptr), dir / "reference.sqlite", o);
+  return dump_metrics(dir / "reference.sqlite");
+}
+
+TEST(RunnerWorkers, TwoProcessesOnOneDatabaseRunEveryTrialOnceWithTheSingleRunsResults) {
+  RunnerScratch dir("workers");
+  const auto db = dir / "r.sqlite";
+  const Study s = workers_study();
+  const int total = s.trials * static_cast<int>(s.variants.size());
+  const pid_t a = spawn_worker(db, s, dir / "a.calls", {}, 0.004);
+  ASSERT_TRUE(parent_wait_done(db, 1)) << "the first worker stored no trial within 20 s";
+  const pid_t b = spawn_worker(db, s, dir / "b.calls", {}, 0.004);
+  const int sa = wait_child(a), sb = wait_child(b);
+  ASSERT_TRUE(WIFEXITED(sa) && WEXITSTATUS(sa) == 0) << child_status_text(sa);
+  ASSERT_TRUE(WIFEXITED(sb) && WEXITSTATUS(sb) == 0) << child_status_text(sb);
+  const int ca = read_calls(dir / "a.calls"), cb = read_calls(dir / "b.calls");
+  EXPECT_EQ(ca + cb, total) << "trials run: " << ca << " + " << cb;
+  EXPECT_GT(ca, 0);
+  EXPECT_GT(cb, 0) << "the second worker ran nothing: not useful";
+  EXPECT_EQ(integrity(db), "ok");
+  EXPECT_EQ(count_status(db, "running") + count_status(db, "pending"), 0);
+  {
+    Database d(db, Database::Mode::kReadWrite);
+    EXPECT_EQ(d.query_int("SELECT COUNT(*) FROM trial"), total);
+    EXPECT_EQ(d.query_int("SELECT COUNT(*) FROM trial WHERE owner IS NOT NULL OR heartbeat IS NOT NULL"), 0);
+  }
+  EXPECT_EQ(dump_metrics(db), reference_dump_of(dir, s));
+}
+
+// Records what the runner tells its observer.
+struct SeenBegin : RunObserver {
+  int to_run = -1, already = -1, held = -1, took_over_count = 0;
+  void begin(int t, int a, int h) override { to_run = t, already = a, held = h; }
+  void committed(int, TrialStatus) override {}
+  void took_over() override { ++took_over_count; }
+  void end() override {}
+};
+
+TEST(RunnerWorkers, AStoppedWorkersTrialIsLeftToItUntilItsHeartbeatIsStaleThenTakenOver) {
+  RunnerScratch dir("stopped");
+  const auto db = dir / "r.sqlite";
+  const Study s = signal_study();
+  const ClaimTiming timing{0.05, 3.0};
+  // The worker stops itself (SIGSTOP: alive, but its heartbeat stops) inside trial 1.
+  const pid_t a = spawn_worker(db, s, dir / "a.calls", [&](int, int trial, int step) {
+    if (trial == 1 && step == 2) {
+      wait_done(db, 1);
+      raise(SIGSTOP);
+    }
+  }, 0.0, timing);
+  int status = 0;
+  ASSERT_EQ(waitpid(a, &status, WUNTRACED), a);
+  ASSERT_TRUE(WIFSTOPPED(status)) << child_status_text(status);
+  const auto stopped_at = std::chrono::steady_clock::now();
+
+  // At once: trial 1 is the stopped worker's (a live process, a fresh heartbeat): left to it.
+  std::atomic<int> calls{0};
+  SeenBegin seen;
+  RunOptions o;
+  o.threads = 1;
+  o.claims = timing;
+  o.observer = &seen;
+  const RunReport first = run_study(s, double_programs(s, &calls), db, o);
+  EXPECT_EQ(seen.held, 1);
+  EXPECT_EQ(seen.already, 1);
+  EXPECT_EQ(seen.to_run, kTrials - 2);
+  EXPECT_EQ(first.held_by_others, 1);
+  EXPECT_EQ(first.taken_over, 0);
+  EXPECT_EQ(calls.load(), kTrials - 2);
+  EXPECT_EQ(count_status(db, "running"), 1);
+  ASSERT_LT(std::chrono::steady_clock::now() - stopped_at, std::chrono::duration<double>(timing.stale_after_s))
+      << "the machine is too slow for this test's 3 s stale limit";
+
+  // Once its heartbeat is older than the limit, the trial is taken over.
+  std::this_thread::sleep_until(stopped_at + std::chrono::duration<double>(timing.stale_after_s + 0.3));
+  calls = 0;
+  const RunReport second = run_study(s, double_programs(s, &calls), db, o);
+  EXPECT_EQ(second.held_by_others, 0);
+  EXPECT_EQ(seen.to_run, 1);
+  EXPECT_EQ(calls.load(), 1);
+  EXPECT_EQ(count_status(db, "running"), 0);
+  const std::string after_takeover = dump_metrics(db);
+
+  // The worker comes back, finishes its copy of trial 1 and finds it stored: nothing changes.
+  kill(a, SIGCONT);
+  const int end = wait_child(a);
+  ASSERT_TRUE(WIFEXITED(end) && WEXITSTATUS(end) == 0) << child_status_text(end);
+  EXPECT_EQ(read_calls(dir / "a.calls"), 2);  // trials 0 and 1; every other one was stored
+  EXPECT_EQ(dump_metrics(db), after_takeover);
+  EXPECT_EQ(after_takeover, reference_dump(dir));
+}
+
+TEST(RunnerWorkers, AKilledWorkersTrialIsTakenOverByARunningWorkerOnceItsHeartbeatIsStale) {
+  RunnerScratch dir("killed");
+  const auto db = dir / "r.sqlite";
+  const Study s = signal_study();
+  const ClaimTiming timing{0.05, 1.5};
+  const int status = wait_child(spawn_worker(db, s, dir / "a.calls", [&](int, int trial, int step) {
+    if (trial == 1 && step == 2) {
+      wait_done(db, 1);
+      raise(SIGKILL);
+    }
+  }, 0.0, timing));
+  ASSERT_TRUE(WIFSIGNALED(status)) << child_status_text(status);
+  // A worker of another machine (no process to look at, only the heartbeat's age): the same
+  // claim under another host name.
+  {
+    Database d(db, Database::Mode::kReadWrite);
+    d.exec("UPDATE trial SET owner = 'another-host' || substr(owner, instr(owner, ':')) WHERE status = 'running'");
+    ASSERT_EQ(d.query_int("SELECT COUNT(*) FROM trial WHERE owner LIKE 'another-host:%'"), 1);
+  }
+  std::ostringstream log;
+  Progress progress(log, Progress::Style::kLines);
+  std::atomic<int> calls{0};
+  bool slept = false;
+  RunOptions o;
+  o.threads = 1;
+  o.claims = timing;
+  o.observer = &progress;
+  // The first trial this worker runs outlasts the claim's stale limit, so when the worker reaches
+  // the held trial (last in its list) the claim has gone stale.
+  const RunReport r = run_study(s, double_programs(s, &calls, [&](int, int, int) {
+    if (!slept) std::this_thread::sleep_for(std::chrono::duration<double>(timing.stale_after_s + 0.3));
+    slept = true;
+  }), db, o);
+  EXPECT_EQ(r.held_by_others, 1);
+  EXPECT_EQ(r.taken_over, 1);
+  EXPECT_EQ(calls.load(), kTrials - 1);
+  EXPECT_NE(log.str().find("needlesteer: 6 trial(s) to run (1 already in the database, 1 held by other live workers)"),
+            std::string::npos)
+      << log.str();
+  EXPECT_NE(log.str().find("took over a trial"), std::string::npos) << log.str();
+  EXPECT_EQ(count_status(db, "running"), 0);
   EXPECT_EQ(dump_metrics(db), reference_dump(dir));
 }
 
