@@ -15,6 +15,7 @@ packages=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libgmsh-dev libgtest-dev libgmock-dev libbenchmark-dev
   libtorch-dev
+  slurm-wlm munge   # the cluster test (tests/cluster): a single-node SLURM cluster runs the job array
 )
 
 install_deps() {

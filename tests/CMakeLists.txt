@@ -30,3 +30,6 @@ foreach(layer core mesh fem sim robot scene nn control store study learn report 
     add_subdirectory(${layer})
   endif()
 endforeach()
+
+# The SLURM cluster test (label cluster).
+add_subdirectory(cluster)
