@@ -31,5 +31,6 @@ foreach(layer core mesh fem sim robot scene nn control store study learn report 
   endif()
 endforeach()
 
-# The SLURM cluster test (label cluster).
+# The fuzzing regression corpus (replayed by learn_tests) and the SLURM cluster test.
+add_subdirectory(fuzz)
 add_subdirectory(cluster)

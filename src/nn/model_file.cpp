@@ -121,9 +121,19 @@ void check_scaler(const StandardScaler& s, int n, const std::string& name, const
 
 // ---- reading ---------------------------------------------------------------------------------
 
+// A model file is a regular file of at most this size (the shipped FCN is 2.1 MB): a study
+// naming /dev/zero or a huge file as its model is refused instead of read until memory runs out.
+constexpr std::uintmax_t kMaxModelBytes = 256u << 20;
+
 std::vector<unsigned char> read_bytes(const fs::path& path, const std::string& where) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError(where, "cannot open: is a directory");
+  const fs::file_status st = fs::status(path, ec);
+  if (!ec && fs::exists(st) && !fs::is_regular_file(st))
+    throw InputError(where, "cannot open: not a regular file (a device, socket or pipe)");
+  if (const std::uintmax_t n = fs::file_size(path, ec); !ec && n > kMaxModelBytes)
+    throw InputError(where, "is " + std::to_string(n >> 20) + " MiB, larger than a model file can be (" +
+                                std::to_string(kMaxModelBytes >> 20) + " MiB)");
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw InputError(where, std::string("cannot open: ") + std::strerror(errno));
   std::vector<unsigned char> bytes;
@@ -132,6 +142,10 @@ std::vector<unsigned char> read_bytes(const fs::path& path, const std::string& w
     const std::size_t n = std::fread(buf, 1, sizeof buf, f);
     bytes.insert(bytes.end(), buf, buf + n);
     if (n < sizeof buf) break;
+    if (bytes.size() > kMaxModelBytes) {  // grew while being read
+      std::fclose(f);
+      throw InputError(where, "larger than a model file can be (" + std::to_string(kMaxModelBytes >> 20) + " MiB)");
+    }
   }
   const bool failed = std::ferror(f);
   const int err = errno;
@@ -538,8 +552,9 @@ ModelFile read_model_file(const fs::path& path) {
     std::memcpy(scaler_dst[i]->data(), payload + e.offset, e.bytes);
   }
   for (const auto& [name, e] : table) {
+    const std::string& tensor = name;  // (a lambda may not capture a structured binding before clang 16)
     const auto known = [&](const auto& list) {
-      return std::any_of(list.begin(), list.end(), [&](const auto& t) { return t.first == name; });
+      return std::any_of(list.begin(), list.end(), [&](const auto& t) { return t.first == tensor; });
     };
     if (!known(wanted) && !known(scalers)) throw InputError(where, "unexpected tensor " + name);
   }
@@ -547,7 +562,7 @@ ModelFile read_model_file(const fs::path& path) {
   check_scaler(m.output_scaler, m.arch.output_size, "output_scaler", where);
 
   const std::string_view provenance = header.text("provenance");
-  if (provenance.front() != '{') throw InputError(where, "header field provenance is not an object");
+  if (provenance.empty() || provenance.front() != '{') throw InputError(where, "header field provenance is not an object");
   m.provenance_json = std::string(provenance);
   m.payload_hash = actual_hash;
   return m;
@@ -571,9 +586,9 @@ void write_model_file(const fs::path& path, ModelFile& model) {
       throw InputError(where, "tensor " + name + " has shape " + matrix_shape_text(it->second, shape) + ", expected " + shape_text(shape));
     if (!it->second.allFinite()) throw InputError(where, "tensor " + name + " holds a value that is not finite");
   }
-  for (const auto& [name, w] : model.weights)
-    if (std::none_of(wanted.begin(), wanted.end(), [&](const auto& t) { return t.first == name; }))
-      throw InputError(where, "unexpected tensor " + name);
+  for (const auto& entry : model.weights)
+    if (std::none_of(wanted.begin(), wanted.end(), [&](const auto& t) { return t.first == entry.first; }))
+      throw InputError(where, "unexpected tensor " + entry.first);
   const std::string_view provenance = trim(model.provenance_json);
   try {
     json_object_members(provenance);

@@ -1,8 +1,11 @@
 #include "study/overrides.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <vector>
 
 #include "core/error.hpp"
+#include "study/yaml_file.hpp"
 
 namespace needlesteer {
 namespace {
@@ -39,6 +42,21 @@ YAML::Node value_node(const std::string& value) {
 }  // namespace
 
 SetItem parse_set_item(const std::string& item) {
+  // Bytes that are not UTF-8 would reach the database's TEXT columns (as from a file: yaml_file.hpp).
+  if (const std::size_t bad = first_invalid_utf8(item); bad != std::string_view::npos) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(item[bad]));
+    std::string shown;  // the item with each bad byte as '?', so that the message is UTF-8 itself
+    for (std::string_view rest = item; !rest.empty();) {
+      const std::size_t k = std::min(first_invalid_utf8(rest), rest.size());
+      shown.append(rest.substr(0, k));
+      if (k == rest.size()) break;
+      shown += '?';
+      rest.remove_prefix(k + 1);
+    }
+    throw InputError("--set '" + shown + "'", "not UTF-8 text (byte " + std::string(hex) + " at column " +
+                                                std::to_string(bad + 1) + ")");
+  }
   const std::string where = "--set '" + item + "'";
   const std::size_t eq = item.find('=');
   if (eq == std::string::npos) throw InputError(where, "expected key.path=value (e.g. tissue.material.young_modulus=8 kPa)");

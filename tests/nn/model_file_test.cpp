@@ -272,6 +272,10 @@ TEST_F(NnModelFile, RefusesAMissingFile) {
 
 TEST_F(NnModelFile, RefusesADirectory) { expect_refused(dir_, "cannot open"); }
 
+// A study naming a device as its model (found by the input fuzzer: /dev/zero was read until
+// memory ran out) is refused at once.
+TEST_F(NnModelFile, RefusesADevice) { expect_refused("/dev/zero", "not a regular file"); }
+
 TEST_F(NnModelFile, RefusesAFileTruncatedByOneByte) {
   const fs::path p = good_file();
   const std::string b = read_all(p);

@@ -1,9 +1,11 @@
 // Input files must be UTF-8: a study's strings go into the database's TEXT columns.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <string>
 
 #include "core/error.hpp"
+#include "study/overrides.hpp"
 #include "study/yaml_file.hpp"
 
 namespace needlesteer {
@@ -38,6 +40,35 @@ TEST(YamlFile, NotUtf8IsAnErrorAtItsPosition) {
     EXPECT_NE(m.find("0xE9"), std::string::npos) << m;
   }
   EXPECT_NO_THROW(parse_yaml("study:\n  description: \"caf\xC3\xA9 gel\"\n", "s.yaml"));
+}
+
+std::string input_error(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+// Found by the input fuzzer: a --set value that is not UTF-8 went into the study's text (and the
+// database); a device or a directory named as the study file was read until memory ran out, or
+// as an empty file.
+TEST(YamlFile, SetItemsMustBeUtf8TooAndTheMessageShowsWhere) {
+  const std::string m = input_error([] { parse_set_item("study.description=ab\xFF\xFE" "cd \xC3\xA9"); });
+  EXPECT_NE(m.find("--set 'study.description=ab??cd \xC3\xA9': not UTF-8 text (byte 0xFF at column 21)"),
+            std::string::npos)
+      << m;
+  EXPECT_EQ(first_invalid_utf8(m), std::string_view::npos);  // the message itself is UTF-8
+  EXPECT_NO_THROW(parse_set_item("study.description=caf\xC3\xA9"));
+}
+
+TEST(YamlFile, ADeviceOrADirectoryIsNotAnInputFile) {
+  EXPECT_NE(input_error([] { read_input_file("/dev/zero", "study file"); })
+                .find("/dev/zero: cannot read the study file: not a regular file"),
+            std::string::npos);
+  EXPECT_NE(input_error([] { read_input_file("/tmp", "training file"); }).find("/tmp: cannot read the training file: is a directory"),
+            std::string::npos);
 }
 
 }  // namespace
