@@ -1,4 +1,5 @@
-// The shipped studies load, and schema/study.md is the generated reference, byte for byte.
+// The shipped studies load, schema/study.md is the generated reference, byte for byte, and the
+// README shows the SLURM job script the cluster test runs.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -35,6 +36,21 @@ TEST(Studies, SmokeStudyIsSmall) {
 
 TEST(Studies, GelStraightHas200Trials) {
   EXPECT_EQ(load_study(kSource / "studies" / "gel_straight.yaml").trials, 200);
+}
+
+// The README's SLURM section shows cluster/slurm_array.sh, the script the cluster test submits
+// (tests/cluster), verbatim.
+TEST(Docs, ReadmeShowsTheSlurmJobScriptTheClusterTestRuns) {
+  const auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  const std::string script = slurp(kSource / "cluster" / "slurm_array.sh");
+  ASSERT_NE(script.find("sbatch"), std::string::npos) << "cluster/slurm_array.sh is missing or empty";
+  EXPECT_NE(slurp(kSource / "README.md").find("```bash\n" + script + "```\n"), std::string::npos)
+      << "README.md must quote cluster/slurm_array.sh verbatim in a ```bash block";
 }
 
 TEST(Schema, StudyReferenceIsUpToDate) {
