@@ -104,6 +104,43 @@ struct ObjConstraintConfig {
   }
 };
 
+/// The controller's own model of the world (the paper's inverse simulation, which is another
+/// program than the direct one): factors on the world's tissue and insertion parameters. Its state
+/// is the world's, copied at the start of every control step (the registration the paper
+/// assumes); iso-constraint's probes and obj-constraint's linearization run on it. All 1: the
+/// controller uses the world's own model (no second simulation).
+struct InternalModelConfig {
+  double young_modulus_scale = 1.0;
+  double poisson_ratio_scale = 1.0;
+  double density_scale = 1.0;
+  double friction_scale = 1.0;
+  double puncture_force_scale = 1.0;
+  double cutting_force_scale = 1.0;
+
+  bool matches_world() const {
+    return young_modulus_scale == 1.0 && poisson_ratio_scale == 1.0 && density_scale == 1.0 &&
+           friction_scale == 1.0 && puncture_force_scale == 1.0 && cutting_force_scale == 1.0;
+  }
+
+  void visit_fields(ConfigVisitor& v) {
+    v.quantity("young_modulus_scale", young_modulus_scale, Dimension::kDimensionless, Bounds::positive(),
+               {"the controller's Young's modulus of every tissue body (tissue.material, tissue.skin.material) over "
+                "the world's", "1: the world's"});
+    v.quantity("poisson_ratio_scale", poisson_ratio_scale, Dimension::kDimensionless, Bounds::positive(),
+               {"the controller's Poisson ratio of every body over the world's (the product must stay in (-1, 0.5))",
+                "1: the world's"});
+    v.quantity("density_scale", density_scale, Dimension::kDimensionless, Bounds::positive(),
+               {"the controller's tissue density over the world's", "1: the world's"});
+    v.quantity("friction_scale", friction_scale, Dimension::kDimensionless, Bounds::non_negative(),
+               {"the controller's shaft friction over the world's: insertion.friction_coefficient, viscous_friction "
+                "and shaft_grip, all three", "1: the world's"});
+    v.quantity("puncture_force_scale", puncture_force_scale, Dimension::kDimensionless, Bounds::non_negative(),
+               {"the controller's insertion.puncture_force over the world's", "1: the world's"});
+    v.quantity("cutting_force_scale", cutting_force_scale, Dimension::kDimensionless, Bounds::non_negative(),
+               {"the controller's insertion.cutting_force over the world's", "1: the world's"});
+  }
+};
+
 struct ControllerConfig {
   std::string kind = "open-loop";  // open-loop | obj-constraint | iso-constraint | fcn | rfcn
   ObjectiveWeights weights;
@@ -111,6 +148,7 @@ struct ControllerConfig {
   IsoConstraintConfig iso;
   ObjConstraintConfig obj;
   std::string model;  // fcn / rfcn: the .nsmodel file, relative to the study file's folder
+  InternalModelConfig internal_model;  // iso / obj: the controller's model of the world
 
   void visit_fields(ConfigVisitor& v) {
     v.choice("kind", kind, {"open-loop", "obj-constraint", "iso-constraint", "fcn", "rfcn"},
@@ -130,6 +168,12 @@ struct ControllerConfig {
     v.text("model", model,
            {"fcn / rfcn: the trained model file (.nsmodel, made by `needlesteer train`; schema/model_format.md), "
             "relative to the study file's folder; its architecture must be kind's"});
+    visit_section(v, "internal_model", internal_model,
+                  {"iso-constraint / obj-constraint (also as dataset.label_with): the controller's own model of the "
+                   "tissue and the insertion as factors on the world's values; its state is synchronized from the "
+                   "world's at every control step and its probes / linearization run on it (a surgeon's model never "
+                   "matches the patient). A learned controller's model is its training data: vary the world instead "
+                   "(studies/mismatch_gel.yaml)"});
   }
 };
 

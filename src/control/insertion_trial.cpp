@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "control/internal_model.hpp"
 #include "core/stopwatch.hpp"
 #include "scene/target_sampler.hpp"
 
@@ -16,11 +17,29 @@ bool finite(const Vec3& v) { return v.allFinite(); }
 
 }  // namespace
 
-InsertionModel::InsertionModel(const TrialConfig& config, const std::string& base_dir) : config_(config) {
+InsertionModel::InsertionModel(const TrialConfig& config, const std::string& base_dir)
+    : InsertionModel(config, base_dir, Options{}) {}
+
+InsertionModel::InsertionModel(const TrialConfig& config, const std::string& base_dir, const Options& options)
+    : config_(config) {
   scene_ = std::make_unique<TissueScene>(config.tissue, config.start, base_dir);
   needle_ = std::make_shared<const BeamModel>(config.needle);
   sim_ = SimModel::create(scene_->tissue_ptr(), needle_, config.simulation, config.insertion,
                           scene_->puncture_faces());
+  const InternalModelConfig& belief = config.controller.internal_model;
+  if (!belief.matches_world() || options.separate_controller_model) {
+    const std::string& expert = config.dataset.label_with;
+    if (!is_model_based(config.controller.kind) && !is_model_based(expert))
+      throw InputError("controller.internal_model",
+                       "controller " + config.controller.kind +
+                           " steers without a simulation model: only iso-constraint and obj-constraint (or a "
+                           "dataset.label_with expert) have one (a learned controller's model is its training data: "
+                           "change the world's tissue instead)");
+    // The same mesh (generated or read again from the same settings), the believed materials.
+    controller_scene_ = std::make_unique<TissueScene>(believed_tissue(config.tissue, belief), config.start, base_dir);
+    controller_sim_ = SimModel::create(controller_scene_->tissue_ptr(), needle_, config.simulation,
+                                       believed_insertion(config.insertion, belief), controller_scene_->puncture_faces());
+  }
   if (config.controller.kind == "fcn" || config.controller.kind == "rfcn") {
     if (config.controller.model.empty())
       throw InputError("controller.model", "controller " + config.controller.kind + " needs a model file (.nsmodel)");
@@ -55,6 +74,7 @@ InsertionRun::InsertionRun(const InsertionModel& model, int trial_index, std::ui
   const Pose start = scene.needle_start_pose(c.start, c.needle.length, path_);
   sim_ = std::make_unique<Simulator>(model.sim_model());
   state_ = sim_->initial_state(start);
+  if (model.controller_sim_model()) controller_sim_ = std::make_unique<Simulator>(model.controller_sim_model());
   robot_ = make_robot(c.robot);
   robot_->reset(start, seed);
   ControllerSetup setup;
@@ -165,6 +185,9 @@ StepSample InsertionRun::step() {
   const double dt = c.simulation.dt, t = t_;
   sim_->set_clamp_targets(state_, model_->scene().fixed_targets(t + dt));
   const Pose base_now = robot_->actual_pose();
+  // Registration: the controller's model starts the step from the world's state (copied before
+  // the world's prepare, which updates the element rotations; the model's prepare does the same).
+  if (controller_sim_) controller_state_ = state_;
   sim_->prepare(state_, base_now);
 
   ControlContext ctx;
@@ -174,13 +197,17 @@ StepSample InsertionRun::step() {
   ctx.eef = base_now;
   ctx.cmd = robot_->commanded_pose();
   Stopwatch inv;
+  // The controller's model: its own prepared step (timed as the controller's work), or the world's.
+  Simulator& model_sim = controller_sim_ ? *controller_sim_ : *sim_;
+  SimState& model_state = controller_sim_ ? controller_state_ : state_;
+  if (controller_sim_) controller_sim_->prepare(controller_state_, base_now);
   ctx.objectives = objectives(Aim::kControl);
   ctx.weighted = weighted_objectives(ctx.objectives, c.controller.weights);
-  const PreparedStepProbe probe(*this, *sim_, state_, t + dt, probe_scratch_);
+  const PreparedStepProbe probe(*this, model_sim, model_state, t + dt, probe_scratch_);
   ctx.probe = &probe;
-  ctx.sim = sim_.get();
-  ctx.state = &state_;
-  ctx.next = references(state_, t + dt, Aim::kControl);
+  ctx.sim = &model_sim;
+  ctx.state = &model_state;
+  ctx.next = references(model_state, t + dt, Aim::kControl);
   const Vec6 delta = controller_->command(ctx);
   const double inv_ms = inv.elapsed_ms();
   if (!delta.allFinite()) throw NumericalError("controller returned a non-finite Delta X");

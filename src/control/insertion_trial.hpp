@@ -33,12 +33,20 @@ namespace needlesteer {
 /// Shared, immutable per-variant data.
 class InsertionModel {
  public:
+  struct Options {
+    /// Build the controller's own model (scene + simulation) even when controller.internal_model
+    /// matches the world: tests check that it then gives the world's results, benches time it.
+    bool separate_controller_model = false;
+  };
   /// `base_dir` resolves relative mesh files. InputError on inconsistent settings.
   explicit InsertionModel(const TrialConfig& config, const std::string& base_dir = "");
+  InsertionModel(const TrialConfig& config, const std::string& base_dir, const Options& options);
 
   const TrialConfig& config() const { return config_; }
   const TissueScene& scene() const { return *scene_; }
   const std::shared_ptr<const SimModel>& sim_model() const { return sim_; }
+  /// The controller's own simulation model (controller.internal_model); null: it uses sim_model().
+  const std::shared_ptr<const SimModel>& controller_sim_model() const { return controller_sim_; }
   const BeamModel& needle() const { return *needle_; }
   /// fcn / rfcn: the model file of controller.model, read once (null for other controllers).
   const std::shared_ptr<const nn::ModelFile>& learned_model() const { return learned_; }
@@ -50,6 +58,8 @@ class InsertionModel {
   std::unique_ptr<TissueScene> scene_;
   std::shared_ptr<const BeamModel> needle_;
   std::shared_ptr<const SimModel> sim_;
+  std::unique_ptr<TissueScene> controller_scene_;     // the believed tissue (same mesh, other materials)
+  std::shared_ptr<const SimModel> controller_sim_;    // null: the controller uses the world's model
   std::shared_ptr<const nn::ModelFile> learned_;
   int max_steps_ = 0;
 };
@@ -74,6 +84,9 @@ class InsertionRun {
   double time() const { return t_; }
   const SimState& state() const { return state_; }
   const Simulator& simulator() const { return *sim_; }
+  /// The controller's model state of the last step (the world's state at that step's start,
+  /// prepared on the controller's model); null without a separate controller model.
+  const SimState* controller_state() const { return controller_sim_ ? &controller_state_ : nullptr; }
   const EmbeddedTrajectory& trajectory() const { return *trajectory_; }
   const PathShape& rest_path() const { return path_; }
   const Robot& robot() const { return *robot_; }
@@ -108,6 +121,8 @@ class InsertionRun {
   std::unique_ptr<Simulator> sim_;
   SimState state_;
   SimState probe_scratch_;        // the iso-constraint probe's perturbed step (reused)
+  std::unique_ptr<Simulator> controller_sim_;  // the controller's own model (controller.internal_model)
+  SimState controller_state_;     // its state: the world's at the start of each step
   std::unique_ptr<Robot> robot_;
   std::unique_ptr<Controller> controller_;
   std::unique_ptr<Controller> labeller_;  // dataset.label_with: the expert asked at every step

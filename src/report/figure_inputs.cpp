@@ -1,6 +1,7 @@
 #include "report/figure_inputs.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -24,7 +25,36 @@ std::string status_counts(const RunDatabase& db) {
   return out.empty() ? "no trial rows" : out;
 }
 
+bool model_based(const std::string& kind) { return kind == "iso-constraint" || kind == "obj-constraint"; }
+
 }  // namespace
+
+bool nearly_equal(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
+
+bool fixed_arc(const ScenarioInfo& s) { return s.max_curvature > 0.0 && s.min_curvature == s.max_curvature; }
+
+std::pair<double, double> mismatch_ratios(const RunDatabase& db, const VariantRow& v) {
+  const ScenarioInfo& s = v.scenario;
+  if (model_based(v.controller)) return {s.model_young_modulus_scale, s.model_friction_scale};
+  return {db.base().young_modulus / s.young_modulus, db.base().friction_coefficient / s.friction_coefficient};
+}
+
+SweepKind sweep_kind(const RunDatabase& db) {
+  std::set<double> curvatures, stiffnesses;
+  int arcs = 0;
+  for (const auto& v : db.variants()) {
+    if (v.scenario.dataset) continue;
+    const auto [e, mu] = mismatch_ratios(db, v);
+    if (!nearly_equal(e, 1.0) || !nearly_equal(mu, 1.0)) return SweepKind::kMismatch;
+    if (fixed_arc(v.scenario)) {
+      ++arcs;
+      curvatures.insert(v.scenario.max_curvature);
+      stiffnesses.insert(v.scenario.young_modulus);
+    }
+  }
+  if (arcs >= 2 && (curvatures.size() >= 2 || stiffnesses.size() >= 2)) return SweepKind::kSteerability;
+  return SweepKind::kNone;
+}
 
 std::string controller_label(const std::string& c) {
   if (c == "fcn") return "FCN (MLP)";
@@ -62,7 +92,13 @@ FigureInputs::FigureInputs(const std::vector<std::filesystem::path>& files, std:
     dbs_.push_back(std::move(db));
   }
   std::map<std::pair<int, std::string>, size_t> index;  // (scenario, controller) -> group
+  std::set<std::string> seen;
   for (const auto& db : dbs_) {
+    if (sweep_kind(*db) != SweepKind::kNone) {  // drawn on its own (report/fig_sweeps.hpp)
+      for (const auto& v : db->variants())
+        if (!v.scenario.dataset && seen.insert(v.controller).second) controllers_.push_back(v.controller);
+      continue;
+    }
     // A study with an rfcn variant is the liver experiment (paper IV.D) even on another mesh.
     const bool has_rfcn = std::any_of(db->variants().begin(), db->variants().end(),
                                       [](const VariantRow& v) { return v.controller == "rfcn"; });
@@ -86,7 +122,6 @@ FigureInputs::FigureInputs(const std::vector<std::filesystem::path>& files, std:
     const int ra = controller_rank(a.controller), rb = controller_rank(b.controller);
     return ra != rb ? ra < rb : a.controller < b.controller;
   });
-  std::set<std::string> seen;
   for (const auto& g : groups_)
     if (seen.insert(g.controller).second) controllers_.push_back(g.controller);
   std::stable_sort(controllers_.begin(), controllers_.end(), [](const std::string& a, const std::string& b) {

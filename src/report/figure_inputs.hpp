@@ -5,12 +5,28 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "report/run_database.hpp"
 #include "report/scenario.hpp"
 
 namespace needlesteer::report {
+
+/// Swept studies (report/fig_sweeps.hpp), drawn on their own and left out of the pooled groups.
+/// kMismatch: a variant's controller model differs from the world (controller.internal_model
+/// scales, or a learned controller on a world other than the study's base). kSteerability:
+/// fixed-curvature arc variants at two or more curvatures or stiffnesses. Dataset variants do
+/// not count.
+enum class SweepKind { kNone, kMismatch, kSteerability };
+SweepKind sweep_kind(const RunDatabase& db);
+/// The controller's model over the world, (Young's modulus, friction coefficient): a model-based
+/// controller's internal_model scales; a learned one's model is the study's base world.
+std::pair<double, double> mismatch_ratios(const RunDatabase& db, const VariantRow& v);
+/// An arc of one curvature (trajectory.min_curvature = max_curvature > 0).
+bool fixed_arc(const ScenarioInfo& s);
+/// Equal within 1e-9 relative.
+bool nearly_equal(double a, double b);
 
 /// A finished trial and the database that holds it.
 struct TrialRef {

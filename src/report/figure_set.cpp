@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "report/fig_end_errors.hpp"
 #include "report/fig_error_time.hpp"
+#include "report/fig_sweeps.hpp"
 #include "report/figure_inputs.hpp"
 #include "report/tables.hpp"
 
@@ -19,14 +20,15 @@ std::string title_for(const char* figure, const FigureInputs& in, const std::vec
 }  // namespace
 
 const std::vector<std::string>& figure_names() {
-  static const std::vector<std::string> k{"fig8", "fig9", "fig11", "table1", "table2"};
+  static const std::vector<std::string> k{"fig8", "fig9", "fig11", "table1", "table2", "mismatch", "steerability"};
   return k;
 }
 
 FigureReport make_figures(const std::vector<std::filesystem::path>& databases, const FigureOptions& options) {
   for (const auto& name : options.only)
     if (std::find(figure_names().begin(), figure_names().end(), name) == figure_names().end())
-      throw InputError("--only", "unknown figure '" + name + "' (expected fig8, fig9, fig11, table1, table2)");
+      throw InputError("--only", "unknown figure '" + name +
+                                     "' (expected fig8, fig9, fig11, table1, table2, mismatch, steerability)");
   auto wanted = [&](const char* n) { return options.only.empty() || options.only.count(n) > 0; };
   FigureReport rep;
   const FigureInputs in(databases, rep.messages);
@@ -96,6 +98,40 @@ FigureReport make_figures(const std::vector<std::filesystem::path>& databases, c
       write_text_file(out("table2_timings.csv"), to_csv(phase_timing_table(timings, false)));
       ++rep.drawn;
     }
+  }
+  const struct {
+    const char* name;
+    SweepKind kind;
+    const char* title;
+    const char* absent;
+  } sweeps[] = {
+      {"mismatch", SweepKind::kMismatch, "Controller model vs world: end error",
+       "no study whose controllers' model differs from the world (controller.internal_model; "
+       "studies/mismatch_gel.yaml)"},
+      {"steerability", SweepKind::kSteerability, "Steerability: end error vs curvature and stiffness",
+       "no study of fixed-curvature arcs at several curvatures or stiffnesses (studies/steerability_gel.yaml)"},
+  };
+  for (const auto& sw : sweeps) {
+    if (!wanted(sw.name)) continue;
+    const SweepFigure fig = sweep_figure(in, sw.kind);
+    for (const auto& why : fig.skipped) rep.messages.push_back(std::string(sw.name) + ": left out " + why);
+    int finished = 0;
+    std::vector<std::string> studies;
+    for (const auto& b : fig.boxes) {
+      finished += b.distance.n;
+      if (std::find(studies.begin(), studies.end(), b.study) == studies.end()) studies.push_back(b.study);
+    }
+    if (finished == 0) {
+      rep.messages.push_back(std::string(sw.name) + ": absent: " + sw.absent);
+      continue;
+    }
+    std::string names;
+    for (const auto& n : studies) names += (names.empty() ? "" : ", ") + n;
+    const std::string file = std::string(sw.name);
+    draw_sweep_figure(in, fig, std::string(sw.title) + " - " + names + " (" + std::to_string(finished) + " finished trials)",
+                      out((file + ".png").c_str()));
+    write_text_file(out((file + ".csv").c_str()), to_csv(sweep_table(fig)));
+    ++rep.drawn;
   }
   return rep;
 }

@@ -5,6 +5,8 @@
 //   fig11  the liver scenario (RFCN vs iso)    fig11_liver.png + .csv
 //   table1 training runs                       table1_training.md + .csv
 //   table2 phase timings at end of insertion   table2_timings.md + .csv
+//   mismatch     end error vs controller model / world (report/fig_sweeps.hpp)   mismatch.png + .csv
+//   steerability end error vs curvature per stiffness                           steerability.png + .csv
 #include <filesystem>
 #include <set>
 #include <string>

@@ -28,10 +28,11 @@ RunDatabase::RunDatabase(const std::filesystem::path& file) : db_(std::make_uniq
                                         " is newer than this program reads (" + std::to_string(kResultsSchemaVersion) + ")");
   if (!has_study) return;
   {
-    auto st = db_->prepare("SELECT name, source_path FROM study ORDER BY id LIMIT 1");
+    auto st = db_->prepare("SELECT name, source_path, resolved_yaml FROM study ORDER BY id LIMIT 1");
     if (st.step()) {
       study_name_ = st.text_at(0);
       study_source_path_ = st.text_at(1);
+      base_ = classify_scenario(st.text_at(2), study_name_);  // the base settings head the resolved study
     }
   }
   auto vs = db_->prepare("SELECT id, idx, name, controller, resolved_yaml FROM variant ORDER BY idx");

@@ -62,6 +62,8 @@ class RunDatabase {
   const std::string& study_source_path() const { return study_source_path_; }
   const std::filesystem::path& path() const { return db_->path(); }
   const std::vector<VariantRow>& variants() const { return variants_; }
+  /// The study's base settings (before any variant's overrides), classified like a variant.
+  const ScenarioInfo& base() const { return base_; }
   int done_count() const;
   const SqliteReader& reader() const { return *db_; }
 
@@ -76,6 +78,7 @@ class RunDatabase {
  private:
   std::unique_ptr<SqliteReader> db_;
   std::string study_name_, study_source_path_;
+  ScenarioInfo base_;
   std::vector<VariantRow> variants_;
 };
 

@@ -101,12 +101,32 @@ ScenarioInfo classify_scenario(std::string_view variant_yaml, std::string_view s
   info.box_size = vec3_or(child(root, {"tissue", "mesh", "size"}), mesh_defaults.size);
 
   info.dataset = text_or(child(root, {"dataset", "record"}), "false") == "true";
+  const auto number_or = [&](std::initializer_list<const char*> path, Dimension dim, double fallback) {
+    const YAML::Node n = child(root, path);
+    if (!n || !n.IsScalar()) return fallback;
+    try {
+      return parse_quantity(n.as<std::string>(), dim);
+    } catch (const std::exception& e) {
+      throw InputError("resolved YAML", std::string("bad number: ") + e.what());
+    }
+  };
+  info.young_modulus = number_or({"tissue", "material", "young_modulus"}, Dimension::kPressure, info.young_modulus);
+  info.friction_coefficient =
+      number_or({"insertion", "friction_coefficient"}, Dimension::kDimensionless, info.friction_coefficient);
+  info.model_young_modulus_scale =
+      number_or({"controller", "internal_model", "young_modulus_scale"}, Dimension::kDimensionless, 1.0);
+  info.model_friction_scale = number_or({"controller", "internal_model", "friction_scale"}, Dimension::kDimensionless, 1.0);
   const std::string waveform = text_or(child(root, {"tissue", "motion", "waveform"}), MotionConfig{}.waveform);
   const std::string shape = text_or(child(root, {"trajectory", "shape"}), TrajectoryConfig{}.shape);
   const bool moving = waveform != "none" || (!child(root, {"tissue", "motion", "waveform"}) &&
                                              name.find("moving") != std::string::npos);
   const bool curved = shape == "arc" || (!child(root, {"trajectory", "shape"}) &&
                                          (name.find("curve") != std::string::npos || name.find("arc") != std::string::npos));
+  if (shape == "arc") {
+    const TrajectoryConfig defaults;
+    info.min_curvature = number_or({"trajectory", "min_curvature"}, Dimension::kDimensionless, defaults.min_curvature);
+    info.max_curvature = number_or({"trajectory", "max_curvature"}, Dimension::kDimensionless, defaults.max_curvature);
+  }
   if (info.mesh.source == "gmsh" || info.mesh.source == "liver_phantom" || name.find("liver") != std::string::npos)
     info.kind = ScenarioKind::kLiver;
   else if (moving)

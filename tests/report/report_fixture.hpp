@@ -34,6 +34,7 @@ struct FixtureStudy {
   int shapes_every = 20;    // a needle shape every N stored steps (0: none)
   bool timings = true;      // fill trial.end_*_ms (else NULL: the figures use the step series)
   double offset = 0.0;      // added to the errors (tells databases apart)
+  std::string study_yaml;   // study.resolved_yaml (the base settings; empty: all defaults)
 };
 
 inline std::string box_yaml(const std::string& waveform, const std::string& shape, const std::string& source = "box") {
@@ -93,7 +94,7 @@ inline void make_study_db(const std::filesystem::path& p, const FixtureStudy& s)
   db.exec("BEGIN");
   db.exec("INSERT INTO study(id,name,source_path,yaml,resolved_yaml,content_hash,trials,seed,program_version,"
           "git_revision,host,threads,created_at) VALUES (1,'" + s.name + "','studies/" + s.name +
-          ".yaml','','','h'," + std::to_string(s.trials) + ",1,'0.1.0','test','host',1,'2024-01-01T00:00:00Z')");
+          ".yaml','','" + s.study_yaml + "','h'," + std::to_string(s.trials) + ",1,'0.1.0','test','host',1,'2024-01-01T00:00:00Z')");
   long long trial_id = 0;
   for (size_t vi = 0; vi < s.variants.size(); ++vi) {
     const auto& v = s.variants[vi];
