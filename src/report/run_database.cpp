@@ -6,8 +6,13 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "store/results_db.hpp"
 
 namespace needlesteer::report {
+
+static_assert(kResultsSchemaVersion == needlesteer::kResultsSchemaVersion &&
+                  kResultsApplicationId == needlesteer::kResultsApplicationId,
+              "the figures read the results schema the store writes");
 
 int VariantRow::done_count() const {
   int n = 0;

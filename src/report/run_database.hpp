@@ -82,8 +82,9 @@ class RunDatabase {
   std::vector<VariantRow> variants_;
 };
 
-/// The schema's application_id ('NSTK') and the newest schema version this code reads.
+/// The schema's application_id ('NSTK') and the newest schema version this code reads (the
+/// store's, store/results_db.hpp: run_database.cpp checks they agree).
 inline constexpr long long kResultsApplicationId = 1314018379;
-inline constexpr long long kResultsSchemaVersion = 3;
+inline constexpr long long kResultsSchemaVersion = 4;
 
 }  // namespace needlesteer::report
