@@ -9,9 +9,11 @@
 # times the base for r = 0.5, 2. iso- and obj-constraint hold the base as their
 # controller.internal_model (the world's values times r; state synchronized from the world at
 # every step); the fcn's model is its training data, the base gel (studies/dataset_gel.yaml).
-# So all three controllers meet the same seven worlds with the same belief.
+# So all three controllers meet the same seven worlds with the same belief. The *-matched
+# variants run iso and obj in the six other worlds with a model that is that world: the figure
+# draws them beside the mismatched boxes ("model = world").
 #
-#   needlesteer study studies/mismatch_gel.yaml          # 21 variants x 20 trials -> results/mismatch_gel.sqlite
+#   needlesteer study studies/mismatch_gel.yaml          # 33 variants x 20 trials -> results/mismatch_gel.sqlite
 #   needlesteer figures results/mismatch_gel.sqlite --only mismatch   # -> mismatch.png + .csv
 #
 # Values are SI numbers or strings with units ("8 kPa", "2 mm/s"); see schema/study.md.
@@ -19,7 +21,7 @@
 study:
   description: "Straight gel insertions where the controller's model is not the world: E and friction ratios 0.5-2 (issue 13)"
   seed: 2024
-  trials: 20                      # per variant: 21 variants
+  trials: 20                      # per variant: 33 variants
 
 tissue:
   mesh:
@@ -106,6 +108,21 @@ variants:                         # identical trials (targets, seeds) for every 
   - {name: iso-E2, controller: {kind: iso-constraint, internal_model: {young_modulus_scale: 2}}, tissue: {material: {young_modulus: 7.5 kPa}}}
   - {name: iso-mu0_5, controller: {kind: iso-constraint, internal_model: {friction_scale: 0.5}}, insertion: {friction_coefficient: 0.6, shaft_grip: 2 N/m}}
   - {name: iso-mu2, controller: {kind: iso-constraint, internal_model: {friction_scale: 2}}, insertion: {friction_coefficient: 0.15, shaft_grip: 0.5 N/m}}
+
+  # matched references: the same worlds with a model that is the world (ratio 1), so the figure
+  # separates what the mismatch costs from what the stiffer or softer world costs
+  - {name: obj-E0_5-matched, controller: {kind: obj-constraint}, tissue: {material: {young_modulus: 30 kPa}}}
+  - {name: obj-E0_75-matched, controller: {kind: obj-constraint}, tissue: {material: {young_modulus: 20 kPa}}}
+  - {name: obj-E1_5-matched, controller: {kind: obj-constraint}, tissue: {material: {young_modulus: 10 kPa}}}
+  - {name: obj-E2-matched, controller: {kind: obj-constraint}, tissue: {material: {young_modulus: 7.5 kPa}}}
+  - {name: obj-mu0_5-matched, controller: {kind: obj-constraint}, insertion: {friction_coefficient: 0.6, shaft_grip: 2 N/m}}
+  - {name: obj-mu2-matched, controller: {kind: obj-constraint}, insertion: {friction_coefficient: 0.15, shaft_grip: 0.5 N/m}}
+  - {name: iso-E0_5-matched, controller: {kind: iso-constraint}, tissue: {material: {young_modulus: 30 kPa}}}
+  - {name: iso-E0_75-matched, controller: {kind: iso-constraint}, tissue: {material: {young_modulus: 20 kPa}}}
+  - {name: iso-E1_5-matched, controller: {kind: iso-constraint}, tissue: {material: {young_modulus: 10 kPa}}}
+  - {name: iso-E2-matched, controller: {kind: iso-constraint}, tissue: {material: {young_modulus: 7.5 kPa}}}
+  - {name: iso-mu0_5-matched, controller: {kind: iso-constraint}, insertion: {friction_coefficient: 0.6, shaft_grip: 2 N/m}}
+  - {name: iso-mu2-matched, controller: {kind: iso-constraint}, insertion: {friction_coefficient: 0.15, shaft_grip: 0.5 N/m}}
 
   - {name: fcn-E0_5, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, tissue: {material: {young_modulus: 30 kPa}}}
   - {name: fcn-E0_75, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, tissue: {material: {young_modulus: 20 kPa}}}

@@ -22,8 +22,8 @@ std::string number_label(double v) {
 /// Boxes keyed by (panel, x, controller), pooling the variants (and databases) that share one.
 class BoxPool {
  public:
-  void add(int panel, double x, const VariantRow& v, const std::string& study) {
-    auto& e = entries_[{panel, x, v.controller}];
+  void add(int panel, double x, const std::string& series, const VariantRow& v, const std::string& study) {
+    auto& e = entries_[{panel, x, series}];
     if (e.studies.find(study) == std::string::npos) e.studies += (e.studies.empty() ? "" : ", ") + study;
     for (const auto& t : v.trials) {
       if (t.status == "done")
@@ -73,14 +73,17 @@ SweepFigure sweep_figure(const FigureInputs& inputs, SweepKind kind) {
     for (const auto& v : db->variants()) {
       if (v.scenario.dataset) continue;
       if (kind == SweepKind::kMismatch) {
-        const auto [e, mu] = mismatch_ratios(*db, v);
+        // A matched reference sits at its world's ratio (what the others meet there).
+        const bool matched = matched_reference(*db, v);
+        const auto [e, mu] = matched ? world_ratios(*db, v) : mismatch_ratios(*db, v);
+        const std::string series = matched ? matched_series(v.controller) : v.controller;
         const bool e_differs = !nearly_equal(e, 1.0), mu_differs = !nearly_equal(mu, 1.0);
         if (e_differs && mu_differs) {
           fig.skipped.push_back(db->study_name() + "/" + v.name + ": both the stiffness and the friction differ");
           continue;
         }
-        if (!mu_differs) pool.add(0, e, v, db->study_name());
-        if (!e_differs) pool.add(1, mu, v, db->study_name());
+        if (!mu_differs) pool.add(0, e, series, v, db->study_name());
+        if (!e_differs) pool.add(1, mu, series, v, db->study_name());
       } else {
         if (!fixed_arc(v.scenario)) {
           fig.skipped.push_back(db->study_name() + "/" + v.name + ": not an arc of one curvature");
@@ -92,7 +95,8 @@ SweepFigure sweep_figure(const FigureInputs& inputs, SweepKind kind) {
           fig.panel_values.push_back(E);
           it = fig.panel_values.end() - 1;
         }
-        pool.add(static_cast<int>(it - fig.panel_values.begin()), v.scenario.max_curvature, v, db->study_name());
+        pool.add(static_cast<int>(it - fig.panel_values.begin()), v.scenario.max_curvature, v.controller, v,
+                 db->study_name());
       }
     }
   }
@@ -139,39 +143,54 @@ void draw_sweep_figure(const FigureInputs& inputs, const SweepFigure& fig, const
   for (const auto& c : inputs.controllers())
     if (std::any_of(fig.boxes.begin(), fig.boxes.end(), [&](const SweepBox& b) { return b.controller == c; }))
       controllers.push_back(c);
-  Figure figure(std::max(1600, 600 * panels), 900, title,
-                "end-of-insertion distance error of the finished trials; box: quartiles; bar: median; diamond: "
-                "mean; whiskers: 1.5 IQR; [n x]: trials that did not finish");
+  // The learned controllers' errors are mm where the inverse-FE ones are tenths: a second row
+  // draws the model-based ones alone on their own scale.
+  const auto learned = [](const std::string& c) { return c == "fcn" || c == "rfcn"; };
+  const bool both = std::any_of(controllers.begin(), controllers.end(), learned) &&
+                    !std::all_of(controllers.begin(), controllers.end(), learned);
+  const int rows = both ? 2 : 1;
+  Figure figure(std::max(1600, 600 * panels), rows == 2 ? 1350 : 900, title,
+                "end distance error, finished trials; box: quartiles, bar: median, diamond: mean, whiskers 1.5 IQR" +
+                    std::string(rows == 2 ? "; row 2: inverse-FE only" : ""));
   std::vector<LegendEntry> legend;
   for (const auto& c : controllers) legend.push_back({controller_label(c), series_color(inputs.controller_index(c)), true});
   figure.legend(legend);
-  const double slot = 0.8 / static_cast<double>(std::max<size_t>(controllers.size(), 1));
-  for (int p = 0; p < panels; ++p) {
-    std::vector<double> xs;
-    std::map<double, int> unfinished;
-    double y_max = 0.0;
-    for (const auto& b : fig.boxes) {
-      if (b.panel != p) continue;
-      if (std::find(xs.begin(), xs.end(), b.x) == xs.end()) xs.push_back(b.x);
-      unfinished[b.x] += b.not_done;
-      if (b.distance.n > 0) y_max = std::max(y_max, b.distance.max);
+  for (int row = 0; row < rows; ++row) {
+    std::vector<std::string> shown;
+    for (const auto& c : controllers)
+      if (row == 0 || !learned(c)) shown.push_back(c);
+    const double slot = 0.8 / static_cast<double>(std::max<size_t>(shown.size(), 1));
+    for (int p = 0; p < panels; ++p) {
+      std::vector<double> xs;
+      int unfinished = 0, trials = 0;
+      double y_max = 0.0;
+      for (const auto& b : fig.boxes) {
+        if (b.panel != p || std::find(shown.begin(), shown.end(), b.controller) == shown.end()) continue;
+        if (std::find(xs.begin(), xs.end(), b.x) == xs.end()) xs.push_back(b.x);
+        unfinished += b.not_done;
+        trials += b.not_done + b.distance.n;
+        // Row 2 is scaled to the whiskers (its outliers may leave the panel; the CSV has them).
+        if (b.distance.n > 0) y_max = std::max(y_max, row == 0 ? b.distance.max : 1.1 * b.distance.whisker_hi);
+      }
+      std::sort(xs.begin(), xs.end());
+      std::vector<std::string> names;
+      for (double x : xs) names.push_back(number_label(x));
+      Axes ax(figure.canvas(), figure.panel(row, p, rows, panels));
+      ax.set_x_categories(names);
+      ax.set_y(nice_ticks(0.0, y_max > 0.0 ? y_max : 1.0, 6));
+      std::string panel_title = fig.panel_titles[static_cast<size_t>(p)];
+      if (unfinished > 0)
+        panel_title += " (" + std::to_string(unfinished) + " of " + std::to_string(trials) + " unfinished)";
+      ax.frame(panel_title, fig.x_label, "distance error at the end (mm)");
+      for (const auto& b : fig.boxes) {
+        const auto ci = std::find(shown.begin(), shown.end(), b.controller) - shown.begin();
+        if (b.panel != p || b.distance.n == 0 || ci == static_cast<long>(shown.size())) continue;
+        const auto xi = std::find(xs.begin(), xs.end(), b.x) - xs.begin();
+        const double center = static_cast<double>(xi) - 0.4 + slot * (static_cast<double>(ci) + 0.5);
+        ax.box(center, slot * 0.7, b.distance, series_color(inputs.controller_index(b.controller)));
+      }
+      ax.spine();
     }
-    std::sort(xs.begin(), xs.end());
-    std::vector<std::string> names;
-    for (double x : xs)
-      names.push_back(number_label(x) + (unfinished[x] > 0 ? " [" + std::to_string(unfinished[x]) + " x]" : ""));
-    Axes ax(figure.canvas(), figure.panel(0, p, 1, panels));
-    ax.set_x_categories(names);
-    ax.set_y(nice_ticks(0.0, y_max > 0.0 ? y_max : 1.0, 6));
-    ax.frame(fig.panel_titles[static_cast<size_t>(p)], fig.x_label, "distance error at the end (mm)");
-    for (const auto& b : fig.boxes) {
-      if (b.panel != p || b.distance.n == 0) continue;
-      const auto xi = std::find(xs.begin(), xs.end(), b.x) - xs.begin();
-      const auto ci = std::find(controllers.begin(), controllers.end(), b.controller) - controllers.begin();
-      const double center = static_cast<double>(xi) - 0.4 + slot * (static_cast<double>(ci) + 0.5);
-      ax.box(center, slot * 0.7, b.distance, series_color(inputs.controller_index(b.controller)));
-    }
-    ax.spine();
   }
   figure.save(png);
 }

@@ -4,7 +4,9 @@
 //   mismatch      studies/mismatch_gel.yaml: the controller's model against the world. The
 //                 ratio of a model-based controller (iso, obj) is its controller.internal_model
 //                 scale; a learned one's model is its training data, the study's base world, so
-//                 its ratio is base / this world. Panels: Young's modulus, friction.
+//                 its ratio is base / this world. Panels: Young's modulus, friction. A
+//                 model-based variant whose model is its world, in a world other than the base,
+//                 is that world's reference: a "<kind> (model = world)" box at its world's ratio.
 //   steerability  studies/steerability_gel.yaml: arcs of one fixed curvature per variant
 //                 (min_curvature = max_curvature) against tissue stiffness (a panel per E).
 // A database is one or the other (sweep_kind); its variants are left out of Fig. 8/9 and
@@ -22,7 +24,7 @@ namespace needlesteer::report {
 struct SweepBox {
   int panel = 0;
   double x = 0.0;             // the category's value (ratio, 1/m)
-  std::string controller;     // kind
+  std::string controller;     // kind, or matched_series(kind) for a matched reference
   std::string study;
   int not_done = 0;           // trials of these variants that did not finish (diverged, failed, ...)
   BoxStats distance;          // mm, finished trials

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <string_view>
 #include <stdexcept>
 
 namespace needlesteer::report {
@@ -33,19 +34,42 @@ bool nearly_equal(double a, double b) { return std::abs(a - b) <= 1e-9 * std::ma
 
 bool fixed_arc(const ScenarioInfo& s) { return s.max_curvature > 0.0 && s.min_curvature == s.max_curvature; }
 
+std::pair<double, double> world_ratios(const RunDatabase& db, const VariantRow& v) {
+  return {db.base().young_modulus / v.scenario.young_modulus,
+          db.base().friction_coefficient / v.scenario.friction_coefficient};
+}
+
 std::pair<double, double> mismatch_ratios(const RunDatabase& db, const VariantRow& v) {
   const ScenarioInfo& s = v.scenario;
   if (model_based(v.controller)) return {s.model_young_modulus_scale, s.model_friction_scale};
-  return {db.base().young_modulus / s.young_modulus, db.base().friction_coefficient / s.friction_coefficient};
+  return world_ratios(db, v);
 }
 
+bool matched_reference(const RunDatabase& db, const VariantRow& v) {
+  if (!model_based(v.controller)) return false;
+  const auto [e, mu] = mismatch_ratios(db, v);
+  const auto [we, wmu] = world_ratios(db, v);
+  return nearly_equal(e, 1.0) && nearly_equal(mu, 1.0) && (!nearly_equal(we, 1.0) || !nearly_equal(wmu, 1.0));
+}
+
+namespace {
+constexpr std::string_view kMatchedSuffix = " (model = world)";
+}
+
+std::string matched_series(const std::string& controller) { return controller + std::string(kMatchedSuffix); }
+
 SweepKind sweep_kind(const RunDatabase& db) {
+  // In this order: an internal model that is not the world; arcs of several fixed curvatures or
+  // stiffnesses (whose learned variants also meet other worlds); a learned controller elsewhere.
   std::set<double> curvatures, stiffnesses;
   int arcs = 0;
+  bool learned_elsewhere = false;
   for (const auto& v : db.variants()) {
     if (v.scenario.dataset) continue;
     const auto [e, mu] = mismatch_ratios(db, v);
-    if (!nearly_equal(e, 1.0) || !nearly_equal(mu, 1.0)) return SweepKind::kMismatch;
+    const bool differs = !nearly_equal(e, 1.0) || !nearly_equal(mu, 1.0);
+    if (differs && model_based(v.controller)) return SweepKind::kMismatch;
+    learned_elsewhere = learned_elsewhere || differs;
     if (fixed_arc(v.scenario)) {
       ++arcs;
       curvatures.insert(v.scenario.max_curvature);
@@ -53,10 +77,12 @@ SweepKind sweep_kind(const RunDatabase& db) {
     }
   }
   if (arcs >= 2 && (curvatures.size() >= 2 || stiffnesses.size() >= 2)) return SweepKind::kSteerability;
-  return SweepKind::kNone;
+  return learned_elsewhere ? SweepKind::kMismatch : SweepKind::kNone;
 }
 
 std::string controller_label(const std::string& c) {
+  if (c.ends_with(kMatchedSuffix))
+    return controller_label(c.substr(0, c.size() - kMatchedSuffix.size())) + ", model = world";
   if (c == "fcn") return "FCN (MLP)";
   if (c == "rfcn") return "RFCN";
   if (c == "iso-constraint") return "Iso-constraint";
@@ -94,9 +120,13 @@ FigureInputs::FigureInputs(const std::vector<std::filesystem::path>& files, std:
   std::map<std::pair<int, std::string>, size_t> index;  // (scenario, controller) -> group
   std::set<std::string> seen;
   for (const auto& db : dbs_) {
-    if (sweep_kind(*db) != SweepKind::kNone) {  // drawn on its own (report/fig_sweeps.hpp)
-      for (const auto& v : db->variants())
-        if (!v.scenario.dataset && seen.insert(v.controller).second) controllers_.push_back(v.controller);
+    if (const SweepKind kind = sweep_kind(*db); kind != SweepKind::kNone) {  // drawn on its own (report/fig_sweeps.hpp)
+      for (const auto& v : db->variants()) {
+        if (v.scenario.dataset) continue;
+        const std::string series =
+            kind == SweepKind::kMismatch && matched_reference(*db, v) ? matched_series(v.controller) : v.controller;
+        if (seen.insert(series).second) controllers_.push_back(series);
+      }
       continue;
     }
     // A study with an rfcn variant is the liver experiment (paper IV.D) even on another mesh.

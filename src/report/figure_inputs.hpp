@@ -14,15 +14,23 @@
 namespace needlesteer::report {
 
 /// Swept studies (report/fig_sweeps.hpp), drawn on their own and left out of the pooled groups.
-/// kMismatch: a variant's controller model differs from the world (controller.internal_model
-/// scales, or a learned controller on a world other than the study's base). kSteerability:
-/// fixed-curvature arc variants at two or more curvatures or stiffnesses. Dataset variants do
-/// not count.
+/// kMismatch: a model-based variant's controller.internal_model differs from the world;
+/// else kSteerability: fixed-curvature arc variants at two or more curvatures or stiffnesses;
+/// else kMismatch when a learned controller runs on a world other than the study's base.
+/// Dataset variants do not count.
 enum class SweepKind { kNone, kMismatch, kSteerability };
 SweepKind sweep_kind(const RunDatabase& db);
 /// The controller's model over the world, (Young's modulus, friction coefficient): a model-based
 /// controller's internal_model scales; a learned one's model is the study's base world.
 std::pair<double, double> mismatch_ratios(const RunDatabase& db, const VariantRow& v);
+/// The variant's world against the study's base world: base / world for (Young's modulus,
+/// friction coefficient), the ratio a learned controller trained on the base meets there.
+std::pair<double, double> world_ratios(const RunDatabase& db, const VariantRow& v);
+/// A model-based variant whose model is its world (no internal_model scale) in a world other
+/// than the base: the mismatch figure's reference for that world.
+bool matched_reference(const RunDatabase& db, const VariantRow& v);
+/// The series name of matched references: "<kind> (model = world)".
+std::string matched_series(const std::string& controller);
 /// An arc of one curvature (trajectory.min_curvature = max_curvature > 0).
 bool fixed_arc(const ScenarioInfo& s);
 /// Equal within 1e-9 relative.

@@ -66,6 +66,7 @@ TEST(MismatchFigure, RatiosOfModelBasedAndLearnedControllersAndTheCsvIsSql) {
       {"fcn E 0.5", "fcn", world(30e3, 0.3)},                   // trained on the base: 15 / 30
       {"fcn E 1", "fcn", world(15e3, 0.3)},
       {"iso both", "iso-constraint", world(30e3, 0.15, 0.5, 2.0)},  // left out, said why
+      {"iso E 0.5 matched", "iso-constraint", world(30e3, 0.3)},   // the 30 kPa world, model = world
   };
   const fs::path db = dir / "mismatch_gel.sqlite";
   test::make_study_db(db, s);
@@ -80,7 +81,7 @@ TEST(MismatchFigure, RatiosOfModelBasedAndLearnedControllersAndTheCsvIsSql) {
                           [](const std::string& m) { return m.find("iso both: both the stiffness") != std::string::npos; }));
 
   const auto rows = test::read_csv(dir / "out" / "mismatch.csv");
-  ASSERT_EQ(rows.size(), 7u);  // E panel: iso 0.5, 1; fcn 0.5, 1; friction panel: iso 1, 2; fcn 1
+  ASSERT_EQ(rows.size(), 8u);  // E panel: iso 0.5, 1; fcn 0.5, 1; matched iso 0.5; friction: iso 1, 2; fcn 1
   const auto* iso_half = row_of(rows, "young_modulus", 0.5, "iso-constraint");
   const auto* fcn_half = row_of(rows, "young_modulus", 0.5, "fcn");
   const auto* iso_mu2 = row_of(rows, "friction", 2.0, "iso-constraint");
@@ -90,7 +91,11 @@ TEST(MismatchFigure, RatiosOfModelBasedAndLearnedControllersAndTheCsvIsSql) {
   EXPECT_NEAR(std::stod(iso_mu2->at("mean_mm")), variant_mean_mm(db, "iso friction 2"), 1e-7);
   EXPECT_EQ(iso_half->at("n"), std::to_string(s.trials - 1));
   EXPECT_EQ(iso_half->at("not_done"), "1");  // the diverged trial
-  // The matched variants sit at 1 in both panels.
+  // The matched reference sits at its world's ratio as its own series.
+  const auto* matched = row_of(rows, "young_modulus", 0.5, "iso-constraint (model = world)");
+  ASSERT_TRUE(matched);
+  EXPECT_NEAR(std::stod(matched->at("mean_mm")), variant_mean_mm(db, "iso E 0.5 matched"), 1e-7);
+  // The base variants sit at 1 in both panels.
   EXPECT_TRUE(row_of(rows, "young_modulus", 1.0, "iso-constraint") && row_of(rows, "friction", 1.0, "iso-constraint"));
   EXPECT_TRUE(row_of(rows, "friction", 1.0, "fcn"));
 }
@@ -105,6 +110,7 @@ TEST(SteerabilityFigure, PanelsPerStiffnessCategoriesPerCurvature) {
       {"iso k2 E5", "iso-constraint", world(5e3, 0.3, 1.0, 1.0, 2.0)},
       {"iso k0.2 E50", "iso-constraint", world(50e3, 0.3, 1.0, 1.0, 0.2)},
       {"obj k2 E50", "obj-constraint", world(50e3, 0.3, 1.0, 1.0, 2.0)},
+      {"fcn k2 E50", "fcn", world(50e3, 0.3, 1.0, 1.0, 2.0)},  // a learned one in another world too
   };
   const fs::path db = dir / "steerability_gel.sqlite";
   test::make_study_db(db, s);
@@ -115,14 +121,15 @@ TEST(SteerabilityFigure, PanelsPerStiffnessCategoriesPerCurvature) {
   ASSERT_TRUE(fs::exists(dir / "out" / "steerability.png"));
   EXPECT_FALSE(fs::exists(dir / "out" / "fig9_end_errors.png"));
   const auto rows = test::read_csv(dir / "out" / "steerability.csv");
-  ASSERT_EQ(rows.size(), 4u);
-  // Panels in increasing E, the CSV in panel then curvature order.
+  ASSERT_EQ(rows.size(), 5u);
+  // Panels in increasing E, the CSV in panel then curvature then controller order (fcn first).
   EXPECT_EQ(std::stod(rows[0].at("young_modulus_pa")), 5e3);
   EXPECT_EQ(std::stod(rows[0].at("x")), 0.2);
   EXPECT_EQ(std::stod(rows[1].at("x")), 2.0);
-  EXPECT_EQ(std::stod(rows[3].at("young_modulus_pa")), 50e3);
-  EXPECT_NEAR(std::stod(rows[3].at("mean_mm")), variant_mean_mm(db, "obj k2 E50"), 1e-7);
-  EXPECT_EQ(rows[3].at("controller"), "obj-constraint");
+  EXPECT_EQ(std::stod(rows[4].at("young_modulus_pa")), 50e3);
+  EXPECT_NEAR(std::stod(rows[4].at("mean_mm")), variant_mean_mm(db, "obj k2 E50"), 1e-7);
+  EXPECT_EQ(rows[4].at("controller"), "obj-constraint");
+  EXPECT_EQ(rows[3].at("controller"), "fcn");
 }
 
 TEST(SweepKind, PlainStudiesAreNotSweeps) {
@@ -137,6 +144,10 @@ TEST(SweepKind, PlainStudiesAreNotSweeps) {
   s.variants = {{"obj", "obj-constraint", world(15e3, 0.3, 1.0, 1.0, 0.5)}};
   test::make_study_db(db, s);
   EXPECT_EQ(sweep_kind(RunDatabase(db)), SweepKind::kNone);
+  // A learned controller in another world than the base: a mismatch (its model is the base).
+  s.variants = {{"obj", "obj-constraint", world(15e3, 0.3)}, {"fcn-soft", "fcn", world(7.5e3, 0.3)}};
+  test::make_study_db(db, s);
+  EXPECT_EQ(sweep_kind(RunDatabase(db)), SweepKind::kMismatch);
 }
 
 }  // namespace
