@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -30,7 +31,7 @@ struct Gel {
   StepReport last;
 
   /// `skin`: a second body as tissue.skin builds it (10 mm, 20 kPa, 5 mm gap, held at its rim).
-  Gel(int cx, int cy, int cz, bool direct_start = true, bool skin = false) {
+  Gel(int cx, int cy, int cz, bool direct_start = true, bool skin = false, const SimConfig& sim_config = {}) {
     MeshConfig mc;
     mc.cells_x = cx;
     mc.cells_y = cy;
@@ -55,7 +56,7 @@ struct Gel {
     }
     auto tissue = std::make_shared<const TissueModel>(std::move(bodies));
     auto needle = std::make_shared<const BeamModel>(NeedleConfig{});
-    model = SimModel::create(tissue, needle, SimConfig{}, InsertionConfig{}, "x-");
+    model = SimModel::create(tissue, needle, sim_config, InsertionConfig{}, "x-");
     sim = std::make_unique<Simulator>(model);
     sim->set_direct_start(direct_start);
     state = sim->initial_state(base());
@@ -75,6 +76,23 @@ double median(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
   return v[v.size() / 2];
 }
+
+/// Tissue solver work per step, summed over the timed steps.
+struct SolverWork {
+  int steps = 0, refactorizations = 0, pcg_iterations = 0, compliance_points = 0;
+  void add(const StepReport& r) {
+    ++steps;
+    refactorizations += r.refactorized;
+    pcg_iterations += r.pcg_iterations;
+    compliance_points += r.compliance_points;
+  }
+  void report(benchmark::State& st) const {
+    if (steps == 0) return;
+    st.counters["pcg_it"] = static_cast<double>(pcg_iterations) / steps;
+    st.counters["cols_per_step"] = 3.0 * compliance_points / steps;
+    st.counters["refactor_per_100"] = 100.0 * refactorizations / steps;
+  }
+};
 
 void report(benchmark::State& st, const Gel& g, std::vector<double>& mm, std::vector<double>& fe,
             std::vector<double>& fact, std::vector<double>& pgs) {
@@ -109,15 +127,18 @@ double time_factorization(const Gel& g) {
 // factorization alone timed on the first 20 of them.
 void time_insertion_steps(benchmark::State& st, Gel& g) {
   std::vector<double> mm, fe, fact, pgs;
+  SolverWork work;
   for (auto _ : st) {
     g.advance(2e-3 * g.model->sim().dt);
     mm.push_back(g.last.mm_ms);
     fe.push_back(g.last.fe_ms);
     pgs.push_back(g.last.solver_iterations);
+    work.add(g.last);
     st.SetIterationTime(1e-3 * (g.last.mm_ms + g.last.fe_ms));
     if (fact.size() < 20) fact.push_back(time_factorization(g));
   }
   report(st, g, mm, fe, fact, pgs);
+  work.report(st);
 }
 
 // Table II: 10 cm inserted, then steps at 2 mm/s (the paper's insertion speed).
@@ -143,21 +164,30 @@ BENCHMARK(BM_Table2Skin)->Arg(0)->Arg(1)->UseManualTime()->Iterations(500)->Unit
 void BM_StepVsMeshSize(benchmark::State& st) {
   const int scale = static_cast<int>(st.range(0));  // cells multiplier
   static const int cells[][3] = {{10, 4, 4}, {16, 6, 6}, {24, 10, 10}, {40, 16, 16}};
-  Gel g(cells[scale][0], cells[scale][1], cells[scale][2]);
+  SimConfig sc;
+  if (st.range(1) > 0) sc.pcg_tolerance = std::pow(10.0, -static_cast<double>(st.range(1)));
+  if (st.range(2) > 0) sc.refactor_every = static_cast<int>(st.range(2));
+  if (st.range(3) > 0) sc.free_motion = st.range(3) == 1 ? "pcg" : "factorized";
+  Gel g(cells[scale][0], cells[scale][1], cells[scale][2], true, false, sc);
   g.insert_to(0.01, 0.05);
   std::vector<double> mm, fe, fact, pgs;
+  SolverWork work;
   for (auto _ : st) {
     g.advance(2e-3 * g.model->sim().dt);
     mm.push_back(g.last.mm_ms);
     fe.push_back(g.last.fe_ms);
     pgs.push_back(g.last.solver_iterations);
+    work.add(g.last);
     st.SetIterationTime(1e-3 * (g.last.mm_ms + g.last.fe_ms));
   }
   fact.push_back(time_factorization(g));
   report(st, g, mm, fe, fact, pgs);
+  work.report(st);
 }
-BENCHMARK(BM_StepVsMeshSize)->UseManualTime()->Arg(0)->Arg(1)->Arg(2)->Iterations(60)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_StepVsMeshSize)->UseManualTime()->Arg(3)->Iterations(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepVsMeshSize)->UseManualTime()->Args({0, 0, 0})->Args({1, 0, 0})->Args({2, 0, 0})->Iterations(60)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepVsMeshSize)->UseManualTime()->Args({3, 0, 0})->Iterations(10)->Unit(benchmark::kMillisecond);
+// Experiments: mesh, PCG tolerance exponent, refactor interval.
+BENCHMARK(BM_StepVsMeshSize)->Name("FreeMotion")->UseManualTime()->Args({0, 0, 0, 1})->Args({0, 0, 0, 2})->Args({2, 0, 0, 1})->Args({2, 6, 0, 1})->Args({2, 0, 0, 2})->Iterations(120)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace needlesteer

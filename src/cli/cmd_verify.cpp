@@ -88,7 +88,7 @@ const needlesteer::cli::Registrar kRegister{"verify", 60, [](CLI::App& app, int&
     const std::vector<Group> groups = {{"tissue", needlesteer::verify_tissue},
                                        {"beam", needlesteer::verify_beam},
                                        {"coupling", needlesteer::verify_coupling},
-                                       {"insertion", needlesteer::verify_insertion},
+                                       {"insertion", [] { return needlesteer::verify_insertion(); }},
                                        {"robot", needlesteer::verify_robot}};
     std::printf("%-9s | %-78s | %13s | %13s | %9s | %8s | %s\n", "group", "case", "reference", "computed",
                 "rel. err", "tol.", "pass");

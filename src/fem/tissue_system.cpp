@@ -19,6 +19,9 @@ TissueSystem::TissueSystem(std::shared_ptr<const TissueModel> model, const Tissu
   if (!(options.refactor_rotation_threshold > 0)) throw InputError("refactor_rotation_threshold", "must be positive");
   if (!(options.pcg_tolerance > 0)) throw InputError("pcg_tolerance", "must be positive");
   if (options.pcg_max_iterations < 1) throw InputError("pcg_max_iterations", "must be >= 1");
+  if (options.free_motion != "pcg" && options.free_motion != "factorized")
+    throw InputError("free_motion", "unknown free-motion solve \"" + options.free_motion + "\" (pcg | factorized)");
+  factorized_free_motion_ = options.free_motion == "factorized";
   const int nf = model_->num_free_dofs(), n = model_->num_dofs();
   for (int b = 0; b < model_->num_bodies(); ++b) {
     const TissueMaterial& mat = model_->material(b);
@@ -81,9 +84,11 @@ void TissueSystem::assemble(TissueState& state, const Vec3& gravity, const Eigen
   }
   if (!b_.allFinite()) throw NumericalError("tissue: non-finite right-hand side");
 
-  assemble_free_system(m, state.rotations, scales_, A_);
   stats_ = {};
-  if (m.num_free_dofs() > 0 && refactor_due(state)) {
+  const bool refactor = m.num_free_dofs() > 0 && refactor_due(state);
+  // The PCG needs the current A every step; the factorized free motion only to refactorize.
+  if (refactor || !factorized_free_motion_) assemble_free_system(m, state.rotations, scales_, A_);
+  if (refactor) {
     solver_.factorize(A_);
     factor_rotations_ = state.rotations;
     ++factorization_count_;
@@ -127,8 +132,8 @@ void TissueSystem::pcg(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
 
 const Eigen::VectorXd& TissueSystem::solve_free_motion() {
   if (model_->num_free_dofs() == 0) return dv_;
-  if (stats_.refactorized) {
-    solver_.solve(b_, dv_free_);  // A0 = A: exact
+  if (stats_.refactorized || factorized_free_motion_) {
+    solver_.solve(b_, dv_free_);  // A0 = A: exact; factorized: A0^-1 b by design
     stats_.pcg_iterations = 0;
     stats_.pcg_relative_residual = 0;
   } else {

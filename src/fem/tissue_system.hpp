@@ -23,6 +23,12 @@
 // one consistent compliance operator for the Delassus W = H A0^-1 H^T and the correction within
 // a step. factorization_count() changes exactly when A0 changes (so cached A0^-1 H^T columns can
 // be reused until it does). refactor_every = 1 is the exact path (A0 = A every step).
+//
+// free_motion "factorized" skips the PCG: the free motion is A0^-1 b, the same operator as W and
+// the correction, so a step costs one solve with the factor in use and A is assembled only when
+// it is refactorized (a frozen-tangent implicit Euler step: b holds the exact co-rotational
+// forces of x_n, so equilibria are unchanged; only the implicit tangent is that of A0, whose
+// element rotations differ from the current ones by at most refactor_rotation_threshold).
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -41,6 +47,7 @@ struct TissueSolverOptions {
   double refactor_rotation_threshold = 0.05;  // rad, largest element rotation change since A0
   double pcg_tolerance = 1e-10;             // relative residual |b - A dv| / |b|
   int pcg_max_iterations = 100;
+  std::string free_motion = "pcg";          // pcg | factorized (see above)
 };
 
 /// Diagnostics of the last assemble/solve, for the step record.
@@ -79,13 +86,15 @@ class TissueSystem {
   /// Increments each time A0 (the factorization) changes.
   long factorization_count() const { return factorization_count_; }
   const TissueSolveStats& stats() const { return stats_; }
-  /// The current system matrix A on the free DOFs ((3 n_free) square).
+  /// The current system matrix A on the free DOFs ((3 n_free) square); with free_motion
+  /// "factorized", the matrix of the factorization in use (A is assembled only to refactorize).
   const SparseMatrix& system_matrix() const { return A_; }
   /// The current right-hand side b ((3 n_free)).
   const Eigen::VectorXd& rhs() const { return b_; }
 
  private:
   bool refactor_due(const TissueState& state);
+  bool factorized_free_motion_ = false;
   void pcg(const Eigen::VectorXd& b, Eigen::VectorXd& x);
 
   std::shared_ptr<const TissueModel> model_;

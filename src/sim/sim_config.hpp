@@ -19,6 +19,7 @@ struct SimConfig {
   double refactor_rotation_threshold = 0.05;  // rad: refactor when an element rotated more since
   double pcg_tolerance = 1e-10;               // relative residual of the free-motion PCG
   int pcg_max_iterations = 100;
+  std::string free_motion = "auto";           // auto | pcg | factorized (fem/tissue_system.hpp)
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("dt", dt, Dimension::kTime, Bounds::positive(), {"time step = control period", "paper IV.B: 50 Hz"});
@@ -41,6 +42,13 @@ struct SimConfig {
                {"tissue free motion: PCG relative residual tolerance"});
     v.integer("pcg_max_iterations", pcg_max_iterations, Bounds::at_least(1),
               {"tissue free motion: PCG iteration cap (not converging: the trial diverges)"});
+    v.choice("free_motion", free_motion, {"auto", "pcg", "factorized"},
+             {"tissue free motion between refactorizations: pcg solves the current system to pcg_tolerance "
+              "(preconditioned by the last factorization); factorized takes the last factorization's solve (one "
+              "solve a step, the system assembled only to refactorize: a frozen-tangent implicit Euler step, exact "
+              "forces, so the same equilibria); auto: pcg below 2000 free tissue nodes, factorized from there",
+              "chosen: auto (measured, bench/table2_bench.cpp, one core: see the README's performance table; the "
+              "shipped studies' meshes are below 2000 free nodes, so their results are the pcg ones)"});
   }
 };
 

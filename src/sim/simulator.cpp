@@ -14,8 +14,13 @@ namespace {
 // must not pull out a needle resting right at the entry).
 constexpr double kPulledOut = 1e-6;
 
-TissueSolverOptions solver_options(const SimConfig& c) {
+// Free tissue nodes from which `free_motion: auto` takes the factorized free motion: there a
+// triangular solve costs more than the rest of the step (README, performance).
+constexpr int kFactorizedFromFreeNodes = 2000;
+
+TissueSolverOptions solver_options(const SimConfig& c, int free_nodes) {
   TissueSolverOptions o;
+  o.free_motion = c.free_motion == "auto" ? (free_nodes >= kFactorizedFromFreeNodes ? "factorized" : "pcg") : c.free_motion;
   o.backend = c.linear_solver;
   o.refactor_every = c.refactor_every;
   o.refactor_rotation_threshold = c.refactor_rotation_threshold;
@@ -81,7 +86,7 @@ EntryContact entry_contact(const SimModel& M, int body, const Eigen::VectorXd& x
 
 Simulator::Simulator(std::shared_ptr<const SimModel> model)
     : model_(std::move(model)),
-      tissue_(model_->tissue_ptr(), solver_options(model_->sim()), model_->sim().dt),
+      tissue_(model_->tissue_ptr(), solver_options(model_->sim(), model_->tissue().num_free_nodes()), model_->sim().dt),
       needle_(model_->needle()) {}
 
 SimState Simulator::initial_state(const Pose& base) const {
@@ -159,6 +164,7 @@ int Simulator::tissue_compliance(const TetLocation& at) {
   cache_[slot].at = at;
   cache_[slot].factorization = fc;
   cache_[slot].columns = tissue_.point_compliance(at);
+  ++compliance_points_;
   return static_cast<int>(slot);
 }
 
@@ -307,6 +313,7 @@ void Simulator::prepare(SimState& state, const Pose& base_end) {
   needle_.assemble(state.needle, M.sim().dt, base_end);
   mm_ms_ = sw.elapsed_ms();
   sw.restart();
+  compliance_points_ = 0;
   tissue_dv_free_ = tissue_.solve_free_motion();
   base_end_nominal_ = base_end;
   build_constraint_set(state);
@@ -435,6 +442,9 @@ StepReport Simulator::finish(const SimState& state, const Pose& base_end, SimSta
 
   rep.mm_ms = mm_ms_;
   rep.fe_ms = fe_prepare_ms_ + sw.elapsed_ms();
+  rep.refactorized = tissue_.stats().refactorized;
+  rep.pcg_iterations = tissue_.stats().pcg_iterations;
+  rep.compliance_points = compliance_points_;
   rep.n_constraints = problem_.rows();
   rep.n_points = static_cast<int>(points_.size());
   rep.solver_iterations = pgs.iterations;

@@ -49,6 +49,12 @@ namespace needlesteer {
 struct StepReport {
   double mm_ms = 0.0;              // mechanical matrices: rotations, assembly, factorization
   double fe_ms = 0.0;              // free motion, constraints and W, PGS, correction
+  // Tissue solver work of the step (fem/tissue_system.hpp): a refactorization, the free motion's
+  // PCG iterations (each one triangular solve pair), the compliance columns computed (3 solves per
+  // material point whose cached columns belong to an older factorization).
+  bool refactorized = false;
+  int pcg_iterations = 0;
+  int compliance_points = 0;
   int n_constraints = 0;           // constraint rows
   int n_points = 0;                // constraint points (contact or tip + shaft points)
   int solver_iterations = 0;
@@ -148,6 +154,7 @@ class Simulator {
   bool prepared_ = false;
   Pose base_end_nominal_;
   double mm_ms_ = 0.0, fe_prepare_ms_ = 0.0;
+  int compliance_points_ = 0;  // columns computed by this step's prepare (StepReport)
   std::vector<Point> points_;
   std::vector<ConstraintPointView> views_;
   ConstraintProblem problem_;

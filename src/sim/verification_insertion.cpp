@@ -24,7 +24,7 @@ void add_point_force(const TissueModel& tissue, const TetLocation& at, const Vec
 
 }  // namespace
 
-VerificationTable verify_insertion() {
+VerificationTable verify_insertion(const std::string& free_motion) {
   // A 6 x 4 x 4 cm gel, entry face x = 0 centred on the axis, far face clamped; 8 x 4 x 4 cells
   // so the entry point is a mesh node on both mirror planes.
   MeshConfig mesh;
@@ -41,6 +41,7 @@ VerificationTable verify_insertion() {
   needle.length = 0.1;
   auto beam = std::make_shared<const BeamModel>(needle);
   SimConfig sim;
+  sim.free_motion = free_motion;
   InsertionConfig insertion;  // Coulomb friction, 10 mm spacing
   auto model = SimModel::create(tissue, beam, sim, insertion, "x-");
 
@@ -117,7 +118,7 @@ VerificationTable verify_insertion() {
   table.push_back({"insertion: entry point drag (m) vs static tissue under those forces, lagged beta + dt", drag_static,
                    drag_sim, 5e-3});
   table.push_back({"insertion: depth (m) = kinematic tip - F L / EA - (entry + static drag)", depth_static, state.depth, 3e-5});
-  add_skin_insertion_rows(table);
+  add_skin_insertion_rows(table, sim);
   return table;
 }
 

@@ -8,10 +8,13 @@
 // depth against a static solve of the tissue alone under those forces; then the same through a
 // skin, a gap and the gel (sim/verification_insertion_bodies.hpp).
 // Run by `needlesteer verify` and by tests/sim/insertion_verification_test.cpp.
+#include <string>
+
 #include "core/verification.hpp"
 
 namespace needlesteer {
 
-VerificationTable verify_insertion();
+/// `free_motion`: simulation.free_motion of both set-ups (the tests run "pcg" and "factorized").
+VerificationTable verify_insertion(const std::string& free_motion = "auto");
 
 }  // namespace needlesteer

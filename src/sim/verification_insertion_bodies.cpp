@@ -36,7 +36,7 @@ std::vector<int> rim(const TetMesh& m) {
 
 }  // namespace
 
-std::shared_ptr<const SimModel> skin_gap_gel_model(const InsertionConfig& insertion) {
+std::shared_ptr<const SimModel> skin_gap_gel_model(const InsertionConfig& insertion, const SimConfig& sim) {
   TetMesh gel = box(0.0, 0.06, 8), skin = box(kSkinOuter, kSkinInner - kSkinOuter, 2);
   std::vector<int> gel_fixed = gel.nodes_with_tag("x+"), skin_fixed = rim(skin);
   TissueMaterial skin_material;
@@ -49,11 +49,11 @@ std::shared_ptr<const SimModel> skin_gap_gel_model(const InsertionConfig& insert
   NeedleConfig needle;
   needle.length = 0.1;
   auto beam = std::make_shared<const BeamModel>(needle);
-  return SimModel::create(tissue, beam, SimConfig{}, insertion, "x-");
+  return SimModel::create(tissue, beam, sim, insertion, "x-");
 }
 
-SkinInsertionStats run_skin_insertion(const InsertionConfig& insertion) {
-  const auto model = skin_gap_gel_model(insertion);
+SkinInsertionStats run_skin_insertion(const InsertionConfig& insertion, const SimConfig& sim_config) {
+  const auto model = skin_gap_gel_model(insertion, sim_config);
   const TissueModel* tissue = &model->tissue();
   const SimConfig& sim = model->sim();
   const double needle_length = model->needle().length();
@@ -112,9 +112,9 @@ SkinInsertionStats run_skin_insertion(const InsertionConfig& insertion) {
   return st;
 }
 
-void add_skin_insertion_rows(VerificationTable& table) {
+void add_skin_insertion_rows(VerificationTable& table, const SimConfig& sim) {
   const InsertionConfig insertion;  // Coulomb friction, 10 mm spacing
-  const SkinInsertionStats st = run_skin_insertion(insertion);
+  const SkinInsertionStats st = run_skin_insertion(insertion, sim);
   const double spacing = insertion.constraint_spacing;
   table.push_back({"insertion, skin + gap + gel: puncture events", 2.0, static_cast<double>(st.punctures), 0.0});
   // The skin tents with the cutting force until the tip leaves it (about 3 mm here), so the tip

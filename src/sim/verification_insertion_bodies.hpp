@@ -38,10 +38,10 @@ struct SkinInsertionStats {
 
 /// The set-up: gel x in [0, 60] mm clamped at x+, skin x in [-13, -5] mm held at its rim, both
 /// 40 x 40 mm centred on the x axis, needle 10 cm; contact on the x- faces.
-std::shared_ptr<const SimModel> skin_gap_gel_model(const InsertionConfig& insertion);
+std::shared_ptr<const SimModel> skin_gap_gel_model(const InsertionConfig& insertion, const SimConfig& sim = {});
 /// The insertion (500 steps of 0.1 mm from the tip 1 mm before the skin) with these settings.
-SkinInsertionStats run_skin_insertion(const InsertionConfig& insertion);
+SkinInsertionStats run_skin_insertion(const InsertionConfig& insertion, const SimConfig& sim = {});
 
-void add_skin_insertion_rows(VerificationTable& table);
+void add_skin_insertion_rows(VerificationTable& table, const SimConfig& sim = {});
 
 }  // namespace needlesteer

@@ -77,6 +77,37 @@ TEST(TissueSystem, ReuseWithPcgMatchesExactPath) {
   EXPECT_LT((a.x - b.x).norm(), 1e-8 * ua.norm());
 }
 
+// free_motion "factorized": one solve with the factorization in use, no PCG. A frozen tangent
+// changes the transient a little (bounded here) and not the equilibrium: the forces are exact.
+TEST(TissueSystem, FactorizedFreeMotionKeepsTheEquilibriumAndBoundsTheTransient) {
+  auto m = gel();
+  TissueSystem exact_sys(m, exact(), 0.02);
+  TissueSolverOptions frozen;
+  frozen.free_motion = "factorized";
+  frozen.refactor_every = 1000;  // refactorized only when an element rotated 0.05 rad (the default)
+  TissueSystem frozen_sys(m, frozen, 0.02);
+  const Vec3 g(0, -9.81, 0);
+  const TissueState a = run(exact_sys, 20, g), b = run(frozen_sys, 20, g);
+  EXPECT_EQ(frozen_sys.stats().pcg_iterations, 0);
+  const Eigen::VectorXd ua = a.x - m->rest_positions();
+  ASSERT_GT(ua.norm(), 1e-5);
+  const double transient = (a.x - b.x).norm() / ua.norm();
+  EXPECT_GT(transient, 0.0);   // another scheme (the rotations do change)...
+  EXPECT_LT(transient, 4e-3);  // ...that stays close: 4e-4 after 20 steps (the element rotations refactorize it)
+  // Both settle on the same static equilibrium (400 steps = 8 s; the PCG path as the reference).
+  TissueSolverOptions pcg = frozen;
+  pcg.free_motion = "pcg";
+  pcg.pcg_tolerance = 1e-12;
+  TissueSystem pcg_sys(m, pcg, 0.02);
+  const TissueState ea = run(pcg_sys, 400, g), eb = run(frozen_sys, 400, g);
+  const Eigen::VectorXd ue = ea.x - m->rest_positions();
+  EXPECT_LT((ea.x - eb.x).norm(), 1e-9 * ue.norm());  // 9e-16 reached
+  EXPECT_LT(eb.v.norm(), 1e-9);                       // m/s: at rest (2e-15)
+  TissueSolverOptions bad;
+  bad.free_motion = "jacobi";
+  EXPECT_THROW(TissueSystem(m, bad, 0.02), InputError);
+}
+
 TEST(TissueSystem, RefactorsOnRotationThresholdAndCount) {
   auto m = gel();
   TissueSolverOptions o;

@@ -71,6 +71,28 @@ TEST(Simulator, StraightInsertionStaysStraightAddsPointsAndForceGrows) {
   EXPECT_GT(force_end, force_mid);
 }
 
+// simulation.free_motion auto: the exact PCG below 2000 free tissue nodes (the shipped studies'
+// meshes: their results are the PCG ones), the factorized step from there (README, performance).
+TEST(Simulator, AutoFreeMotionIsPcgOnSmallMeshesFactorizedOnLarge) {
+  for (const bool large : {false, true}) {
+    SmallInsertion s;
+    s.sim.refactor_every = 50;
+    if (large) {  // 20 x 10 x 10 cells: 21 x 11 x 11 nodes, 2420 free
+      s.mesh.cells_x = 20;
+      s.mesh.cells_y = 10;
+      s.mesh.cells_z = 10;
+    }
+    Insertion ins(s);
+    ASSERT_EQ(ins.model->tissue().num_free_nodes() >= 2000, large);
+    int pcg = 0;
+    for (int k = 0; k < 5; ++k) pcg += ins.advance().pcg_iterations;
+    if (large)
+      EXPECT_EQ(pcg, 0);
+    else
+      EXPECT_GT(pcg, 0);
+  }
+}
+
 TEST(Simulator, PunctureNeedsTheThresholdForce) {
   Insertion ins;
   const double threshold = ins.setup.insertion.puncture_force;
