@@ -10,6 +10,8 @@
 //   taskset -c 0 build/release/bench/controllers_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
+#include <array>
+
 #include <algorithm>
 #include <memory>
 #include <string>
@@ -31,8 +33,9 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+/// `cells`: the gel box's cells (x, y, z) instead of the study's (0: the study's mesh).
 void controller_step(benchmark::State& st, const std::string& study_file, const std::string& variant,
-                     double setup_depth, int trial = 0) {
+                     double setup_depth, int trial = 0, std::array<int, 3> cells = {0, 0, 0}) {
   const Study study = load_study(std::string(NS_SOURCE_DIR) + "/studies/" + study_file);
   const VariantSpec* spec = nullptr;
   for (const VariantSpec& v : study.variants)
@@ -41,9 +44,15 @@ void controller_step(benchmark::State& st, const std::string& study_file, const 
     st.SkipWithError(("variant not in studies/" + study_file).c_str());
     return;
   }
+  TrialConfig config = spec->config;
+  if (cells[0] > 0) {
+    config.tissue.mesh.cells_x = cells[0];
+    config.tissue.mesh.cells_y = cells[1];
+    config.tissue.mesh.cells_z = cells[2];
+  }
   std::unique_ptr<InsertionModel> made;
   try {
-    made = std::make_unique<InsertionModel>(spec->config, std::string(NS_SOURCE_DIR) + "/studies");
+    made = std::make_unique<InsertionModel>(config, std::string(NS_SOURCE_DIR) + "/studies");
   } catch (const std::exception& e) {
     st.SkipWithError(e.what());  // e.g. a model file not trained yet
     return;
@@ -77,6 +86,7 @@ void controller_step(benchmark::State& st, const std::string& study_file, const 
   }
   if (total.empty()) return;
   st.counters["depth_mm"] = 1e3 * run.depth();
+  st.counters["tets"] = model.scene().mesh().num_tets();
   st.counters["rows"] = last.n_constraints;
   st.counters["MM_ms"] = median(mm);
   st.counters["Inv_ms"] = median(inv);
@@ -86,6 +96,18 @@ void controller_step(benchmark::State& st, const std::string& study_file, const 
 void BM_ControllerStep(benchmark::State& st, const std::string& variant) {
   controller_step(st, "gel_straight.yaml", variant, 0.085);
 }
+// The 14.4k-tet gel (24 x 10 x 10 cells, issue 15): the controllers' work on top of the step,
+// gel_straight trial 0 from 5 cm (simulation.free_motion auto: factorized at this size).
+void BM_ControllerStep14k(benchmark::State& st, const std::string& variant) {
+  controller_step(st, "gel_straight.yaml", variant, 0.05, 0, {24, 10, 10});
+}
+BENCHMARK_CAPTURE(BM_ControllerStep14k, iso_constraint, std::string("iso-constraint"))
+    ->UseManualTime()->Iterations(100)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ControllerStep14k, obj_constraint, std::string("obj-constraint"))
+    ->UseManualTime()->Iterations(100)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ControllerStep14k, open_loop, std::string("open-loop"))
+    ->UseManualTime()->Iterations(100)->Unit(benchmark::kMillisecond);
+
 // The rfcn row times trial 150 from 2 cm on, one the network finishes (its trial 0 diverges at
 // 19 s, 17 mm deep: 149 of 200 rfcn trials diverge, README; trial 150 runs away and ends 21 s
 // in). Read its rows counter beside the others': the per-step cost grows with the constraint rows.

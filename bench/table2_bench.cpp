@@ -184,10 +184,11 @@ void BM_StepVsMeshSize(benchmark::State& st) {
   report(st, g, mm, fe, fact, pgs);
   work.report(st);
 }
-BENCHMARK(BM_StepVsMeshSize)->UseManualTime()->Args({0, 0, 0})->Args({1, 0, 0})->Args({2, 0, 0})->Iterations(60)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_StepVsMeshSize)->UseManualTime()->Args({3, 0, 0})->Iterations(10)->Unit(benchmark::kMillisecond);
-// Experiments: mesh, PCG tolerance exponent, refactor interval.
-BENCHMARK(BM_StepVsMeshSize)->Name("FreeMotion")->UseManualTime()->Args({0, 0, 0, 1})->Args({0, 0, 0, 2})->Args({2, 0, 0, 1})->Args({2, 6, 0, 1})->Args({2, 0, 0, 2})->Iterations(120)->Unit(benchmark::kMillisecond);
+// Arg 3: simulation.free_motion 0 auto (today's default), 1 pcg (the scheme before issue 15 at
+// every size); before / after in one run.
+BENCHMARK(BM_StepVsMeshSize)->UseManualTime()->Args({0, 0, 0, 1})->Args({0, 0, 0, 0})->Args({1, 0, 0, 1})
+    ->Args({1, 0, 0, 0})->Args({1, 0, 0, 2})->Args({2, 0, 0, 1})->Args({2, 0, 0, 0})->Iterations(60)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepVsMeshSize)->UseManualTime()->Args({3, 0, 0, 1})->Args({3, 0, 0, 0})->Iterations(10)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace needlesteer
