@@ -1,16 +1,18 @@
--- needlesteer results database, schema version 4 (2: learning samples, training runs; 3: the
+-- needlesteer results database, schema version 5 (2: learning samples, training runs; 3: the
 -- executed command of relabelled samples, sample.exec_*; 4: trial claims, trial.owner and
--- trial.heartbeat). A version-2 or -3 file is upgraded in place when needlesteer's store opens it
+-- trial.heartbeat; 5: the needle-frame geometry of samples, sample.tip_* / aim_* / entry_*).
+-- A version-2, -3 or -4 file is upgraded in place when needlesteer's store opens it
 -- (study, merge, results): 2 -> 3 adds sample.exec_* (NULL there: the label was executed),
 -- 3 -> 4 adds trial.owner and trial.heartbeat (NULL: no claim; a `running` row without an owner
--- is taken over at once, as before).
+-- is taken over at once, as before), 4 -> 5 adds sample.tip_*, aim_*, entry_* (NULL there: not
+-- recorded; `needlesteer train` with network.layout: needle-frame refuses such samples).
 -- PRAGMA application_id = 1314018379 (0x4E52544B) marks the file as needlesteer's;
 -- PRAGMA user_version carries the schema version below. The store refuses a foreign file
 -- (another application_id) or a newer schema. All quantities SI (m, rad, s) unless the column
 -- name ends in _ms (milliseconds). Tables are STRICT; foreign keys are enforced.
 
 PRAGMA application_id = 1314018379;
-PRAGMA user_version = 4;
+PRAGMA user_version = 5;
 
 -- One row: the study this database holds (one study per database; shards of one study share
 -- content_hash and are merged with `needlesteer merge`).
@@ -115,7 +117,9 @@ CREATE TABLE shape (
 -- frame) commanded by the labelling controller: the study's controller, or the expert of
 -- dataset.label_with asked in the state the study's controller reached (expert relabelling).
 -- exec_*: what the study's controller commanded in that step when another one labels (NULL:
--- the label is what was executed).
+-- the label is what was executed). tip_*, aim_*, entry_*: what T was computed from (world): the
+-- tip direction t and the aim direction o of theta_1 (unit), the current entry point (m); the
+-- needle-frame input layout is made of them (schema/model_format.md).
 CREATE TABLE sample (
   trial_id INTEGER NOT NULL REFERENCES trial(id) ON DELETE CASCADE,
   step     INTEGER NOT NULL,
@@ -124,6 +128,8 @@ CREATE TABLE sample (
   rcm_x REAL NOT NULL, rcm_y REAL NOT NULL, rcm_z REAL NOT NULL,
   dx REAL NOT NULL, dy REAL NOT NULL, dz REAL NOT NULL, drx REAL NOT NULL, dry REAL NOT NULL, drz REAL NOT NULL,
   exec_dx REAL, exec_dy REAL, exec_dz REAL, exec_drx REAL, exec_dry REAL, exec_drz REAL,
+  tip_x REAL, tip_y REAL, tip_z REAL, aim_x REAL, aim_y REAL, aim_z REAL,
+  entry_x REAL, entry_y REAL, entry_z REAL,
   PRIMARY KEY (trial_id, step)
 ) STRICT, WITHOUT ROWID;
 

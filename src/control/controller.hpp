@@ -44,6 +44,11 @@ struct ControlContext {
   Pose eef;                      // actual (measured) EEF pose = needle base pose
   Pose cmd;                      // the previous command
   Objectives objectives;         // T at the start of the step
+  // What T was computed from (with the controllers' aim): the tip direction t, the aim
+  // direction o (theta_1's reference), the current entry point. Unit vectors; world, m.
+  Vec3 tip_direction = Vec3::UnitX();
+  Vec3 aim_direction = Vec3::UnitX();
+  Vec3 entry_point = Vec3::Zero();
   Vec8 weighted = Vec8::Zero();  // E = diag(w) T
   const ObjectiveProbe* probe = nullptr;  // null where the program offers none
   // The prepared step, for controllers that solve in constraint space (obj-constraint): the

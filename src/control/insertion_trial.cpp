@@ -131,7 +131,10 @@ ObjectiveReferences InsertionRun::references(const SimState& state, double t, Ai
 }
 
 Objectives InsertionRun::objectives_of(const SimState& state, double t, Aim aim) const {
-  const ObjectiveReferences r = references(state, t, aim);
+  return objectives_against(state, references(state, t, aim));
+}
+
+Objectives InsertionRun::objectives_against(const SimState& state, const ObjectiveReferences& r) {
   ObjectiveInputs in;
   in.target = r.target;
   in.target_tangent = r.target_tangent;
@@ -201,7 +204,11 @@ StepSample InsertionRun::step() {
   Simulator& model_sim = controller_sim_ ? *controller_sim_ : *sim_;
   SimState& model_state = controller_sim_ ? controller_state_ : state_;
   if (controller_sim_) controller_sim_->prepare(controller_state_, base_now);
-  ctx.objectives = objectives(Aim::kControl);
+  const ObjectiveReferences now = references(state_, t, Aim::kControl);
+  ctx.objectives = objectives_against(state_, now);
+  ctx.tip_direction = state_.needle.tip_direction().normalized();
+  ctx.aim_direction = now.target_tangent.normalized();
+  ctx.entry_point = now.entry_point;
   ctx.weighted = weighted_objectives(ctx.objectives, c.controller.weights);
   const PreparedStepProbe probe(*this, model_sim, model_state, t + dt, probe_scratch_);
   ctx.probe = &probe;
@@ -213,6 +220,9 @@ StepSample InsertionRun::step() {
   if (!delta.allFinite()) throw NumericalError("controller returned a non-finite Delta X");
   sample_.step = step_;
   sample_.input << ctx.eef.to_vector(), ctx.objectives.vector();
+  sample_.tip_direction = ctx.tip_direction;
+  sample_.aim_direction = ctx.aim_direction;
+  sample_.entry_point = ctx.entry_point;
   sample_.output = delta;
   if (labeller_) {
     // The expert answers for the state the driving controller reached; the probes finish the

@@ -100,6 +100,8 @@ class InsertionRun {
   /// direction and entry point alone.
   Objectives objectives_of(const SimState& state, double t, Aim aim = Aim::kRecord) const;
   ObjectiveReferences references(const SimState& state, double t, Aim aim = Aim::kRecord) const;
+  /// T of `state` against given references.
+  static Objectives objectives_against(const SimState& state, const ObjectiveReferences& r);
   /// Inserted depth along the trajectory: rest arc length of the tip's closest path point (m).
   double depth() const;
   /// The entry point the RCM and theta_2 objectives hold the shaft to (m): the rest entry point

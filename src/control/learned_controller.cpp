@@ -5,15 +5,20 @@
 namespace needlesteer {
 
 LearnedController::LearnedController(std::string kind, const nn::ModelFile& model, const ControllerSetup& setup)
-    : kind_(std::move(kind)), net_(model), robot_(setup.robot), dt_(setup.dt) {
+    : kind_(std::move(kind)), layout_(nn::model_layout(model)), net_(model), robot_(setup.robot), dt_(setup.dt) {
   if (model.arch.kind != kind_)
     throw InputError("controller.model", "the model is an " + model.arch.kind + " network, controller.kind is " + kind_);
 }
 
 Vec6 LearnedController::command(const ControlContext& ctx) {
-  Eigen::Matrix<double, 14, 1> input;
-  input << ctx.eef.to_vector(), ctx.objectives.vector();
-  Vec6 delta = net_.predict(input);
+  nn::SampleGeometry g;  // as control/insertion_trial.cpp stores a sample
+  g.paper << ctx.eef.to_vector(), ctx.objectives.vector();
+  g.e_p = ctx.objectives.e_p;
+  g.e_rcm = ctx.objectives.e_rcm;
+  g.tip_direction = ctx.tip_direction;
+  g.aim_direction = ctx.aim_direction;
+  g.entry_point = ctx.entry_point;
+  Vec6 delta = nn::output_from_layout(layout_, g.paper.segment<3>(3), net_.predict(nn::layout_input(layout_, g)));
   const Vec3 roll_axis = ctx.eef.R.col(0);
   delta.tail<3>() -= delta.tail<3>().dot(roll_axis) * roll_axis;
   return limit_increment(delta, robot_, dt_);

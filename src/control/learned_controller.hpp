@@ -2,7 +2,8 @@
 // fcn / rfcn (the paper's learned inverse model, III.B): Delta X = f(EEF pose, T) by a network
 // trained on an expert's insertions (`needlesteer train`), in place of the inverse-FE step.
 // The input is built exactly as the dataset's samples are (control/insertion_trial.cpp: the EEF
-// pose at the start of the step as position + rotation vector, T as the controller sees it);
+// pose at the start of the step as position + rotation vector, T as the controller sees it, and
+// for the needle-frame layout the geometry T comes from; nn/input_layout.hpp);
 // the output goes through the inverse controllers' limits: the needle's roll is held (its
 // component about the base axis removed: no objective sees it, the experts never command it)
 // and the increment is clamped to the robot's speed limits over one period.
@@ -23,6 +24,7 @@ class LearnedController final : public Controller {
 
  private:
   std::string kind_;
+  nn::InputLayout layout_;
   nn::InverseModel net_;
   RobotConfig robot_;
   double dt_;

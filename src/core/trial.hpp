@@ -54,7 +54,11 @@ using Vec14 = Eigen::Matrix<double, 14, 1>;
 /// theta_1 rad, theta_2 rad, e_rcm m); output = the commanded Delta X (m, rad, world frame).
 struct LearningSample {
   int step = 0;
-  Vec14 input = Vec14::Zero();
+  Vec14 input = Vec14::Zero();   // the paper's layout: EEF pose, T (eq. 11-12)
+  // The geometry of the other input layouts (nn/input_layout.hpp): t, the aim o, the entry point.
+  Vec3 tip_direction = Vec3::UnitX();
+  Vec3 aim_direction = Vec3::UnitX();
+  Vec3 entry_point = Vec3::Zero();
   Vec6 output = Vec6::Zero();    // the label: the labelling controller's Delta X
   bool relabelled = false;       // dataset.label_with: another controller drove
   Vec6 executed = Vec6::Zero();  // relabelled: the Delta X the driving controller commanded

@@ -1,6 +1,7 @@
 #include "learn/dataset.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <set>
 
@@ -48,7 +49,7 @@ std::vector<std::string> variant_names(Database& db) {
 
 // Keeps the rows in `keep` (sorted), renumbering the insertions that still have rows.
 void keep_rows(Dataset& d, const std::vector<std::int64_t>& keep) {
-  Eigen::MatrixXd in(static_cast<Eigen::Index>(keep.size()), kSampleInputs);
+  Eigen::MatrixXd in(static_cast<Eigen::Index>(keep.size()), d.inputs.cols());
   Eigen::MatrixXd out(static_cast<Eigen::Index>(keep.size()), kSampleOutputs);
   std::vector<int> old_insertion(keep.size());
   for (std::size_t r = 0; r < keep.size(); ++r) {
@@ -78,8 +79,11 @@ void keep_rows(Dataset& d, const std::vector<std::int64_t>& keep) {
 
 }  // namespace
 
-Dataset load_dataset(const DataConfig& data, const std::vector<std::filesystem::path>& paths, std::uint64_t seed) {
+Dataset load_dataset(const DataConfig& data, const std::vector<std::filesystem::path>& paths, std::uint64_t seed,
+                     nn::InputLayout layout) {
   Dataset d;
+  d.layout = layout;
+  const int n_in = nn::layout_input_size(layout);
   std::vector<double> in_rows, out_rows;  // row-major while reading
   std::set<std::string> all_variants;
   for (std::size_t k = 0; k < paths.size(); ++k) {
@@ -89,9 +93,12 @@ Dataset load_dataset(const DataConfig& data, const std::vector<std::filesystem::
     DatabaseUse use{paths[k], study->name, study->source_path, study->content_hash, 0, 0, 0};
     for (const auto& v : variant_names(results.db())) all_variants.insert(v);
 
+    // The paper's 14 inputs, the 6 outputs (world), the geometry of schema 5 (NULL before).
     Statement samples(results.db(),
                       "SELECT x, y, z, rx, ry, rz, e_x, e_y, e_z, theta1, theta2, rcm_x, rcm_y, rcm_z,"
-                      " dx, dy, dz, drx, dry, drz FROM sample WHERE trial_id = ? ORDER BY step");
+                      " dx, dy, dz, drx, dry, drz, tip_x, tip_y, tip_z, aim_x, aim_y, aim_z, entry_x, entry_y, entry_z"
+                      " FROM sample WHERE trial_id = ? ORDER BY step");
+    const bool needs_geometry = layout != nn::InputLayout::kPaper;
     for (const TrialRow& t : matching_trials(results.db(), data.statuses)) {
       if (!data.variants.empty() &&
           std::find(data.variants.begin(), data.variants.end(), t.variant) == data.variants.end())
@@ -100,27 +107,47 @@ Dataset load_dataset(const DataConfig& data, const std::vector<std::filesystem::
       samples.reset();
       samples.bind(1, t.id);
       // The insertion's rows, then the label window and the thinning.
+      constexpr int kGeometry = 9;
+      constexpr int kCols = kSampleInputs + kSampleOutputs + kGeometry;
       std::vector<double> rows;
       while (samples.step()) {
         ++use.rows_read;
-        for (int c = 0; c < kSampleInputs + kSampleOutputs; ++c) rows.push_back(samples.column_double(c));
+        if (needs_geometry && std::isnan(samples.column_double(kSampleInputs + kSampleOutputs)))
+          throw InputError(paths[k].string(),
+                           "its samples have no needle-frame geometry (sample.tip_x is NULL: recorded before results "
+                           "schema 5); network.layout " + std::string(nn::layout_name(layout)) +
+                               " needs them: run the dataset study again, or train with network.layout: paper");
+        for (int c = 0; c < kCols; ++c) rows.push_back(needs_geometry || c < kSampleInputs + kSampleOutputs
+                                                           ? samples.column_double(c)
+                                                           : 0.0);
       }
-      constexpr int kCols = kSampleInputs + kSampleOutputs;
       const auto count = static_cast<std::int64_t>(rows.size() / kCols);
       const bool any = count > 0;
       for (std::int64_t r = 0; r < count; r += data.every) {
         const double* row = rows.data() + r * kCols;
-        in_rows.insert(in_rows.end(), row, row + kSampleInputs);
+        nn::SampleGeometry g;
+        g.paper = Eigen::Map<const Eigen::Matrix<double, 14, 1>>(row);
+        g.e_p = g.paper.segment<3>(6);
+        g.e_rcm = g.paper.segment<3>(11);
+        const double* geo = row + kSampleInputs + kSampleOutputs;
+        g.tip_direction = Eigen::Map<const Eigen::Vector3d>(geo);
+        g.aim_direction = Eigen::Map<const Eigen::Vector3d>(geo + 3);
+        g.entry_point = Eigen::Map<const Eigen::Vector3d>(geo + 6);
+        const Eigen::VectorXd x = nn::layout_input(layout, g);
+        in_rows.insert(in_rows.end(), x.data(), x.data() + n_in);
         const std::int64_t w = data.label_window;
         const std::int64_t from = data.label_align == "ahead"     ? r
                                   : data.label_align == "centred" ? r - (w - 1) / 2
                                                                   : r - (w - 1);
         const std::int64_t lo = std::max<std::int64_t>(0, from), hi = std::min<std::int64_t>(count, from + w);
+        Eigen::Matrix<double, 6, 1> label;
         for (int c = 0; c < kSampleOutputs; ++c) {
           double sum = 0.0;
           for (std::int64_t q = lo; q < hi; ++q) sum += rows[static_cast<std::size_t>(q * kCols + kSampleInputs + c)];
-          out_rows.push_back(sum / static_cast<double>(hi - lo));
+          label[c] = sum / static_cast<double>(hi - lo);
         }
+        const Eigen::Matrix<double, 6, 1> y = nn::output_to_layout(layout, g.paper.segment<3>(3), label);
+        out_rows.insert(out_rows.end(), y.data(), y.data() + kSampleOutputs);
         d.insertion_of.push_back(static_cast<int>(d.insertions.size()));
         ++use.rows_used;
       }
@@ -146,9 +173,9 @@ Dataset load_dataset(const DataConfig& data, const std::vector<std::filesystem::
                                  (data.variants.empty() ? "" : " and variants [" + join(data.variants) + "]") +
                                  "; the study must record them (dataset.record: true)");
   }
-  // Row-major buffers -> column-major matrices (n x 14, n x 6).
-  d.inputs = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, kSampleInputs, Eigen::RowMajor>>(in_rows.data(), n,
-                                                                                                    kSampleInputs);
+  // Row-major buffers -> column-major matrices (n x inputs, n x 6).
+  d.inputs = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(in_rows.data(), n,
+                                                                                                     n_in);
   d.outputs = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, kSampleOutputs, Eigen::RowMajor>>(
       out_rows.data(), n, kSampleOutputs);
 

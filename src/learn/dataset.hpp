@@ -10,10 +10,11 @@
 #include <Eigen/Core>
 
 #include "learn/training_config.hpp"
+#include "nn/input_layout.hpp"
 
 namespace needlesteer::learn {
 
-/// The sample columns, in model order (nn::default_input_names / default_output_names).
+/// The paper layout's sample columns, in model order (nn::default_input_names / default_output_names).
 inline constexpr int kSampleInputs = 14;
 inline constexpr int kSampleOutputs = 6;
 
@@ -34,8 +35,9 @@ struct DatabaseUse {
 };
 
 struct Dataset {
-  Eigen::MatrixXd inputs;             // n x 14 (m, rad)
-  Eigen::MatrixXd outputs;            // n x 6 (m, rad)
+  nn::InputLayout layout = nn::InputLayout::kPaper;
+  Eigen::MatrixXd inputs;             // n x the layout's inputs (m, rad)
+  Eigen::MatrixXd outputs;            // n x 6 (m, rad; the layout's frame)
   std::vector<int> insertion_of;      // n: index into `insertions`
   std::vector<Insertion> insertions;  // sorted (database, variant, trial index)
   std::vector<DatabaseUse> databases; // in data.databases order
@@ -47,6 +49,10 @@ struct Dataset {
 /// must be a needlesteer results database holding a study (InputError otherwise); a variant in
 /// data.variants that no database has, or no sample at all, is an InputError naming the key.
 /// `seed` draws the data.max_samples subset. Deterministic: row order is (database, trial, step).
-Dataset load_dataset(const DataConfig& data, const std::vector<std::filesystem::path>& paths, std::uint64_t seed);
+/// The rows are in `layout` (nn/input_layout.hpp); the label window averages world Delta X,
+/// which then goes into the sample's own frame. A layout needing geometry the samples lack
+/// (made before results schema 5) is an InputError naming the database.
+Dataset load_dataset(const DataConfig& data, const std::vector<std::filesystem::path>& paths, std::uint64_t seed,
+                     nn::InputLayout layout = nn::InputLayout::kPaper);
 
 }  // namespace needlesteer::learn

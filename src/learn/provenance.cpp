@@ -41,9 +41,9 @@ std::string datasets_json(const std::vector<DatabaseUse>& databases) {
   return json_array(items);
 }
 
-std::string test_rmse_json(const Rmse& r, const nn::StandardScaler& output_scaler) {
+std::string test_rmse_json(const Rmse& r, const nn::StandardScaler& output_scaler,
+                           const std::vector<std::string>& names) {
   JsonObject standardized, physical;
-  const auto& names = nn::default_output_names();
   for (std::size_t j = 0; j < names.size(); ++j) {
     const auto i = static_cast<Eigen::Index>(j);
     standardized.num(names[j], r.per_output[i]);
@@ -53,7 +53,8 @@ std::string test_rmse_json(const Rmse& r, const nn::StandardScaler& output_scale
       .num("overall_standardized", r.overall)
       .raw("standardized", standardized.dump())
       .raw("physical", physical.dump())
-      .str("physical_units", "m (dx, dy, dz), rad (drx, dry, drz)")
+      .str("physical_units", "m (" + names[0] + ", " + names[1] + ", " + names[2] + "), rad (" + names[3] + ", " +
+                                 names[4] + ", " + names[5] + ")")
       .dump();
 }
 

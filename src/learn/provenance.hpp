@@ -15,7 +15,9 @@ std::string datasets_json(const std::vector<DatabaseUse>& databases);
 
 /// {"overall_standardized": r, "standardized": {dx: .., ...}, "physical": {dx: m, ..., drz: rad}}
 /// (physical = standardized x output scale: the scaler is affine).
-std::string test_rmse_json(const Rmse& standardized, const nn::StandardScaler& output_scaler);
+/// Per output (named as the layout names them): standardized and physical (m, rad) test RMSE.
+std::string test_rmse_json(const Rmse& standardized, const nn::StandardScaler& output_scaler,
+                           const std::vector<std::string>& output_names);
 
 /// The commands that made the data (`needlesteer study <source path>`, once per study) and the
 /// model (`command_line`), in that order.

@@ -29,7 +29,7 @@ Eigen::VectorXd to_vector(const torch::Tensor& t) {
   return v;
 }
 
-std::optional<Scalers> read_scalers(const torch::jit::Module& m, const std::string& where) {
+std::optional<Scalers> read_scalers(const torch::jit::Module& m, int inputs, const std::string& where) {
   std::map<std::string, torch::Tensor> found;
   for (const auto& b : m.named_buffers(false))
     for (const char* name : kScalerNames)
@@ -46,8 +46,8 @@ std::optional<Scalers> read_scalers(const torch::jit::Module& m, const std::stri
                                   "; expected a float64 [" + std::to_string(size) + "]");
     return to_vector(t);
   };
-  s.input.mean = get("input_mean", nn::kModelInputs);
-  s.input.scale = get("input_scale", nn::kModelInputs);
+  s.input.mean = get("input_mean", inputs);
+  s.input.scale = get("input_scale", inputs);
   s.output.mean = get("output_mean", nn::kModelOutputs);
   s.output.scale = get("output_scale", nn::kModelOutputs);
   for (const Eigen::VectorXd* scale : {&s.input.scale, &s.output.scale})
@@ -102,7 +102,7 @@ ImportedModule import_torchscript(const std::filesystem::path& path, const nn::A
   if (!params.empty())
     throw InputError(where, "unexpected tensor '" + params.begin()->first + "' " +
                                 shape_text(params.begin()->second.sizes().vec()) + ": not part of " + net);
-  out.scalers = read_scalers(module, where);
+  out.scalers = read_scalers(module, arch.input_size, where);
 
   if (module.find_method("forward")) {
     module.eval();
@@ -114,7 +114,7 @@ ImportedModule import_torchscript(const std::filesystem::path& path, const nn::A
       y = module.forward({z}).toTensor();
     } catch (const std::exception& e) {
       throw InputError(where, "the module's forward() failed on a float32 batch [" +
-                                  std::to_string(probe_inputs.rows()) + ", 14]: " + first_line(e.what()));
+                                  std::to_string(probe_inputs.rows()) + ", " + std::to_string(probe_inputs.cols()) + "]: " + first_line(e.what()));
     }
     if (y.dim() != 2 || y.size(0) != probe_inputs.rows() || y.size(1) != nn::kModelOutputs)
       throw InputError(where, "the module's forward() returned shape " + shape_text(y.sizes().vec()) + "; expected [" +

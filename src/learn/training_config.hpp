@@ -82,6 +82,7 @@ struct DataConfig {
 /// `network:` the inverse model's architecture (schema/model_format.md).
 struct NetworkConfig {
   std::string kind = "fcn";
+  std::string layout = "paper";
   std::vector<int> hidden{512, 512, 512};  // fcn
   int width = 256;                         // rfcn
   int blocks = 3;                          // rfcn
@@ -90,6 +91,12 @@ struct NetworkConfig {
     v.choice("kind", kind, {"fcn", "rfcn"},
              {"fcn: ReLU layers of `hidden` widths; rfcn: an input layer of `width`, `blocks` residual blocks",
               "paper III.B"});
+    v.choice("layout", layout, {"paper", "needle-frame"},
+             {"what the network sees and says (schema/model_format.md): paper, the EEF pose and T in, Delta X out, "
+              "world frame (14 -> 6, eq. 11-13); needle-frame, the EEF pose, then e_p, the tip and aim directions, "
+              "e_rcm and the entry point as vectors in the EEF frame in, Delta X in the EEF frame out (21 -> 6; "
+              "needs samples of results schema 5)",
+              "paper III.B (paper)"});
     v.integer("width", width, Bounds::at_least(1), {"rfcn: width of the input layer and of every block"});
     v.integer("blocks", blocks, Bounds::at_least(1), {"rfcn: residual blocks x = relu(x + fc2(relu(fc1(x))))"});
   }

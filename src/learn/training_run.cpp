@@ -94,11 +94,11 @@ void finish(Context& c, TrainingRecorder& rec, RunOutcome& o, const nn::Weights&
             const Stopwatch& wall) {
   o.test_rmse.resize(nn::kModelOutputs);
   for (int j = 0; j < nn::kModelOutputs; ++j) o.test_rmse[j] = test.per_output[j] * c.data.output_scaler.scale[j];
-  const std::string rmse = test_rmse_json(test, c.data.output_scaler);
+  const std::string rmse = test_rmse_json(test, c.data.output_scaler, nn::layout_output_names(c.dataset.layout));
   nn::ModelFile& m = o.model;
   m.arch = c.arch;
-  m.inputs = nn::default_input_names();
-  m.outputs = nn::default_output_names();
+  m.inputs = nn::layout_input_names(c.dataset.layout);
+  m.outputs = nn::layout_output_names(c.dataset.layout);
   m.input_scaler = c.data.input_scaler;
   m.output_scaler = c.data.output_scaler;
   m.weights = weights;
@@ -122,7 +122,7 @@ void finish(Context& c, TrainingRecorder& rec, RunOutcome& o, const nn::Weights&
 
 void import_module(Context& c, TrainingRecorder& rec, RunOutcome& o, const Stopwatch& wall) {
   // Probe inputs in standardized space, so the check does not depend on the scalers.
-  RowMatrixXf probe(32, nn::kModelInputs);
+  RowMatrixXf probe(32, c.arch.input_size);
   Rng rng = Rng::for_trial(c.spec.config.train.seed, kProbeStream, 0);
   for (Eigen::Index i = 0; i < probe.size(); ++i) probe.data()[i] = static_cast<float>(rng.normal());
   const ImportedModule mod = import_torchscript(c.options.import_module, c.arch, probe);
@@ -252,12 +252,19 @@ void train(Context& c, TrainingRecorder& rec, RunOutcome& o, const Stopwatch& wa
 
 }  // namespace
 
+nn::InputLayout network_layout(const NetworkConfig& n) {
+  const auto layout = nn::layout_from_name(n.layout);
+  if (!layout) throw InputError("network.layout", "'" + n.layout + "' is not paper or needle-frame");
+  return *layout;
+}
+
 nn::Architecture architecture_of(const NetworkConfig& n) {
   nn::Architecture a;
   a.kind = n.kind;
   a.hidden = n.hidden;
   a.width = n.width;
   a.blocks = n.blocks;
+  a.input_size = nn::layout_input_size(network_layout(n));
   return a;
 }
 
@@ -268,7 +275,8 @@ RunOutcome run_training(const TrainingSpec& spec, const RunOptions& options) {
   o.database = spec.output_database();
   o.model_path = spec.model_path();
   TrainingRecorder rec(o.database);  // refuses a database that is not ours before the slow part
-  c.dataset = load_dataset(spec.config.data, spec.database_paths(), spec.config.train.seed);
+  c.dataset = load_dataset(spec.config.data, spec.database_paths(), spec.config.train.seed,
+                           network_layout(spec.config.network));
   say(options, "data: " + std::to_string(c.dataset.rows()) + " samples from " +
                    std::to_string(c.dataset.insertions.size()) + " insertions in " +
                    std::to_string(c.dataset.databases.size()) + " database(s)");

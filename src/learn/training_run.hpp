@@ -42,5 +42,7 @@ RunOutcome run_training(const TrainingSpec& spec, const RunOptions& options);
 
 /// The architecture `network:` describes.
 nn::Architecture architecture_of(const NetworkConfig& network);
+/// network.layout as the nn layer's enum (InputError for a name it does not know).
+nn::InputLayout network_layout(const NetworkConfig& network);
 
 }  // namespace needlesteer::learn

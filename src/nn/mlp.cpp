@@ -27,16 +27,18 @@ const Weights::mapped_type& tensor(const ModelFile& m, const std::string& name, 
 }  // namespace
 
 InverseModel::InverseModel(const ModelFile& model) : arch_(model.arch), kernel_(detail::best_dense_kernel()) {
-  if (arch_.input_size != kModelInputs || arch_.output_size != kModelOutputs)
+  const InputLayout layout = model_layout(model);
+  if (arch_.input_size != layout_input_size(layout) || arch_.output_size != kModelOutputs)
     throw InputError("InverseModel", "layout " + std::to_string(arch_.input_size) + " -> " +
                                          std::to_string(arch_.output_size) + ", expected " +
-                                         std::to_string(kModelInputs) + " -> " + std::to_string(kModelOutputs));
+                                         std::to_string(layout_input_size(layout)) + " -> " +
+                                         std::to_string(kModelOutputs) + " (" + std::string(layout_name(layout)) + ")");
   const auto check_scaler = [](const StandardScaler& s, int n, const char* name) {
     if (s.mean.size() != n || s.scale.size() != n)
       throw InputError("InverseModel", std::string(name) + " has " + std::to_string(s.mean.size()) + " means and " +
                                            std::to_string(s.scale.size()) + " scales, expected " + std::to_string(n));
   };
-  check_scaler(model.input_scaler, kModelInputs, "input_scaler");
+  check_scaler(model.input_scaler, arch_.input_size, "input_scaler");
   check_scaler(model.output_scaler, kModelOutputs, "output_scaler");
   in_mean_ = model.input_scaler.mean;
   in_scale_ = model.input_scaler.scale;
@@ -99,8 +101,10 @@ void InverseModel::run() {
   reverse_ = !reverse_;
 }
 
-Eigen::Matrix<double, 6, 1> InverseModel::predict(const Eigen::Matrix<double, 14, 1>& input) {
-  z_.head<kModelInputs>() = (input - in_mean_).cwiseQuotient(in_scale_).cast<float>();
+Eigen::Matrix<double, 6, 1> InverseModel::predict(const Eigen::Ref<const Eigen::VectorXd>& input) {
+  NS_CHECK(input.size() == arch_.input_size, "InverseModel::predict: input size " + std::to_string(input.size()) +
+                                                 ", expected " + std::to_string(arch_.input_size));
+  z_.head(arch_.input_size) = (input - in_mean_).cwiseQuotient(in_scale_).cast<float>();
   run();
   return out_mean_ + out_scale_.cwiseProduct(y_.head<kModelOutputs>().cast<double>());
 }

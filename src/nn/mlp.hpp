@@ -15,8 +15,9 @@ namespace needlesteer::nn {
 class InverseModel {
  public:
   explicit InverseModel(const ModelFile& model);
-  /// Delta X (6: m, rad) from the unscaled input (14: EEF pose, T).
-  Eigen::Matrix<double, 6, 1> predict(const Eigen::Matrix<double, 14, 1>& input);
+  /// The unscaled output (6: Delta X in the layout's frame, m, rad) of the unscaled input
+  /// (architecture().input_size values: the layout's, nn/input_layout.hpp).
+  Eigen::Matrix<double, 6, 1> predict(const Eigen::Ref<const Eigen::VectorXd>& input);
   /// The network alone on a standardized input (for tests against libtorch).
   const Eigen::VectorXf& forward_scaled(const Eigen::VectorXf& z);
   const Architecture& architecture() const;
@@ -34,7 +35,7 @@ class InverseModel {
   void run();  // z_ -> y_
 
   Architecture arch_;
-  Eigen::Matrix<double, 14, 1> in_mean_, in_scale_;
+  Eigen::VectorXd in_mean_, in_scale_;
   Eigen::Matrix<double, 6, 1> out_mean_, out_scale_;
   std::vector<Dense> layers_;         // fcn: hidden.0 .. hidden.n-1, out; rfcn: inp, fc1 fc2 per block, out
   std::vector<Eigen::VectorXf> act_;  // fcn: one per hidden layer; rfcn: x and the block's inner relu(fc1 x)

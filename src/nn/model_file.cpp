@@ -78,8 +78,9 @@ std::string number_text(double v) {
 void check_architecture(const Architecture& a, const std::string& where) {
   if (a.kind != "fcn" && a.kind != "rfcn")
     throw InputError(where, "architecture kind " + json_quote(a.kind) + " is not fcn or rfcn");
-  if (a.input_size != kModelInputs)
-    throw InputError(where, "input size " + std::to_string(a.input_size) + ", expected " + std::to_string(kModelInputs));
+  if (a.input_size != kPaperInputs && a.input_size != kNeedleFrameInputs)
+    throw InputError(where, "input size " + std::to_string(a.input_size) + ", expected " + std::to_string(kPaperInputs) +
+                                " (layout paper) or " + std::to_string(kNeedleFrameInputs) + " (layout needle-frame)");
   if (a.output_size != kModelOutputs)
     throw InputError(where, "output size " + std::to_string(a.output_size) + ", expected " + std::to_string(kModelOutputs));
   auto check_width = [&](int w, const std::string& what) {
@@ -96,6 +97,23 @@ void check_architecture(const Architecture& a, const std::string& where) {
     if (a.blocks < 0 || a.blocks > kMaxLayers)
       throw InputError(where, "rfcn blocks " + std::to_string(a.blocks) + " is not in [0, " + std::to_string(kMaxLayers) + "]");
   }
+}
+
+std::string names_text(const std::vector<std::string>& names) {
+  std::string t = "[";
+  for (std::size_t i = 0; i < names.size(); ++i) t += (i ? ", " : "") + names[i];
+  return t + "]";
+}
+
+// The input and output names must be one layout's (nn/input_layout.hpp), all of it.
+void check_layout(const ModelFile& m, const std::string& where) {
+  if (layout_of(m.inputs, m.outputs)) return;
+  std::string known;
+  for (const InputLayout l : {InputLayout::kPaper, InputLayout::kNeedleFrame})
+    known += std::string(known.empty() ? "" : "; ") + std::string(layout_name(l)) + ": " +
+             names_text(layout_input_names(l)) + " -> " + names_text(layout_output_names(l));
+  throw InputError(where, "inputs " + names_text(m.inputs) + " -> outputs " + names_text(m.outputs) +
+                              " are not a layout this program knows (" + known + ")");
 }
 
 // The scalers, after the weights in the payload.
@@ -435,15 +453,14 @@ Eigen::VectorXd StandardScaler::inverse(const Eigen::VectorXd& z) const {
 
 // ---- layout ----------------------------------------------------------------------------------
 
-const std::vector<std::string>& default_input_names() {
-  static const std::vector<std::string> names{"x",   "y",   "z",      "rx",     "ry",    "rz",    "e_x",
-                                              "e_y", "e_z", "theta1", "theta2", "rcm_x", "rcm_y", "rcm_z"};
-  return names;
-}
+const std::vector<std::string>& default_input_names() { return layout_input_names(InputLayout::kPaper); }
 
-const std::vector<std::string>& default_output_names() {
-  static const std::vector<std::string> names{"dx", "dy", "dz", "drx", "dry", "drz"};
-  return names;
+const std::vector<std::string>& default_output_names() { return layout_output_names(InputLayout::kPaper); }
+
+InputLayout model_layout(const ModelFile& model) {
+  const auto layout = layout_of(model.inputs, model.outputs);
+  if (!layout) check_layout(model, "model");
+  return *layout;
 }
 
 std::vector<std::pair<std::string, std::vector<int>>> expected_tensors(const Architecture& a) {
@@ -532,6 +549,7 @@ ModelFile read_model_file(const fs::path& path) {
     throw InputError(where, "inputs has " + std::to_string(m.inputs.size()) + " names, expected " + std::to_string(m.arch.input_size));
   if (static_cast<int>(m.outputs.size()) != m.arch.output_size)
     throw InputError(where, "outputs has " + std::to_string(m.outputs.size()) + " names, expected " + std::to_string(m.arch.output_size));
+  check_layout(m, where);
 
   const auto table = read_tensor_table(Field(header.node("tensors"), "tensors", where), payload_bytes, where);
   const auto wanted = expected_tensors(m.arch);
@@ -576,6 +594,7 @@ void write_model_file(const fs::path& path, ModelFile& model) {
     throw InputError(where, "inputs has " + std::to_string(model.inputs.size()) + " names, expected " + std::to_string(a.input_size));
   if (static_cast<int>(model.outputs.size()) != a.output_size)
     throw InputError(where, "outputs has " + std::to_string(model.outputs.size()) + " names, expected " + std::to_string(a.output_size));
+  check_layout(model, where);
   check_scaler(model.input_scaler, a.input_size, "input_scaler", where);
   check_scaler(model.output_scaler, a.output_size, "output_scaler", where);
   const auto wanted = expected_tensors(a);

@@ -10,10 +10,12 @@
 
 #include <Eigen/Core>
 
+#include "nn/input_layout.hpp"
+
 namespace needlesteer::nn {
 
 inline constexpr std::uint32_t kModelFormatVersion = 1;
-inline constexpr int kModelInputs = 14;   // EEF pose (6) + T (8), eq. 11-12
+inline constexpr int kModelInputs = kPaperInputs;  // the paper's layout: EEF pose (6) + T (8), eq. 11-12
 inline constexpr int kModelOutputs = 6;   // Delta X, eq. 13
 
 /// fcn: ReLU layers of `hidden` widths then a linear output; rfcn: an input layer of `width` +
@@ -42,23 +44,26 @@ using Weights = std::map<std::string, Eigen::Matrix<float, Eigen::Dynamic, Eigen
 
 struct ModelFile {
   Architecture arch;
-  std::vector<std::string> inputs;     // names, kModelInputs of them (default_input_names())
-  std::vector<std::string> outputs;    // names (default_output_names())
+  std::vector<std::string> inputs;     // names: one layout's (nn/input_layout.hpp; default: paper)
+  std::vector<std::string> outputs;    // names: the same layout's
   StandardScaler input_scaler, output_scaler;
   Weights weights;                     // biases are (n x 1) matrices
   std::string provenance_json = "{}";  // a JSON object (commands, training run, datasets, revision)
   std::string payload_hash;            // FNV-1a 64 of the payload as 16 hex digits (set by read/write)
 };
 
-const std::vector<std::string>& default_input_names();
+const std::vector<std::string>& default_input_names();   // the paper layout's
 const std::vector<std::string>& default_output_names();
+/// The layout the model's input and output names are (InputError when they are none).
+InputLayout model_layout(const ModelFile& model);
 
 /// The tensor names and shapes an architecture needs, in file order (without the scalers).
 std::vector<std::pair<std::string, std::vector<int>>> expected_tensors(const Architecture& arch);
 
 /// Reads and checks a model file. Throws InputError(path, what is wrong): missing, truncated,
-/// not a model file, newer format, hash mismatch, unknown architecture, input size != 14,
-/// output size != 6, a missing tensor or one of the wrong shape.
+/// not a model file, newer format, hash mismatch, unknown architecture, input size not a
+/// layout's (14 or 21), output size != 6, names that are no layout, a missing tensor or one of
+/// the wrong shape.
 ModelFile read_model_file(const std::filesystem::path& path);
 /// Writes atomically (a temporary file renamed); sets model.payload_hash. Checks the tensors
 /// against the architecture first (InputError).

@@ -83,10 +83,13 @@ ResultsDb::ResultsDb(const std::filesystem::path& path, Open mode) : db_(path, d
       // 2 -> 3: the executed command of relabelled samples (NULL in older rows: they were not).
       for (const char* c : {"exec_dx", "exec_dy", "exec_dz", "exec_drx", "exec_dry", "exec_drz"})
         db_.exec(std::string("ALTER TABLE sample ADD COLUMN ") + c + " REAL");
-    } else {
+    } else if (version == 3) {
       // 3 -> 4: trial claims (NULL: nobody holds the trial).
       db_.exec("ALTER TABLE trial ADD COLUMN owner TEXT");
       db_.exec("ALTER TABLE trial ADD COLUMN heartbeat REAL");
+    } else {
+      // 4 -> 5: the needle-frame geometry of samples (NULL in older rows: not recorded).
+      for (const char* c : kSampleGeometryColumns) db_.exec(std::string("ALTER TABLE sample ADD COLUMN ") + c + " REAL");
     }
     db_.exec("PRAGMA user_version = " + std::to_string(version + 1));
     tx.commit();

@@ -45,7 +45,8 @@ struct TrialRecorder::Statements {
         clear_samples(db, "DELETE FROM sample WHERE trial_id = ?1"),
         sample(db,
                "INSERT INTO sample VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16,"
-               " ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28)") {}
+               " ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34, ?35,"
+               " ?36, ?37)") {}
   Statement running, claim_read, claim_write, beat, trial, clear_steps, clear_shapes, step, shape, clear_samples, sample;
 };
 
@@ -150,6 +151,11 @@ bool TrialRecorder::record(const TrialKey& key, std::uint64_t seed, const TrialR
     for (int k = 0; k < 14; ++k) q.bind(3 + k, x.input[k]);
     for (int k = 0; k < 6; ++k) q.bind(17 + k, x.output[k]);
     for (int k = 0; k < 6; ++k) x.relabelled ? q.bind(23 + k, x.executed[k]) : q.bind_null(23 + k);
+    for (int k = 0; k < 3; ++k) {
+      q.bind(29 + k, x.tip_direction[k]);
+      q.bind(32 + k, x.aim_direction[k]);
+      q.bind(35 + k, x.entry_point[k]);
+    }
     q.run();
   }
   tx.commit();

@@ -2,6 +2,8 @@
 // input built as the dataset's samples are, and a short insertion with a model file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "control/insertion_trial.hpp"
@@ -52,6 +54,38 @@ TEST(LearnedController, CommandsThePredictionWithTheRollHeldWithinTheSpeedLimits
   EXPECT_NEAR(clamped.tail<3>().norm(), setup.robot.max_angular_speed * setup.dt, 1e-15);
 }
 
+// A needle-frame model: the input is the layout of what T came from (ctx), the output turns
+// from the EEF frame into the world's, then the roll is held as for the paper's layout.
+TEST(LearnedController, NeedleFrameModelSeesTheGeometryAndCommandsInTheEefFrame) {
+  nn::ModelFile m = random_model(nn::testing::fcn({16, 16}), 4, nn::InputLayout::kNeedleFrame);
+  m.output_scaler.mean.setZero();
+  m.output_scaler.scale.setConstant(1e-5);
+  LearnedController c("fcn", m, ControllerSetup{});
+  ControlContext ctx = context();
+  ctx.tip_direction = Vec3(0.99, 0.1, -0.05).normalized();
+  ctx.aim_direction = Vec3(0.98, -0.1, 0.1).normalized();
+  ctx.entry_point = Vec3(0.0, 1e-3, -2e-3);
+  nn::SampleGeometry g;
+  g.paper << ctx.eef.to_vector(), ctx.objectives.vector();
+  g.e_p = ctx.objectives.e_p;
+  g.e_rcm = ctx.objectives.e_rcm;
+  g.tip_direction = ctx.tip_direction;
+  g.aim_direction = ctx.aim_direction;
+  g.entry_point = ctx.entry_point;
+  nn::InverseModel net(m);
+  const Vec6 local = net.predict(nn::layout_input(nn::InputLayout::kNeedleFrame, g));
+  Vec6 expected;
+  expected << ctx.eef.R * local.head<3>(), ctx.eef.R * local.tail<3>();
+  const Vec3 axis = ctx.eef.R.col(0);
+  expected.tail<3>() -= expected.tail<3>().dot(axis) * axis;
+  const Vec6 got = c.command(ctx);
+  EXPECT_LT((got - expected).norm(), 1e-15 + 1e-12 * expected.norm());
+  EXPECT_GT((got.head<3>() - local.head<3>()).norm(), 1e-3 * local.head<3>().norm());  // guard: the frame matters
+  // The geometry is an input: another aim, another command.
+  ctx.aim_direction = Vec3(0.98, 0.1, -0.1).normalized();
+  EXPECT_GT((c.command(ctx) - got).norm(), 1e-9);
+}
+
 TEST(LearnedController, RefusesAModelOfTheOtherArchitecture) {
   const nn::ModelFile m = random_model(nn::testing::rfcn(8, 2), 5);
   EXPECT_THROW(LearnedController("fcn", m, ControllerSetup{}), InputError);
@@ -91,6 +125,26 @@ TEST_F(LearnedInsertion, RunsAShortInsertionFromAModelFileAndRefusesBadOnes) {
   ASSERT_FALSE(r.steps.empty());
   EXPECT_GT(r.steps.back().depth, 0.002);  // the network's pushes inserted the needle
   for (const StepSample& s : r.steps) EXPECT_GT(s.inv_ms, 0.0);
+
+  // A needle-frame model pushing along its own axis (local a) inserts too; the samples it records
+  // carry the geometry its input came from: theta_1 is the angle between t and o, the entry
+  // point is the static gel's.
+  nn::ModelFile local = random_model(nn::testing::fcn({16, 16}), 10, nn::InputLayout::kNeedleFrame);
+  local.output_scaler.mean << 4e-5, 0, 0, 0, 0, 0;
+  local.output_scaler.scale.setConstant(1e-6);
+  nn::write_model_file(dir_ / "local.nsmodel", local);
+  c.controller.model = "local.nsmodel";
+  c.dataset.record = true;
+  const TrialResult rl = make_trial_program(c, dir_.string())->run(0, 1, stop);
+  ASSERT_EQ(rl.status, TrialStatus::kDone) << rl.reason;
+  EXPECT_GT(rl.steps.back().depth, 0.002);
+  ASSERT_FALSE(rl.samples.empty());
+  for (const LearningSample& x : rl.samples) {
+    EXPECT_NEAR(x.tip_direction.norm(), 1.0, 1e-12);
+    EXPECT_NEAR(x.aim_direction.norm(), 1.0, 1e-12);
+    EXPECT_NEAR(std::acos(std::clamp(x.tip_direction.dot(x.aim_direction), -1.0, 1.0)), x.input[9], 1e-7) << x.step;
+    EXPECT_LT(x.entry_point.norm(), 1e-12);
+  }
 }
 
 }  // namespace

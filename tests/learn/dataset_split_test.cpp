@@ -16,6 +16,7 @@ namespace needlesteer::learn {
 namespace {
 
 using testing::make_dataset_db;
+using testing::synthetic_geometry;
 using testing::ScratchDir;
 using testing::SyntheticStudy;
 
@@ -127,6 +128,53 @@ TEST(Dataset, LabelWindowAveragesTheNextOutputsOfTheSameInsertion) {
       EXPECT_LT((a.outputs.row(r) - mean).norm(), 1e-15 * (1.0 + mean.norm())) << align << " " << r;
     }
   }
+}
+
+// network.layout needle-frame: each row is nn::layout_input of the stored sample and its label
+// (the window's world mean) in that sample's EEF frame; samples without the geometry are refused.
+TEST(Dataset, NeedleFrameRowsAreTheLayoutOfTheStoredGeometry) {
+  ScratchDir dir("learn");
+  SyntheticStudy s;
+  s.trials = 3;
+  s.samples_per_trial = 8;
+  s.geometry = true;
+  make_dataset_db(dir / "a.sqlite", s);
+  DataConfig data;
+  data.label_window = 3;
+  const Dataset world = load_dataset(data, {dir / "a.sqlite"}, 1);
+  const Dataset local = load_dataset(data, {dir / "a.sqlite"}, 1, nn::InputLayout::kNeedleFrame);
+  EXPECT_EQ(local.layout, nn::InputLayout::kNeedleFrame);
+  ASSERT_EQ(local.rows(), world.rows());
+  ASSERT_EQ(local.inputs.cols(), 21);
+  EXPECT_EQ(local.insertion_of, world.insertion_of);
+  for (Eigen::Index r = 0; r < local.rows(); ++r) {
+    nn::SampleGeometry g;
+    g.paper = world.inputs.row(r).transpose();
+    g.e_p = g.paper.segment<3>(6);
+    g.e_rcm = g.paper.segment<3>(11);
+    double geo[9];
+    synthetic_geometry(g.paper.data(), geo, geo + 3, geo + 6);
+    g.tip_direction = Eigen::Map<const Eigen::Vector3d>(geo);
+    g.aim_direction = Eigen::Map<const Eigen::Vector3d>(geo + 3);
+    g.entry_point = Eigen::Map<const Eigen::Vector3d>(geo + 6);
+    const Eigen::VectorXd x = nn::layout_input(nn::InputLayout::kNeedleFrame, g);
+    EXPECT_LT((local.inputs.row(r).transpose() - x).norm(), 1e-14) << r;
+    const Eigen::Matrix<double, 6, 1> label = world.outputs.row(r).transpose();
+    const auto y = nn::output_to_layout(nn::InputLayout::kNeedleFrame, g.paper.segment<3>(3), label);
+    EXPECT_LT((local.outputs.row(r).transpose() - y).norm(), 1e-15) << r;
+  }
+  EXPECT_GT((local.outputs - world.outputs).norm(), 1e-6);  // guard: the frame changes the labels
+
+  SyntheticStudy old;
+  make_dataset_db(dir / "old.sqlite", old);  // no geometry: NULL columns
+  try {
+    load_dataset(data, {dir / "old.sqlite"}, 1, nn::InputLayout::kNeedleFrame);
+    ADD_FAILURE() << "samples without geometry were read in the needle frame";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("old.sqlite"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no needle-frame geometry"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(load_dataset(data, {dir / "old.sqlite"}, 1).rows(), 10 * 50);  // the paper layout reads them
 }
 
 // data.max_end_error keeps the insertions whose expert ended within it of its target.

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/rng.hpp"
 #include "store/results_db.hpp"
 #include "store/sqlite.hpp"
@@ -22,7 +24,20 @@ struct SyntheticStudy {
   int samples_per_trial = 50;
   std::uint64_t seed = 7;
   std::vector<std::string> statuses;  // per trial index (cycled); empty: all done
+  bool geometry = false;              // also the schema-5 columns tip_*, aim_*, entry_* (else NULL)
 };
+
+/// The schema-5 geometry of a synthetic sample, from its inputs (no random draws: the inputs
+/// stay those of a study without geometry).
+inline void synthetic_geometry(const double* in, double* tip, double* aim, double* entry) {
+  const Eigen::Vector3d t = Eigen::Vector3d(1.0, in[3], in[4]).normalized();
+  const Eigen::Vector3d o = Eigen::Vector3d(1.0, in[4] - in[9], in[5] + in[10]).normalized();
+  for (int c = 0; c < 3; ++c) {
+    tip[c] = t[c];
+    aim[c] = o[c];
+    entry[c] = 0.1 * in[c];
+  }
+}
 
 /// The 6 outputs as a smooth function of the 14 inputs (m, rad magnitudes like the real data).
 inline void synthetic_output(const double* in, double* out) {
@@ -34,7 +49,7 @@ inline void synthetic_output(const double* in, double* out) {
   out[5] = 0.005 * std::sin(in[5] / 0.2 + in[11] / 0.002);
 }
 
-/// A results database of schema 2 with one study, its variants, trials and sample rows.
+/// A results database (the current schema) with one study, its variants, trials and sample rows.
 /// Trial t of each variant starts at a random pose and drifts along its steps, each sample
 /// jittered around it (so a few dozen trials cover the input box).
 inline void make_dataset_db(const std::filesystem::path& path, const SyntheticStudy& s) {
@@ -68,6 +83,9 @@ inline void make_dataset_db(const std::filesystem::path& path, const SyntheticSt
                    "INSERT INTO sample (trial_id, step, x, y, z, rx, ry, rz, e_x, e_y, e_z, theta1, theta2,"
                    " rcm_x, rcm_y, rcm_z, dx, dy, dz, drx, dry, drz)"
                    " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+  Statement geometry(db.db(),
+                     "UPDATE sample SET tip_x = ?, tip_y = ?, tip_z = ?, aim_x = ?, aim_y = ?, aim_z = ?,"
+                     " entry_x = ?, entry_y = ?, entry_z = ? WHERE trial_id = ? AND step = ?");
   const double scale[14] = {0.03, 0.03, 0.03, 0.2, 0.2, 0.2, 0.01, 0.01, 0.01, 0.2, 0.2, 0.002, 0.002, 0.002};
   for (const auto& v : variants)
     for (int t = 0; t < s.trials; ++t) {
@@ -92,6 +110,12 @@ inline void make_dataset_db(const std::filesystem::path& path, const SyntheticSt
         for (int c = 0; c < 14; ++c) insert.bind(3 + c, in[c]);
         for (int c = 0; c < 6; ++c) insert.bind(17 + c, out[c]);
         insert.run();
+        if (s.geometry) {
+          double g[9];
+          synthetic_geometry(in, g, g + 3, g + 6);
+          for (int c = 0; c < 9; ++c) geometry.bind(1 + c, g[c]);
+          geometry.bind(10, trial_id).bind(11, k).run();
+        }
       }
     }
   tx.commit();

@@ -145,6 +145,20 @@ TEST_F(NnModelFile, RfcnRoundTripIsBitExact) {
   EXPECT_TRUE(back.arch.hidden.empty());  // fcn's field, meaningless for an rfcn
 }
 
+TEST_F(NnModelFile, NeedleFrameRoundTripKeepsItsLayout) {
+  for (const Architecture& a : {fcn({8, 8}), rfcn(8, 2)}) {
+    ModelFile m = random_model(a, 12, InputLayout::kNeedleFrame);
+    const fs::path p = dir_ / "needle.nsmodel";
+    write_model_file(p, m);
+    const ModelFile back = read_model_file(p);
+    expect_same(m, back);
+    EXPECT_EQ(back.arch.input_size, 21);
+    EXPECT_EQ(model_layout(back), InputLayout::kNeedleFrame);
+    EXPECT_EQ(back.weights.at(a.kind == "fcn" ? "hidden.0.weight" : "inp.weight").cols(), 21);
+  }
+  EXPECT_EQ(model_layout(random_model(fcn({4}), 1)), InputLayout::kPaper);
+}
+
 TEST_F(NnModelFile, FullSizeFcnRoundTripIsBitExact) {
   ModelFile m = random_model(fcn({512, 512, 512}), 3);
   const fs::path p = dir_ / "fcn512.nsmodel";
@@ -351,7 +365,7 @@ TEST_F(NnModelFile, RefusesArchitectureCnn) {
 TEST_F(NnModelFile, RefusesInputSize13) {
   const fs::path p = good_file();
   edit_header(p, "\"input_size\":14", "\"input_size\":13");
-  expect_refused(p, "input size 13, expected 14");
+  expect_refused(p, "input size 13, expected 14 (layout paper) or 21 (layout needle-frame)");
 }
 
 TEST_F(NnModelFile, RefusesOutputSize7) {
@@ -448,7 +462,7 @@ TEST_F(NnModelFile, WriteRefusesBadModels) {
   expect_write_refused(p, m, "tensor out.weight holds a value that is not finite");
   m = good;
   m.arch.input_size = 13;
-  expect_write_refused(p, m, "input size 13, expected 14");
+  expect_write_refused(p, m, "input size 13, expected 14 (layout paper) or 21 (layout needle-frame)");
   m = good;
   m.arch.kind = "cnn";
   expect_write_refused(p, m, "architecture kind \"cnn\" is not fcn or rfcn");
@@ -509,6 +523,16 @@ TEST(NnStandardScaler, ZeroColumnGetsScaleOne) {
 }
 
 TEST(NnStandardScaler, FitOnNoRowsIsRefused) { EXPECT_THROW(StandardScaler::fit(Eigen::MatrixXd(0, 3)), InputError); }
+
+TEST_F(NnModelFile, RefusesNamesThatAreNoLayout) {
+  // The paper's input names with the needle frame's outputs; 21 inputs with the paper's names.
+  ModelFile m = random_model(fcn({8}), 13);
+  m.outputs = layout_output_names(InputLayout::kNeedleFrame);
+  expect_write_refused(dir_ / "mixed.nsmodel", m, "are not a layout this program knows (paper: [x, y, z");
+  const fs::path p = good_file();
+  edit_header(p, "\"theta1\"", "\"theta_1\"");
+  expect_refused(p, "inputs [x, y, z, rx, ry, rz, e_x, e_y, e_z, theta_1,");
+}
 
 }  // namespace
 }  // namespace needlesteer::nn

@@ -32,12 +32,16 @@ inline Architecture rfcn(int width, int blocks) {
 
 /// Weights uniform in +-1/sqrt(fan_in) (nn.Linear's init), scalers with spread-out means and
 /// scales, a provenance with nesting, escapes and UTF-8.
-inline ModelFile random_model(const Architecture& arch, std::uint64_t seed) {
+/// `layout` sets the input size and the names (nn/input_layout.hpp).
+inline ModelFile random_model(const Architecture& architecture, std::uint64_t seed,
+                              InputLayout layout = InputLayout::kPaper) {
   Rng r(seed);
   ModelFile m;
+  Architecture arch = architecture;
+  arch.input_size = layout_input_size(layout);
   m.arch = arch;
-  m.inputs = default_input_names();
-  m.outputs = default_output_names();
+  m.inputs = layout_input_names(layout);
+  m.outputs = layout_output_names(layout);
   double bound = 1.0;
   for (const auto& [name, shape] : expected_tensors(arch)) {
     if (shape.size() == 2) bound = 1.0 / std::sqrt(static_cast<double>(shape[1]));

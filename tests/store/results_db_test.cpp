@@ -169,6 +169,7 @@ TEST(ResultsDb, UpgradesASchema2FileInPlaceAndRefusesSchema1) {
     Database raw(dir / "r.sqlite", Database::Mode::kReadWrite);
     for (const char* c : {"exec_dx", "exec_dy", "exec_dz", "exec_drx", "exec_dry", "exec_drz"})
       raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
+    for (const char* c : kSampleGeometryColumns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
     raw.exec("ALTER TABLE trial DROP COLUMN owner");
     raw.exec("ALTER TABLE trial DROP COLUMN heartbeat");
     raw.exec("PRAGMA foreign_keys = OFF");
@@ -180,6 +181,7 @@ TEST(ResultsDb, UpgradesASchema2FileInPlaceAndRefusesSchema1) {
     EXPECT_EQ(db.db().query_int("PRAGMA user_version"), kResultsSchemaVersion);
     EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM sample WHERE exec_dx IS NULL AND exec_drz IS NULL AND drz = 20"), 1);
     EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM pragma_table_info('trial') WHERE name IN ('owner', 'heartbeat')"), 2);
+    EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM sample WHERE tip_x IS NULL AND entry_z IS NULL"), 1);
   }
   {
     Database raw(dir / "r.sqlite", Database::Mode::kReadWrite);
@@ -213,12 +215,13 @@ TEST(ResultsDb, UpgradesASchema3FileToTheClaimColumns) {
     raw.exec("INSERT INTO variant (study_id, idx, name, controller, overrides_yaml, resolved_yaml) VALUES (1, 0, 'v', 'c', '', '')");
     raw.exec("ALTER TABLE trial DROP COLUMN owner");
     raw.exec("ALTER TABLE trial DROP COLUMN heartbeat");
+    for (const char* c : kSampleGeometryColumns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
     raw.exec("INSERT INTO trial (variant_id, trial_index, seed, status) VALUES (1, 0, 3, 'running')");
     raw.exec("PRAGMA user_version = 3");
   }
   {
     ResultsDb db(dir / "a.sqlite", ResultsDb::Open::kExisting);
-    EXPECT_EQ(db.db().query_int("PRAGMA user_version"), 4);
+    EXPECT_EQ(db.db().query_int("PRAGMA user_version"), kResultsSchemaVersion);
     EXPECT_EQ(columns(db.db()), fresh);
     const auto states = db.trial_states();
     ASSERT_EQ(states.size(), 1u);
@@ -232,7 +235,7 @@ TEST(ResultsDb, UpgradesASchema3FileToTheClaimColumns) {
     if (pid == 0) {
       try {
         ResultsDb db(dir / "b.sqlite", ResultsDb::Open::kExisting);
-        _exit(db.db().query_int("PRAGMA user_version") == 4 ? 0 : 2);
+        _exit(db.db().query_int("PRAGMA user_version") == kResultsSchemaVersion ? 0 : 2);
       } catch (...) {
         _exit(3);
       }
@@ -246,6 +249,41 @@ TEST(ResultsDb, UpgradesASchema3FileToTheClaimColumns) {
   }
   Database raw(dir / "b.sqlite", Database::Mode::kReadWrite);
   EXPECT_EQ(columns(raw), fresh);
+}
+
+// 4 -> 5 adds the needle-frame geometry to the sample table, NULL in the rows already there; the
+// upgraded table has the fresh one's columns in its order (the recorder inserts by position).
+TEST(ResultsDb, UpgradesASchema4FileToTheSampleGeometryColumns) {
+  ScratchDir dir("store");
+  const auto columns = [](Database& db) {
+    Statement st(db, "SELECT name, type FROM pragma_table_info('sample') ORDER BY cid");
+    std::string out;
+    while (st.step()) out += st.column_text(0) + " " + st.column_text(1) + ",";
+    return out;
+  };
+  std::string fresh;
+  {
+    ResultsDb db(dir / "fresh.sqlite", ResultsDb::Open::kCreate);
+    fresh = columns(db.db());
+  }
+  EXPECT_NE(fresh.find("tip_x REAL,tip_y REAL,tip_z REAL,aim_x REAL,aim_y REAL,aim_z REAL,entry_x REAL"),
+            std::string::npos)
+      << fresh;
+  { ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kCreate); }
+  {
+    Database raw(dir / "r.sqlite", Database::Mode::kReadWrite);
+    for (const char* c : kSampleGeometryColumns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
+    raw.exec("PRAGMA foreign_keys = OFF");
+    raw.exec("INSERT INTO sample VALUES (7, 0, 1,2,3,4,5,6, 7,8,9,10,11,12,13,14, 15,16,17,18,19,20, 21,22,23,24,25,26)");
+    raw.exec("PRAGMA user_version = 4");
+    EXPECT_NE(columns(raw), fresh);  // guard: the columns are gone
+  }
+  ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kExisting);
+  EXPECT_EQ(db.db().query_int("PRAGMA user_version"), kResultsSchemaVersion);
+  EXPECT_EQ(columns(db.db()), fresh);
+  EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM sample WHERE exec_drz = 26 AND tip_x IS NULL AND aim_y IS NULL"
+                              " AND entry_z IS NULL"),
+            1);
 }
 
 // Several processes creating one new database at once: one creates it, the others use it, and
