@@ -1,23 +1,26 @@
 # Expert relabelling (DAgger) for the gel's learned controller: the fcn drives the insertions
-# and at every control step iso-constraint, the expert of studies/dataset_gel.yaml, is asked what
+# and at every control step obj-constraint, the expert of studies/dataset_gel.yaml, is asked what
 # it would command in the state the fcn reached; its answer is the sample's label, the fcn's own
 # command is kept beside it (sample.exec_*). Training on the expert's insertions and on these
 # together teaches the network the states its own errors lead to (behaviour cloning never sees
-# them). One round (studies/dagger_gel.sh runs them all):
+# them). The roll-outs start along the trajectory, as the evaluation studies do, on straight,
+# curved and moving-gel paths (gel_straight / gel_curved / gel_moving's settings). One round
+# (studies/dagger.sh gel runs them all):
 #
 #   needlesteer study studies/dagger_gel.yaml --db results/dagger_gel_1.sqlite \
-#       --set controller.model=../models/gel_fcn.nsmodel --set study.seed=101
+#       --set controller.model=../results/gel_fcn_bc.nsmodel --set study.seed=101
 #   needlesteer results results/dagger_gel_1.sqlite      # how often the fcn is off the label
-#   needlesteer train studies/train_gel_fcn_dagger.yaml --set 'data.databases=[...]' ...
+#   needlesteer train studies/train_gel_fcn.yaml --set "data.databases=[../results/dataset_gel.sqlite, ../results/dagger_gel_1.sqlite]" ...
 #
-# Everything but the controller, the targets and the trial count is studies/dataset_gel.yaml's.
-# The targets are drawn at random in the evaluation studies' cone with a seed of the round's own
-# (study.seed), so no round rolls out on the evaluation trials of studies/gel_*.yaml (seed 2024).
+# Everything but the controller, the targets, the paths and the trial count is
+# studies/dataset_gel.yaml's. The targets are drawn at random in the evaluation studies' cone
+# with a seed of the round's own (study.seed), so no round rolls out on the evaluation trials of
+# studies/gel_*.yaml (seed 2024).
 
 study:
-  description: "Expert relabelling: fcn insertions labelled by iso-constraint, two start poses"
-  seed: 101                       # a round's own targets (studies/dagger_gel.sh: 100 + round)
-  trials: 125                     # per variant: 250 insertions, ~600,000 samples a round
+  description: "Expert relabelling: fcn insertions labelled by obj-constraint on straight, curved and moving-gel paths"
+  seed: 101                       # a round's own targets (studies/dagger.sh: 100 + round)
+  trials: 100                     # per variant: 300 insertions, ~750,000 samples a round
 
 tissue:
   mesh:
@@ -46,7 +49,7 @@ needle:
 start:
   entry_point: [0, 0, 0]          # centre of the entry face
   direction: [1, 0, 0]
-  orientation: trajectory         # the variants below run both start poses of paper III.A.1
+  orientation: trajectory         # the needle along the trajectory, as in the evaluation studies
   tip_offset: 2 mm                # the tip starts just outside the gel
 
 trajectory:
@@ -89,11 +92,13 @@ controller:
                                   # (weights and aim: what the expert minimizes; the fcn's input T
                                   # uses the same aim)
 
-variants:                         # the two start poses of studies/dataset_gel.yaml
-  - name: along-trajectory        # the needle on the line of the trajectory: straight insertion
-    start: {orientation: trajectory}
-  - name: normal-to-face          # the needle normal to the entry face: bending and non-linearity
-    start: {orientation: normal}
+variants:                         # the evaluation studies' paths, the needle along the trajectory
+  - name: straight                # gel_straight
+  - name: curved                  # gel_curved: arcs of radius 2-5 m
+    trajectory: {shape: arc, min_curvature: 0.2, max_curvature: 0.5}
+  - name: moving                  # gel_moving: the clamped face moves 2 mm peak, 4 s period
+    tissue:
+      motion: {waveform: sine, amplitude: 2 mm, period: 4 s, direction: [0, 0, 1]}
 
 record:
   every: 25                       # the time series every 0.5 s (the samples hold every step)
@@ -102,4 +107,4 @@ record:
 dataset:
   record: true                    # one sample per control step
   every: 1
-  label_with: iso-constraint      # the expert labels, the fcn drives
+  label_with: obj-constraint      # the expert labels, the fcn drives

@@ -1,9 +1,15 @@
-# Learning dataset for the gel (paper III.A.1, Fig. 4): iso-constraint insertions to 500 targets
+# Learning dataset for the gel (paper III.A.1, Fig. 4): expert insertions to 500 targets
 # equally distributed (a 25 x 20 grid of directions) in the far part of the gel, from one entry
 # point, each from both start poses of the paper: the needle along the trajectory (straight
 # insertion) and the needle normal to the gel face (the bending the network must learn to
 # undo) = 1000 insertions. Every control step stores a learning sample (EEF pose, T, the
-# expert's Delta X; table `sample`, view `dataset_sample`) for `needlesteer train`.
+# geometry of the needle-frame layout, the expert's Delta X; table `sample`, view
+# `dataset_sample`) for `needlesteer train`.
+#
+# The expert is obj-constraint, not the paper's iso-constraint (`--set
+# controller.kind=iso-constraint` gives the paper's dataset): iso-constraint's lateral commands
+# flip sign from one period to the next (its one-period Jacobian), so its Delta X is not a
+# function of what the network sees; obj-constraint's commands are smooth (README, "Learning").
 #
 #   needlesteer study studies/dataset_gel.yaml          # -> results/dataset_gel.sqlite
 #   sqlite3 results/dataset_gel.sqlite 'select variant, count(*) from dataset_sample group by 1'
@@ -13,7 +19,7 @@
 # so the learned controller is trained on the setting it is evaluated in.
 
 study:
-  description: "Learning dataset: iso-constraint insertions to a 25 x 20 grid of gel targets, two start poses (paper III.A.1)"
+  description: "Learning dataset: obj-constraint insertions to a 25 x 20 grid of gel targets, two start poses (paper III.A.1)"
   seed: 7
   trials: 500                     # per variant: one per grid target (paper III.A.1: 500 targets)
 
@@ -73,7 +79,7 @@ robot:
   max_angular_speed: 0.2 rad/s
 
 controller:
-  kind: iso-constraint            # the expert (paper III.A: samples from iso-constraint insertions)
+  kind: obj-constraint            # the expert (paper III.A used iso-constraint: see the top)
   weights:
     position: 1                   # e_p (m)
     theta1: 0.02                  # m per rad: 1 rad of tip misalignment counts like 20 mm

@@ -1,44 +1,45 @@
-# The gel's learned inverse model (paper III.B-C, IV.A, Table I): an FCN of 3 hidden layers of
-# 512 (ReLU) trained on the iso-constraint insertions of studies/dataset_gel.yaml.
+# The gel's learned inverse model by behaviour cloning (paper III.B-C, IV.A, Table I): an FCN of 3
+# hidden layers of 512 (ReLU) trained on the expert insertions of studies/dataset_gel.yaml. It is
+# round 0 of the expert relabelling that makes the shipped model (studies/dagger.sh gel):
 #
 #   needlesteer study studies/dataset_gel.yaml        # the samples -> results/dataset_gel.sqlite
-#   needlesteer train studies/train_gel_fcn.yaml      # -> models/gel_fcn.nsmodel + a training_run row
-#   needlesteer study studies/gel_straight.yaml       # the fcn variant beside obj- and iso-constraint
+#   needlesteer train studies/train_gel_fcn.yaml      # -> results/gel_fcn_bc.nsmodel + a training_run row
+#   studies/dagger.sh gel                             # rounds 1-3 -> models/gel_fcn.nsmodel
 #
 # Keys: schema/train.md. Paths are relative to this file.
 
 train:
-  name: gel_fcn
+  name: gel_fcn_bc
   scenario: Deformable gel        # Table I's row
-  description: "FCN 512 x 3 on 1,000,000 samples of the 1000 dataset_gel insertions, labels averaged over 1 s"
+  description: "FCN 512 x 3, needle-frame layout, on 1,000,000 samples of the dataset_gel insertions (behaviour cloning)"
   seed: 1
   threads: 2                      # run with OMP_WAIT_POLICY=passive on a busy machine (schema/train.md)
 
 data:
   databases: [../results/dataset_gel.sqlite]
   variants: []                    # both start poses: the normal-to-face insertions, even those the
-                                  # expert does not finish, are the off-path states the network must
-                                  # know (measured, 8 gel_straight trials, 300k samples: trained on
-                                  # the along-trajectory ones alone the FCN ends 63 mm off, 4 diverge;
-                                  # on the expert's successes alone (max_end_error 1 mm) it runs away)
-  label_window: 50                # the label is the expert's mean Delta X over the next second:
-                                  # iso-constraint's lateral commands flip sign every period, a network
-                                  # cannot predict that from (pose, T). Measured as above: window 1
-                                  # 9.0 mm mean end error (1 of 8 diverged), 10: 4.5 mm, 50: 2.6 mm
-  max_samples: 1000000            # the paper's 1,000,000 (a seeded random subset of ~2.5 million)
+                                  # expert does not finish, are off-path states the network must know
+  label_window: 1                 # the expert's own command (paper III.A): obj-constraint's are smooth
+                                  # (iso-constraint's flip sign every period and needed a 50-step mean)
+  max_samples: 1000000            # the paper's 1,000,000 (a seeded random subset)
   split: {train: 0.70, validation: 0.15, test: 0.15}   # by insertion
 
 network:
   kind: fcn
+  layout: needle-frame            # e_p, tip and aim directions, e_rcm, entry in the EEF frame; Delta X
+                                  # there too (schema/model_format.md). Measured on 20 gel_straight
+                                  # trials, obj-constraint data of 200 insertions, one relabelling
+                                  # round: paper layout 6.8 mm before relabelling, needle-frame 4.5 mm
+                                  # before and 0.22 mm after (README, "Learning")
   hidden: [512, 512, 512]         # paper IV.A
 
 optimizer:
   learning_rate: 1e-3
   batch_size: 256
-  epochs: 30
-  patience: 6                     # early stopping on the validation loss
-  schedule: {kind: plateau, factor: 0.5, plateau_patience: 3}
+  epochs: 15
+  patience: 4                     # early stopping on the validation loss
+  schedule: {kind: plateau, factor: 0.5, plateau_patience: 2}
 
 output:
-  model: ../models/gel_fcn.nsmodel
+  model: ../results/gel_fcn_bc.nsmodel   # round 0 of studies/dagger.sh gel; the shipped model is its last round
   database: ../results/dataset_gel.sqlite

@@ -26,7 +26,8 @@ std::string error_of(const std::filesystem::path& file, const TrainingOverrides&
   return "";
 }
 
-// The shipped training files (studies/train_*.yaml) load and write into the repository.
+// The shipped training files (studies/train_*.yaml) load and write into the repository: models/,
+// or results/ for the round-0 models of studies/dagger.sh (its last round ships under models/).
 TEST(TrainingLoader, EveryShippedTrainingFileLoads) {
   const std::filesystem::path studies = std::filesystem::path(NEEDLESTEER_SOURCE_DIR) / "studies";
   int n = 0;
@@ -35,7 +36,9 @@ TEST(TrainingLoader, EveryShippedTrainingFileLoads) {
     if (entry.path().extension() != ".yaml" || !stem.starts_with("train_")) continue;
     SCOPED_TRACE(entry.path().string());
     const TrainingSpec s = load_training(entry.path());
-    EXPECT_EQ(s.model_path().parent_path().filename(), "models");
+    const auto folder = s.model_path().lexically_normal().parent_path();
+    EXPECT_TRUE(folder.filename() == "models" || folder.filename() == "results") << folder;
+    EXPECT_EQ(folder.parent_path(), std::filesystem::path(NEEDLESTEER_SOURCE_DIR).lexically_normal()) << folder;
     EXPECT_FALSE(s.database_paths().empty());
     ++n;
   }
