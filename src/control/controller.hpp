@@ -78,6 +78,9 @@ class Controller {
   /// another controller drives (dataset.label_with): a labelling expert then follows the motion
   /// actually made (iso-constraint linearizes about it).
   virtual void executed(const Vec6& /*delta*/) {}
+  /// Whether command() reads the prepared step (probe, sim, state, next); a controller that
+  /// does not (open-loop, the learned ones) spares the trial program their set-up in its Inv time.
+  virtual bool uses_model() const { return true; }
 };
 
 /// Clamps a pose increment to the robot's speed limits over one period: translation to

@@ -214,7 +214,8 @@ StepSample InsertionRun::step() {
   ctx.probe = &probe;
   ctx.sim = &model_sim;
   ctx.state = &model_state;
-  ctx.next = references(model_state, t + dt, Aim::kControl);
+  if (controller_->uses_model() || (labeller_ && labeller_->uses_model()))
+    ctx.next = references(model_state, t + dt, Aim::kControl);
   const Vec6 delta = controller_->command(ctx);
   const double inv_ms = inv.elapsed_ms();
   if (!delta.allFinite()) throw NumericalError("controller returned a non-finite Delta X");
