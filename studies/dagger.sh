@@ -10,8 +10,9 @@
 #   liver     studies/dataset_liver.yaml train_liver_rfcn.yaml    dagger_liver.yaml     liver_respiration.yaml, variant rfcn
 #
 # Round 0 is behaviour cloning (-> results/<S>_<net>_bc.nsmodel). Round k:
-#   1. the roll-out study with the model of round k-1 driving and the expert (obj-constraint)
-#      labelling, on targets of the round's own seed (study.seed + k - 1)
+#   1. the roll-out study with the model of round k-1 driving and the scenario's expert
+#      labelling (its dataset.label_with: obj-constraint for the gel, iso-constraint for the
+#      liver, the experts of their datasets), on targets of the round's own seed
 #                                                          -> results/dagger_<S>_<k>.sqlite
 #   2. training on the expert's dataset and every relabelled round so far (the round-0 training
 #      file with those databases)                         -> results/<S>_<net>_dagger<k>.nsmodel,
@@ -57,7 +58,7 @@ model=results/${scenario}_${net}_bc.nsmodel
 train "$databases" "$model" "${scenario}_${net}_bc"
 evaluate "$model" 0
 for k in $(seq 1 "$rounds"); do
-  echo "== $scenario round $k: $model drives, obj-constraint labels" >&2
+  echo "== $scenario round $k: $model drives, the expert labels" >&2
   "$ns" study "studies/dagger_$scenario.yaml" --db "results/dagger_${scenario}_$k.sqlite" --trials "$trials" \
     --set "controller.model=../$model" --set "study.seed=$((seed + k - 1))"
   databases="$databases, ../results/dagger_${scenario}_$k.sqlite"
