@@ -5,7 +5,12 @@
 namespace needlesteer {
 
 LearnedController::LearnedController(std::string kind, const nn::ModelFile& model, const ControllerSetup& setup)
-    : kind_(std::move(kind)), layout_(nn::model_layout(model)), net_(model), robot_(setup.robot), dt_(setup.dt) {
+    : kind_(std::move(kind)),
+      layout_(nn::model_layout(model)),
+      net_(model),
+      input_(nn::layout_input_size(layout_)),
+      robot_(setup.robot),
+      dt_(setup.dt) {
   if (model.arch.kind != kind_)
     throw InputError("controller.model", "the model is an " + model.arch.kind + " network, controller.kind is " + kind_);
 }
@@ -18,7 +23,8 @@ Vec6 LearnedController::command(const ControlContext& ctx) {
   g.tip_direction = ctx.tip_direction;
   g.aim_direction = ctx.aim_direction;
   g.entry_point = ctx.entry_point;
-  Vec6 delta = nn::output_from_layout(layout_, g.paper.segment<3>(3), net_.predict(nn::layout_input(layout_, g)));
+  nn::layout_input(layout_, g, input_);
+  Vec6 delta = nn::output_from_layout(layout_, g.paper.segment<3>(3), net_.predict(input_));
   const Vec3 roll_axis = ctx.eef.R.col(0);
   delta.tail<3>() -= delta.tail<3>().dot(roll_axis) * roll_axis;
   return limit_increment(delta, robot_, dt_);

@@ -27,6 +27,7 @@ class LearnedController final : public Controller {
   std::string kind_;
   nn::InputLayout layout_;
   nn::InverseModel net_;
+  Eigen::VectorXd input_;  // the layout's input, reused every step
   RobotConfig robot_;
   double dt_;
 };

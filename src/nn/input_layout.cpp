@@ -43,13 +43,20 @@ std::optional<InputLayout> layout_of(const std::vector<std::string>& inputs, con
 }
 
 Eigen::VectorXd layout_input(InputLayout layout, const SampleGeometry& g) {
-  if (layout == InputLayout::kPaper) return g.paper;
+  Eigen::VectorXd x(layout_input_size(layout));
+  layout_input(layout, g, x);
+  return x;
+}
+
+void layout_input(InputLayout layout, const SampleGeometry& g, Eigen::Ref<Eigen::VectorXd> out) {
+  if (layout == InputLayout::kPaper) {
+    out = g.paper;
+    return;
+  }
   const Mat3 Rt = so3_exp(g.paper.segment<3>(3)).transpose();
   const Vec3 base = g.paper.head<3>();
-  Eigen::VectorXd x(kNeedleFrameInputs);
-  x << g.paper.head<6>(), Rt * g.e_p, Rt * g.tip_direction, Rt * g.aim_direction, Rt * g.e_rcm,
+  out << g.paper.head<6>(), Rt * g.e_p, Rt * g.tip_direction, Rt * g.aim_direction, Rt * g.e_rcm,
       Rt * (g.entry_point - base);
-  return x;
 }
 
 Eigen::Matrix<double, 6, 1> output_to_layout(InputLayout layout, const Eigen::Vector3d& r,

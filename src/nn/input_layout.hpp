@@ -45,6 +45,8 @@ std::optional<InputLayout> layout_of(const std::vector<std::string>& inputs, con
 
 /// The network's input (layout_input_size values) for one step.
 Eigen::VectorXd layout_input(InputLayout layout, const SampleGeometry& g);
+/// The same into `out` (sized layout_input_size): no allocation, for the controllers' step.
+void layout_input(InputLayout layout, const SampleGeometry& g, Eigen::Ref<Eigen::VectorXd> out);
 /// Delta X (world) in the layout's output frame, for a sample taken at EEF rotation vector `r`.
 Eigen::Matrix<double, 6, 1> output_to_layout(InputLayout layout, const Eigen::Vector3d& r,
                                              const Eigen::Matrix<double, 6, 1>& delta_world);

@@ -36,6 +36,14 @@ StudyRecord sample_study() {
   return s;
 }
 
+// "name type," for each column of `table`, in table order.
+std::string table_columns(Database& db, const std::string& table) {
+  Statement st(db, "SELECT name, type FROM pragma_table_info('" + table + "') ORDER BY cid");
+  std::string out;
+  while (st.step()) out += st.column_text(0) + " " + st.column_text(1) + ",";
+  return out;
+}
+
 std::string error_of(const std::filesystem::path& p, ResultsDb::Open mode) {
   try {
     ResultsDb db(p, mode);
@@ -196,12 +204,7 @@ TEST(ResultsDb, UpgradesASchema2FileInPlaceAndRefusesSchema1) {
 // succeed (the second finds it upgraded).
 TEST(ResultsDb, UpgradesASchema3FileToTheClaimColumns) {
   ScratchDir dir("store");
-  const auto columns = [](Database& db) {
-    Statement st(db, "SELECT name, type FROM pragma_table_info('trial') ORDER BY cid");
-    std::string out;
-    while (st.step()) out += st.column_text(0) + " " + st.column_text(1) + ",";
-    return out;
-  };
+  const auto columns = [](Database& db) { return table_columns(db, "trial"); };
   std::string fresh;
   {
     ResultsDb db(dir / "fresh.sqlite", ResultsDb::Open::kCreate);
@@ -255,12 +258,7 @@ TEST(ResultsDb, UpgradesASchema3FileToTheClaimColumns) {
 // upgraded table has the fresh one's columns in its order (the recorder inserts by position).
 TEST(ResultsDb, UpgradesASchema4FileToTheSampleGeometryColumns) {
   ScratchDir dir("store");
-  const auto columns = [](Database& db) {
-    Statement st(db, "SELECT name, type FROM pragma_table_info('sample') ORDER BY cid");
-    std::string out;
-    while (st.step()) out += st.column_text(0) + " " + st.column_text(1) + ",";
-    return out;
-  };
+  const auto columns = [](Database& db) { return table_columns(db, "sample"); };
   std::string fresh;
   {
     ResultsDb db(dir / "fresh.sqlite", ResultsDb::Open::kCreate);
