@@ -108,12 +108,9 @@ BENCHMARK_CAPTURE(BM_ControllerStep14k, obj_constraint, std::string("obj-constra
 BENCHMARK_CAPTURE(BM_ControllerStep14k, open_loop, std::string("open-loop"))
     ->UseManualTime()->Iterations(100)->Unit(benchmark::kMillisecond);
 
-// The rfcn row times trial 150 from 2 cm on, one the network finishes (its trial 0 diverges at
-// 19 s, 17 mm deep: 149 of 200 rfcn trials diverge, README; trial 150 runs away and ends 21 s
-// in). Read its rows counter beside the others': the per-step cost grows with the constraint rows.
+// The liver rows: liver_respiration's trial 0 from 5 cm, the same for every controller.
 void BM_LiverStep(benchmark::State& st, const std::string& variant) {
-  const bool rfcn = variant == "rfcn";
-  controller_step(st, "liver_respiration.yaml", variant, rfcn ? 0.02 : 0.05, rfcn ? 150 : 0);
+  controller_step(st, "liver_respiration.yaml", variant, 0.05);
 }
 BENCHMARK_CAPTURE(BM_ControllerStep, iso_constraint, std::string("iso-constraint"))
     ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);

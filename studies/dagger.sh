@@ -11,8 +11,8 @@
 #
 # Round 0 is behaviour cloning (-> results/<S>_<net>_bc.nsmodel). Round k:
 #   1. the roll-out study with the model of round k-1 driving and the scenario's expert
-#      labelling (its dataset.label_with: obj-constraint for the gel, iso-constraint for the
-#      liver, the experts of their datasets), on targets of the round's own seed
+#      labelling (its dataset.label_with: obj-constraint, the expert of both datasets), on
+#      targets of the round's own seed
 #                                                          -> results/dagger_<S>_<k>.sqlite
 #   2. training on the expert's dataset and every relabelled round so far (the round-0 training
 #      file with those databases)                         -> results/<S>_<net>_dagger<k>.nsmodel,

@@ -1,5 +1,5 @@
 # Expert relabelling (DAgger) for the liver's rfcn: the rfcn drives the insertions under
-# respiration, through the wall, with the UR3e, and at every control step iso-constraint, the
+# respiration, through the wall, with the UR3e, and at every control step obj-constraint, the
 # expert of studies/dataset_liver.yaml, is asked what it would command in the state the rfcn
 # reached (its answer is the label; the rfcn's own command is kept in sample.exec_*). Targets are
 # random in the dataset's 20 mm ball with the round's own seed, never the evaluation tumours of
@@ -11,7 +11,7 @@
 # Everything else is studies/dataset_liver.yaml's.
 
 study:
-  description: "Expert relabelling: liver rfcn insertions labelled by iso-constraint (respiration, UR3e)"
+  description: "Expert relabelling: liver rfcn insertions labelled by obj-constraint (respiration, UR3e)"
   seed: 201                       # a round's own tumours (studies/dagger.sh: 200 + round)
   trials: 100
 
@@ -100,7 +100,7 @@ controller:
   look_ahead: 20 mm
 
 variants:
-  - name: relabelled              # the rfcn drives, iso-constraint labels
+  - name: relabelled              # the rfcn drives, obj-constraint labels
 
 record:
   every: 25                       # the time series every 0.5 s (the samples hold every step)
@@ -109,4 +109,4 @@ record:
 dataset:
   record: true                    # one learning sample per control step (table sample)
   every: 1
-  label_with: iso-constraint      # the expert of studies/dataset_liver.yaml labels, the rfcn drives
+  label_with: obj-constraint      # the expert of studies/dataset_liver.yaml labels, the rfcn drives

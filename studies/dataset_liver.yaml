@@ -1,4 +1,4 @@
-# Learning dataset for the liver (paper III.A.2): iso-constraint insertions under respiration,
+# Learning dataset for the liver (paper III.A.2): expert insertions under respiration,
 # through the abdominal wall, with the UR3e, to 500 pseudo-tumours around the intended tumour
 # (the lattice of targets.sampling region_grid: 552 points 10 x 10 x 10 over a 20 mm ball, trial i
 # taking point (i s) mod 552, so any first trials spread over the ball). The evaluation study's
@@ -10,9 +10,15 @@
 #
 # Everything else is liver_respiration.yaml's (anatomy, respiration, robot, controller), so the
 # network is trained in the setting it is evaluated in.
+#
+# The expert is obj-constraint, as for the gel (studies/dataset_gel.yaml), not the paper's
+# iso-constraint (`--set controller.kind=iso-constraint` gives the
+# paper's dataset): iso-constraint's lateral commands flip sign from one period to the
+# next, so its Delta X is not a function of what the network sees, and an rfcn cloned from them
+# diverged in 149 of 200 liver trials (README, "The liver with respiration").
 
 study:
-  description: "Learning dataset: iso-constraint insertions to 500 pseudo-tumours in the breathing liver phantom (paper III.A.2)"
+  description: "Learning dataset: obj-constraint insertions to 500 pseudo-tumours in the breathing liver phantom (paper III.A.2)"
   seed: 11
   trials: 500
 
@@ -91,7 +97,7 @@ robot:
     controller_rate: 500 Hz
 
 controller:
-  kind: iso-constraint
+  kind: obj-constraint            # the expert (paper III.A.2 used iso-constraint: see the top)
   weights:
     position: 1
     theta1: 0.02
@@ -101,8 +107,7 @@ controller:
   look_ahead: 20 mm
 
 variants:
-  - name: iso-constraint
-    controller: {kind: iso-constraint}
+  - name: expert                  # the study's controller
 
 record:
   every: 25                       # the time series every 0.5 s (the samples hold every step)

@@ -1,7 +1,9 @@
-// The model that ships (models/gel_fcn.nsmodel) loads, says how it was made, and steers the
-// gel_straight study's fcn variant through a short insertion on a fresh checkout.
+// The models that ship (models/gel_fcn.nsmodel, models/liver_rfcn.nsmodel) load, say how they
+// were made, and steer their study's learned variant through a short insertion on a fresh
+// checkout.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "control/insertion_trial.hpp"
@@ -37,6 +39,37 @@ TEST(ShippedModel, SteersAShortGelStraightInsertion) {
   const StepSample& end = r.steps.back();
   EXPECT_GT(end.depth, 0.018);       // it inserts
   EXPECT_LT(end.tip_error, 0.3e-3);  // and stays near the path (measured 0.09 mm at 2 cm; open loop 0.75 mm at 10 cm)
+}
+
+TEST(ShippedModel, LiverModelLoadsWithItsProvenance) {
+  const nn::ModelFile m = nn::read_model_file(kSource / "models" / "liver_rfcn.nsmodel");
+  EXPECT_EQ(m.arch.kind, "rfcn");
+  EXPECT_EQ(m.arch.input_size, 21);  // the needle-frame layout
+  EXPECT_NE(m.provenance_json.find("needlesteer study studies/dataset_liver.yaml"), std::string::npos);
+  EXPECT_NE(m.provenance_json.find("needlesteer train studies/train_liver_rfcn.yaml"), std::string::npos);
+}
+
+// liver_respiration's trial 0 under the rfcn, the UR3e and respiration: through the abdominal
+// wall and 10 mm into the breathing liver (the liver surface is about 35 mm from the skin).
+TEST(ShippedModel, SteersTheLiverStudyThroughTheWallIntoTheBreathingLiver) {
+  const Study study = load_study(kSource / "studies" / "liver_respiration.yaml");
+  const VariantSpec* rfcn = nullptr;
+  for (const VariantSpec& v : study.variants)
+    if (v.controller == "rfcn") rfcn = &v;
+  ASSERT_NE(rfcn, nullptr) << "liver_respiration.yaml has no rfcn variant";
+  const InsertionModel model(rfcn->config, (kSource / "studies").string());
+  InsertionRun run(model, 0, trial_seed(study.seed, 0));
+  StepSample last;
+  double worst = 0;
+  while (run.depth() < 0.045 && !run.finished()) {
+    last = run.step();
+    if (run.time() > 1.0) worst = std::max(worst, last.tip_error);  // it starts 2 mm before the skin
+  }
+  EXPECT_GT(last.depth, 0.044);
+  EXPECT_GT(last.n_constraints, 1);  // cutting the liver, not only the wall
+  // Measured 0.85 mm (at 12.7 s, crossing the gap); the former paper-layout rfcn was 0.2 rad off
+  // at 8 s, still in the wall, and 86 mm off at its end.
+  EXPECT_LT(worst, 1.5e-3);
 }
 
 }  // namespace
