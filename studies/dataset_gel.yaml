@@ -82,12 +82,15 @@ controller:
   kind: obj-constraint            # the expert (paper III.A used iso-constraint: see the top)
   weights:
     position: 1                   # e_p (m)
-    theta1: 0.02                  # m per rad: 1 rad of tip misalignment counts like 20 mm
+    theta1: 0.01                  # m per rad (the studies': 0.02): the expert's weights, below
     theta2: 0.005                 # m per rad: base axis vs entry-point vector
-    rcm: 0.1                      # e_rcm (m): soft; the controllers steer by pushing the tissue at
-                                  # the entry. Measured, 8 trials, iso end error / entry push (mm),
-                                  # straight and curved: rcm 5 0.26 / 0.00, 1.29 / -; 0.1 0.05 / 0.19,
-                                  # 0.29 / 0.64; 0.05 0.03 / 0.25, 0.24 / 2.4
+    rcm: 0.05                     # e_rcm (m), soft (the studies': 0.1). The expert weighs angle and entry
+                                  # push half as much as the evaluation studies' obj-constraint does:
+                                  # 16 trials (seed 2024's first), obj end error mean (max) / entry
+                                  # push, mm: gel_straight 0.053 (0.070) / 0.29 with 0.02 and 0.1,
+                                  # 0.025 (0.039) / 0.42 with these (iso-constraint: 0.030 over 200);
+                                  # gel_curved 0.37 (0.67) / 0.57 and 0.20 (0.38) / 0.84. The network
+                                  # ends where its expert ends (README, "Learning by example")
     rcm_radius: 1 mm              # the RCM weight doubles at a 1 mm entry push, x10 at 3 mm: keeps
                                   # the push small (without it iso swung the base on targets near
                                   # the clamped bottom: the worst 8 straight trials pushed 2-7 mm)

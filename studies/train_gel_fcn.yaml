@@ -1,5 +1,6 @@
 # The gel's learned inverse model by behaviour cloning (paper III.B-C, IV.A, Table I): an FCN of 3
-# hidden layers of 512 (ReLU) trained on the expert insertions of studies/dataset_gel.yaml. It is
+# hidden layers of 256 (ReLU; the paper's 512: `--set network.hidden=[512,512,512]`) trained on
+# the expert insertions of studies/dataset_gel.yaml. It is
 # round 0 of the expert relabelling that makes the shipped model (studies/dagger.sh gel):
 #
 #   needlesteer study studies/dataset_gel.yaml        # the samples -> results/dataset_gel.sqlite
@@ -11,7 +12,7 @@
 train:
   name: gel_fcn_bc
   scenario: Deformable gel        # Table I's row
-  description: "FCN 512 x 3, needle-frame layout, on 1,000,000 samples of the dataset_gel insertions (behaviour cloning)"
+  description: "FCN 256 x 3, needle-frame layout, on 1,000,000 samples of the dataset_gel insertions (behaviour cloning)"
   seed: 1
   threads: 2                      # run with OMP_WAIT_POLICY=passive on a busy machine (schema/train.md)
 
@@ -31,7 +32,9 @@ network:
                                   # trials, obj-constraint data of 200 insertions, one relabelling
                                   # round: paper layout 6.8 mm before relabelling, needle-frame 4.5 mm
                                   # before and 0.22 mm after (README, "Learning")
-  hidden: [512, 512, 512]         # paper IV.A
+  hidden: [256, 256, 256]         # paper IV.A: 512. At 512 the weights (2.1 MB) are as large as the
+                                  # core's L2 and the forward pass (0.033 ms a step, read cold after the
+                                  # FE step) made the fcn step slower than obj-constraint's (README)
 
 optimizer:
   learning_rate: 1e-3

@@ -18,7 +18,7 @@ const std::filesystem::path kSource = NEEDLESTEER_SOURCE_DIR;
 TEST(ShippedModel, LoadsWithItsProvenance) {
   const nn::ModelFile m = nn::read_model_file(kSource / "models" / "gel_fcn.nsmodel");
   EXPECT_EQ(m.arch.kind, "fcn");
-  EXPECT_EQ(m.arch.hidden, (std::vector<int>{512, 512, 512}));
+  EXPECT_EQ(m.arch.hidden, (std::vector<int>{256, 256, 256}));  // studies/train_gel_fcn.yaml
   EXPECT_NE(m.provenance_json.find("needlesteer study studies/dataset_gel.yaml"), std::string::npos);
   EXPECT_NE(m.provenance_json.find("needlesteer train studies/train_gel_fcn.yaml"), std::string::npos);
 }
