@@ -66,7 +66,7 @@ TEST(ShippedModel, SteersTheLiverStudyThroughTheWallIntoTheBreathingLiver) {
     if (run.time() > 1.0) worst = std::max(worst, last.tip_error);  // it starts 2 mm before the skin
   }
   EXPECT_GT(last.depth, 0.044);
-  EXPECT_GT(last.n_constraints, 1);  // cutting the liver, not only the wall
+  EXPECT_GT(last.n_constraints, 1);  // the tissue holds the shaft (measured: 18 rows at 45 mm)
   // Measured 0.85 mm (at 12.7 s, crossing the gap); the former paper-layout rfcn was 0.2 rad off
   // at 8 s, still in the wall, and 86 mm off at its end.
   EXPECT_LT(worst, 1.5e-3);
