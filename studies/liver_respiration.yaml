@@ -1,8 +1,8 @@
 # Needle insertion into a breathing liver through the abdominal wall, the needle held by a UR3e
 # (paper IV.D, Fig. 10-11): rfcn (the learned controller) vs iso-constraint (+ obj-constraint).
 #
-#   needlesteer study studies/dataset_liver.yaml          # iso-constraint insertions -> samples
-#   needlesteer train studies/train_liver_rfcn.yaml       # -> models/liver_rfcn.nsmodel
+#   needlesteer study studies/dataset_liver.yaml          # expert (obj-constraint) insertions -> samples
+#   studies/dagger.sh liver 1                             # cloning + 1 relabelling round -> models/liver_rfcn.nsmodel
 #   needlesteer study studies/liver_respiration.yaml      # this study -> results/liver_respiration.sqlite
 #   needlesteer figures results/liver_respiration.sqlite  # Fig. 11
 #   needlesteer render results/liver_respiration.sqlite --trial 0   # the scene, as Fig. 10
