@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <string>
 
 #include "control/insertion_trial.hpp"
 #include "nn/model_file.hpp"
@@ -15,19 +16,32 @@ namespace {
 
 const std::filesystem::path kSource = NEEDLESTEER_SOURCE_DIR;
 
+/// models/<scenario>_<kind>.nsmodel, after checking that its provenance names the dataset study
+/// and the training file that made it.
+nn::ModelFile shipped_model(const std::string& scenario, const std::string& kind) {
+  const nn::ModelFile m = nn::read_model_file(kSource / "models" / (scenario + "_" + kind + ".nsmodel"));
+  EXPECT_EQ(m.arch.kind, kind);
+  EXPECT_NE(m.provenance_json.find("needlesteer study studies/dataset_" + scenario + ".yaml"), std::string::npos);
+  EXPECT_NE(m.provenance_json.find("needlesteer train studies/train_" + scenario + "_" + kind + ".yaml"),
+            std::string::npos);
+  return m;
+}
+
+/// The study's first variant driven by that controller kind, or null.
+const VariantSpec* variant_driven_by(const Study& study, const std::string& controller) {
+  for (const VariantSpec& v : study.variants)
+    if (v.controller == controller) return &v;
+  return nullptr;
+}
+
 TEST(ShippedModel, LoadsWithItsProvenance) {
-  const nn::ModelFile m = nn::read_model_file(kSource / "models" / "gel_fcn.nsmodel");
-  EXPECT_EQ(m.arch.kind, "fcn");
+  const nn::ModelFile m = shipped_model("gel", "fcn");
   EXPECT_EQ(m.arch.hidden, (std::vector<int>{256, 256, 256}));  // studies/train_gel_fcn.yaml
-  EXPECT_NE(m.provenance_json.find("needlesteer study studies/dataset_gel.yaml"), std::string::npos);
-  EXPECT_NE(m.provenance_json.find("needlesteer train studies/train_gel_fcn.yaml"), std::string::npos);
 }
 
 TEST(ShippedModel, SteersAShortGelStraightInsertion) {
   const Study study = load_study(kSource / "studies" / "gel_straight.yaml");
-  const VariantSpec* fcn = nullptr;
-  for (const VariantSpec& v : study.variants)
-    if (v.controller == "fcn") fcn = &v;
+  const VariantSpec* fcn = variant_driven_by(study, "fcn");
   ASSERT_NE(fcn, nullptr) << "gel_straight.yaml has no fcn variant";
   TrialConfig c = fcn->config;
   c.trajectory.length = 0.02;  // 10 s of the 50 s insertion
@@ -42,20 +56,15 @@ TEST(ShippedModel, SteersAShortGelStraightInsertion) {
 }
 
 TEST(ShippedModel, LiverModelLoadsWithItsProvenance) {
-  const nn::ModelFile m = nn::read_model_file(kSource / "models" / "liver_rfcn.nsmodel");
-  EXPECT_EQ(m.arch.kind, "rfcn");
+  const nn::ModelFile m = shipped_model("liver", "rfcn");
   EXPECT_EQ(m.arch.input_size, 21);  // the needle-frame layout
-  EXPECT_NE(m.provenance_json.find("needlesteer study studies/dataset_liver.yaml"), std::string::npos);
-  EXPECT_NE(m.provenance_json.find("needlesteer train studies/train_liver_rfcn.yaml"), std::string::npos);
 }
 
 // liver_respiration's trial 0 under the rfcn, the UR3e and respiration: through the abdominal
 // wall and 10 mm into the breathing liver (the liver surface is about 35 mm from the skin).
 TEST(ShippedModel, SteersTheLiverStudyThroughTheWallIntoTheBreathingLiver) {
   const Study study = load_study(kSource / "studies" / "liver_respiration.yaml");
-  const VariantSpec* rfcn = nullptr;
-  for (const VariantSpec& v : study.variants)
-    if (v.controller == "rfcn") rfcn = &v;
+  const VariantSpec* rfcn = variant_driven_by(study, "rfcn");
   ASSERT_NE(rfcn, nullptr) << "liver_respiration.yaml has no rfcn variant";
   const InsertionModel model(rfcn->config, (kSource / "studies").string());
   InsertionRun run(model, 0, trial_seed(study.seed, 0));
