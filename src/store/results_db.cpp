@@ -50,9 +50,19 @@ ResultsDb::ResultsDb(const std::filesystem::path& path, Open mode) : db_(path, d
   // Several processes may open one file at once (a new database, an old schema): creating and
   // upgrading check again inside their write transaction and then start over.
   for (;;) {
-    const std::int64_t app_id = read_pragma(db_, "PRAGMA application_id");
-    const std::int64_t version = read_pragma(db_, "PRAGMA user_version");
-    const std::int64_t objects = read_pragma(db_, "SELECT COUNT(*) FROM sqlite_schema");
+    // One read snapshot for the three: read one by one, another process's creation could commit
+    // between them (application_id 0 read before it, its tables after: "another program").
+    db_.exec("BEGIN");
+    std::int64_t app_id = 0, version = 0, objects = 0;
+    try {
+      app_id = read_pragma(db_, "PRAGMA application_id");
+      version = read_pragma(db_, "PRAGMA user_version");
+      objects = read_pragma(db_, "SELECT COUNT(*) FROM sqlite_schema");
+    } catch (...) {
+      sqlite3_exec(db_.handle(), "ROLLBACK", nullptr, nullptr, nullptr);
+      throw;
+    }
+    db_.exec("COMMIT");
     if (app_id == 0 && version == 0 && objects == 0) {
       if (mode == Open::kExisting)
         throw InputError(path.string(), "empty SQLite file, not a needlesteer results database");

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -239,7 +241,8 @@ TEST(ResultsDb, UpgradesASchema3FileToTheClaimColumns) {
       try {
         ResultsDb db(dir / "b.sqlite", ResultsDb::Open::kExisting);
         _exit(db.db().query_int("PRAGMA user_version") == kResultsSchemaVersion ? 0 : 2);
-      } catch (...) {
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "child %d: %s\n", k, e.what());  // the parent's failure says why
         _exit(3);
       }
     }
@@ -297,7 +300,8 @@ TEST(ResultsDb, ProcessesCreatingOneDatabaseAtOnceAgreeOnOneStudy) {
         std::vector<VariantRecord> variants = {{0, 0, "a", "open-loop", "", ""}};
         const auto stored = db.insert_study_unless_present(sample_study(), variants);
         _exit(stored && stored->content_hash != sample_study().content_hash ? 2 : 0);
-      } catch (...) {
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "child %d: %s\n", k, e.what());  // the parent's failure says why
         _exit(3);
       }
     }
