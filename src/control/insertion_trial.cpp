@@ -271,6 +271,7 @@ StepSample InsertionRun::step() {
   s.n_constraints = rep.n_constraints;
   s.solver_iterations = rep.solver_iterations;
   s.solver_residual = rep.solver_residual;
+  s.pcg_iterations = rep.pcg_iterations;
   return s;
 }
 

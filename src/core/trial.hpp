@@ -44,6 +44,7 @@ struct StepSample {
   int n_constraints = 0;            // constraint rows in the step's problem
   int solver_iterations = 0;        // Gauss-Seidel iterations
   double solver_residual = 0.0;     // final Gauss-Seidel residual
+  int pcg_iterations = 0;           // the tissue free motion's PCG iterations (0: a direct solve)
 };
 
 using Vec14 = Eigen::Matrix<double, 14, 1>;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <thread>
 
 #include "core/error.hpp"
 #include "needlesteer/results_schema.hpp"
@@ -26,6 +27,23 @@ std::int64_t read_pragma(Database& db, const char* sql) {
     if (e.code() == SQLITE_NOTADB)
       throw InputError(db.path().string(), "not a SQLite database (and so not a needlesteer results database)");
     throw;
+  }
+}
+
+/// PRAGMA journal_mode = WAL needs the file to itself for a moment and, unlike other statements,
+/// does not wait in SQLite's busy handler: while another process holds a read snapshot (its
+/// schema check below) it fails with SQLITE_BUSY at once (the concurrent-creation test, 1 run in
+/// about 30 beside other work). So it waits here as the busy timeout would.
+void use_wal(Database& db) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  for (;;) {
+    try {
+      db.exec("PRAGMA journal_mode = WAL");
+      return;
+    } catch (const StoreError& e) {
+      if (e.code() != SQLITE_BUSY || std::chrono::steady_clock::now() > give_up) throw;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
 }
 
@@ -66,7 +84,7 @@ ResultsDb::ResultsDb(const std::filesystem::path& path, Open mode) : db_(path, d
     if (app_id == 0 && version == 0 && objects == 0) {
       if (mode == Open::kExisting)
         throw InputError(path.string(), "empty SQLite file, not a needlesteer results database");
-      db_.exec("PRAGMA journal_mode = WAL");
+      use_wal(db_);
       Transaction tx(db_);
       if (db_.query_int("SELECT COUNT(*) FROM sqlite_schema") != 0) continue;  // another process made it
       db_.exec(kResultsSchemaSql);
@@ -104,7 +122,7 @@ ResultsDb::ResultsDb(const std::filesystem::path& path, Open mode) : db_(path, d
     db_.exec("PRAGMA user_version = " + std::to_string(version + 1));
     tx.commit();
   }
-  db_.exec("PRAGMA journal_mode = WAL");
+  use_wal(db_);
   configure_connection(db_);
 }
 
