@@ -117,7 +117,7 @@ void BM_ControllerStep(benchmark::State& st, const std::string& variant) {
   controller_step(st, "gel_straight.yaml", variant, 0.085);
 }
 // The whole step of controller a against controller b's, side by side in one run (issue 11:
-// "the whole fcn step faster than obj-constraint's"; the 0.02 ms the fcn saves in Inv is below
+// "the whole fcn step faster than obj-constraint's"; the 0.01 ms the fcn saves in Inv is below
 // the MM and FE drift between separate runs). gel_straight's trial 0 runs to 8.5 cm under each,
 // then blocks of 10 steps are taken in turn, a b, b a, a b, ..., so both trials see the same
 // machine; a block is long enough for each trial's data to be in cache, as in a study, where a

@@ -32,8 +32,8 @@ std::int64_t read_pragma(Database& db, const char* sql) {
 
 /// PRAGMA journal_mode = WAL needs the file to itself for a moment and, unlike other statements,
 /// does not wait in SQLite's busy handler: while another process holds a read snapshot (its
-/// schema check below) it fails with SQLITE_BUSY at once (the concurrent-creation test, 1 run in
-/// about 30 beside other work). So it waits here as the busy timeout would.
+/// schema check below) it fails with SQLITE_BUSY at once (the concurrent-creation test failed 2
+/// runs in 150 beside a study; 0 in 300 with this). So it waits here as the busy timeout would.
 void use_wal(Database& db) {
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
   for (;;) {
