@@ -15,6 +15,7 @@ struct InsertionConfig {
   double friction_coefficient = 0.3; // Coulomb mu
   double viscous_friction = 0.0;     // N s/m^2 (force per unit length per unit sliding speed)
   double shaft_grip = 1.0;           // N/m: Coulomb bound part from the tissue's radial pressure
+  double shaft_lateral_stiffness = 0.0;  // N/m: lateral spring at each shaft point (0: rigid)
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("constraint_spacing", constraint_spacing, Dimension::kLength, Bounds::positive(),
@@ -33,6 +34,17 @@ struct InsertionConfig {
                 "lateral force (the tissue's radial pressure on the shaft; without it a straight insertion "
                 "has no friction). Each shaft point carries shaft_grip * constraint_spacing",
                 "chosen: about 0.1 N at 10 cm, Barnett 2015's friction share (REFERENCES.md)"});
+    v.quantity("shaft_lateral_stiffness", shaft_lateral_stiffness, Dimension::kStiffness, Bounds::non_negative(),
+               {"a spring of this stiffness across the needle between each shaft point's needle point and its "
+                "tissue point, for the tissue's local give around the shaft that the mesh does not resolve "
+                "(lambda = -k g on the two lateral rows); 0: rigid, the point constraint",
+                "0 in the shipped studies. Measured: with rigid rows a bent needle can lock. The newest shaft "
+                "points' lateral forces alternate in sign, balance one another, grow every step, and their "
+                "Coulomb bounds (friction_coefficient x the lateral force) hold the shaft, so the needle drags the "
+                "tissue instead of cutting. gel_straight trial 104, obj-constraint with theta1 0.01 and rcm 0.05: "
+                "rigid 6.33 mm (stops at 92.6 mm), 1e5 N/m 0.088 mm, 1e4 N/m 0.017 mm, 1e3 N/m 0.058 mm; "
+                "liver_respiration trial 0, iso-constraint, friction coulomb: rigid diverges at step 948 after "
+                "the same lock, 1e5 N/m ends 0.70 mm (viscous and rigid: 0.92 mm)"});
   }
 };
 

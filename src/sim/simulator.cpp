@@ -300,6 +300,13 @@ void Simulator::build_constraint_set(const SimState& state) {
     auto D = problem_.W.block(p.first_row, p.first_row, p.rows, p.rows);
     D = (0.5 * (D + D.transpose())).eval();
   }
+  // A lateral spring at each shaft point: lambda = -k g on rows 0-1, so they solve (W + 1/k) lambda
+  // = -g_free. It gives the forces of neighbouring points a cost (a rigid, near-redundant set can
+  // carry large self-balanced forces, whose Coulomb bounds lock the shaft).
+  if (ins.shaft_lateral_stiffness > 0)
+    for (const auto& p : points_)
+      if (p.kind == ConstraintPointKind::kShaft)
+        for (int r = 0; r < 2; ++r) problem_.W(p.first_row + r, p.first_row + r) += 1.0 / ins.shaft_lateral_stiffness;
   if (ins.friction == "viscous" && ins.viscous_friction > 0)
     for (const auto& p : points_)
       if (p.kind == ConstraintPointKind::kShaft)  // lambda = -(eta L / h) g: compliance h / (eta L)

@@ -119,6 +119,53 @@ TEST(Simulator, DelassusOperatorIsSymmetricPositiveDefinite) {
   EXPECT_GT(es.eigenvalues().minCoeff(), 0.0);
 }
 
+// insertion.shaft_lateral_stiffness k: a spring across the needle at each shaft point. On the
+// same state the constraint operator differs from the rigid one by exactly 1/k on the shaft
+// points' two lateral rows, and after the solve those rows obey the spring law: the gap left
+// by the forces through the rigid operator, g_free + W_rigid lambda, is -lambda / k.
+TEST(Simulator, ShaftLateralSpringAddsItsComplianceAndObeysItsLaw) {
+  Insertion ins;
+  for (int k = 0; k < 120; ++k) ins.advance();
+  ASSERT_GE(ins.state.shaft_points.size(), 2u);  // guard: shaft points to act on
+  test::SmallInsertion soft_setup;
+  soft_setup.insertion.shaft_lateral_stiffness = 2e3;  // N/m
+  Simulator soft(soft_setup.model());
+  // A sideways base step, so that the lateral rows carry force.
+  Pose base = ins.base_at_step(ins.state.step + 1);
+  base.p.y() += 0.5e-3;
+  SimState rigid_state = ins.state, soft_state = ins.state;
+  ins.sim->prepare(rigid_state, base);
+  soft.prepare(soft_state, base);
+  const Eigen::MatrixXd W_rigid = ins.sim->problem().W;
+  const ConstraintProblem& P = soft.problem();
+  ASSERT_EQ(P.rows(), static_cast<int>(W_rigid.rows()));
+  const double c = 1.0 / soft_setup.insertion.shaft_lateral_stiffness;
+  Eigen::VectorXd added = Eigen::VectorXd::Zero(P.rows());
+  std::vector<int> lateral_rows;
+  const auto& points = soft.constraint_points();
+  ASSERT_EQ(points.size(), P.blocks.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (points[i].kind == ConstraintPointKind::kShaft)
+      for (int r = 0; r < 2; ++r) {
+        added[P.blocks[i].first_row + r] = c;
+        lateral_rows.push_back(P.blocks[i].first_row + r);
+      }
+  ASSERT_GE(lateral_rows.size(), 4u);
+  EXPECT_LT((P.W - W_rigid - Eigen::MatrixXd(added.asDiagonal())).norm(), 1e-14 * W_rigid.norm());
+
+  SimState next;
+  const StepReport rep = soft.finish(soft_state, base, next);
+  ASSERT_TRUE(rep.solver_converged);
+  const Eigen::VectorXd& lambda = soft.forces();
+  const Eigen::VectorXd gap = P.g_free + W_rigid * lambda;
+  double largest = 0.0;
+  for (int r : lateral_rows) {
+    largest = std::max(largest, std::abs(lambda[r]));
+    EXPECT_NEAR(gap[r], -c * lambda[r], 1e-6 * c * lambda.cwiseAbs().maxCoeff() + 1e-12) << "row " << r;
+  }
+  EXPECT_GT(largest, 1e-4);  // guard: the springs are loaded (N)
+}
+
 TEST(Simulator, FinishWithTheSamePoseEqualsTheFullStep) {
   Insertion ins;
   for (int k = 0; k < 110; ++k) ins.advance();
