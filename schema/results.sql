@@ -1,18 +1,20 @@
--- needlesteer results database, schema version 5 (2: learning samples, training runs; 3: the
+-- needlesteer results database, schema version 6 (2: learning samples, training runs; 3: the
 -- executed command of relabelled samples, sample.exec_*; 4: trial claims, trial.owner and
--- trial.heartbeat; 5: the needle-frame geometry of samples, sample.tip_* / aim_* / entry_*).
--- A version-2, -3 or -4 file is upgraded in place when needlesteer's store opens it
+-- trial.heartbeat; 5: the needle-frame geometry of samples, sample.tip_* / aim_* / entry_*;
+-- 6: the virtual target's motion of samples, sample.ref_*).
+-- A version-2 to -5 file is upgraded in place when needlesteer's store opens it
 -- (study, merge, results): 2 -> 3 adds sample.exec_* (NULL there: the label was executed),
 -- 3 -> 4 adds trial.owner and trial.heartbeat (NULL: no claim; a `running` row without an owner
 -- is taken over at once, as before), 4 -> 5 adds sample.tip_*, aim_*, entry_* (NULL there: not
--- recorded; `needlesteer train` with network.layout: needle-frame refuses such samples).
+-- recorded; `needlesteer train` with network.layout: needle-frame refuses such samples), 5 -> 6
+-- adds sample.ref_* (NULL there; network.layout: needle-frame-ref refuses such samples).
 -- PRAGMA application_id = 1314018379 (0x4E52544B) marks the file as needlesteer's;
 -- PRAGMA user_version carries the schema version below. The store refuses a foreign file
 -- (another application_id) or a newer schema. All quantities SI (m, rad, s) unless the column
 -- name ends in _ms (milliseconds). Tables are STRICT; foreign keys are enforced.
 
 PRAGMA application_id = 1314018379;
-PRAGMA user_version = 5;
+PRAGMA user_version = 6;
 
 -- One row: the study this database holds (one study per database; shards of one study share
 -- content_hash and are merged with `needlesteer merge`).
@@ -119,7 +121,9 @@ CREATE TABLE shape (
 -- exec_*: what the study's controller commanded in that step when another one labels (NULL:
 -- the label is what was executed). tip_*, aim_*, entry_*: what T was computed from (world): the
 -- tip direction t and the aim direction o of theta_1 (unit), the current entry point (m); the
--- needle-frame input layout is made of them (schema/model_format.md).
+-- needle-frame input layout is made of them (schema/model_format.md). ref_*: the virtual target's
+-- motion over the step, target(t + dt) - target(t) (world, m; the path in the tissue as it is at t),
+-- which the inverse controllers aim with; the needle-frame-ref layout adds it (schema 6).
 CREATE TABLE sample (
   trial_id INTEGER NOT NULL REFERENCES trial(id) ON DELETE CASCADE,
   step     INTEGER NOT NULL,
@@ -130,6 +134,7 @@ CREATE TABLE sample (
   exec_dx REAL, exec_dy REAL, exec_dz REAL, exec_drx REAL, exec_dry REAL, exec_drz REAL,
   tip_x REAL, tip_y REAL, tip_z REAL, aim_x REAL, aim_y REAL, aim_z REAL,
   entry_x REAL, entry_y REAL, entry_z REAL,
+  ref_dx REAL, ref_dy REAL, ref_dz REAL,
   PRIMARY KEY (trial_id, step)
 ) STRICT, WITHOUT ROWID;
 

@@ -209,6 +209,9 @@ StepSample InsertionRun::step() {
   ctx.tip_direction = state_.needle.tip_direction().normalized();
   ctx.aim_direction = now.target_tangent.normalized();
   ctx.entry_point = now.entry_point;
+  // The reference's feed-forward: where the virtual target goes over this period (the path in
+  // the tissue as it is now; the inverse controllers aim at t + dt the same way).
+  ctx.target_step = references(state_, t + dt, Aim::kRecord).target - now.target;
   ctx.weighted = weighted_objectives(ctx.objectives, c.controller.weights);
   const PreparedStepProbe probe(*this, model_sim, model_state, t + dt, probe_scratch_);
   ctx.probe = &probe;
@@ -224,6 +227,7 @@ StepSample InsertionRun::step() {
   sample_.tip_direction = ctx.tip_direction;
   sample_.aim_direction = ctx.aim_direction;
   sample_.entry_point = ctx.entry_point;
+  sample_.target_step = ctx.target_step;
   sample_.output = delta;
   if (labeller_) {
     // The expert answers for the state the driving controller reached; the probes finish the

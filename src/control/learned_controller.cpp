@@ -23,6 +23,7 @@ Vec6 LearnedController::command(const ControlContext& ctx) {
   g.tip_direction = ctx.tip_direction;
   g.aim_direction = ctx.aim_direction;
   g.entry_point = ctx.entry_point;
+  g.target_step = ctx.target_step;
   nn::layout_input(layout_, g, input_);
   Vec6 delta = nn::output_from_layout(layout_, g.paper.segment<3>(3), net_.predict(input_));
   const Vec3 roll_axis = ctx.eef.R.col(0);

@@ -93,12 +93,15 @@ Dataset load_dataset(const DataConfig& data, const std::vector<std::filesystem::
     DatabaseUse use{paths[k], study->name, study->source_path, study->content_hash, 0, 0, 0};
     for (const auto& v : variant_names(results.db())) all_variants.insert(v);
 
-    // The paper's 14 inputs, the 6 outputs (world), the geometry of schema 5 (NULL before).
+    // The paper's 14 inputs, the 6 outputs (world), the geometry of schema 5 and the target's
+    // motion of schema 6 (NULL before).
     Statement samples(results.db(),
                       "SELECT x, y, z, rx, ry, rz, e_x, e_y, e_z, theta1, theta2, rcm_x, rcm_y, rcm_z,"
-                      " dx, dy, dz, drx, dry, drz, tip_x, tip_y, tip_z, aim_x, aim_y, aim_z, entry_x, entry_y, entry_z"
+                      " dx, dy, dz, drx, dry, drz, tip_x, tip_y, tip_z, aim_x, aim_y, aim_z, entry_x, entry_y, entry_z,"
+                      " ref_dx, ref_dy, ref_dz"
                       " FROM sample WHERE trial_id = ? ORDER BY step");
     const bool needs_geometry = layout != nn::InputLayout::kPaper;
+    const bool needs_reference = layout == nn::InputLayout::kNeedleFrameRef;
     for (const TrialRow& t : matching_trials(results.db(), data.statuses)) {
       if (!data.variants.empty() &&
           std::find(data.variants.begin(), data.variants.end(), t.variant) == data.variants.end())
@@ -107,7 +110,7 @@ Dataset load_dataset(const DataConfig& data, const std::vector<std::filesystem::
       samples.reset();
       samples.bind(1, t.id);
       // The insertion's rows, then the label window and the thinning.
-      constexpr int kGeometry = 9;
+      constexpr int kGeometry = 12;
       constexpr int kCols = kSampleInputs + kSampleOutputs + kGeometry;
       std::vector<double> rows;
       while (samples.step()) {
@@ -117,6 +120,11 @@ Dataset load_dataset(const DataConfig& data, const std::vector<std::filesystem::
                            "its samples have no needle-frame geometry (sample.tip_x is NULL: recorded before results "
                            "schema 5); network.layout " + std::string(nn::layout_name(layout)) +
                                " needs them: run the dataset study again, or train with network.layout: paper");
+        if (needs_reference && std::isnan(samples.column_double(kSampleInputs + kSampleOutputs + 9)))
+          throw InputError(paths[k].string(),
+                           "its samples have no target motion (sample.ref_dx is NULL: recorded before results schema "
+                           "6); network.layout needle-frame-ref needs it: run the dataset study again, or train with "
+                           "network.layout: needle-frame");
         for (int c = 0; c < kCols; ++c) rows.push_back(needs_geometry || c < kSampleInputs + kSampleOutputs
                                                            ? samples.column_double(c)
                                                            : 0.0);
@@ -133,6 +141,7 @@ Dataset load_dataset(const DataConfig& data, const std::vector<std::filesystem::
         g.tip_direction = Eigen::Map<const Eigen::Vector3d>(geo);
         g.aim_direction = Eigen::Map<const Eigen::Vector3d>(geo + 3);
         g.entry_point = Eigen::Map<const Eigen::Vector3d>(geo + 6);
+        if (needs_reference) g.target_step = Eigen::Map<const Eigen::Vector3d>(geo + 9);
         const Eigen::VectorXd x = nn::layout_input(layout, g);
         in_rows.insert(in_rows.end(), x.data(), x.data() + n_in);
         const std::int64_t w = data.label_window;

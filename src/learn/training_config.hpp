@@ -91,11 +91,13 @@ struct NetworkConfig {
     v.choice("kind", kind, {"fcn", "rfcn"},
              {"fcn: ReLU layers of `hidden` widths; rfcn: an input layer of `width`, `blocks` residual blocks",
               "paper III.B"});
-    v.choice("layout", layout, {"paper", "needle-frame"},
+    v.choice("layout", layout, {"paper", "needle-frame", "needle-frame-ref"},
              {"what the network sees and says (schema/model_format.md): paper, the EEF pose and T in, Delta X out, "
               "world frame (14 -> 6, eq. 11-13); needle-frame, the EEF pose, then e_p, the tip and aim directions, "
               "e_rcm and the entry point as vectors in the EEF frame in, Delta X in the EEF frame out (21 -> 6; "
-              "needs samples of results schema 5)",
+              "needs samples of results schema 5); needle-frame-ref, needle-frame and then the virtual target's motion "
+              "over the coming period in the EEF frame, the feed-forward the inverse controllers aim with (24 -> 6; "
+              "needs samples of results schema 6)",
               "paper III.B (paper)"});
     v.integer("width", width, Bounds::at_least(1), {"rfcn: width of the input layer and of every block"});
     v.integer("blocks", blocks, Bounds::at_least(1), {"rfcn: residual blocks x = relu(x + fc2(relu(fc1(x))))"});

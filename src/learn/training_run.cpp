@@ -254,7 +254,7 @@ void train(Context& c, TrainingRecorder& rec, RunOutcome& o, const Stopwatch& wa
 
 nn::InputLayout network_layout(const NetworkConfig& n) {
   const auto layout = nn::layout_from_name(n.layout);
-  if (!layout) throw InputError("network.layout", "'" + n.layout + "' is not paper or needle-frame");
+  if (!layout) throw InputError("network.layout", "'" + n.layout + "' is not paper, needle-frame or needle-frame-ref");
   return *layout;
 }
 

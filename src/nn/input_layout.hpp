@@ -8,6 +8,10 @@
 //    relative to the base, all as vectors in the EEF frame (R^T v); Delta X in the EEF frame too.
 //    The misalignment's direction is an input (t against o), and a correction learned on one
 //    path holds on a path turned by any rotation.
+//  - needle-frame-ref (24 -> 6): needle-frame and then the virtual target's motion over the
+//    coming period (target at t + dt minus target at t, in the EEF frame): the reference's
+//    feed-forward, which the inverse controllers have (they aim at t + dt). Without it the
+//    network cannot tell a target that slides on from one that has stopped at the path's end.
 // Both are computed from one SampleGeometry, which the dataset stores per sample and the
 // learned controllers build at every step, so training and steering see the same numbers.
 #include <optional>
@@ -19,10 +23,11 @@
 
 namespace needlesteer::nn {
 
-enum class InputLayout { kPaper, kNeedleFrame };
+enum class InputLayout { kPaper, kNeedleFrame, kNeedleFrameRef };
 
 inline constexpr int kPaperInputs = 14;
 inline constexpr int kNeedleFrameInputs = 21;
+inline constexpr int kNeedleFrameRefInputs = 24;
 inline constexpr int kLayoutOutputs = 6;
 
 /// One control step as the controllers see it (world frame, m and rad).
@@ -33,9 +38,14 @@ struct SampleGeometry {
   Eigen::Vector3d tip_direction = Eigen::Vector3d::UnitX();  // t (unit)
   Eigen::Vector3d aim_direction = Eigen::Vector3d::UnitX();  // o (unit)
   Eigen::Vector3d entry_point = Eigen::Vector3d::Zero();     // the current entry point
+  Eigen::Vector3d target_step = Eigen::Vector3d::Zero();     // target(t + dt) - target(t)
 };
 
-std::string_view layout_name(InputLayout layout);  // "paper", "needle-frame"
+/// Every layout, in the order of the enum.
+inline constexpr InputLayout kAllLayouts[] = {InputLayout::kPaper, InputLayout::kNeedleFrame,
+                                              InputLayout::kNeedleFrameRef};
+
+std::string_view layout_name(InputLayout layout);  // "paper", "needle-frame", "needle-frame-ref"
 std::optional<InputLayout> layout_from_name(std::string_view name);
 int layout_input_size(InputLayout layout);
 const std::vector<std::string>& layout_input_names(InputLayout layout);

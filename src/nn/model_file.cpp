@@ -78,9 +78,10 @@ std::string number_text(double v) {
 void check_architecture(const Architecture& a, const std::string& where) {
   if (a.kind != "fcn" && a.kind != "rfcn")
     throw InputError(where, "architecture kind " + json_quote(a.kind) + " is not fcn or rfcn");
-  if (a.input_size != kPaperInputs && a.input_size != kNeedleFrameInputs)
+  if (a.input_size != kPaperInputs && a.input_size != kNeedleFrameInputs && a.input_size != kNeedleFrameRefInputs)
     throw InputError(where, "input size " + std::to_string(a.input_size) + ", expected " + std::to_string(kPaperInputs) +
-                                " (layout paper) or " + std::to_string(kNeedleFrameInputs) + " (layout needle-frame)");
+                                " (layout paper), " + std::to_string(kNeedleFrameInputs) + " (layout needle-frame) or " +
+                                std::to_string(kNeedleFrameRefInputs) + " (layout needle-frame-ref)");
   if (a.output_size != kModelOutputs)
     throw InputError(where, "output size " + std::to_string(a.output_size) + ", expected " + std::to_string(kModelOutputs));
   auto check_width = [&](int w, const std::string& what) {
@@ -109,7 +110,7 @@ std::string names_text(const std::vector<std::string>& names) {
 void check_layout(const ModelFile& m, const std::string& where) {
   if (layout_of(m.inputs, m.outputs)) return;
   std::string known;
-  for (const InputLayout l : {InputLayout::kPaper, InputLayout::kNeedleFrame})
+  for (const InputLayout l : kAllLayouts)
     known += std::string(known.empty() ? "" : "; ") + std::string(layout_name(l)) + ": " +
              names_text(layout_input_names(l)) + " -> " + names_text(layout_output_names(l));
   throw InputError(where, "inputs " + names_text(m.inputs) + " -> outputs " + names_text(m.outputs) +

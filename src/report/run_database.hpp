@@ -85,6 +85,6 @@ class RunDatabase {
 /// The schema's application_id ('NSTK') and the newest schema version this code reads (the
 /// store's, store/results_db.hpp: run_database.cpp checks they agree).
 inline constexpr long long kResultsApplicationId = 1314018379;
-inline constexpr long long kResultsSchemaVersion = 5;
+inline constexpr long long kResultsSchemaVersion = 6;
 
 }  // namespace needlesteer::report

@@ -38,7 +38,8 @@ struct InsertionConfig {
                {"a spring of this stiffness across the needle between each shaft point's needle point and its "
                 "tissue point, for the tissue's local give around the shaft that the mesh does not resolve "
                 "(lambda = -k g on the two lateral rows); 0: rigid, the point constraint",
-                "0 in the shipped studies. Measured: with rigid rows a bent needle can lock. The newest shaft "
+                "1e5 N/m (100 N/mm) in gel_straight, gel_curved, gel_moving and the gel dataset and relabelling "
+                "studies; 0 (rigid) in the others. Measured: with rigid rows a bent needle can lock. The newest shaft "
                 "points' lateral forces alternate in sign, balance one another, grow every step, and their "
                 "Coulomb bounds (friction_coefficient x the lateral force) hold the shaft, so the needle drags the "
                 "tissue instead of cutting. gel_straight trial 104, obj-constraint with theta1 0.01 and rcm 0.05: "

@@ -115,9 +115,12 @@ ResultsDb::ResultsDb(const std::filesystem::path& path, Open mode) : db_(path, d
       // 3 -> 4: trial claims (NULL: nobody holds the trial).
       db_.exec("ALTER TABLE trial ADD COLUMN owner TEXT");
       db_.exec("ALTER TABLE trial ADD COLUMN heartbeat REAL");
-    } else {
+    } else if (version == 4) {
       // 4 -> 5: the needle-frame geometry of samples (NULL in older rows: not recorded).
       for (const char* c : kSampleGeometryColumns) db_.exec(std::string("ALTER TABLE sample ADD COLUMN ") + c + " REAL");
+    } else {
+      // 5 -> 6: the virtual target's motion over the step (NULL in older rows: not recorded).
+      for (const char* c : kSampleReferenceColumns) db_.exec(std::string("ALTER TABLE sample ADD COLUMN ") + c + " REAL");
     }
     db_.exec("PRAGMA user_version = " + std::to_string(version + 1));
     tx.commit();

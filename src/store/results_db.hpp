@@ -18,10 +18,12 @@ namespace needlesteer {
 
 /// PRAGMA application_id of our files (0x4E52544B) and the schema version this program writes.
 inline constexpr std::int64_t kResultsApplicationId = 0x4E52544B;
-inline constexpr int kResultsSchemaVersion = 5;
+inline constexpr int kResultsSchemaVersion = 6;
 /// The sample columns schema 5 added (the needle-frame layout's geometry), in table order.
 inline constexpr const char* kSampleGeometryColumns[] = {"tip_x", "tip_y", "tip_z", "aim_x", "aim_y",
                                                          "aim_z", "entry_x", "entry_y", "entry_z"};
+/// The sample columns schema 6 added (the virtual target's motion over the step), in table order.
+inline constexpr const char* kSampleReferenceColumns[] = {"ref_dx", "ref_dy", "ref_dz"};
 
 /// The `study` row. Seeds are stored as the signed 64-bit reinterpretation of the uint64.
 struct StudyRecord {

@@ -46,7 +46,7 @@ struct TrialRecorder::Statements {
         sample(db,
                "INSERT INTO sample VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16,"
                " ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34, ?35,"
-               " ?36, ?37)") {}
+               " ?36, ?37, ?38, ?39, ?40)") {}
   Statement running, claim_read, claim_write, beat, trial, clear_steps, clear_shapes, step, shape, clear_samples, sample;
 };
 
@@ -155,6 +155,7 @@ bool TrialRecorder::record(const TrialKey& key, std::uint64_t seed, const TrialR
       q.bind(29 + k, x.tip_direction[k]);
       q.bind(32 + k, x.aim_direction[k]);
       q.bind(35 + k, x.entry_point[k]);
+      q.bind(38 + k, x.target_step[k]);
     }
     q.run();
   }

@@ -95,6 +95,30 @@ TEST(InsertionTrial, DatasetSamplesHoldTheControllersInputAndOutput) {
     EXPECT_NEAR(x.input.tail<3>().norm(), before.rcm_error, 1e-12) << x.step;
   }
   EXPECT_GT(moved, 1e-5);  // guard: the controller commanded motion
+
+  // The target step: the virtual target's advance over the period (along x here), on the path
+  // carried by the tissue as it is at the step's start (strain: within 5%); zero once the
+  // target has stopped at the path's end. Open loop, whose tip lags the target by 0.7-0.85 mm,
+  // runs on after the target stops, so there are such steps.
+  c.controller.kind = "open-loop";
+  c.dataset.every = 1;
+  const TrialResult lag = make_trial_program(c)->run(0, 42, stop);
+  ASSERT_EQ(lag.status, TrialStatus::kDone) << lag.reason;
+  const double v = c.trajectory.target_speed, h = c.simulation.dt, L = c.trajectory.length;
+  int moving = 0, stopped = 0;
+  for (const LearningSample& x : lag.samples) {
+    const double t = x.step * h;
+    const double ds = std::min(v * (t + h), L) - std::min(v * t, L);
+    EXPECT_NEAR(x.target_step.x(), ds, 0.05 * ds + 1e-15) << x.step;
+    EXPECT_LT(x.target_step.tail<2>().norm(), 0.05 * v * h) << x.step;
+    if (ds > 0.5 * v * h) ++moving;
+    if (ds == 0.0) {
+      EXPECT_EQ(x.target_step, Vec3::Zero()) << x.step;
+      ++stopped;
+    }
+  }
+  EXPECT_GT(moving, 10);
+  EXPECT_GT(stopped, 2);
 }
 
 // The controllers' theta_1 reference (controller.look_ahead): the direction from the tip to the

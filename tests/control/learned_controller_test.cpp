@@ -54,6 +54,30 @@ TEST(LearnedController, CommandsThePredictionWithTheRollHeldWithinTheSpeedLimits
   EXPECT_NEAR(clamped.tail<3>().norm(), setup.robot.max_angular_speed * setup.dt, 1e-15);
 }
 
+// What T came from, written out independently of the controller (the test's reference).
+nn::SampleGeometry geometry_of(const ControlContext& ctx) {
+  nn::SampleGeometry g;
+  g.paper << ctx.eef.to_vector(), ctx.objectives.vector();
+  g.e_p = ctx.objectives.e_p;
+  g.e_rcm = ctx.objectives.e_rcm;
+  g.tip_direction = ctx.tip_direction;
+  g.aim_direction = ctx.aim_direction;
+  g.entry_point = ctx.entry_point;
+  g.target_step = ctx.target_step;
+  return g;
+}
+
+// A layout model's command by hand: its output turned from the EEF frame into the world's, the
+// roll about the needle axis removed.
+Vec6 expected_command(const nn::ModelFile& m, nn::InputLayout layout, const ControlContext& ctx) {
+  const Vec6 local = nn::InverseModel(m).predict(nn::layout_input(layout, geometry_of(ctx)));
+  Vec6 expected;
+  expected << ctx.eef.R * local.head<3>(), ctx.eef.R * local.tail<3>();
+  const Vec3 axis = ctx.eef.R.col(0);
+  expected.tail<3>() -= expected.tail<3>().dot(axis) * axis;
+  return expected;
+}
+
 // A needle-frame model: the input is the layout of what T came from (ctx), the output turns
 // from the EEF frame into the world's, then the roll is held as for the paper's layout.
 TEST(LearnedController, NeedleFrameModelSeesTheGeometryAndCommandsInTheEefFrame) {
@@ -65,25 +89,32 @@ TEST(LearnedController, NeedleFrameModelSeesTheGeometryAndCommandsInTheEefFrame)
   ctx.tip_direction = Vec3(0.99, 0.1, -0.05).normalized();
   ctx.aim_direction = Vec3(0.98, -0.1, 0.1).normalized();
   ctx.entry_point = Vec3(0.0, 1e-3, -2e-3);
-  nn::SampleGeometry g;
-  g.paper << ctx.eef.to_vector(), ctx.objectives.vector();
-  g.e_p = ctx.objectives.e_p;
-  g.e_rcm = ctx.objectives.e_rcm;
-  g.tip_direction = ctx.tip_direction;
-  g.aim_direction = ctx.aim_direction;
-  g.entry_point = ctx.entry_point;
-  nn::InverseModel net(m);
-  const Vec6 local = net.predict(nn::layout_input(nn::InputLayout::kNeedleFrame, g));
-  Vec6 expected;
-  expected << ctx.eef.R * local.head<3>(), ctx.eef.R * local.tail<3>();
-  const Vec3 axis = ctx.eef.R.col(0);
-  expected.tail<3>() -= expected.tail<3>().dot(axis) * axis;
+  const Vec6 expected = expected_command(m, nn::InputLayout::kNeedleFrame, ctx);
+  const Vec6 local = nn::InverseModel(m).predict(nn::layout_input(nn::InputLayout::kNeedleFrame, geometry_of(ctx)));
   const Vec6 got = c.command(ctx);
   EXPECT_LT((got - expected).norm(), 1e-15 + 1e-12 * expected.norm());
   EXPECT_GT((got.head<3>() - local.head<3>()).norm(), 1e-3 * local.head<3>().norm());  // guard: the frame matters
   // The geometry is an input: another aim, another command.
   ctx.aim_direction = Vec3(0.98, 0.1, -0.1).normalized();
   EXPECT_GT((c.command(ctx) - got).norm(), 1e-9);
+}
+
+// A needle-frame-ref model also sees the target's step over the period (ctx.target_step): a
+// stopped target and a sliding one give different commands in the same state.
+TEST(LearnedController, NeedleFrameRefModelSeesTheTargetStep) {
+  nn::ModelFile m = random_model(nn::testing::fcn({16, 16}), 6, nn::InputLayout::kNeedleFrameRef);
+  m.input_scaler.mean.tail<3>().setZero();
+  m.input_scaler.scale.tail<3>().setConstant(4e-5);  // the step's scale, as a scaler fitted on data has it
+  m.output_scaler.mean.setZero();
+  m.output_scaler.scale.setConstant(1e-5);
+  LearnedController c("fcn", m, ControllerSetup{});
+  ControlContext ctx = context();
+  ctx.target_step = Vec3(4e-5, 0.0, 0.0);
+  const Vec6 expected = expected_command(m, nn::InputLayout::kNeedleFrameRef, ctx);
+  const Vec6 sliding = c.command(ctx);
+  EXPECT_LT((sliding - expected).norm(), 1e-15 + 1e-12 * expected.norm());
+  ctx.target_step.setZero();
+  EXPECT_GT((c.command(ctx) - sliding).norm(), 1e-9);
 }
 
 TEST(LearnedController, RefusesAModelOfTheOtherArchitecture) {

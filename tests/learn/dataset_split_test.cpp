@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/pose.hpp"
 #include "learn/dataset.hpp"
 #include "learn/split.hpp"
 #include "store/sqlite.hpp"
@@ -17,6 +18,7 @@ namespace {
 
 using testing::make_dataset_db;
 using testing::synthetic_geometry;
+using testing::synthetic_target_step;
 using testing::ScratchDir;
 using testing::SyntheticStudy;
 
@@ -175,6 +177,44 @@ TEST(Dataset, NeedleFrameRowsAreTheLayoutOfTheStoredGeometry) {
     EXPECT_NE(std::string(e.what()).find("no needle-frame geometry"), std::string::npos) << e.what();
   }
   EXPECT_EQ(load_dataset(data, {dir / "old.sqlite"}, 1).rows(), 10 * 50);  // the paper layout reads them
+}
+
+// network.layout needle-frame-ref: the needle-frame row and then the stored target step in the
+// sample's EEF frame; samples without the step (schema 5) are refused.
+TEST(Dataset, NeedleFrameRefRowsAddTheStoredTargetStepInTheEefFrame) {
+  ScratchDir dir("learn");
+  SyntheticStudy s;
+  s.trials = 3;
+  s.samples_per_trial = 8;
+  s.geometry = true;
+  s.reference = true;
+  make_dataset_db(dir / "a.sqlite", s);
+  DataConfig data;
+  const Dataset world = load_dataset(data, {dir / "a.sqlite"}, 1);
+  const Dataset frame = load_dataset(data, {dir / "a.sqlite"}, 1, nn::InputLayout::kNeedleFrame);
+  const Dataset ref = load_dataset(data, {dir / "a.sqlite"}, 1, nn::InputLayout::kNeedleFrameRef);
+  ASSERT_EQ(ref.inputs.cols(), 24);
+  ASSERT_EQ(ref.rows(), frame.rows());
+  EXPECT_EQ(ref.outputs, frame.outputs);
+  EXPECT_EQ(ref.inputs.leftCols(21), frame.inputs);
+  for (Eigen::Index r = 0; r < ref.rows(); ++r) {
+    const Eigen::Matrix<double, 14, 1> in = world.inputs.row(r).transpose();
+    const Eigen::Vector3d step = synthetic_target_step(in.data());
+    const Mat3 R = so3_exp(in.segment<3>(3));
+    EXPECT_LT((R * ref.inputs.row(r).tail<3>().transpose() - step).norm(), 1e-18) << r;
+  }
+  try {
+    load_dataset(data, {dir / "a.sqlite"}, 1, nn::InputLayout::kNeedleFrameRef);  // guard: reads
+    SyntheticStudy old = s;
+    old.reference = false;
+    make_dataset_db(dir / "old.sqlite", old);
+    load_dataset(data, {dir / "old.sqlite"}, 1, nn::InputLayout::kNeedleFrameRef);
+    ADD_FAILURE() << "samples without the target step were read in the needle-frame-ref layout";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("old.sqlite"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no target motion"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(load_dataset(data, {dir / "old.sqlite"}, 1, nn::InputLayout::kNeedleFrame).rows(), 3 * 8);
 }
 
 // data.max_end_error keeps the insertions whose expert ended within it of its target.

@@ -25,6 +25,7 @@ struct SyntheticStudy {
   std::uint64_t seed = 7;
   std::vector<std::string> statuses;  // per trial index (cycled); empty: all done
   bool geometry = false;              // also the schema-5 columns tip_*, aim_*, entry_* (else NULL)
+  bool reference = false;             // also the schema-6 columns ref_* (else NULL)
 };
 
 /// The schema-5 geometry of a synthetic sample, from its inputs (no random draws: the inputs
@@ -37,6 +38,11 @@ inline void synthetic_geometry(const double* in, double* tip, double* aim, doubl
     aim[c] = o[c];
     entry[c] = 0.1 * in[c];
   }
+}
+
+/// The schema-6 target step of a synthetic sample, from its inputs (no random draws).
+inline Eigen::Vector3d synthetic_target_step(const double* in) {
+  return 4e-5 * Eigen::Vector3d(1.0, std::sin(in[1] / 0.01), in[8] / 0.01);
 }
 
 /// The 6 outputs as a smooth function of the 14 inputs (m, rad magnitudes like the real data).
@@ -86,6 +92,7 @@ inline void make_dataset_db(const std::filesystem::path& path, const SyntheticSt
   Statement geometry(db.db(),
                      "UPDATE sample SET tip_x = ?, tip_y = ?, tip_z = ?, aim_x = ?, aim_y = ?, aim_z = ?,"
                      " entry_x = ?, entry_y = ?, entry_z = ? WHERE trial_id = ? AND step = ?");
+  Statement reference(db.db(), "UPDATE sample SET ref_dx = ?, ref_dy = ?, ref_dz = ? WHERE trial_id = ? AND step = ?");
   const double scale[14] = {0.03, 0.03, 0.03, 0.2, 0.2, 0.2, 0.01, 0.01, 0.01, 0.2, 0.2, 0.002, 0.002, 0.002};
   for (const auto& v : variants)
     for (int t = 0; t < s.trials; ++t) {
@@ -115,6 +122,10 @@ inline void make_dataset_db(const std::filesystem::path& path, const SyntheticSt
           synthetic_geometry(in, g, g + 3, g + 6);
           for (int c = 0; c < 9; ++c) geometry.bind(1 + c, g[c]);
           geometry.bind(10, trial_id).bind(11, k).run();
+        }
+        if (s.reference) {
+          const Eigen::Vector3d d = synthetic_target_step(in);
+          reference.bind(1, d.x()).bind(2, d.y()).bind(3, d.z()).bind(4, trial_id).bind(5, k).run();
         }
       }
     }

@@ -24,6 +24,7 @@ SampleGeometry random_geometry(std::uint64_t seed) {
   g.tip_direction = random_unit(r);
   g.aim_direction = random_unit(r);
   g.entry_point = Vec3(r.normal(0, 1e-3), r.normal(0, 1e-3), r.normal(0, 1e-3));
+  g.target_step = Vec3(r.normal(0, 4e-5), r.normal(0, 4e-5), r.normal(0, 4e-5));
   g.paper << eef.to_vector(), g.e_p, r.uniform(0, 0.1), r.uniform(0, 0.1), g.e_rcm;
   return g;
 }
@@ -37,6 +38,7 @@ SampleGeometry moved(const SampleGeometry& g, const Mat3& Q, const Vec3& c) {
   m.e_rcm = Q * g.e_rcm;
   m.tip_direction = Q * g.tip_direction;
   m.aim_direction = Q * g.aim_direction;
+  m.target_step = Q * g.target_step;
   m.entry_point = Q * g.entry_point + c;
   m.paper << eef_moved.to_vector(), m.e_p, g.paper[9], g.paper[10], m.e_rcm;
   return m;
@@ -66,6 +68,22 @@ TEST(InputLayout, NeedleFrameAtTheIdentityIsTheWorldVectors) {
   EXPECT_LT((x.segment<3>(18) - (g.entry_point - base)).norm(), 1e-15);
 }
 
+TEST(InputLayout, NeedleFrameRefIsNeedleFrameThenTheTargetStepInTheEefFrame) {
+  SampleGeometry g = random_geometry(24);
+  const Eigen::VectorXd a = layout_input(InputLayout::kNeedleFrame, g);
+  const Eigen::VectorXd b = layout_input(InputLayout::kNeedleFrameRef, g);
+  ASSERT_EQ(b.size(), kNeedleFrameRefInputs);
+  EXPECT_EQ(b.head<kNeedleFrameInputs>(), a);
+  const Mat3 R = so3_exp(g.paper.segment<3>(3));
+  EXPECT_LT((R * b.tail<3>() - g.target_step).norm(), 1e-18);
+  EXPECT_GT(g.target_step.norm(), 1e-6);  // guard: there is a step to see
+  // A stopped target: the same input but for the last three values, which are zero.
+  g.target_step.setZero();
+  const Eigen::VectorXd c = layout_input(InputLayout::kNeedleFrameRef, g);
+  EXPECT_EQ(c.head<kNeedleFrameInputs>(), a);
+  EXPECT_EQ(c.tail<3>(), Eigen::Vector3d::Zero());
+}
+
 TEST(InputLayout, NeedleFrameIsInvariantUnderARigidMotionOfTheScene) {
   for (std::uint64_t seed = 3; seed < 23; ++seed) {
     const SampleGeometry g = random_geometry(seed);
@@ -77,6 +95,9 @@ TEST(InputLayout, NeedleFrameIsInvariantUnderARigidMotionOfTheScene) {
     const Eigen::VectorXd b = layout_input(InputLayout::kNeedleFrame, m);
     EXPECT_GT((a.head<6>() - b.head<6>()).norm(), 1e-3) << seed;  // guard: the pose itself moved
     EXPECT_LT((a.tail<15>() - b.tail<15>()).norm(), 1e-12) << seed;
+    const Eigen::VectorXd ar = layout_input(InputLayout::kNeedleFrameRef, g);
+    const Eigen::VectorXd br = layout_input(InputLayout::kNeedleFrameRef, m);
+    EXPECT_LT((ar.tail<18>() - br.tail<18>()).norm(), 1e-12) << seed;
     // The paper's layout is not invariant (its e_p and e_rcm are world vectors).
     EXPECT_GT((layout_input(InputLayout::kPaper, g).segment<3>(6) - layout_input(InputLayout::kPaper, m).segment<3>(6))
                   .norm(),
@@ -109,13 +130,14 @@ TEST(InputLayout, NeedleFrameDeltaXIsInTheEefFrame) {
 }
 
 TEST(InputLayout, NamesIdentifyALayout) {
-  for (const InputLayout l : {InputLayout::kPaper, InputLayout::kNeedleFrame}) {
+  for (const InputLayout l : kAllLayouts) {
     EXPECT_EQ(static_cast<int>(layout_input_names(l).size()), layout_input_size(l));
     EXPECT_EQ(static_cast<int>(layout_output_names(l).size()), kLayoutOutputs);
     EXPECT_EQ(layout_of(layout_input_names(l), layout_output_names(l)), l);
     EXPECT_EQ(layout_from_name(layout_name(l)), l);
   }
   EXPECT_FALSE(layout_of(layout_input_names(InputLayout::kPaper), layout_output_names(InputLayout::kNeedleFrame)));
+  EXPECT_FALSE(layout_of(layout_input_names(InputLayout::kNeedleFrame), layout_output_names(InputLayout::kPaper)));
   EXPECT_FALSE(layout_from_name("world"));
 }
 

@@ -365,7 +365,7 @@ TEST_F(NnModelFile, RefusesArchitectureCnn) {
 TEST_F(NnModelFile, RefusesInputSize13) {
   const fs::path p = good_file();
   edit_header(p, "\"input_size\":14", "\"input_size\":13");
-  expect_refused(p, "input size 13, expected 14 (layout paper) or 21 (layout needle-frame)");
+  expect_refused(p, "input size 13, expected 14 (layout paper), 21 (layout needle-frame) or 24 (layout needle-frame-ref)");
 }
 
 TEST_F(NnModelFile, RefusesOutputSize7) {
@@ -462,7 +462,7 @@ TEST_F(NnModelFile, WriteRefusesBadModels) {
   expect_write_refused(p, m, "tensor out.weight holds a value that is not finite");
   m = good;
   m.arch.input_size = 13;
-  expect_write_refused(p, m, "input size 13, expected 14 (layout paper) or 21 (layout needle-frame)");
+  expect_write_refused(p, m, "input size 13, expected 14 (layout paper), 21 (layout needle-frame) or 24 (layout needle-frame-ref)");
   m = good;
   m.arch.kind = "cnn";
   expect_write_refused(p, m, "architecture kind \"cnn\" is not fcn or rfcn");

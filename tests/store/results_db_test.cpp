@@ -179,6 +179,7 @@ TEST(ResultsDb, UpgradesASchema2FileInPlaceAndRefusesSchema1) {
     Database raw(dir / "r.sqlite", Database::Mode::kReadWrite);
     for (const char* c : {"exec_dx", "exec_dy", "exec_dz", "exec_drx", "exec_dry", "exec_drz"})
       raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
+    for (const char* c : kSampleReferenceColumns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
     for (const char* c : kSampleGeometryColumns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
     raw.exec("ALTER TABLE trial DROP COLUMN owner");
     raw.exec("ALTER TABLE trial DROP COLUMN heartbeat");
@@ -220,6 +221,7 @@ TEST(ResultsDb, UpgradesASchema3FileToTheClaimColumns) {
     raw.exec("INSERT INTO variant (study_id, idx, name, controller, overrides_yaml, resolved_yaml) VALUES (1, 0, 'v', 'c', '', '')");
     raw.exec("ALTER TABLE trial DROP COLUMN owner");
     raw.exec("ALTER TABLE trial DROP COLUMN heartbeat");
+    for (const char* c : kSampleReferenceColumns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
     for (const char* c : kSampleGeometryColumns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
     raw.exec("INSERT INTO trial (variant_id, trial_index, seed, status) VALUES (1, 0, 3, 'running')");
     raw.exec("PRAGMA user_version = 3");
@@ -273,6 +275,7 @@ TEST(ResultsDb, UpgradesASchema4FileToTheSampleGeometryColumns) {
   { ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kCreate); }
   {
     Database raw(dir / "r.sqlite", Database::Mode::kReadWrite);
+    for (const char* c : kSampleReferenceColumns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
     for (const char* c : kSampleGeometryColumns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
     raw.exec("PRAGMA foreign_keys = OFF");
     raw.exec("INSERT INTO sample VALUES (7, 0, 1,2,3,4,5,6, 7,8,9,10,11,12,13,14, 15,16,17,18,19,20, 21,22,23,24,25,26)");
@@ -285,6 +288,33 @@ TEST(ResultsDb, UpgradesASchema4FileToTheSampleGeometryColumns) {
   EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM sample WHERE exec_drz = 26 AND tip_x IS NULL AND aim_y IS NULL"
                               " AND entry_z IS NULL"),
             1);
+}
+
+// 5 -> 6 adds the target step to the sample table, NULL in the rows already there, in the fresh
+// table's column order.
+TEST(ResultsDb, UpgradesASchema5FileToTheSampleReferenceColumns) {
+  ScratchDir dir("store");
+  const auto columns = [](Database& db) { return table_columns(db, "sample"); };
+  std::string fresh;
+  {
+    ResultsDb db(dir / "fresh.sqlite", ResultsDb::Open::kCreate);
+    fresh = columns(db.db());
+  }
+  EXPECT_NE(fresh.find("entry_z REAL,ref_dx REAL,ref_dy REAL,ref_dz REAL"), std::string::npos) << fresh;
+  { ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kCreate); }
+  {
+    Database raw(dir / "r.sqlite", Database::Mode::kReadWrite);
+    for (const char* c : kSampleReferenceColumns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
+    raw.exec("PRAGMA foreign_keys = OFF");
+    raw.exec("INSERT INTO sample VALUES (7, 0, 1,2,3,4,5,6, 7,8,9,10,11,12,13,14, 15,16,17,18,19,20, 21,22,23,24,25,26,"
+             " 27,28,29,30,31,32,33,34,35)");
+    raw.exec("PRAGMA user_version = 5");
+    EXPECT_NE(columns(raw), fresh);  // guard: the columns are gone
+  }
+  ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kExisting);
+  EXPECT_EQ(db.db().query_int("PRAGMA user_version"), kResultsSchemaVersion);
+  EXPECT_EQ(columns(db.db()), fresh);
+  EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM sample WHERE entry_z = 35 AND ref_dx IS NULL AND ref_dz IS NULL"), 1);
 }
 
 // Several processes creating one new database at once: one creates it, the others use it, and
