@@ -72,6 +72,7 @@ insertion:
   constraint_spacing: 10 mm       # paper IV.C
   friction: coulomb
   friction_coefficient: 0.3
+  shaft_lateral_stiffness: 100 N/mm   # the tissue's give around the shaft: rigid lateral rows can lock (README, "Learning")
 
 robot:
   kind: ideal                     # gel experiments: the EEF reaches the command within the limits

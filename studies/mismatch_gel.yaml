@@ -16,6 +16,11 @@
 #   needlesteer study studies/mismatch_gel.yaml          # 33 variants x 20 trials -> results/mismatch_gel.sqlite
 #   needlesteer figures results/mismatch_gel.sqlite --only mismatch   # -> mismatch.png + .csv
 #
+# The shaft points' lateral rows are rigid here (no insertion.shaft_lateral_stiffness), as when
+# README's numbers for this study were measured; so the fcn variants use the model trained with
+# rigid rows, models/gel_fcn_rigid.nsmodel. gel_straight/curved/moving.yaml and models/gel_fcn.nsmodel
+# have the lateral spring (README, "Learning by example").
+#
 # Values are SI numbers or strings with units ("8 kPa", "2 mm/s"); see schema/study.md.
 
 study:
@@ -124,13 +129,13 @@ variants:                         # identical trials (targets, seeds) for every 
   - {name: iso-mu0_5-matched, controller: {kind: iso-constraint}, insertion: {friction_coefficient: 0.6, shaft_grip: 2 N/m}}
   - {name: iso-mu2-matched, controller: {kind: iso-constraint}, insertion: {friction_coefficient: 0.15, shaft_grip: 0.5 N/m}}
 
-  - {name: fcn-E0_5, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, tissue: {material: {young_modulus: 30 kPa}}}
-  - {name: fcn-E0_75, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, tissue: {material: {young_modulus: 20 kPa}}}
-  - {name: fcn-E1, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}}
-  - {name: fcn-E1_5, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, tissue: {material: {young_modulus: 10 kPa}}}
-  - {name: fcn-E2, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, tissue: {material: {young_modulus: 7.5 kPa}}}
-  - {name: fcn-mu0_5, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, insertion: {friction_coefficient: 0.6, shaft_grip: 2 N/m}}
-  - {name: fcn-mu2, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, insertion: {friction_coefficient: 0.15, shaft_grip: 0.5 N/m}}
+  - {name: fcn-E0_5, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, tissue: {material: {young_modulus: 30 kPa}}}
+  - {name: fcn-E0_75, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, tissue: {material: {young_modulus: 20 kPa}}}
+  - {name: fcn-E1, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}}
+  - {name: fcn-E1_5, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, tissue: {material: {young_modulus: 10 kPa}}}
+  - {name: fcn-E2, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, tissue: {material: {young_modulus: 7.5 kPa}}}
+  - {name: fcn-mu0_5, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, insertion: {friction_coefficient: 0.6, shaft_grip: 2 N/m}}
+  - {name: fcn-mu2, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, insertion: {friction_coefficient: 0.15, shaft_grip: 0.5 N/m}}
 
 record:
   every: 1                        # every 20 ms step of the time series

@@ -8,6 +8,11 @@
 #   needlesteer study studies/steerability_gel.yaml      # 45 variants x 20 trials -> results/steerability_gel.sqlite
 #   needlesteer figures results/steerability_gel.sqlite --only steerability   # -> steerability.png + .csv
 #
+# The shaft points' lateral rows are rigid here (no insertion.shaft_lateral_stiffness), as when
+# README's numbers for this study were measured; so the fcn variants use the model trained with
+# rigid rows, models/gel_fcn_rigid.nsmodel. gel_straight/curved/moving.yaml and models/gel_fcn.nsmodel
+# have the lateral spring (README, "Learning by example").
+#
 # Values are SI numbers or strings with units ("8 kPa", "2 mm/s"); see schema/study.md.
 
 study:
@@ -119,21 +124,21 @@ variants:                         # identical trials (arc planes, seeds) for eve
   - {name: iso-k2-E50, controller: {kind: iso-constraint}, trajectory: {min_curvature: 2, max_curvature: 2}, tissue: {material: {young_modulus: 50 kPa}}}
   - {name: iso-k5-E50, controller: {kind: iso-constraint}, trajectory: {min_curvature: 5, max_curvature: 5}, tissue: {material: {young_modulus: 50 kPa}}}
 
-  - {name: fcn-k0_2-E5, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, trajectory: {min_curvature: 0.2, max_curvature: 0.2}, tissue: {material: {young_modulus: 5 kPa}}}
-  - {name: fcn-k0_5-E5, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, trajectory: {min_curvature: 0.5, max_curvature: 0.5}, tissue: {material: {young_modulus: 5 kPa}}}
-  - {name: fcn-k1-E5, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, trajectory: {min_curvature: 1, max_curvature: 1}, tissue: {material: {young_modulus: 5 kPa}}}
-  - {name: fcn-k2-E5, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, trajectory: {min_curvature: 2, max_curvature: 2}, tissue: {material: {young_modulus: 5 kPa}}}
-  - {name: fcn-k5-E5, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, trajectory: {min_curvature: 5, max_curvature: 5}, tissue: {material: {young_modulus: 5 kPa}}}
-  - {name: fcn-k0_2-E15, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, trajectory: {min_curvature: 0.2, max_curvature: 0.2}}
-  - {name: fcn-k0_5-E15, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, trajectory: {min_curvature: 0.5, max_curvature: 0.5}}
-  - {name: fcn-k1-E15, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, trajectory: {min_curvature: 1, max_curvature: 1}}
-  - {name: fcn-k2-E15, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, trajectory: {min_curvature: 2, max_curvature: 2}}
-  - {name: fcn-k5-E15, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, trajectory: {min_curvature: 5, max_curvature: 5}}
-  - {name: fcn-k0_2-E50, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, trajectory: {min_curvature: 0.2, max_curvature: 0.2}, tissue: {material: {young_modulus: 50 kPa}}}
-  - {name: fcn-k0_5-E50, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, trajectory: {min_curvature: 0.5, max_curvature: 0.5}, tissue: {material: {young_modulus: 50 kPa}}}
-  - {name: fcn-k1-E50, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, trajectory: {min_curvature: 1, max_curvature: 1}, tissue: {material: {young_modulus: 50 kPa}}}
-  - {name: fcn-k2-E50, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, trajectory: {min_curvature: 2, max_curvature: 2}, tissue: {material: {young_modulus: 50 kPa}}}
-  - {name: fcn-k5-E50, controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}, trajectory: {min_curvature: 5, max_curvature: 5}, tissue: {material: {young_modulus: 50 kPa}}}
+  - {name: fcn-k0_2-E5, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, trajectory: {min_curvature: 0.2, max_curvature: 0.2}, tissue: {material: {young_modulus: 5 kPa}}}
+  - {name: fcn-k0_5-E5, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, trajectory: {min_curvature: 0.5, max_curvature: 0.5}, tissue: {material: {young_modulus: 5 kPa}}}
+  - {name: fcn-k1-E5, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, trajectory: {min_curvature: 1, max_curvature: 1}, tissue: {material: {young_modulus: 5 kPa}}}
+  - {name: fcn-k2-E5, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, trajectory: {min_curvature: 2, max_curvature: 2}, tissue: {material: {young_modulus: 5 kPa}}}
+  - {name: fcn-k5-E5, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, trajectory: {min_curvature: 5, max_curvature: 5}, tissue: {material: {young_modulus: 5 kPa}}}
+  - {name: fcn-k0_2-E15, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, trajectory: {min_curvature: 0.2, max_curvature: 0.2}}
+  - {name: fcn-k0_5-E15, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, trajectory: {min_curvature: 0.5, max_curvature: 0.5}}
+  - {name: fcn-k1-E15, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, trajectory: {min_curvature: 1, max_curvature: 1}}
+  - {name: fcn-k2-E15, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, trajectory: {min_curvature: 2, max_curvature: 2}}
+  - {name: fcn-k5-E15, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, trajectory: {min_curvature: 5, max_curvature: 5}}
+  - {name: fcn-k0_2-E50, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, trajectory: {min_curvature: 0.2, max_curvature: 0.2}, tissue: {material: {young_modulus: 50 kPa}}}
+  - {name: fcn-k0_5-E50, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, trajectory: {min_curvature: 0.5, max_curvature: 0.5}, tissue: {material: {young_modulus: 50 kPa}}}
+  - {name: fcn-k1-E50, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, trajectory: {min_curvature: 1, max_curvature: 1}, tissue: {material: {young_modulus: 50 kPa}}}
+  - {name: fcn-k2-E50, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, trajectory: {min_curvature: 2, max_curvature: 2}, tissue: {material: {young_modulus: 50 kPa}}}
+  - {name: fcn-k5-E50, controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}, trajectory: {min_curvature: 5, max_curvature: 5}, tissue: {material: {young_modulus: 50 kPa}}}
 
 record:
   every: 1                        # every 20 ms step of the time series

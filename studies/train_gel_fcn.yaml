@@ -12,7 +12,7 @@
 train:
   name: gel_fcn_bc
   scenario: Deformable gel        # Table I's row
-  description: "FCN 256 x 3, needle-frame layout, on 1,000,000 samples of the dataset_gel insertions (behaviour cloning)"
+  description: "FCN 256 x 3, needle-frame-ref layout, on 1,000,000 samples of the dataset_gel insertions (behaviour cloning)"
   seed: 1
   threads: 2                      # run with OMP_WAIT_POLICY=passive on a busy machine (schema/train.md)
 
@@ -27,11 +27,12 @@ data:
 
 network:
   kind: fcn
-  layout: needle-frame            # e_p, tip and aim directions, e_rcm, entry in the EEF frame; Delta X
-                                  # there too (schema/model_format.md). Measured on 20 gel_straight
-                                  # trials, obj-constraint data of 200 insertions, one relabelling
-                                  # round: paper layout 6.8 mm before relabelling, needle-frame 4.5 mm
-                                  # before and 0.22 mm after (README, "Learning")
+  layout: needle-frame-ref        # needle-frame (e_p, tip and aim directions, e_rcm, entry in the EEF
+                                  # frame; Delta X there too) and the virtual target's step over the
+                                  # period (schema/model_format.md). Without the step the network cannot
+                                  # tell a sliding target from one stopped at the path's end and ran
+                                  # 0.028 mm past it: gel_straight's first 50, 0.037 mm (needle-frame,
+                                  # 3 rounds) against 0.023 mm (needle-frame-ref, 2 rounds) (README)
   hidden: [256, 256, 256]         # paper IV.A: 512. At 512 the weights (2.1 MB) are as large as the
                                   # core's L2 and the forward pass (0.033 ms a step, read cold after the
                                   # FE step) made the fcn step slower than obj-constraint's (README)
