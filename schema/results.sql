@@ -122,8 +122,10 @@ CREATE TABLE shape (
 -- the label is what was executed). tip_*, aim_*, entry_*: what T was computed from (world): the
 -- tip direction t and the aim direction o of theta_1 (unit), the current entry point (m); the
 -- needle-frame input layout is made of them (schema/model_format.md). ref_*: the virtual target's
--- motion over the step, target(t + dt) - target(t) (world, m; the path in the tissue as it is at t),
--- which the inverse controllers aim with; the needle-frame-ref layout adds it (schema 6).
+-- motion over the step, target(t + dt) - target(t) (world, m; the path in the tissue as it is at t,
+-- carried by the clamp's prescribed motion over the step: a moving tissue's motion is in it),
+-- which the inverse controllers aim with; the needle-frame-ref layout adds it (schema 6; rows of a
+-- moving tissue recorded before 2026-12-21 lack the carry).
 CREATE TABLE sample (
   trial_id INTEGER NOT NULL REFERENCES trial(id) ON DELETE CASCADE,
   step     INTEGER NOT NULL,

@@ -2,7 +2,8 @@
 # equally distributed (a 25 x 20 grid of directions) in the far part of the gel, from one entry
 # point, each from both start poses of the paper: the needle along the trajectory (straight
 # insertion) and the needle normal to the gel face (the bending the network must learn to
-# undo) = 1000 insertions. Every control step stores a learning sample (EEF pose, T, the
+# undo) = 1000 insertions; past the paper, the same targets in gel_moving's moving gel (500
+# more). Every control step stores a learning sample (EEF pose, T, the
 # geometry of the needle-frame layout, the expert's Delta X; table `sample`, view
 # `dataset_sample`) for `needlesteer train`.
 #
@@ -102,6 +103,11 @@ variants:                         # the two start poses (paper III.A.1), same 50
     start: {orientation: trajectory}
   - name: normal-to-face          # the needle normal to the entry face: bending and non-linearity
     start: {orientation: normal}
+  - name: moving-gel              # past the paper: gel_moving's gel (the clamped face 2 mm peak, 4 s
+    tissue:                       # period), the needle along the trajectory. Without it the network
+      motion: {waveform: sine, amplitude: 2 mm, period: 4 s, direction: [0, 0, 1]}
+                                  # never sees the target's step carry the gel's motion and, driving
+                                  # the moving gel, diverged in 53 of 100 roll-outs (README)
 
 record:
   every: 25                       # the time series every 0.5 s (the samples hold every step)
@@ -109,5 +115,5 @@ record:
 
 dataset:
   record: true                    # one learning sample per control step (table sample)
-  every: 1                        # 1000 insertions x ~2550 steps: ~2.5 million samples; the
+  every: 1                        # 1500 insertions x ~2550 steps: ~3.8 million samples; the
                                   # training file takes the paper's 1,000,000 (data.max_samples)

@@ -49,7 +49,7 @@ struct ControlContext {
   Vec3 tip_direction = Vec3::UnitX();
   Vec3 aim_direction = Vec3::UnitX();
   Vec3 entry_point = Vec3::Zero();
-  Vec3 target_step = Vec3::Zero();  // the virtual target's motion over the step: target(t + dt) - target(t)
+  Vec3 target_step = Vec3::Zero();  // the virtual target's motion over the step: target(t + dt) - target(t), the tissue's prescribed motion in it
   Vec8 weighted = Vec8::Zero();  // E = diag(w) T
   const ObjectiveProbe* probe = nullptr;  // null where the program offers none
   // The prepared step, for controllers that solve in constraint space (obj-constraint): the

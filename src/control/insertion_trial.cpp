@@ -112,7 +112,11 @@ ObjectiveReferences InsertionRun::references(const SimState& state, double t, Ai
   const double length = path_.length();  // trajectory.length, or the tumour's distance (region targets)
   const double s = virtual_target_abscissa(t, tc.target_speed, length);
   ObjectiveReferences r;
-  r.target = trajectory_->point(s, state.tissue.x);
+  // The tissue in `state` is at state.t; ahead of it (t + dt) the target rides the clamp's
+  // motion over the gap. Without it obj-constraint aimed at where a moving gel's target had
+  // been and lagged it (gel_moving, 50 trials: 0.045 -> 0.020 mm end error, README).
+  const Vec3 carried = model_->scene().motion().displacement(t) - model_->scene().motion().displacement(state.t);
+  r.target = trajectory_->point(s, state.tissue.x) + carried;
   r.target_tangent = trajectory_->tangent(s, state.tissue.x);
   r.entry_point = entry_reference(t);
   const double ahead = model_->config().controller.look_ahead;

@@ -97,7 +97,10 @@ class InsertionRun {
   /// Objectives at the current state with the virtual target at the current time.
   Objectives objectives(Aim aim = Aim::kRecord) const;
   /// T of `state` with the virtual target at time t (s); references(): its target, theta_1
-  /// direction and entry point alone.
+  /// direction and entry point alone. The target is the path point of time t in the tissue as
+  /// it is in `state`, carried by the clamp's prescribed motion from state.t to t (the scene's
+  /// tissue.motion): a reference ahead (t + dt, the controllers' feed-forward) is where the
+  /// moving tissue takes the target, as the entry point is the entry's prescribed position at t.
   Objectives objectives_of(const SimState& state, double t, Aim aim = Aim::kRecord) const;
   ObjectiveReferences references(const SimState& state, double t, Aim aim = Aim::kRecord) const;
   /// T of `state` against given references.

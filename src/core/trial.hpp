@@ -60,7 +60,7 @@ struct LearningSample {
   Vec3 tip_direction = Vec3::UnitX();
   Vec3 aim_direction = Vec3::UnitX();
   Vec3 entry_point = Vec3::Zero();
-  Vec3 target_step = Vec3::Zero();  // the virtual target's motion over the step, t -> t + dt (m)
+  Vec3 target_step = Vec3::Zero();  // the virtual target's motion over the step, t -> t + dt, the tissue's prescribed motion in it (m)
   Vec6 output = Vec6::Zero();    // the label: the labelling controller's Delta X
   bool relabelled = false;       // dataset.label_with: another controller drove
   Vec6 executed = Vec6::Zero();  // relabelled: the Delta X the driving controller commanded

@@ -150,6 +150,47 @@ TEST(InsertionTrial, ControlAimsAtThePathAheadRecordKeepsTheTangent) {
   EXPECT_LT((run.references(s, 0.0).entry_point - Vec3::Zero()).norm(), 1e-12);  // static gel: the rest entry
 }
 
+// A reference ahead of the state's time carries the target with the tissue's prescribed motion
+// (the clamp's sine here): the controllers' feed-forward (ctx.next, ctx.target_step) aims where
+// the moving gel takes the target over the period, not where it was. At the state's own time
+// nothing is added: the tissue there is where the state has it.
+TEST(InsertionTrial, AReferenceAheadRidesTheTissuesPrescribedMotion) {
+  TrialConfig c = straight_config(0.05);
+  c.tissue.motion.waveform = "sine";
+  c.tissue.motion.amplitude = 2e-3;
+  c.tissue.motion.period = 4.0;
+  c.tissue.motion.direction = Vec3::UnitZ();
+  const InsertionModel model(c);
+  const InsertionRun run(model, 0, 7);
+  SimState s = run.state();
+  ASSERT_EQ(s.t, 0.0);
+  const double v = c.trajectory.target_speed, ahead = 0.5;
+  const Vec3 at0 = run.references(s, 0.0).target;
+  const Vec3 advance(v * ahead, 0.0, 0.0);  // the path along x in the tissue at rest
+  const Vec3 moved(0.0, 0.0, 2e-3 * std::sin(2.0 * M_PI * ahead / 4.0));
+  EXPECT_LT((run.references(s, ahead).target - (at0 + advance + moved)).norm(), 1e-12);
+  EXPECT_LT((run.references(s, ahead).entry_point - moved).norm(), 1e-12);  // the entry rides it too
+  s.t = ahead;  // the same tissue taken as the state at 0.5 s: no carry
+  EXPECT_LT((run.references(s, ahead).target - (at0 + advance)).norm(), 1e-12);
+  // In a run, the recorded step is the path's advance plus the clamp's motion over the period.
+  c.controller.kind = "open-loop";
+  c.trajectory.length = 0.01;
+  c.dataset.record = true;
+  StopFlag stop{false};
+  const TrialResult r = make_trial_program(c)->run(0, 42, stop);
+  ASSERT_EQ(r.status, TrialStatus::kDone) << r.reason;
+  const double h = c.simulation.dt;
+  double largest = 0.0;
+  for (const LearningSample& x : r.samples) {
+    const double t = x.step * h;
+    const double dz = 2e-3 * (std::sin(2.0 * M_PI * (t + h) / 4.0) - std::sin(2.0 * M_PI * t / 4.0));
+    // The path in the moving, strained gel bends a little: within 5% of the step.
+    EXPECT_NEAR(x.target_step.z(), dz, 0.05 * (v * h + std::abs(dz))) << x.step;
+    largest = std::max(largest, std::abs(dz));
+  }
+  EXPECT_GT(largest, v * h);  // guard: the gel's motion over a period is larger than the advance
+}
+
 TEST(InsertionTrial, StopFlagInterrupts) {
   auto program = make_trial_program(straight_config(0.01));
   StopFlag stop{true};
