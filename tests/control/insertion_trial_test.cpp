@@ -171,7 +171,12 @@ TEST(InsertionTrial, AReferenceAheadRidesTheTissuesPrescribedMotion) {
   EXPECT_LT((run.references(s, ahead).target - (at0 + advance + moved)).norm(), 1e-12);
   EXPECT_LT((run.references(s, ahead).entry_point - moved).norm(), 1e-12);  // the entry rides it too
   s.t = ahead;  // the same tissue taken as the state at 0.5 s: no carry
-  EXPECT_LT((run.references(s, ahead).target - (at0 + advance)).norm(), 1e-12);
+  const Vec3 own = run.references(s, ahead).target;
+  EXPECT_LT((own - (at0 + advance)).norm(), 1e-12);
+  // Nor for a last-bit difference (state.t is a sum of steps, the caller's t a product): the
+  // target's z is 0 here, so any carry would show.
+  s.t = std::nextafter(ahead, 1.0);
+  EXPECT_EQ(run.references(s, ahead).target, own);
   // In a run, the recorded step is the path's advance plus the clamp's motion over the period.
   c.controller.kind = "open-loop";
   c.trajectory.length = 0.01;
