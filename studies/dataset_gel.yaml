@@ -20,7 +20,7 @@
 # so the learned controller is trained on the setting it is evaluated in.
 
 study:
-  description: "Learning dataset: obj-constraint insertions to a 25 x 20 grid of gel targets, two start poses (paper III.A.1)"
+  description: "Learning dataset: obj-constraint insertions to a 25 x 20 grid of gel targets, two start poses (paper III.A.1) and the moving gel"
   seed: 7
   trials: 500                     # per variant: one per grid target (paper III.A.1: 500 targets)
 
@@ -98,7 +98,7 @@ controller:
                                   # the clamped bottom: the worst 8 straight trials pushed 2-7 mm)
   look_ahead: 20 mm               # theta_1 aims 20 mm down the path from the tip (pure pursuit)
 
-variants:                         # the two start poses (paper III.A.1), same 500 targets
+variants:                         # the two start poses (paper III.A.1) and the moving gel, same 500 targets
   - name: along-trajectory        # the needle on the line of the trajectory: straight insertion
     start: {orientation: trajectory}
   - name: normal-to-face          # the needle normal to the entry face: bending and non-linearity
