@@ -80,7 +80,8 @@ class Controller {
   /// actually made (iso-constraint linearizes about it).
   virtual void executed(const Vec6& /*delta*/) {}
   /// Whether command() reads the prepared step (probe, sim, state, next); a controller that
-  /// does not (open-loop, the learned ones) spares the trial program their set-up in its Inv time.
+  /// does not (open-loop, the learned ones) is asked before the step's mechanics are prepared,
+  /// and those then skip what only another base pose would need (control/insertion_trial.hpp).
   virtual bool uses_model() const { return true; }
 };
 

@@ -196,10 +196,17 @@ StepSample InsertionRun::step() {
   const double dt = c.simulation.dt, t = t_;
   sim_->set_clamp_targets(state_, model_->scene().fixed_targets(t + dt));
   const Pose base_now = robot_->actual_pose();
-  // Registration: the controller's model starts the step from the world's state (copied before
-  // the world's prepare, which updates the element rotations; the model's prepare does the same).
-  if (controller_sim_) controller_state_ = state_;
-  sim_->prepare(state_, base_now);
+  // A controller that reads no model (open-loop, the learned ones) commands from the EEF pose
+  // and T alone, before the step's mechanics; they are then prepared for the pose the robot
+  // reaches, without the base-response columns that only a step finished at other poses needs.
+  const bool model_free = !controller_->uses_model() && !(labeller_ && labeller_->uses_model()) && !controller_sim_;
+  if (!model_free) {
+    // Registration: the controller's model starts the step from the world's state (copied
+    // before the world's prepare, which updates the element rotations; the model's prepare
+    // does the same).
+    if (controller_sim_) controller_state_ = state_;
+    sim_->prepare(state_, base_now);
+  }
 
   ControlContext ctx;
   ctx.step = step_;
@@ -222,11 +229,12 @@ StepSample InsertionRun::step() {
   ctx.target_step = references(state_, t + dt, Aim::kRecord).target - now.target;
   ctx.weighted = weighted_objectives(ctx.objectives, c.controller.weights);
   const PreparedStepProbe probe(*this, model_sim, model_state, t + dt, probe_scratch_);
-  ctx.probe = &probe;
-  ctx.sim = &model_sim;
-  ctx.state = &model_state;
-  if (controller_->uses_model() || (labeller_ && labeller_->uses_model()))
+  if (!model_free) {
+    ctx.probe = &probe;
+    ctx.sim = &model_sim;
+    ctx.state = &model_state;
     ctx.next = references(model_state, t + dt, Aim::kControl);
+  }
   const Vec6 delta = controller_->command(ctx);
   const double inv_ms = inv.elapsed_ms();
   if (!delta.allFinite()) throw NumericalError("controller returned a non-finite Delta X");
@@ -253,6 +261,7 @@ StepSample InsertionRun::step() {
   robot_->command(cmd, t);
   robot_->advance(dt);
   const Pose actual = robot_->actual_pose();
+  if (model_free) sim_->prepare(state_, actual, Simulator::FinishAt::kBaseEndOnly);
   const StepReport rep = sim_->finish(state_, actual, state_);
   ++step_;
   t_ = step_ * dt;

@@ -21,7 +21,7 @@ BeamSystem::BeamSystem(const BeamModel& model) : model_(&model) {
   ldlt_.compute(Eigen::MatrixXd::Identity(nf, nf));
 }
 
-void BeamSystem::assemble(const BeamState& state, double h, const Pose& base_end) {
+void BeamSystem::assemble(const BeamState& state, double h, const Pose& base_end, bool base_response) {
   NS_CHECK(h > 0, "time step must be positive");
   const BeamModel& model = *model_;
   const int nf = model.free_dofs();
@@ -50,8 +50,15 @@ void BeamSystem::assemble(const BeamState& state, double h, const Pose& base_end
   if (ldlt_.info() != Eigen::Success || !ldlt_.isPositive())
     throw NumericalError("needle step: system matrix is not positive definite");
   free_dv_ = ldlt_.solve(rhs_);
+  has_g_ = base_response;
+  if (!base_response) return;
   g_ = ldlt_.solve(a_.bottomLeftCorner(nf, 6));
   g_ *= -1.0 / h;
+}
+
+const Eigen::Matrix<double, Eigen::Dynamic, 6>& BeamSystem::base_response() const {
+  NS_CHECK(has_g_, "BeamSystem::base_response after an assemble() without it");
+  return g_;
 }
 
 void BeamSystem::solve_in_place(Eigen::Ref<Eigen::VectorXd> x) const { x = ldlt_.solve(x); }

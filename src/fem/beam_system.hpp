@@ -25,9 +25,11 @@ class BeamSystem {
   explicit BeamSystem(const BeamModel& model);
 
   /// MM phase: assembles M, K (material tangent) and A, b at `state` for a step `h` (s) with the
-  /// base ending at `base_end`, factorizes A_ff (LDLT) and solves the free motion.
-  /// Throws NumericalError if A_ff is not positive definite or anything is not finite.
-  void assemble(const BeamState& state, double h, const Pose& base_end);
+  /// base ending at `base_end`, factorizes A_ff (LDLT) and solves the free motion; with
+  /// `base_response`, also G (six more solves, 1% of a gel step: only a step finished at other
+  /// base poses than `base_end` needs it). Throws NumericalError if A_ff is not positive
+  /// definite or anything is not finite.
+  void assemble(const BeamState& state, double h, const Pose& base_end, bool base_response = true);
 
   int free_dofs() const { return static_cast<int>(rhs_.size()); }
   double step() const { return h_; }
@@ -40,8 +42,10 @@ class BeamSystem {
   /// The free motion dv_f = A_ff^-1 rhs (free DOFs) computed by assemble().
   const Eigen::VectorXd& free_dv() const { return free_dv_; }
   /// G (free DOFs x 6): response of dv_f to a unit world increment of the base end pose
-  /// (columns: translation x, y, z (per m), rotation x, y, z (per rad)).
-  const Eigen::Matrix<double, Eigen::Dynamic, 6>& base_response() const { return g_; }
+  /// (columns: translation x, y, z (per m), rotation x, y, z (per rad)). Only after an
+  /// assemble() with base_response (the default).
+  const Eigen::Matrix<double, Eigen::Dynamic, 6>& base_response() const;
+  bool has_base_response() const { return has_g_; }
 
   /// x <- A_ff^-1 x in place, one or many right-hand sides (free DOFs rows).
   void solve_in_place(Eigen::Ref<Eigen::VectorXd> x) const;
@@ -62,6 +66,7 @@ class BeamSystem {
   Eigen::MatrixXd m_, k_, a_, a_ff_;
   Eigen::VectorXd f_, b_, rhs_, free_dv_, scratch_;
   Eigen::Matrix<double, Eigen::Dynamic, 6> g_;
+  bool has_g_ = false;
   Vec6 base_dv_ = Vec6::Zero();
   Eigen::LDLT<Eigen::MatrixXd> ldlt_;
 };

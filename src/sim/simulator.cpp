@@ -313,11 +313,11 @@ void Simulator::build_constraint_set(const SimState& state) {
         problem_.W(p.first_row + 2, p.first_row + 2) += h / (ins.viscous_friction * ins.constraint_spacing);
 }
 
-void Simulator::prepare(SimState& state, const Pose& base_end) {
+void Simulator::prepare(SimState& state, const Pose& base_end, FinishAt finish_at) {
   const SimModel& M = *model_;
   Stopwatch sw;
   tissue_.assemble(state.tissue, M.sim().gravity);
-  needle_.assemble(state.needle, M.sim().dt, base_end);
+  needle_.assemble(state.needle, M.sim().dt, base_end, finish_at == FinishAt::kAnyPose);
   mm_ms_ = sw.elapsed_ms();
   sw.restart();
   compliance_points_ = 0;
@@ -341,7 +341,10 @@ StepReport Simulator::finish(const SimState& state, const Pose& base_end, SimSta
   // Needle free motion for this base pose: exact through the base-response columns G.
   needle_dv_ = needle_.free_dv();
   const Vec6 d = Pose::delta(state.needle.base, base_end) - Pose::delta(state.needle.base, base_end_nominal_);
-  if (!d.isZero(0.0)) needle_dv_.noalias() += needle_.base_response() * d;
+  if (!d.isZero(0.0)) {
+    NS_CHECK(needle_.has_base_response(), "Simulator::finish at another base pose than prepare(..., kBaseEndOnly)'s");
+    needle_dv_.noalias() += needle_.base_response() * d;
+  }
   full_dq_.resize(beam.dofs());
   full_dq_.head<6>() = Pose::delta(state.needle.base, base_end);
   full_dq_.tail(nf) = h * (state.needle.v.tail(nf) + needle_dv_);
@@ -464,7 +467,7 @@ StepReport Simulator::finish(const SimState& state, const Pose& base_end, SimSta
 }
 
 StepReport Simulator::step(SimState& state, const Pose& base_end) {
-  prepare(state, base_end);
+  prepare(state, base_end, FinishAt::kBaseEndOnly);
   return finish(state, base_end, state);
 }
 

@@ -90,10 +90,15 @@ class Simulator {
   void set_clamp_pose(SimState& state, const Pose& clamp) const;
   void set_clamp_targets(SimState& state, const Eigen::VectorXd& targets) const;
 
+  /// Which base end poses finish() may be given after prepare(): any (the default: probes,
+  /// linearize(), a pose known only after the controller), or base_end alone (the needle's
+  /// base-response columns G are then not computed: Simulator::step, a controller that
+  /// commands before the step's mechanics).
+  enum class FinishAt { kAnyPose, kBaseEndOnly };
   /// MM phase and the pose-independent part of FE: rotations, assembly, factorization (or its
   /// reuse), tissue free motion, the constraint set of `state`, H, and W. `base_end` is the
   /// nominal needle-base pose at the end of the step. Updates state.tissue.rotations only.
-  void prepare(SimState& state, const Pose& base_end);
+  void prepare(SimState& state, const Pose& base_end, FinishAt finish_at = FinishAt::kAnyPose);
 
   /// FE phase for the base end pose `base_end`: needle free motion, free gaps, PGS, correction,
   /// integration, puncture / shaft point bookkeeping. `state` must be the one given to prepare();
@@ -111,7 +116,7 @@ class Simulator {
   /// Warm-start forces of the prepared step (m) N: what the PGS of finish() starts from.
   const Eigen::VectorXd& warm_start() const { return lambda_warm_; }
   /// The prepared step as an affine map of the base increment and the forces (see
-  /// sim/step_linearization.hpp). `state` must be the one given to prepare().
+  /// sim/step_linearization.hpp). `state` must be the one given to prepare() (kAnyPose).
   void linearize(const SimState& state, StepLinearization& out) const;
 
   /// The constraint solver's active-set direct stage (sim/gauss_seidel.hpp; on by default). Off:

@@ -44,10 +44,13 @@ TEST(ExpertRelabelling, LabelsAreTheExpertsTheMotionIsTheDriversUnchanged) {
   ASSERT_EQ(r.samples.size(), r.steps.size());
   ASSERT_GT(r.samples.size(), 10u);
   // The expert's probes finish the prepared step into scratch: the driven insertion is the
-  // plain one, bit for bit.
+  // plain one, to round-off. (Not bit for bit: the plain open-loop step is prepared at the pose
+  // the robot reached; with an expert it is prepared before the command and finished there
+  // through the base-response columns, the same algebra rounded otherwise: 3e-20 m measured.
+  // A probe leaking into the driven state moves the tip by its perturbation, 1e-4 m and more.)
   for (size_t k = 0; k < r.steps.size(); ++k) {
-    ASSERT_EQ((r.steps[k].tip - p.steps[k].tip).norm(), 0.0) << k;
-    ASSERT_EQ((r.steps[k].delta_x - p.steps[k].delta_x).norm(), 0.0) << k;
+    ASSERT_LT((r.steps[k].tip - p.steps[k].tip).norm(), 1e-15) << k;
+    ASSERT_LT((r.steps[k].delta_x - p.steps[k].delta_x).norm(), 1e-15) << k;
   }
   int differ = 0;
   for (const LearningSample& x : r.samples) {

@@ -185,6 +185,31 @@ TEST(Simulator, FinishWithTheSamePoseEqualsTheFullStep) {
   EXPECT_GT(moved.n_constraints, 0);
 }
 
+// A step prepared at the pose it ends at (kBaseEndOnly: no base-response columns, what a
+// model-free controller's step does) equals one prepared at the start pose and finished there
+// through G (the same linear algebra, rounded otherwise); finishing it elsewhere is refused.
+TEST(Simulator, AStepPreparedAtItsEndPoseEqualsOneFinishedThereThroughG) {
+  Insertion ins;
+  for (int k = 0; k < 110; ++k) ins.advance();
+  ASSERT_TRUE(ins.state.punctured);
+  const Pose from = ins.state.needle.base;
+  const Pose to = ins.base_at_step(ins.state.step + 1).moved_by((Vec6() << 0, 2e-5, -1e-5, 0, 3e-4, 0).finished());
+  SimState via_g = ins.state, direct = ins.state;
+  ins.sim->prepare(via_g, from);
+  ins.sim->finish(via_g, to, via_g);
+  ins.sim->prepare(direct, to, Simulator::FinishAt::kBaseEndOnly);
+  EXPECT_THROW(ins.sim->finish(direct, from, ins.state), InvariantError);
+  StepLinearization lin;
+  EXPECT_THROW(ins.sim->linearize(direct, lin), InvariantError);
+  ins.sim->finish(direct, to, direct);
+  const double scale = (via_g.needle.tip() - ins.state.needle.tip()).norm();
+  ASSERT_GT(scale, 1e-5);  // guard: the step moved the tip (m)
+  EXPECT_LT((direct.needle.tip() - via_g.needle.tip()).norm(), 1e-12 * scale + 1e-15);
+  EXPECT_LT((direct.tissue.x - via_g.tissue.x).lpNorm<Eigen::Infinity>(), 1e-15);
+  EXPECT_LT((direct.needle.v - via_g.needle.v).lpNorm<Eigen::Infinity>(), 1e-10 * via_g.needle.v.lpNorm<Eigen::Infinity>());
+  EXPECT_GT((from.p - to.p).norm(), 1e-5);  // guard: the end pose is not the start pose
+}
+
 TEST(Simulator, SaveRestoreGivesABitIdenticalContinuation) {
   Insertion ins;
   for (int k = 0; k < 100; ++k) ins.advance();
