@@ -2,7 +2,7 @@
 // beam, needle-tissue coupling, robot) and prints case | reference | computed | rel. error |
 // tolerance | pass. Exit code 1 when a case fails.
 //
-// Test seam (hidden from --help, documented in README.md): --scale-reference 'TEXT=FACTOR'
+// Test seam (hidden from --help, documented in docs/cli.md#commands): --scale-reference 'TEXT=FACTOR'
 // multiplies the reference of every case whose name contains TEXT by FACTOR, as a wrong
 // reference (or a model off by that factor) would, so that a test can show that a failing case
 // makes the command fail (tests/cli/cli_verify_test.cpp). Nothing is changed silently: each

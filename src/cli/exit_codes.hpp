@@ -1,5 +1,5 @@
 #pragma once
-// Exit codes of the needlesteer executable (documented in README.md).
+// Exit codes of the needlesteer executable (documented in docs/cli.md#exit-codes).
 namespace needlesteer::exit_code {
 inline constexpr int kOk = 0;
 inline constexpr int kRuntimeFailure = 1;  // I/O, database, or an internal error

@@ -20,24 +20,22 @@ struct ObjectiveWeights {
                {"weight of the tip-to-target error e_p (eq. 6)"});
     v.quantity("theta1", theta1, Dimension::kDimensionless, Bounds::non_negative(),
                {"weight of theta_1, metres per radian (tip direction vs trajectory tangent, eq. 7)",
-                "chosen: 1 rad ~ 20 mm (measured with rcm weight 5, gel_straight, 4 trials, iso: 5 mm 0.66, 10 mm 0.37, 20 mm 0.29 mm mean end "
-                "error; 50 mm steers the base off at depth)"});
+                "chosen: 1 rad ~ 20 mm (smaller weights leave the tip misaligned, larger ones steer the base off at "
+                "depth: docs/results/2026-12-15-controller-choices.md)"});
     v.quantity("theta2", theta2, Dimension::kDimensionless, Bounds::non_negative(),
                {"weight of theta_2, metres per radian (base direction vs entry-point vector, eq. 7)", "chosen: 1 rad ~ 5 mm"});
     v.quantity("rcm", rcm, Dimension::kDimensionless, Bounds::non_negative(),
                {"weight of the remote-centre-of-motion error e_rcm",
-                "chosen: 0.1 (measured, 8 trials each, iso mean end error straight / curved: rcm 5 0.26 / 1.29 mm, "
-                "0.5 0.19, 0.2 0.11, 0.1 0.05 / 0.29, 0.05 0.03 / 0.24, 0.02 0.05 / 0.17 mm; base motion steers the "
-                "tip mostly by pushing the tissue at the entry, which a stiff RCM forbids; the mean end push of the "
-                "entry point grows as the weight falls: curved 0.64 mm at 0.1, 2.4 mm at 0.05, 3.2 mm at 0.02)"});
+                "chosen: 0.1 (base motion steers the tip mostly by pushing the tissue at the entry, which a stiff "
+                "RCM forbids, and a lower weight lets the entry push grow: "
+                "docs/results/2026-12-15-controller-choices.md)"});
     v.quantity("rcm_radius", rcm_radius, Dimension::kLength, Bounds::non_negative(),
                {"entry-point push at which the RCM weight has doubled: the controllers minimize "
                 "rcm (1 + |e_rcm|^2 / rcm_radius^2) e_rcm, a soft entry point that stiffens as it is pushed; 0: the "
                 "constant weight rcm",
-                "chosen: 1 mm (measured, iso-constraint: 16 gel_straight trials holding the 8 worst of 200, mean end error "
-                "0.245 mm with 0 (the base swings, pushing the entry 2-7 mm), 0.054 mm with 1 mm, 0.049 mm with 0.5 mm, "
-                "0.146 mm with 2 mm; 8 gel_curved trials, which need the push: 0.288 mm with 0, 0.33 with 1 mm, 0.43 "
-                "with 0.5 mm, 0.288 with 2 mm)"});
+                "chosen: 1 mm (without it iso-constraint swings the base on targets near the clamped face; a "
+                "smaller radius holds back the push curved paths need: "
+                "docs/results/2026-12-15-controller-choices.md)"});
   }
 };
 
@@ -54,7 +52,8 @@ struct InverseSolveConfig {
   void visit_fields(ConfigVisitor& v) {
     v.quantity("damping", damping, Dimension::kDimensionless, Bounds::non_negative(),
                {"Tikhonov damping of the least-squares step (J^T J + mu^2 S) dX = -J^T E; the least mu with limit: trust-region",
-                "chosen: 0.01 (measured: 0.001 to 0.03 give the same errors within 0.05 mm; the trust region does the limiting)"});
+                "chosen: 0.01 (the trust region does the limiting, so the value matters little: "
+                "docs/results/2026-12-15-controller-choices.md)"});
     v.quantity("rotation_length", rotation_length, Dimension::kLength, Bounds::positive(),
                {"metres per radian of EEF rotation in the damping term (S = diag(1, 1, 1, l^2, l^2, l^2))",
                 "chosen: 5 cm, about the needle length outside the tissue"});
@@ -63,8 +62,8 @@ struct InverseSolveConfig {
     v.choice("limit", limit, {"trust-region", "scale"},
              {"how the step meets the speed limits: trust-region raises the damping until the step fits "
               "(the best step of the allowed size), scale shrinks the damped step",
-              "chosen: trust-region (measured: scale with a small damping spends the step on the lateral tip "
-              "error that one period barely moves, and the insertion runs away)"});
+              "chosen: trust-region (scale with a small damping spends the step on the lateral tip error that one "
+              "period barely moves, and the insertion runs away)"});
   }
 };
 
@@ -87,9 +86,8 @@ struct IsoConstraintConfig {
              {"operating point of the central differences: previous-step, the base moved by the last commanded "
               "increment (the motion the robot is making); current-pose, the base held where it is (eq. 10 as "
               "written)",
-              "chosen: previous-step (measured, iso-constraint, trials 0-7, mean end error current-pose / previous-step: "
-              "gel_straight 0.059 / 0.027 mm, gel_moving 0.206 / 0.030 mm, gel_curved 0.332 / 0.331 mm; held, the needle "
-              "stops in the tissue and the probes straddle the shaft friction's stick-slip kink)"});
+              "chosen: previous-step (held, the needle stops in the tissue and the probes straddle the shaft "
+              "friction's stick-slip kink: docs/results/2026-12-15-controller-choices.md)"});
     visit_section(v, "solve", solve, {"damped least squares of the step"});
   }
 };
@@ -161,8 +159,9 @@ struct ControllerConfig {
                {"the controllers' theta_1 compares the tip direction with the direction from the tip to the "
                 "trajectory point look_ahead beyond the tip's closest path point (pure pursuit) instead of the tangent "
                 "there; 0: the paper's tangent (eq. 7). The stored theta_1 is always the paper's",
-                "chosen: 20 mm (measured, gel_straight 4 trials, iso mean end error: 10 mm 0.28, 20 mm 0.20 mm; the tip cuts along its own axis, so one period's Jacobian barely sees "
-                "a lateral tip offset; with the tangent alone an offset made at the puncture is never removed)"});
+                "chosen: 20 mm (the tip cuts along its own axis, so one period's Jacobian barely sees a lateral tip "
+                "offset; with the tangent alone an offset made at the puncture is never removed: "
+                "docs/results/2026-12-15-controller-choices.md)"});
     visit_section(v, "iso", iso, {"iso-constraint settings (kind: iso-constraint)"});
     visit_section(v, "obj", obj, {"obj-constraint settings (kind: obj-constraint)"});
     v.text("model", model,

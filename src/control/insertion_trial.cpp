@@ -114,7 +114,7 @@ ObjectiveReferences InsertionRun::references(const SimState& state, double t, Ai
   ObjectiveReferences r;
   // The tissue in `state` is at state.t; ahead of it (t + dt) the target rides the clamp's
   // motion over the gap. Without it obj-constraint aimed at where a moving gel's target had
-  // been and lagged it (gel_moving, 50 trials: 0.045 -> 0.020 mm end error, README). At the
+  // been and lagged it (docs/results/2026-12-21-gel-studies.md#gel_moving). At the
   // state's own time nothing is added: state.t is a sum of steps and t a product, and their
   // last-bit difference, fed to iso-constraint's probes, moved its trials by up to 0.2 mm.
   Vec3 carried = Vec3::Zero();

@@ -113,8 +113,8 @@ class InsertionRun {
   /// The entry point the RCM and theta_2 objectives hold the shaft to (m): the rest entry point
   /// carried by the tissue's rigid (clamp) motion, not the material point at the entry. The
   /// material point rides on the shaft (a constraint point holds it there), so an objective on
-  /// it measures the puncture offset, which no base motion can reduce (measured: with it, weight
-  /// 5 drove the base 0.15 rad off the trajectory chasing a constant 0.15 mm).
+  /// it measures the puncture offset, which no base motion can reduce
+  /// (docs/results/2026-12-15-controller-choices.md).
   Vec3 entry_point() const;
   Vec3 entry_reference(double t) const;
   /// The virtual target's current position (m).

@@ -10,8 +10,8 @@
 // "previous-step" (default) the base moved by this controller's last increment, "current-pose"
 // the base held where it is (eq. 10 literally). Held, the needle stops relative to the tissue,
 // which is where the shaft's Coulomb friction has its stick-slip kink: the +-delta probes then
-// straddle it and J mixes a sliding and a sticking response (measured at 20 s of a curved
-// trial: d tip x / d base x 0.40 against 1.00 sliding, lateral gains 100 times too small).
+// straddle it and J mixes a sliding and a sticking response
+// (docs/results/2026-12-15-controller-choices.md).
 #include "control/controller.hpp"
 #include "control/jacobian_fd.hpp"
 

@@ -10,16 +10,11 @@
 
 namespace needlesteer {
 
-// Measured with bench/tissue_solver_bench.cpp on this 2-core machine (CPU time, OpenBLAS 1
-// thread, gel boxes): numeric factorization eigen-ldlt / cholmod-simplicial / cholmod-supernodal
-// 4.4 / 4.8 / 3.4 ms at 864 unknowns, 63 / 40 / 12 ms at 2.6k, 1400 / 843 / 104 ms at 9.4k;
-// solve 0.14 / 0.07 / 0.07 ms at 864. Supernodal factorizes fastest from the gel size up, but
-// it calls OpenBLAS level-3 routines, whose buffer allocation takes one process-wide mutex:
-// two trials in one process then lose 29% of their CPU time to it (measured, gel_straight
-// --trials 4: 1 thread 28.8 s, 2 threads 21.5 s wall, user time 27.9 -> 36.0 s; simplicial
-// 29.9 s -> 15.9 s). Factorizations are reused for 50 steps, so simplicial is the default up to
-// 2000 unknowns (its factorization then costs under 1 ms per step); Eigen's LDL^T is kept for
-// tiny systems, where CHOLMOD's per-call overhead dominates.
+// Supernodal factorizes fastest from the gel size up, but its OpenBLAS level-3 calls share one
+// process-wide allocation mutex that parallel trials contend for, and factorizations are reused
+// for 50 steps, so simplicial is the default up to 2000 unknowns; Eigen's LDL^T is kept for tiny
+// systems, where CHOLMOD's per-call overhead dominates (timings:
+// docs/results/2026-12-15-benchmarks.md#solver-choice).
 constexpr int kSimplicialFromUnknowns = 500;
 constexpr int kSupernodalFromUnknowns = 2000;
 

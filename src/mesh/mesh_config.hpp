@@ -34,8 +34,8 @@ struct MeshConfig {
              {"how each cell is cut into 6 tetrahedra: kuhn (the same diagonal everywhere) or mirrored "
               "(the kuhn split reflected about every mid-plane with an even cell count, so the mesh is mirror "
               "symmetric about them)",
-              "chosen: mirrored (measured: with kuhn a straight insertion along the centre axis drifts "
-              "0.07-0.3 mm sideways, the diagonals turn the entry dent)"});
+              "chosen: mirrored (with kuhn the diagonals turn the entry dent and a straight insertion along the "
+              "centre axis drifts sideways: docs/results/2026-12-15-controller-choices.md)"});
     v.text("file", file, {"Gmsh .msh file (source: gmsh), relative to the study file"});
     v.quantity("scale", scale, Dimension::kDimensionless, Bounds::positive(),
                {"factor from file coordinates to metres (0.001 for a mesh in mm)"});

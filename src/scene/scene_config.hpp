@@ -73,8 +73,8 @@ struct SkinConfig {
            {"skin Dirichlet nodes, moving with tissue.motion times motion_gain. Box slab: rim (its four faces around "
             "the entry axis, skin held at its edges) or tissue (its face with the tissue.clamp tag); mesh skin "
             "(volume): the name of its held face group",
-            "chosen: rim (measured: a 5 mm, 20 kPa slab held only on its y- face bends 10 mm under 0.3 N, "
-            "through the gap into the tissue, before the tip punctures it); liver phantom: skin_rim"});
+            "chosen: rim (a slab held on one face only bends through the gap into the tissue before the tip "
+            "punctures it: docs/results/2026-12-15-controller-choices.md); liver phantom: skin_rim"});
     v.vector3("motion_gain", motion_gain, Dimension::kDimensionless,
               {"the skin's held nodes move by these factors (per axis) times the tissue's clamp motion",
                "chosen: 1, 1, 1 (the gel: skin and gel move together); liver studies: 1, 1, 0.5 (the abdominal "

@@ -39,13 +39,9 @@ struct InsertionConfig {
                 "tissue point, for the tissue's local give around the shaft that the mesh does not resolve "
                 "(lambda = -k g on the two lateral rows); 0: rigid, the point constraint",
                 "1e5 N/m (100 N/mm) in gel_straight, gel_curved, gel_moving and the gel dataset and relabelling "
-                "studies; 0 (rigid) in the others. Measured: with rigid rows a bent needle can lock. The newest shaft "
-                "points' lateral forces alternate in sign, balance one another, grow every step, and their "
-                "Coulomb bounds (friction_coefficient x the lateral force) hold the shaft, so the needle drags the "
-                "tissue instead of cutting. gel_straight trial 104, obj-constraint with theta1 0.01 and rcm 0.05: "
-                "rigid 6.33 mm (stops at 92.6 mm), 1e5 N/m 0.088 mm, 1e4 N/m 0.017 mm, 1e3 N/m 0.058 mm; "
-                "liver_respiration trial 0, iso-constraint, friction coulomb: rigid diverges at step 948 after "
-                "the same lock, 1e5 N/m ends 0.70 mm (viscous and rigid: 0.92 mm)"});
+                "studies; 0 (rigid) in the others. With rigid rows a bent needle can lock: the newest shaft "
+                "points' lateral forces alternate in sign and their Coulomb bounds hold the shaft, so the needle "
+                "drags the tissue instead of cutting (docs/results/2026-12-21-gel-rigid-rows.md)"});
   }
 };
 

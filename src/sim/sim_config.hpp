@@ -35,7 +35,8 @@ struct SimConfig {
     v.integer("refactor_every", refactor_every, Bounds::at_least(1),
               {"tissue system: steps between numeric refactorizations (1: exact, every step); in between, "
                "free motion is solved by PCG preconditioned with the last factorization",
-               "measured: bench/tissue_solver_bench.cpp (Zeng 2022 style reuse)"});
+               "chosen: 50, factorization reuse as in Zeng 2022 (docs/references.md#sofa); timings: "
+               "docs/results/2026-12-15-benchmarks.md"});
     v.quantity("refactor_rotation_threshold", refactor_rotation_threshold, Dimension::kAngle, Bounds::positive(),
                {"tissue system: also refactor when an element has rotated by more than this since the last factorization"});
     v.quantity("pcg_tolerance", pcg_tolerance, Dimension::kDimensionless, Bounds::positive(),
@@ -47,8 +48,9 @@ struct SimConfig {
               "(preconditioned by the last factorization); factorized takes the last factorization's solve (one "
               "solve a step, the system assembled only to refactorize: a frozen-tangent implicit Euler step, exact "
               "forces, so the same equilibria); auto: pcg below 2000 free tissue nodes, factorized from there",
-              "chosen: auto (measured, bench/table2_bench.cpp, one core: see the README's performance table; the "
-              "shipped studies' meshes are below 2000 free nodes, so their results are the pcg ones)"});
+              "chosen: auto (the factorized solve keeps large meshes inside the period: "
+              "docs/results/2026-12-18-mesh-size.md; the shipped studies' meshes are below 2000 free nodes, so "
+              "their results are the pcg ones)"});
   }
 };
 

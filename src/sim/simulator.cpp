@@ -15,7 +15,7 @@ namespace {
 constexpr double kPulledOut = 1e-6;
 
 // Free tissue nodes from which `free_motion: auto` takes the factorized free motion: there a
-// triangular solve costs more than the rest of the step (README, performance).
+// triangular solve costs more than the rest of the step (docs/results/2026-12-18-mesh-size.md).
 constexpr int kFactorizedFromFreeNodes = 2000;
 
 TissueSolverOptions solver_options(const SimConfig& c, int free_nodes) {

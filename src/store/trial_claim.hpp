@@ -1,6 +1,6 @@
 #pragma once
 // Trial claims: how several `needlesteer study` processes share one results database on one
-// machine (README "Several workers on one database").
+// machine (docs/cli.md#several-workers).
 //
 // A process claims a trial before running it, in one transaction: the trial row becomes
 // `running` with `owner` = this run's ClaimOwner and `heartbeat` = now (unix time, s). The

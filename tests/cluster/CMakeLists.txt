@@ -1,4 +1,4 @@
-# A real single-node SLURM cluster runs the README's job array (cluster/slurm_array.sh) on the
+# A real single-node SLURM cluster runs the job array of docs/cli.md#slurm (cluster/slurm_array.sh) on the
 # smoke study; skipped (exit 77) where SLURM cannot start (not root, packages missing).
 # `ctest --preset ci -L cluster` runs it alone.
 if(TARGET needlesteer)

@@ -2,7 +2,7 @@
 # ctest cluster.SlurmJobArrayMergesToASingleRun (label `cluster`): starts a single-node SLURM
 # cluster on this machine from Debian's packages (munged, slurmctld and slurmd as root, on
 # loopback, in a scratch folder: proctrack/linuxproc, task/none, no accounting), submits
-# cluster/slurm_array.sh, the script the README shows, as a 2-task job array on a small study,
+# cluster/slurm_array.sh, the script docs/cli.md#slurm links, as a 2-task job array on a small study,
 # waits for it, merges the two shards, and compares the merged database with a single run of the
 # same study (every stored value but ids, claims and timings). Stops the daemons it started.
 # Exit 77 (ctest: skipped, with the reason) when SLURM cannot start here: not root, or the
@@ -96,7 +96,7 @@ done
 [ "$state" = "idle" ] || skip "the SLURM node did not come up within 30 s (state '$state')"
 echo "slurm: cluster up after $(seconds) s (node $host, $cpus CPUs, ports $port-$((port + 1)))"
 
-# The README's job script, as a 2-task array, 1 CPU per task (shards 0/2 and 1/2).
+# The job script, as a 2-task array, 1 CPU per task (shards 0/2 and 1/2).
 cd "$work" || fail "no scratch folder"
 STUDY=$study SHARDS=$work/shards TMPDIR=$work/tmp PATH="$(dirname "$exe"):$PATH" \
   timeout 300 sbatch --wait --array=0-1 --cpus-per-task=1 --output="$work/slurm-%A_%a.out" \

@@ -28,8 +28,8 @@ TrialResult run_trial(const TrialConfig& c) {
   return program->run(3, 11, stop);
 }
 
-// The requirement: the end error the paper reports for each controller on the straight gel (the
-// README's results table: iso-constraint 0.12 mm, obj-constraint 0.24 mm). Measured: iso
+// The requirement: the end error the paper reports for each controller on the straight gel
+// (docs/references.md#the-paper: iso-constraint 0.12 mm, obj-constraint 0.24 mm). Measured: iso
 // 0.055 mm, obj 0.062 mm, open loop 3.7 mm. Any of these fails both: the commanded step x 0.5
 // (controller.*.solve.gain: 0.50 and 1.19 mm), no theta_1 weight (2.1 and 0.85 mm), no
 // look-ahead (0.78 and 0.91 mm), the RCM weight x 10 (0.27 and 0.29 mm); gain 0.9, the RCM

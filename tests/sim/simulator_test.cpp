@@ -72,7 +72,7 @@ TEST(Simulator, StraightInsertionStaysStraightAddsPointsAndForceGrows) {
 }
 
 // simulation.free_motion auto: the exact PCG below 2000 free tissue nodes (the shipped studies'
-// meshes: their results are the PCG ones), the factorized step from there (README, performance).
+// meshes: their results are the PCG ones), the factorized step from there (docs/results/2026-12-18-mesh-size.md).
 TEST(Simulator, AutoFreeMotionIsPcgOnSmallMeshesFactorizedOnLarge) {
   for (const bool large : {false, true}) {
     SmallInsertion s;
