@@ -1,4 +1,4 @@
-// Table II setting (paper; DESIGN.md 11): the 960-tet gel (MeshConfig defaults, 10 x 4 x 4 cells), the needle
+// Table II setting (paper; docs/performance.md#targets): the 960-tet gel (MeshConfig defaults, 10 x 4 x 4 cells), the needle
 // inserted straight 10 cm (the largest constraint count, 10 mm spacing), then per-step timings:
 // MM (rotations, assembly, factorization or its reuse) and FE (free motion, W, PGS, correction),
 // medians over many steps, and the tissue factorization alone in the same run. Also the step

@@ -1,5 +1,5 @@
 #pragma once
-// The steering controller interface (DESIGN.md 6). Once per control step the trial program
+// The steering controller interface (docs/model.md#controllers). Once per control step the trial program
 // hands the controller what it observes and gets back the commanded EEF pose increment
 // Delta X = (dx, dy, dz, rx, ry, rz) (m, rad; world frame, core/pose.hpp's convention); the
 // command becomes cmd_pose.moved_by(Delta X) and goes to the robot.

@@ -1,5 +1,5 @@
 #pragma once
-// Controllers (DESIGN.md 6). Owned by the control layer.
+// Controllers (docs/model.md#controllers). Owned by the control layer.
 #include <string>
 
 #include "core/config.hpp"
@@ -176,7 +176,7 @@ struct ControllerConfig {
   }
 };
 
-/// When a trial ends (DESIGN.md 5.4). A trial is done when the tip has been inserted
+/// When a trial ends (docs/model.md#scenarios). A trial is done when the tip has been inserted
 /// trajectory.length along the path, or when the virtual target has reached the end of the
 /// trajectory and `settle_time` has passed since (a controller that lags still ends), or after
 /// `max_steps` control steps (0: automatic, twice the steps the target needs plus the settle time).

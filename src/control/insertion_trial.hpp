@@ -1,5 +1,5 @@
 #pragma once
-// The needle-insertion trial (DESIGN.md 5, 6, 8): the program the runner calls for every trial.
+// The needle-insertion trial (docs/design.md#the-step-pipeline): the program the runner calls for every trial.
 //
 // InsertionModel is the immutable, shared part of a variant (mesh, tissue model, beam model,
 // scene, simulator model), built once. InsertionRun is one trial's state: its sampled

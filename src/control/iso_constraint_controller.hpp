@@ -1,5 +1,5 @@
 #pragma once
-// iso-constraint (Ha 2024, the paper's ref. [20]; DESIGN.md 6): every control step, J (8 x 6)
+// iso-constraint (Ha 2024, the paper's ref. [20]; docs/model.md#controllers): every control step, J (8 x 6)
 // of the weighted objectives by central differences over 12 finishes of the prepared step with
 // perturbed base poses (eq. 10, control/jacobian_fd.hpp), then the damped least-squares step
 //   Delta X = gain * argmin ||E + J Delta X||^2 + damping^2 |S^1/2 Delta X|^2,

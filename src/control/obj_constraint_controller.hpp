@@ -1,5 +1,5 @@
 #pragma once
-// obj-constraint (Baksic 2020, the paper's ref. [19]; DESIGN.md 6): the objectives become
+// obj-constraint (Baksic 2020, the paper's ref. [19]; docs/model.md#controllers): the objectives become
 // linearized "virtual objective" rows of this step's constraint problem, the 6 EEF DOFs its
 // extra unknowns (actuators), and one solve in constraint space gives the command; no finite
 // differences, no extra FE step.

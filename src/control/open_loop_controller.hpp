@@ -1,5 +1,5 @@
 #pragma once
-// The open-loop baseline (DESIGN.md 6): pushes the needle base straight along the initial
+// The open-loop baseline (docs/model.md#controllers): pushes the needle base straight along the initial
 // needle axis at the insertion speed, ignoring the objectives. Its command is a fixed
 // increment per step, so the commanded pose after k steps is start + k * v * dt * axis whatever
 // the robot actually did (a lagging robot catches up; nothing is fed back).

@@ -38,7 +38,7 @@ struct Bounds {
   }
 };
 
-/// What a key means and where its default comes from ("paper IV.B", "REFERENCES.md: UR3e", ...).
+/// What a key means and where its default comes from ("paper IV.B", "docs/references.md: UR3e", ...).
 struct Doc {
   std::string_view text;
   std::string_view source = "";

@@ -1,5 +1,5 @@
 #pragma once
-// The three error tiers (DESIGN.md 3):
+// The three error tiers (docs/design.md#error-tiers):
 //  - debug asserts (assert) for programming mistakes in hot code;
 //  - NS_CHECK for invariants that must hold in release builds (throws InvariantError);
 //  - InputError for bad user input (a study file, a mesh, a CLI value), with a location.

@@ -1,5 +1,5 @@
 #pragma once
-// Points on the needle's centreline for the needle-tissue coupling (DESIGN.md 5.3): the point
+// Points on the needle's centreline for the needle-tissue coupling (docs/model.md#coupling): the point
 // and tangent at a rest abscissa s in [0, L] (0 at the base), its Jacobian with respect to the
 // node DOFs, and the projection of a world point onto the needle.
 // Inside element e (xi = (s - s_e) / l0 in [0, 1]) the centreline in the element frame is

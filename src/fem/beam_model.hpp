@@ -1,5 +1,5 @@
 #pragma once
-// The needle's immutable beam model (DESIGN.md 5.1): geometry, section, material, and the
+// The needle's immutable beam model (docs/model.md#needle): geometry, section, material, and the
 // element matrices in the element frame. Built once per variant from NeedleConfig and shared
 // read-only by all trials; the per-trial data is BeamState (fem/beam_state.hpp).
 //

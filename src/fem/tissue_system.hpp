@@ -16,7 +16,7 @@
 // The coupling (sim/) adds constraint forces F ((3n) N, applied over the step): they change dv
 // by h A^-1 F and x_{n+1} by h^2 A^-1 F. apply_inverse() is that A^-1 (fixed rows zero).
 //
-// Factorization reuse: refactorizing every step costs more than the step budget (DESIGN.md 11),
+// Factorization reuse: refactorizing every step costs more than the step budget (docs/performance.md#targets),
 // so A0 (the last factorized A) is kept until `refactor_every` steps have passed or an element
 // has rotated by more than `refactor_rotation_threshold` since; free motion then solves the
 // CURRENT A by PCG preconditioned with A0^-1 (Zeng 2022), while apply_inverse() uses A0^-1:

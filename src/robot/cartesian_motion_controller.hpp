@@ -1,6 +1,6 @@
 #pragma once
 // A Cartesian motion controller in the style of the FZI cartesian_controllers
-// (REFERENCES.md; Scherzinger et al., IROS 2017 "forward dynamics compliance control").
+// (docs/references.md#fzi-cartesian_controllers; Scherzinger et al., IROS 2017 "forward dynamics compliance control").
 // Each controller update (driver rate, 500 Hz by default):
 //   the virtual model's joints are set to the measured joints (its velocity is kept);
 //   `iterations` times, with the fixed internal period T (0.02 s):

@@ -1,5 +1,5 @@
 #pragma once
-// The robot that holds the needle base (DESIGN.md 7). The trial loop drives it once per
+// The robot that holds the needle base (docs/model.md#robot). The trial loop drives it once per
 // control period (50 Hz):
 //
 //   robot->reset(initial_eef_sim, trial_seed);          // once, before the first step

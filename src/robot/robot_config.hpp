@@ -1,5 +1,5 @@
 #pragma once
-// Which robot moves the needle base and how (DESIGN.md 7, REFERENCES.md: UR3e, FZI).
+// Which robot moves the needle base and how (docs/model.md#robot, docs/references.md#ur3e).
 // Owned by the robot layer.
 #include <string>
 
@@ -7,7 +7,7 @@
 
 namespace needlesteer {
 
-/// The UR3e arm and its FZI-style Cartesian motion controller (REFERENCES.md).
+/// The UR3e arm and its FZI-style Cartesian motion controller (docs/references.md#fzi-cartesian_controllers).
 struct Ur3eConfig {
   // Controller (FZI cartesian_motion_controller).
   double controller_rate = 500.0;  // Hz: the driver / controller update rate
@@ -36,36 +36,36 @@ struct Ur3eConfig {
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("controller_rate", controller_rate, Dimension::kFrequency, Bounds::positive(),
-               {"Cartesian motion controller update rate", "REFERENCES.md: UR driver 500 Hz"});
+               {"Cartesian motion controller update rate", "docs/references.md: UR driver 500 Hz"});
     v.integer("iterations", iterations, Bounds::at_least(1),
-              {"internal forward-dynamics iterations per controller update", "REFERENCES.md: FZI default 10"});
+              {"internal forward-dynamics iterations per controller update", "docs/references.md: FZI default 10"});
     v.quantity("internal_period", internal_period, Dimension::kTime, Bounds::positive(),
-               {"fixed internal period of the virtual model", "REFERENCES.md: FZI 0.02 s"});
+               {"fixed internal period of the virtual model", "docs/references.md: FZI 0.02 s"});
     v.quantity("error_scale", error_scale, Dimension::kDimensionless, Bounds::positive(),
-               {"scale of the PD wrench", "REFERENCES.md: FZI default 1"});
+               {"scale of the PD wrench", "docs/references.md: FZI default 1"});
     v.quantity("p_translation", p_translation, Dimension::kStiffness, Bounds::non_negative(),
-               {"proportional gain on the position error (N/m)", "REFERENCES.md: FZI UR config 1.0"});
+               {"proportional gain on the position error (N/m)", "docs/references.md: FZI UR config 1.0"});
     v.quantity("p_rotation", p_rotation, Dimension::kDimensionless, Bounds::non_negative(),
-               {"proportional gain on the rotation error (N m/rad)", "REFERENCES.md: FZI UR config 0.5"});
+               {"proportional gain on the rotation error (N m/rad)", "docs/references.md: FZI UR config 0.5"});
     v.quantity("d_translation", d_translation, Dimension::kDamping, Bounds::non_negative(),
                {"derivative gain on the position error (N s/m)", "FZI default 0"});
     v.quantity("d_rotation", d_rotation, Dimension::kDimensionless, Bounds::non_negative(),
                {"derivative gain on the rotation error (N m s/rad)", "FZI default 0"});
     v.quantity("damping", damping, Dimension::kDimensionless, Bounds::closed(0.0, 1.0),
-               {"fraction of the virtual joint velocity kept per internal iteration", "REFERENCES.md: FZI 0.9"});
+               {"fraction of the virtual joint velocity kept per internal iteration", "docs/references.md: FZI 0.9"});
     v.quantity("link_mass", link_mass, Dimension::kMass, Bounds::positive(),
-               {"virtual mass of each moving link but the last", "REFERENCES.md: FZI 0.1 kg"});
+               {"virtual mass of each moving link but the last", "docs/references.md: FZI 0.1 kg"});
     v.quantity("eef_mass", eef_mass, Dimension::kMass, Bounds::positive(),
-               {"virtual mass of the last link", "REFERENCES.md: FZI 1 kg"});
+               {"virtual mass of the last link", "docs/references.md: FZI 1 kg"});
     v.quantity("eef_inertia", eef_inertia, Dimension::kDimensionless, Bounds::positive(),
-               {"virtual inertia of the last link, diagonal (kg m^2)", "REFERENCES.md: FZI I = diag(1,1,1)"});
+               {"virtual inertia of the last link, diagonal (kg m^2)", "docs/references.md: FZI I = diag(1,1,1)"});
     v.quantity("latency", latency, Dimension::kTime, Bounds::non_negative(),
                {"command latency (delay line, ROS 2 + controller)", "issue 4: 10-100 ms"});
     v.quantity("repeatability", repeatability, Dimension::kLength, Bounds::non_negative(),
                {"bound of the EEF position noise (normal, sigma = bound / 3, clipped to the bound, per control step)",
-                "REFERENCES.md: UR3e +-0.03 mm"});
+                "docs/references.md: UR3e +-0.03 mm"});
     v.quantity("joint_speed_scale", joint_speed_scale, Dimension::kDimensionless, Bounds{0.0, 1.0, true, false},
-               {"fraction of the UR3e joint speed limits (180 deg/s joints 1-3, 360 deg/s joints 4-6)", "REFERENCES.md"});
+               {"fraction of the UR3e joint speed limits (180 deg/s joints 1-3, 360 deg/s joints 4-6)", "docs/references.md"});
     v.quantity("min_singular_value", min_singular_value, Dimension::kLength, Bounds::non_negative(),
                {"a configuration whose EEF Jacobian has a smaller singular value is singular (the trial diverges)"});
     v.choice("mounting", mounting, {"auto", "fixed"},
@@ -81,14 +81,14 @@ struct Ur3eConfig {
 
 struct RobotConfig {
   std::string kind = "ideal";           // ideal | ur3e
-  double max_linear_speed = 5e-3;       // m/s (REFERENCES.md: the paper's 0.05 cm/s cannot follow 2 mm/s)
+  double max_linear_speed = 5e-3;       // m/s (docs/references.md: the paper's 0.05 cm/s cannot follow 2 mm/s)
   double max_angular_speed = 0.2;       // rad/s (paper IV.B)
   Ur3eConfig ur3e;
 
   void visit_fields(ConfigVisitor& v) {
     v.choice("kind", kind, {"ideal", "ur3e"}, {"robot model: ideal (reaches the command within speed limits) or UR3e dynamics"});
     v.quantity("max_linear_speed", max_linear_speed, Dimension::kVelocity, Bounds::positive(),
-               {"EEF translation speed limit towards the command (both kinds)", "REFERENCES.md: 5 mm/s so a 2 mm/s target can be followed"});
+               {"EEF translation speed limit towards the command (both kinds)", "docs/references.md: 5 mm/s so a 2 mm/s target can be followed"});
     v.quantity("max_angular_speed", max_angular_speed, Dimension::kAngularVelocity, Bounds::positive(),
                {"EEF rotation speed limit towards the command (both kinds)", "paper IV.B: 0.2 rad/s"});
     visit_section(v, "ur3e", ur3e, {"UR3e arm, Cartesian motion controller, latency, noise, registration (kind: ur3e)"});

@@ -1,5 +1,5 @@
 #pragma once
-// UR3e kinematics from the official standard-DH table (REFERENCES.md: Universal Robots ROS 2
+// UR3e kinematics from the official standard-DH table (docs/references.md#ur3e: Universal Robots ROS 2
 // description, config/ur3e): T_{i-1,i} = Rz(q_i) Tz(d_i) Tx(a_i) Rx(alpha_i).
 // Frame 0 is the robot base, frame 6 the flange (tool0). The EEF (needle base) is a fixed tool
 // frame on the flange. Joint vectors are Vec6 in rad; positions in m.

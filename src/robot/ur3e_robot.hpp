@@ -1,5 +1,5 @@
 #pragma once
-// The UR3e arm driven by the FZI-style Cartesian motion controller (DESIGN.md 7, issue 4).
+// The UR3e arm driven by the FZI-style Cartesian motion controller (docs/model.md#robot, issue 4).
 // Signal path of a command (sim frame -> robot base frame through the registration):
 //   command(target_sim, t) -> base^-1 target -> delay line (latency) -> speed limiter
 //   (max_linear_speed / max_angular_speed, per controller period) -> Cartesian motion

@@ -5,7 +5,7 @@
 //   none:  w = 0
 //   sine:  w = sin(2 pi t / period + phi) - sin(phi)                (amplitude = peak)
 //   lujan: w = cos^{2n}(-phi) - cos^{2n}(pi t / period - phi)       (amplitude = peak-to-peak b)
-// Lujan's model is z(t) = z0 - b cos^{2n}(pi t / tau - phi) (REFERENCES.md); d(t) = z(t) - z(0),
+// Lujan's model is z(t) = z0 - b cos^{2n}(pi t / tau - phi) (docs/references.md#respiration); d(t) = z(t) - z(0),
 // so d(0) = 0: the tissue starts at rest in its mesh configuration and there is no jump at t = 0.
 #include "core/pose.hpp"
 #include "scene/scene_config.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// A trajectory embedded in the tissue's material frame (DESIGN.md 5.4): the rest-frame path is
+// A trajectory embedded in the tissue's material frame (docs/model.md#scenarios): the rest-frame path is
 // sampled every `spacing` along its arc length, each sample is embedded by barycentric
 // coordinates in its rest tetrahedron, and the deformed path at any time is the polyline through
 // the samples' current positions. So the trajectory (and the target at its end) moves and

@@ -1,6 +1,6 @@
 #pragma once
 // Scenario description: the tissue body (and an optional skin body), boundary conditions and
-// motion, where the needle starts, the trajectory and how targets are sampled (DESIGN.md 5.4).
+// motion, where the needle starts, the trajectory and how targets are sampled (docs/model.md#scenarios).
 // Owned by the scene layer.
 #include <string>
 
@@ -25,17 +25,17 @@ struct MotionConfig {
     v.choice("waveform", waveform, {"none", "sine", "lujan"},
              {"motion of the clamped face: none, a sine, or Lujan's cos^2n breathing"});
     v.quantity("amplitude", amplitude, Dimension::kLength, Bounds::non_negative(), {"motion amplitude"});
-    v.quantity("period", period, Dimension::kTime, Bounds::positive(), {"motion period", "REFERENCES.md: about 4 s"});
+    v.quantity("period", period, Dimension::kTime, Bounds::positive(), {"motion period", "docs/references.md: about 4 s"});
     v.vector3("direction", direction, Dimension::kDimensionless, {"motion direction (normalized)"});
     v.vector3("axis_amplitudes", axis_amplitudes, Dimension::kLength,
               {"amplitude per axis (peak-to-peak for lujan), all in phase; non-zero: used instead of amplitude and "
                "direction. Liver phantom axes: x left-right, y superior-inferior, z anterior-posterior",
-               "REFERENCES.md, liver free breathing: 1.3, 11.9, 3.8 mm"});
+               "docs/references.md, liver free breathing: 1.3, 11.9, 3.8 mm"});
     v.quantity("phase", phase, Dimension::kAngle, Bounds::closed(-6.2832, 6.2832),
                {"Lujan's phi: where in the cycle the trial starts (pi/2: mid-cycle); the displacement is taken "
                 "relative to t = 0, so the tissue starts at rest in its mesh configuration",
                 "chosen: 0 (end of exhale)"});
-    v.integer("lujan_exponent", lujan_exponent, Bounds::closed(1, 3), {"n of Lujan's cos^2n model", "REFERENCES.md"});
+    v.integer("lujan_exponent", lujan_exponent, Bounds::closed(1, 3), {"n of Lujan's cos^2n model", "docs/references.md"});
   }
 };
 

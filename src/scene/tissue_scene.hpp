@@ -1,5 +1,5 @@
 #pragma once
-// The scenario's immutable part (DESIGN.md 5.4): the tissue built from TissueConfig (mesh from
+// The scenario's immutable part (docs/model.md#scenarios): the tissue built from TissueConfig (mesh from
 // the box generator, a Gmsh file or the liver phantom; the clamped face = Dirichlet nodes moving
 // with the prescribed motion (the moving gel, respiration on the liver's diaphragm surface), the
 // held face = Dirichlet nodes at rest; with tissue.skin a second body, the generated slab or a

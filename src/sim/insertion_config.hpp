@@ -1,5 +1,5 @@
 #pragma once
-// The needle-tissue insertion model (DESIGN.md 5.3): puncture, tip constraint, shaft points,
+// The needle-tissue insertion model (docs/model.md#coupling): puncture, tip constraint, shaft points,
 // axial friction. Owned by the sim layer.
 #include <string>
 
@@ -33,7 +33,7 @@ struct InsertionConfig {
                {"coulomb friction: axial force bound per unit inserted length that does not depend on the "
                 "lateral force (the tissue's radial pressure on the shaft; without it a straight insertion "
                 "has no friction). Each shaft point carries shaft_grip * constraint_spacing",
-                "chosen: about 0.1 N at 10 cm, Barnett 2015's friction share (REFERENCES.md)"});
+                "chosen: about 0.1 N at 10 cm, Barnett 2015's friction share (docs/references.md#tissue)"});
     v.quantity("shaft_lateral_stiffness", shaft_lateral_stiffness, Dimension::kStiffness, Bounds::non_negative(),
                {"a spring of this stiffness across the needle between each shaft point's needle point and its "
                 "tissue point, for the tissue's local give around the shaft that the mesh does not resolve "

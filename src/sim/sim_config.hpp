@@ -1,5 +1,5 @@
 #pragma once
-// Time stepping, linear solvers and the constraint solver (paper II, DESIGN.md 5.2).
+// Time stepping, linear solvers and the constraint solver (paper II, docs/model.md#time-step).
 // Owned by the sim layer: add fields here (with visit_fields entries) as the solver grows.
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The immutable model of a needle insertion (DESIGN.md 3, 5): the tissue (one or several bodies,
+// The immutable model of a needle insertion (docs/design.md#model-and-state): the tissue (one or several bodies,
 // fem/tissue_model.hpp), the needle, the solver and insertion settings, and the derived lookup
 // data (rest-mesh point locator over every body, each body's entry surface). Built once per
 // variant, shared read-only by every trial and thread.

@@ -392,7 +392,7 @@ StepReport Simulator::finish(const SimState& state, const Pose& base_end, SimSta
   }
   out.contact_force = contact;
 
-  // Puncture, depth, shaft points (DESIGN.md 5.3): a punctured surface's contact point becomes
+  // Puncture, depth, shaft points (docs/model.md#coupling): a punctured surface's contact point becomes
   // a shaft point (the first body's: the entry point depth is measured from); a new point every
   // constraint_spacing of depth while the tip is inside a body; points ahead of the tip go when
   // the needle retracts; the tip constraint holds while the tip is inside a body it entered.

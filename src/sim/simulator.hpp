@@ -1,5 +1,5 @@
 #pragma once
-// One simulation step of the needle insertion (paper eq. 1-4, DESIGN.md 5.2-5.3), in two calls:
+// One simulation step of the needle insertion (paper eq. 1-4, docs/design.md#the-step-pipeline), in two calls:
 //
 //   Simulator sim(model);                      // per-trial workspace (systems, caches, scratch)
 //   SimState s = sim.initial_state(base);      // tissue at rest, needle at `base`

@@ -55,7 +55,7 @@ TEST(BoundaryMotion, VelocityIsTheDerivativeOfTheDisplacement) {
 }
 
 // Respiration (liver studies): per-axis peak-to-peak amplitudes b_k and Lujan's phase phi.
-// Lujan's z_k(t) = z0 - b_k cos^{2n}(pi t / tau - phi) (REFERENCES.md), written out here from the
+// Lujan's z_k(t) = z0 - b_k cos^{2n}(pi t / tau - phi) (docs/references.md#respiration), written out here from the
 // formula; the displacement is z(t) - z(0).
 TEST(BoundaryMotion, LujanWithAxisAmplitudesAndPhaseFollowsTheFormula) {
   MotionConfig c;
