@@ -37,7 +37,7 @@ const needlesteer::cli::Registrar kRegister{"validate", 20, [](CLI::App& app, in
         s, [&](const needlesteer::VariantSpec& v) { return needlesteer::make_trial_program(v.config, base_dir); });
     std::cout << "# resolved study from " << s.source_path << " (content hash " << s.content_hash << ", "
               << s.variants.size() << " variant(s) x " << s.trials << " trials)\n"
-              << s.resolved_yaml;
+              << s.inheritance_comment() << s.resolved_yaml;
     std::cerr << "ok: " << s.source_path << " is a valid study\n";
     result = needlesteer::exit_code::kOk;
   });

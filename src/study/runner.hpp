@@ -1,5 +1,5 @@
 #pragma once
-// Runs a study's trials in parallel into its results database (DESIGN.md 8-9).
+// Runs a study's trials in parallel into its results database (docs/design.md, "Storage").
 //
 // Trials: variant x trial index; trial i of every variant has seed trial_seed(study.seed, i), so
 // the variants are compared on identical trials. A shard I/N runs the trials with i % N == I.

@@ -1,6 +1,7 @@
 #pragma once
 // Keeps BLAS/OpenMP single-threaded inside trial workers: trials are the parallelism, and a
-// multi-threaded BLAS inside parallel trials made CHOLMOD 2x slower when measured here.
+// multi-threaded BLAS inside parallel trials oversubscribes the cores and slows CHOLMOD
+// (numbers: docs/performance.md).
 namespace needlesteer {
 
 /// Sets OMP/OPENBLAS/MKL_NUM_THREADS=1 (for libraries that read them later) and, when the

@@ -1,5 +1,5 @@
 #pragma once
-// A loaded, resolved study: the unit of reproducibility (DESIGN.md 1, 8).
+// A loaded, resolved study: the unit of reproducibility (docs/design.md).
 // Contract between the YAML loader (study/study_loader.*) and the runner/store/CLI.
 #include <cstdint>
 #include <filesystem>
@@ -24,13 +24,19 @@ struct Study {
   std::string name;            // study.name (default: the file's stem)
   std::string description;
   std::string source_path;     // as given
-  std::string yaml_text;       // the file, verbatim
+  std::string yaml_text;       // the file, verbatim (its bases are in resolved_yaml, not here)
+  std::vector<std::string> bases;  // `base:` as each file of the chain writes it, the file's own first
   std::string resolved_yaml;   // the whole resolved study (study settings + base + variants), with --set applied
   std::string content_hash;    // stable hash of resolved_yaml: equal for equal studies
   std::uint64_t seed = 1;
   int trials = 1;              // trials per variant
   std::vector<std::string> overrides;  // the --set items applied, in order (their effect is in resolved_yaml)
   std::vector<VariantSpec> variants;
+
+  /// "# base: a.yaml -> b.yaml\n" (the file's base, then that file's base, ...), or "" without
+  /// `base:`. Not part of resolved_yaml: the study a chain resolves to is the same study, with
+  /// the same content hash, as the one file it replaces.
+  std::string inheritance_comment() const;
 };
 
 /// Overrides from the command line: "--set key.path=value" items and "--trials N".

@@ -8,7 +8,9 @@
 #include "study/key_suggestion.hpp"
 #include "study/overrides.hpp"
 #include "study/study.hpp"
+#include "study/study_chain.hpp"
 #include "study/study_document.hpp"
+#include "study/variant_sweep.hpp"
 #include "study/yaml_file.hpp"
 #include "study/yaml_reader.hpp"
 #include "study/yaml_writer.hpp"
@@ -33,9 +35,8 @@ struct ParsedVariant {
   std::string where;  // for cross-field messages
 };
 
-std::vector<ParsedVariant> read_variants(const YAML::Node& root, const YamlSource& src, const TrialConfig& base) {
+std::vector<ParsedVariant> read_variants(const YAML::Node& list, const YamlSource& src, const TrialConfig& base) {
   std::vector<ParsedVariant> out;
-  const YAML::Node list = root["variants"];
   if (!list.IsDefined() || list.IsNull()) {
     out.push_back({base.controller.kind, base, src.name});
     return out;
@@ -43,16 +44,8 @@ std::vector<ParsedVariant> read_variants(const YAML::Node& root, const YamlSourc
   if (!list.IsSequence() || list.size() == 0)
     throw InputError(yaml_where(list, src), "variants: expected a non-empty list of mappings, each with a name "
                                             "and the keys it overrides (e.g. - {name: iso, controller: {kind: "
-                                            "iso-constraint}})");
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const YAML::Node item = list[i];
-    const std::string path = "variants[" + std::to_string(i) + "].";
-    ParsedVariant v{"", base, yaml_where(item, src)};
-    if (!item.IsMap())
-      throw InputError(yaml_where(item, src), path.substr(0, path.size() - 1) +
-                                                  ": expected a mapping with a name and the keys it overrides");
-    apply_yaml(item, src, [&](ConfigVisitor& vis) { visit_variant(vis, v.name, v.config); }, path);
-    if (v.name.empty()) v.name = v.config.controller.kind;
+                                            "iso-constraint}}), or a sweep");
+  const auto add = [&](ParsedVariant v, const YAML::Node& item, const std::string& path) {
     if (!valid_name(v.name, false))
       throw InputError(yaml_where(item, src), path + "name: '" + v.name +
                                                   "' is not a valid variant name; expected letters, digits, '_', '-', '+'");
@@ -61,6 +54,26 @@ std::vector<ParsedVariant> read_variants(const YAML::Node& root, const YamlSourc
         throw InputError(yaml_where(item, src), path + "name: duplicate variant name '" + v.name + "' (also at " +
                                                     other.where + "); give each variant its own name");
     out.push_back(std::move(v));
+  };
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node item = list[i];
+    const std::string path = "variants[" + std::to_string(i) + "].";
+    if (!item.IsMap())
+      throw InputError(yaml_where(item, src), path.substr(0, path.size() - 1) +
+                                                  ": expected a mapping with a name and the keys it overrides");
+    if (item["sweep"].IsDefined()) {
+      if (item.size() != 1)
+        throw InputError(yaml_where(item, src), path + "sweep: a sweep entry has no other keys (put the keys "
+                                                       "its variants share under sweep.variant)");
+      const YAML::Node sweep = item["sweep"];
+      for (auto& sv : expand_sweep(sweep, src, base, path + "sweep."))
+        add({sv.name, std::move(sv.config), yaml_where(sweep, src) + " (sweep)"}, sweep, path + "sweep.");
+      continue;
+    }
+    ParsedVariant v{"", base, yaml_where(item, src)};
+    apply_yaml(item, src, [&](ConfigVisitor& vis) { visit_variant(vis, v.name, v.config); }, path);
+    if (v.name.empty()) v.name = v.config.controller.kind;
+    add(std::move(v), item, path);
   }
   return out;
 }
@@ -70,17 +83,21 @@ std::vector<ParsedVariant> read_variants(const YAML::Node& root, const YamlSourc
 Study load_study(const std::filesystem::path& file, const StudyOverrides& overrides) {
   Study study;
   study.source_path = file.string();
-  study.yaml_text = read_input_file(file, "study file");
-  const YamlSource src{file.string(), true};
-  const YAML::Node root = parse_yaml(study.yaml_text, src.name);
-  if (root.IsNull())
-    throw InputError(src.name, "the study file is empty; expected a mapping with study, tissue, needle, ... sections");
+  // The file's bases first: each applies its keys over the one before (maps merge key by key,
+  // lists and scalars replace), read with its own source so messages name the file at fault.
+  const std::vector<StudyLayer> chain = read_study_chain(file);
+  study.yaml_text = chain.back().text;
+  for (std::size_t i = chain.size() - 1; i-- > 0;) study.bases.push_back(chain[i + 1].base);
 
-  // Base: defaults <- the file's top level <- base --set items.
+  // Base: defaults <- each file's top level, root-most base first <- base --set items.
   StudySettings settings;
   TrialConfig base;
   const VisitBody doc = [&](ConfigVisitor& v) { visit_study_document(v, settings, base); };
-  apply_yaml(root, src, doc, "", {"variants"});
+  const StudyLayer* variants_from = nullptr;  // the nearest file that lists variants: lists replace
+  for (const StudyLayer& layer : chain) {
+    apply_yaml(layer.root, layer.source, doc, "", {"variants", "base"});
+    if (layer.root["variants"].IsDefined()) variants_from = &layer;
+  }
   std::vector<SetItem> items;
   for (const auto& text : overrides.set) items.push_back(parse_set_item(text));
   for (const auto& item : items)
@@ -92,11 +109,13 @@ Study load_study(const std::filesystem::path& file, const StudyOverrides& overri
   }
   if (settings.name.empty()) settings.name = file.stem().string();
   if (!valid_name(settings.name, true))
-    throw InputError(src.name, "study.name: '" + settings.name +
+    throw InputError(file.string(), "study.name: '" + settings.name +
                                    "' is not a valid study name; expected letters, digits, '_', '-', '+', '.'");
 
   // Variants: base <- the variant's keys <- its --set items.
-  std::vector<ParsedVariant> variants = read_variants(root, src, base);
+  const YamlSource& variants_src = (variants_from ? *variants_from : chain.back()).source;
+  std::vector<ParsedVariant> variants =
+      read_variants(variants_from ? variants_from->root["variants"] : YAML::Node(), variants_src, base);
   std::vector<std::string> names;
   for (const auto& v : variants) names.push_back(v.name);
   for (const auto& item : items) {
@@ -152,6 +171,10 @@ Study load_study(const std::filesystem::path& file, const StudyOverrides& overri
   }
   study.content_hash = content_hash_hex(study.resolved_yaml);
   return study;
+}
+
+std::string Study::inheritance_comment() const {
+  return bases.empty() ? "" : "# base: " + join(bases, " -> ") + "\n";
 }
 
 std::uint64_t trial_seed(std::uint64_t study_seed, int trial_index) {

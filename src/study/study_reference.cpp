@@ -25,6 +25,7 @@ tissue: {...}          # the base trial configuration: tissue, needle, start, tr
 needle: {...}          # targets, simulation, insertion, robot, controller, run, record
 controller:
   kind: open-loop
+base: other.yaml       # optional: inherit every key of another study file (below)
 variants:              # optional: configurations compared on identical trials
   - name: baseline     # (same trial indices, seeds and targets for every variant)
   - name: stiff
@@ -34,9 +35,62 @@ variants:              # optional: configurations compared on identical trials
 - Every key is optional: a missing key keeps the default listed below. Unknown keys are errors
   (with a "did you mean" suggestion), as are wrong types, values out of range and wrong units.
 - `variants` is a list of mappings; each has a `name` (unique; default: its `controller.kind`)
-  and any of the trial sections below, applied on top of the base. Without `variants` the study
-  has one variant named after `controller.kind`.
+  and any of the trial sections below, applied on top of the base, or is a `sweep` (below) that
+  generates several. Without `variants` the study has one variant named after `controller.kind`.
 - Trial `i` of every variant uses the seed `trial_seed(study.seed, i)`.
+
+## Inheritance: `base`
+
+```yaml
+base: gel_straight.yaml   # relative to this file's folder
+study:
+  description: "curved"   # the base's other study keys stay
+trajectory: {shape: arc, min_curvature: 0.2, max_curvature: 0.5}
+```
+
+- `base: FILE` (top level) makes the study the base file's keys with this file's keys over them.
+  A base may have a base; a file that is its own base, directly or through others, is an error
+  at its `base:` line.
+- Mappings merge key by key (`tissue: {material: {young_modulus: 8 kPa}}` keeps the base's
+  other tissue and material keys); lists (`[x, y, z]`, `variants`) and scalars replace.
+  `variants` is one list: a file that has `variants` replaces the base's list as a whole
+  (variants are not merged by name); without it, the base's variants apply, over this file's keys.
+- Errors name the file, line and column of the key at fault, in the base or in the child.
+- `study.name` defaults to the stem of the file that is run; relative paths in keys (mesh
+  files, `controller.model`) are relative to that file too, so keep a base in the same folder.
+- The resolved study is the same whether it is written in one file or inherited: the same
+  resolved YAML and content hash. `validate` prints the chain as a comment (`# base: ...`).
+
+## Sweeps: `variants[].sweep`
+
+```yaml
+variants:
+  - name: open-loop                 # plain variants and sweeps mix; order is kept
+  - sweep:
+      name: "{c}-E{r}"              # the variants' names: {axis} becomes the value's label
+      variant: {trajectory: {shape: arc}}   # keys every generated variant sets (optional)
+      over:                         # the axes: the product, first axis outermost
+        c: {obj: {controller: {kind: obj-constraint}}, iso: {controller: {kind: iso-constraint}}}
+        r: [0.5, 2]
+      set:                          # key path: expression, for each point
+        controller.internal_model.young_modulus_scale: r
+        tissue.material.young_modulus: base / r
+```
+
+generates `obj-E0_5`, `obj-E2`, `iso-E0_5`, `iso-E2`, in that order.
+
+- `over`: each axis is a list of values (the label is the value's text with `.` and spaces as
+  `_`: `0.5` gives `0_5`) or a mapping `label: value`. A value that is a mapping holds variant
+  keys the point sets (as `c` above); a number or string is for `set`.
+- `set`: `key.path: r` sets the key to the axis value (a quantity with its unit: `E: {"5": 5 kPa}`);
+  `base * r` and `base / r` set it to its value before the sweep's `set` (the study's, after
+  `variant` and the axes' mappings) times or over a plain-number axis. One number then gives a
+  controller's belief and the world it believes (`young_modulus_scale: r`, the world's
+  `young_modulus: base / r`), so the two agree by construction.
+- Keys apply in order: the study, `variant`, the axes' mappings (first axis first), `set`.
+  Every axis with more than one value must appear in `name`; names must be unique in the study.
+  A bad value is reported at the axis value it came from, or at the expression that computed it,
+  with the key as `variants.<generated name>.key.path`.
 
 ## Values and units
 
@@ -71,7 +125,7 @@ std::string study_reference_markdown() {
   std::string name;
   std::vector<ReferenceTable> variant_tables;
   variant_tables.push_back({"variants[]", "one entry of `variants`: its name, and any trial section above "
-                                          "(tissue, needle, ...) with the keys it overrides", {}});
+                                          "(tissue, needle, ...) with the keys it overrides; or a `sweep` (above)", {}});
   ReferenceWriter vw(variant_tables, 0, "variants[].");
   vw.text("name", name, kVariantNameDoc);
   return std::string(kIntro) + render_reference_tables(tables) + render_reference_tables(variant_tables);

@@ -1,5 +1,6 @@
-// The shipped studies load, schema/study.md is the generated reference, byte for byte, and the
-// README shows the SLURM job script the cluster test runs.
+// The shipped studies load (and the ones that inherit or sweep resolve as intended),
+// schema/study.md is the generated reference, byte for byte, and docs/cli.md links the SLURM
+// job script the cluster test runs.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -34,23 +35,64 @@ TEST(Studies, SmokeStudyIsSmall) {
   EXPECT_LE(s.variants.at(0).config.trajectory.length, 0.03);
 }
 
+// The gel studies state only what differs from gel_straight.yaml; the sweeps' beliefs and worlds
+// agree: every obj/iso variant with a belief factor r believes the base gel (world value x r).
+TEST(Studies, GelStudiesInheritAndSweepsAgree) {
+  const Study straight = load_study(kSource / "studies" / "gel_straight.yaml");
+  EXPECT_TRUE(straight.bases.empty());
+  for (const char* stem : {"gel_curved", "gel_moving", "gel_skin", "dataset_gel", "mismatch_gel"})
+    EXPECT_EQ(load_study(kSource / "studies" / (std::string(stem) + ".yaml")).bases,
+              std::vector<std::string>{"gel_straight.yaml"})
+        << stem;
+  EXPECT_EQ(load_study(kSource / "studies" / "dagger_gel.yaml").inheritance_comment(),
+            "# base: dataset_gel.yaml -> gel_straight.yaml\n");
+
+  const TrialConfig& gel = straight.variants.at(0).config;
+  const Study mismatch = load_study(kSource / "studies" / "mismatch_gel.yaml");
+  EXPECT_EQ(mismatch.variants.size(), 33u);
+  int believing = 0;
+  for (const VariantSpec& v : mismatch.variants) {
+    SCOPED_TRACE(v.name);
+    const InternalModelConfig& m = v.config.controller.internal_model;
+    const TissueMaterial& world = v.config.tissue.material;
+    if (v.name.ends_with("-matched") || v.controller == "fcn") {
+      EXPECT_TRUE(m.matches_world());
+      continue;
+    }
+    EXPECT_EQ(world.young_modulus * m.young_modulus_scale, gel.tissue.material.young_modulus);
+    EXPECT_DOUBLE_EQ(v.config.insertion.friction_coefficient * m.friction_scale, gel.insertion.friction_coefficient);
+    EXPECT_DOUBLE_EQ(v.config.insertion.shaft_grip * m.friction_scale, gel.insertion.shaft_grip);
+    ++believing;
+  }
+  EXPECT_EQ(believing, 14);
+
+  const Study steer = load_study(kSource / "studies" / "steerability_gel.yaml");
+  EXPECT_EQ(steer.variants.size(), 45u);
+  for (const VariantSpec& v : steer.variants) {
+    EXPECT_EQ(v.config.trajectory.min_curvature, v.config.trajectory.max_curvature) << v.name;
+    EXPECT_TRUE(v.config.controller.internal_model.matches_world()) << v.name;
+  }
+  EXPECT_EQ(steer.variants.at(0).name, "obj-k0_2-E5");
+  EXPECT_EQ(steer.variants.at(44).name, "fcn-k5-E50");
+}
+
 TEST(Studies, GelStraightHas200Trials) {
   EXPECT_EQ(load_study(kSource / "studies" / "gel_straight.yaml").trials, 200);
 }
 
-// The README's SLURM section shows cluster/slurm_array.sh, the script the cluster test submits
-// (tests/cluster), verbatim.
-TEST(Docs, ReadmeShowsTheSlurmJobScriptTheClusterTestRuns) {
+// docs/cli.md's SLURM section links cluster/slurm_array.sh, the script the cluster test submits
+// (tests/cluster), instead of a copy that could drift from it.
+TEST(Docs, CliPageLinksTheSlurmJobScriptTheClusterTestRuns) {
   const auto slurp = [](const std::filesystem::path& p) {
     std::ifstream in(p, std::ios::binary);
     std::ostringstream ss;
     ss << in.rdbuf();
     return ss.str();
   };
-  const std::string script = slurp(kSource / "cluster" / "slurm_array.sh");
-  ASSERT_NE(script.find("sbatch"), std::string::npos) << "cluster/slurm_array.sh is missing or empty";
-  EXPECT_NE(slurp(kSource / "README.md").find("```bash\n" + script + "```\n"), std::string::npos)
-      << "README.md must quote cluster/slurm_array.sh verbatim in a ```bash block";
+  ASSERT_NE(slurp(kSource / "cluster" / "slurm_array.sh").find("sbatch"), std::string::npos)
+      << "cluster/slurm_array.sh is missing or empty";
+  EXPECT_NE(slurp(kSource / "docs" / "cli.md").find("(../cluster/slurm_array.sh)"), std::string::npos)
+      << "docs/cli.md must link ../cluster/slurm_array.sh";
 }
 
 TEST(Schema, StudyReferenceIsUpToDate) {
