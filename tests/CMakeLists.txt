@@ -34,3 +34,14 @@ endforeach()
 # The fuzzing regression corpus (replayed by learn_tests) and the SLURM cluster test.
 add_subdirectory(fuzz)
 add_subdirectory(cluster)
+
+# Every relative Markdown link and every docs/... path cited in code resolves, and nothing refers
+# to a file outside the repository (ctest label "docs"; Python 3, which libtorch-dev pulls in).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME docs.links COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.py"
+                                   "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(docs.links PROPERTIES LABELS "docs")
+else()
+  message(WARNING "python3 not found: the docs link test (tests/docs/check_links.py) is not registered")
+endif()
