@@ -3,6 +3,10 @@
 #   cmake/setup.sh deps   install the Debian packages the build needs (nothing else)
 #   cmake/setup.sh run    deps + Release build of the CLI + the default study into results/
 #   cmake/setup.sh test   deps + Release build (no benchmarks) + the whole test suite (ctest)
+#   cmake/setup.sh odr    deps + the CLI linked with GCC's LTO and -Werror=odr: fails on a type
+#                         or inline function defined twice with different bodies (One Definition Rule)
+#   cmake/setup.sh sanitize   deps + ASan/UBSan build (no benchmarks) + the whole test suite under
+#                         the sanitizers (third-party leaks: cmake/lsan.supp)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 action=${1:-test}
@@ -11,7 +15,7 @@ action=${1:-test}
 packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libsuitesparse-dev libopenblas-dev libyaml-cpp-dev libtbb-dev
-  libsqlite3-dev sqlite3 libcli11-dev
+  libsqlite3-dev sqlite3 libcli11-dev nlohmann-json3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libgmsh-dev libgtest-dev libgmock-dev libbenchmark-dev
   libtorch-dev
@@ -46,5 +50,14 @@ case "$action" in
     cmake --preset ci >/dev/null
     cmake --build --preset ci -j "$jobs"
     ctest --preset ci ;;
-  *) echo "usage: cmake/setup.sh deps|run|test" >&2; exit 64 ;;
+  odr)
+    install_deps
+    cmake --preset odr >/dev/null
+    cmake --build --preset odr -j "$jobs" ;;
+  sanitize)
+    install_deps
+    cmake --preset asan >/dev/null
+    cmake --build --preset asan -j "$jobs"
+    ctest --preset asan ;;
+  *) echo "usage: cmake/setup.sh deps|run|test|odr|sanitize" >&2; exit 64 ;;
 esac

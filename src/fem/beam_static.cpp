@@ -9,15 +9,15 @@
 
 namespace needlesteer {
 
-StaticResult solve_static(const BeamModel& model, BeamState& state, const Eigen::VectorXd& load,
-                          const StaticOptions& opt) {
+BeamStaticResult solve_static(const BeamModel& model, BeamState& state, const Eigen::VectorXd& load,
+                          const BeamStaticOptions& opt) {
   NS_CHECK(load.size() == model.dofs(), "static load has the wrong size");
   NS_CHECK(opt.load_steps >= 1 && opt.max_iterations >= 1, "static solver options out of range");
   const int n = model.dofs(), nf = model.free_dofs();
   Eigen::VectorXd f(n), r(nf), dq = Eigen::VectorXd::Zero(n);
   Eigen::MatrixXd K(n, n);
   Eigen::PartialPivLU<Eigen::MatrixXd> lu(nf);
-  StaticResult res;
+  BeamStaticResult res;
   // Increments below this are at the roundoff floor of the positions (m) and rotations (rad).
   const double dq_floor = 1e-14 * model.length();
   for (int step = 1; step <= opt.load_steps; ++step) {

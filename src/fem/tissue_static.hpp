@@ -10,13 +10,13 @@
 
 namespace needlesteer {
 
-struct StaticOptions {
+struct TissueStaticOptions {
   int max_iterations = 50;
   double tolerance = 1e-10;  // |residual| on the free DOFs relative to |f_ext| (or absolute N when f_ext = 0)
   std::string backend = "eigen-ldlt";
 };
 
-struct StaticResult {
+struct TissueStaticResult {
   bool converged = false;
   int iterations = 0;
   double residual = 0;  // final free-DOF residual norm (N)
@@ -24,7 +24,7 @@ struct StaticResult {
 
 /// Solves from state.x (fixed nodes first moved to state.fixed_target); updates x, rotations.
 /// f_ext: (3n) N. NumericalError on an inverted element or a failed factorization.
-StaticResult solve_static(const TissueModel& model, TissueState& state, const Eigen::VectorXd& f_ext,
-                          const StaticOptions& options = {});
+TissueStaticResult solve_static(const TissueModel& model, TissueState& state, const Eigen::VectorXd& f_ext,
+                          const TissueStaticOptions& options = {});
 
 }  // namespace needlesteer

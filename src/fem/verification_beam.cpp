@@ -30,9 +30,9 @@ BeamState solve_tip_load(const BeamModel& model, const Pose& base, const Vec3& f
   BeamState s = make_rest_state(model, base);
   Eigen::VectorXd load = Eigen::VectorXd::Zero(model.dofs());
   load.segment<3>(model.dofs() - 6) = force;
-  StaticOptions opt;
+  BeamStaticOptions opt;
   opt.load_steps = load_steps;
-  const StaticResult r = solve_static(model, s, load, opt);
+  const BeamStaticResult r = solve_static(model, s, load, opt);
   if (!r.converged) throw NumericalError("beam verification: static solve did not converge");
   return s;
 }
@@ -64,7 +64,7 @@ void end_moment(const BeamModel& m, VerificationTable& t) {
     BeamState s = make_rest_state(m, base);
     Eigen::VectorXd load = Eigen::VectorXd::Zero(m.dofs());
     load.segment<3>(m.dofs() - 3) = M * z;
-    StaticOptions opt;
+    BeamStaticOptions opt;
     opt.load_steps = static_cast<int>(std::ceil(frac * 16));
     if (!solve_static(m, s, load, opt).converged) throw NumericalError("beam verification: end moment did not converge");
     const std::string tag = " (M = " + fmt(frac) + " x 2 pi EI/L)";

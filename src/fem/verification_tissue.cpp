@@ -146,7 +146,7 @@ void patch_test_rows(VerificationTable& table) {
   Rng noise = Rng::for_trial(2024, 5, 0);
   for (int i : model.free_nodes())
     for (int a = 0; a < 3; ++a) state.x[3 * i + a] = (F * mesh.nodes[i] + c)[a] + noise.uniform(-1e-3, 1e-3);
-  StaticOptions opt;
+  TissueStaticOptions opt;
   opt.tolerance = 1e-13;
   opt.max_iterations = 100;
   if (!solve_static(model, state, Eigen::VectorXd::Zero(model.num_dofs()), opt).converged)

@@ -64,7 +64,7 @@ Eigen::VectorXd steps_under_gravity(const std::shared_ptr<const TissueModel>& mo
 
 Eigen::VectorXd static_sag(const std::shared_ptr<const TissueModel>& model) {
   TissueState s = TissueState::at_rest(*model);
-  StaticOptions o;
+  TissueStaticOptions o;
   o.tolerance = 1e-13;
   if (!solve_static(*model, s, gravity_force(*model, Vec3(0, -9.81, 0)), o).converged)
     throw NumericalError("two-body verification: static solve did not converge");

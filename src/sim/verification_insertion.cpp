@@ -24,7 +24,7 @@ void add_point_force(const TissueModel& tissue, const TetLocation& at, const Vec
 
 }  // namespace
 
-VerificationTable verify_insertion(const std::string& free_motion) {
+VerificationTable verify_insertion(FreeMotion free_motion) {
   // A 6 x 4 x 4 cm gel, entry face x = 0 centred on the axis, far face clamped; 8 x 4 x 4 cells
   // so the entry point is a mesh node on both mirror planes.
   MeshConfig mesh;
@@ -95,7 +95,7 @@ VerificationTable verify_insertion(const std::string& free_motion) {
     const TetLocation tip_at = locator.locate_nearest(tip_material);
     add_point_force(t, locator.locate_nearest(tip_material - lag * Vec3::UnitX()), insertion.cutting_force * Vec3::UnitX(), f_ext);
     st = TissueState::at_rest(t);
-    StaticOptions opt;
+    TissueStaticOptions opt;
     opt.tolerance = 1e-12;
     if (!solve_static(t, st, f_ext, opt).converged) throw NumericalError("insertion verification: static solve did not converge");
     tip_material = tip_end - (tip_at.point(tets, st.x) - tip_at.point(tets, t.rest_positions()));

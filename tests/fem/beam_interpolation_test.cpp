@@ -16,7 +16,7 @@ struct Bent {
     const double EI = model.bending_stiffness(), L = model.length();
     Eigen::VectorXd load = Eigen::VectorXd::Zero(model.dofs());
     load.segment<3>(model.dofs() - 6) = (3 * EI / (L * L)) * base.R.col(1) + (1 * EI / (L * L)) * base.R.col(2);
-    StaticOptions opt;
+    BeamStaticOptions opt;
     opt.load_steps = 4;
     EXPECT_TRUE(solve_static(model, state, load, opt).converged);
   }

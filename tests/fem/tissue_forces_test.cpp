@@ -126,7 +126,7 @@ TEST(TissueStatic, SmallLoadsConvergeInAFewIterations) {
     for (int i = 0; i < model.num_nodes(); ++i)
       if (mesh.nodes[static_cast<size_t>(i)].y() > 0.04 - 1e-9) f_ext[3 * i] = load / top;  // shear the top face
     TissueState state = TissueState::at_rest(model);
-    const StaticResult r = solve_static(model, state, f_ext);
+    const TissueStaticResult r = solve_static(model, state, f_ext);
     EXPECT_TRUE(r.converged) << load << " N: residual " << r.residual;
     EXPECT_LE(r.iterations, 6) << load;
     // Linear response: the top moves in proportion to the load (guard: the load was applied).

@@ -76,5 +76,21 @@ TEST(GmshImport, GarbageFileIsAnInputError) {
   EXPECT_THROW(import_gmsh(path.string()), InputError);
 }
 
+// The shortest files a reader can meet (an empty .msh, one byte of one): a clear InputError that
+// names the file, never a crash or undefined behaviour (the asan preset runs this).
+TEST(GmshImport, EmptyAndOneByteFilesAreInputErrorsNamingTheFile) {
+  int n = 0;
+  for (const std::string content : {std::string(), std::string("$"), std::string(1, '\0')}) {
+    const auto path = temp_dir() / ("short" + std::to_string(n++) + ".msh");
+    { std::ofstream(path, std::ios::binary) << content; }
+    try {
+      import_gmsh(path.string());
+      FAIL() << content.size() << "-byte file accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace needlesteer

@@ -105,7 +105,7 @@ TEST(LiverScene, TheTumourMovesWithTheLiverTheEntryWithTheWall) {
   // would invert the first layer of 24 mm elements in the first Newton iterate.
   for (int k = 1; k <= 10; ++k) {
     state.set_fixed_targets(scene.fixed_targets(0.2 * k));
-    const StaticResult r = solve_static(m, state, Eigen::VectorXd::Zero(m.num_dofs()));
+    const TissueStaticResult r = solve_static(m, state, Eigen::VectorXd::Zero(m.num_dofs()));
     ASSERT_TRUE(r.converged) << k;
   }
   const Vec3 d(0.0013, -0.0119, 0.0038);
