@@ -167,7 +167,7 @@ void BM_StepVsMeshSize(benchmark::State& st) {
   SimConfig sc;
   if (st.range(1) > 0) sc.pcg_tolerance = std::pow(10.0, -static_cast<double>(st.range(1)));
   if (st.range(2) > 0) sc.refactor_every = static_cast<int>(st.range(2));
-  if (st.range(3) > 0) sc.free_motion = st.range(3) == 1 ? "pcg" : "factorized";
+  if (st.range(3) > 0) sc.free_motion = st.range(3) == 1 ? FreeMotion::kPcg : FreeMotion::kFactorized;
   Gel g(cells[scale][0], cells[scale][1], cells[scale][2], true, false, sc);
   g.insert_to(0.01, 0.05);
   std::vector<double> mm, fe, fact, pgs;

@@ -82,7 +82,7 @@ class Controller {
   /// Whether command() reads the prepared step (probe, sim, state, next); a controller that
   /// does not (open-loop, the learned ones) is asked before the step's mechanics are prepared,
   /// and those then skip what only another base pose would need (control/insertion_trial.hpp).
-  virtual bool uses_model() const { return true; }
+  virtual bool reads_prepared_step() const { return true; }
 };
 
 /// Clamps a pose increment to the robot's speed limits over one period: translation to

@@ -39,6 +39,9 @@ struct ObjectiveWeights {
   }
 };
 
+/// How a step meets the robot's speed limits (the order is solve.limit's names).
+enum class StepLimit { kTrustRegion, kScale };
+
 /// Damped least squares of the inverse controllers: Delta X = argmin ||E + J Delta X||^2 +
 /// mu^2 (|dp|^2 + rotation_length^2 |dr|^2), then scaled by `gain`. limit "trust-region": mu is
 /// the smallest value >= damping whose step fits the robot's speed limits over one period;
@@ -47,7 +50,7 @@ struct InverseSolveConfig {
   double damping = 1e-2;          // -: relative to the unit-weighted objective rows (m per m)
   double rotation_length = 0.05;  // m per rad in the damping term
   double gain = 1.0;              // -: fraction of the least-squares step commanded
-  std::string limit = "trust-region";  // trust-region | scale
+  StepLimit limit = StepLimit::kTrustRegion;
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("damping", damping, Dimension::kDimensionless, Bounds::non_negative(),
@@ -59,7 +62,7 @@ struct InverseSolveConfig {
                 "chosen: 5 cm, about the needle length outside the tissue"});
     v.quantity("gain", gain, Dimension::kDimensionless, Bounds{0.0, 1.0, true, false},
                {"fraction of the least-squares step sent to the robot", "chosen: 1 (the full Gauss-Newton step)"});
-    v.choice("limit", limit, {"trust-region", "scale"},
+    enum_choice(v, "limit", limit, {"trust-region", "scale"},
              {"how the step meets the speed limits: trust-region raises the damping until the step fits "
               "(the best step of the allowed size), scale shrinks the damped step",
               "chosen: trust-region (scale with a small damping spends the step on the lateral tip error that one "
@@ -67,12 +70,15 @@ struct InverseSolveConfig {
   }
 };
 
+/// iso-constraint's operating point (the order is linearize_at's names).
+enum class LinearizeAt { kPreviousStep, kCurrentPose };
+
 /// iso-constraint (Ha 2024, the paper's ref. [20]): J by central differences over 12 perturbed
 /// finishes of the prepared step (eq. 10).
 struct IsoConstraintConfig {
   double translation_step = 1e-4;  // m: +-delta along each world axis of the EEF position
   double rotation_step = 1e-3;     // rad: +-delta about each world axis of the EEF orientation
-  std::string linearize_at = "previous-step";  // previous-step | current-pose
+  LinearizeAt linearize_at = LinearizeAt::kPreviousStep;
   InverseSolveConfig solve;
 
   void visit_fields(ConfigVisitor& v) {
@@ -82,7 +88,7 @@ struct IsoConstraintConfig {
     v.quantity("rotation_step", rotation_step, Dimension::kAngle, Bounds::positive(),
                {"central-difference perturbation of the EEF orientation (eq. 10)",
                 "chosen: 1 mrad (0.1 mm at a 10 cm lever arm)"});
-    v.choice("linearize_at", linearize_at, {"previous-step", "current-pose"},
+    enum_choice(v, "linearize_at", linearize_at, {"previous-step", "current-pose"},
              {"operating point of the central differences: previous-step, the base moved by the last commanded "
               "increment (the motion the robot is making); current-pose, the base held where it is (eq. 10 as "
               "written)",

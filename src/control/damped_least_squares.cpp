@@ -85,7 +85,7 @@ Vec6 bounded_least_squares(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eig
 
 Vec6 inverse_step(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& e,
                   const InverseSolveConfig& config, const RobotConfig& robot, double dt, const Vec3& roll_axis) {
-  if (config.limit == "scale") return damped_least_squares(J, e, config);
+  if (config.limit == StepLimit::kScale) return damped_least_squares(J, e, config);
   return bounded_least_squares(J, e, config, robot.max_linear_speed * dt, robot.max_angular_speed * dt, roll_axis);
 }
 

@@ -196,11 +196,12 @@ StepSample InsertionRun::step() {
   const double dt = c.simulation.dt, t = t_;
   sim_->set_clamp_targets(state_, model_->scene().fixed_targets(t + dt));
   const Pose base_now = robot_->actual_pose();
-  // A controller that reads no model (open-loop, the learned ones) commands from the EEF pose
-  // and T alone, before the step's mechanics; they are then prepared for the pose the robot
-  // reaches, without the base-response columns that only a step finished at other poses needs.
-  const bool model_free = !controller_->uses_model() && !(labeller_ && labeller_->uses_model()) && !controller_sim_;
-  if (!model_free) {
+  // A controller that does not read the prepared step (open-loop, the learned ones) commands from
+  // the EEF pose and T alone, before the step's mechanics; they are then prepared for the pose the
+  // robot reaches, without the base-response columns that only a step finished at other poses needs.
+  const bool command_first =
+      !controller_->reads_prepared_step() && !(labeller_ && labeller_->reads_prepared_step()) && !controller_sim_;
+  if (!command_first) {
     // Registration: the controller's model starts the step from the world's state (copied
     // before the world's prepare, which updates the element rotations; the model's prepare
     // does the same).
@@ -229,7 +230,7 @@ StepSample InsertionRun::step() {
   ctx.target_step = references(state_, t + dt, Aim::kRecord).target - now.target;
   ctx.weighted = weighted_objectives(ctx.objectives, c.controller.weights);
   const PreparedStepProbe probe(*this, model_sim, model_state, t + dt, probe_scratch_);
-  if (!model_free) {
+  if (!command_first) {
     ctx.probe = &probe;
     ctx.sim = &model_sim;
     ctx.state = &model_state;
@@ -261,7 +262,7 @@ StepSample InsertionRun::step() {
   robot_->command(cmd, t);
   robot_->advance(dt);
   const Pose actual = robot_->actual_pose();
-  if (model_free) sim_->prepare(state_, actual, Simulator::FinishAt::kBaseEndOnly);
+  if (command_first) sim_->prepare(state_, actual, Simulator::FinishAt::kBaseEndOnly);
   const StepReport rep = sim_->finish(state_, actual, state_);
   ++step_;
   t_ = step_ * dt;

@@ -9,7 +9,7 @@
 //   3. the controller sees the EEF pose and T and returns Delta X (timed: Inv);
 //   4. command = previous command moved by Delta X -> robot -> the robot's ACTUAL pose;
 //   5. sim.finish() with the actual pose as the needle base's end pose (timed: MM, FE by the sim).
-// A controller that reads no model (open-loop, fcn, rfcn; Controller::uses_model) takes 3 and 4
+// A controller that does not read the prepared step (open-loop, fcn, rfcn; Controller::reads_prepared_step) takes 3 and 4
 // first, on the state at t; 2 then prepares the step at the actual pose alone (no base-response
 // columns: Simulator::FinishAt::kBaseEndOnly), and 5 finishes it there.
 // The trial ends (kDone) when the tip has been inserted trajectory.length along the path, or when

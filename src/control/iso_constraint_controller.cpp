@@ -16,7 +16,7 @@ IsoConstraintController::IsoConstraintController(const IsoConstraintConfig& conf
 Vec6 IsoConstraintController::command(const ControlContext& ctx) {
   if (!ctx.probe) throw NumericalError("iso-constraint: the trial program offers no objective probe");
   // The operating point: where the base goes if it repeats its last increment (or stays).
-  const Vec6 p = config_.linearize_at == "previous-step" ? previous_ : Vec6::Zero();
+  const Vec6 p = config_.linearize_at == LinearizeAt::kPreviousStep ? previous_ : Vec6::Zero();
   last_ = central_difference_jacobian(*ctx.probe, ctx.eef.moved_by(p), config_.translation_step, config_.rotation_step,
                                       weights_);
   // E(Delta) ~ E(p) + J (Delta - p): the least-squares step is for the whole increment Delta,

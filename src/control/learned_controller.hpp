@@ -21,7 +21,7 @@ class LearnedController final : public Controller {
   LearnedController(std::string kind, const nn::ModelFile& model, const ControllerSetup& setup);
   std::string_view name() const override { return kind_; }
   Vec6 command(const ControlContext& ctx) override;
-  bool uses_model() const override { return false; }
+  bool reads_prepared_step() const override { return false; }
 
  private:
   std::string kind_;

@@ -12,7 +12,7 @@ class OpenLoopController final : public Controller {
   explicit OpenLoopController(const ControllerSetup& setup);
   std::string_view name() const override { return "open-loop"; }
   Vec6 command(const ControlContext& ctx) override;
-  bool uses_model() const override { return false; }
+  bool reads_prepared_step() const override { return false; }
 
  private:
   Vec6 increment_ = Vec6::Zero();  // per step: (v dt axis, 0)

@@ -5,9 +5,11 @@
 // default comes from). The same description drives the YAML parser (study/), the resolved-study
 // printer, `--set` overrides, and the generated study reference in schema/ — so the documented
 // keys and the parsed keys cannot drift apart. Lower layers know nothing of YAML.
+#include <cstddef>
 #include <functional>
 #include <initializer_list>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -62,6 +64,27 @@ class ConfigVisitor {
   /// A nested mapping; `body` visits its fields.
   virtual void section(std::string_view key, Doc doc, const std::function<void(ConfigVisitor&)>& body) = 0;
 };
+
+/// A choice held as an enum, so the step compares enumerators, not strings: `names` spells the
+/// enumerators 0, 1, 2, ... in their declaration order (the YAML, the schema and `validate` keep
+/// the names).
+template <class E>
+void enum_choice(ConfigVisitor& v, std::string_view key, E& value, std::initializer_list<std::string_view> names,
+                 Doc doc) {
+  const auto index = static_cast<std::size_t>(value);
+  std::string text(index < names.size() ? names.begin()[index] : std::string_view());
+  v.choice(key, text, names, doc);
+  std::size_t i = 0;
+  for (const std::string_view n : names) {
+    if (n == text) {
+      value = static_cast<E>(i);
+      return;
+    }
+    ++i;
+  }
+  // A visitor that hands back a name outside `names` broke choice()'s contract.
+  throw std::logic_error("enum_choice: '" + text + "' is not an option of " + std::string(key));
+}
 
 /// Convenience: visit a sub-struct that has visit_fields() as a section.
 template <class T>

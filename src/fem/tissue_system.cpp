@@ -19,9 +19,7 @@ TissueSystem::TissueSystem(std::shared_ptr<const TissueModel> model, const Tissu
   if (!(options.refactor_rotation_threshold > 0)) throw InputError("refactor_rotation_threshold", "must be positive");
   if (!(options.pcg_tolerance > 0)) throw InputError("pcg_tolerance", "must be positive");
   if (options.pcg_max_iterations < 1) throw InputError("pcg_max_iterations", "must be >= 1");
-  if (options.free_motion != "pcg" && options.free_motion != "factorized")
-    throw InputError("free_motion", "unknown free-motion solve \"" + options.free_motion + "\" (pcg | factorized)");
-  factorized_free_motion_ = options.free_motion == "factorized";
+  factorized_free_motion_ = options.free_motion == FreeMotionSolve::kFactorized;
   const int nf = model_->num_free_dofs(), n = model_->num_dofs();
   for (int b = 0; b < model_->num_bodies(); ++b) {
     const TissueMaterial& mat = model_->material(b);

@@ -41,13 +41,16 @@
 
 namespace needlesteer {
 
+/// How the free motion is solved between refactorizations (see above).
+enum class FreeMotionSolve { kPcg, kFactorized };
+
 struct TissueSolverOptions {
   std::string backend = "auto";             // see sparse_backend_from_name
   int refactor_every = 50;                  // steps; 1 = exact (refactor every step)
   double refactor_rotation_threshold = 0.05;  // rad, largest element rotation change since A0
   double pcg_tolerance = 1e-10;             // relative residual |b - A dv| / |b|
   int pcg_max_iterations = 100;
-  std::string free_motion = "pcg";          // pcg | factorized (see above)
+  FreeMotionSolve free_motion = FreeMotionSolve::kPcg;  // see above
 };
 
 /// Diagnostics of the last assemble/solve, for the step record.

@@ -7,11 +7,14 @@
 
 namespace needlesteer {
 
+/// The axial shaft friction law (the order is insertion.friction's names).
+enum class ShaftFriction { kNone, kCoulomb, kViscous };
+
 struct InsertionConfig {
   double constraint_spacing = 0.01;  // m between shaft constraint points (paper IV.C: 10 mm)
   double puncture_force = 0.5;       // N: tip contact force that punctures the surface
   double cutting_force = 0.3;        // N: axial resistance at the tip once inside
-  std::string friction = "coulomb";  // none | coulomb | viscous
+  ShaftFriction friction = ShaftFriction::kCoulomb;
   double friction_coefficient = 0.3; // Coulomb mu
   double viscous_friction = 0.0;     // N s/m^2 (force per unit length per unit sliding speed)
   double shaft_grip = 1.0;           // N/m: Coulomb bound part from the tissue's radial pressure
@@ -24,7 +27,7 @@ struct InsertionConfig {
                {"tip contact force at which the needle punctures the tissue surface"});
     v.quantity("cutting_force", cutting_force, Dimension::kForce, Bounds::non_negative(),
                {"axial cutting resistance at the tip after puncture"});
-    v.choice("friction", friction, {"none", "coulomb", "viscous"}, {"axial shaft friction model"});
+    enum_choice(v, "friction", friction, {"none", "coulomb", "viscous"}, {"axial shaft friction model"});
     v.quantity("friction_coefficient", friction_coefficient, Dimension::kDimensionless, Bounds::non_negative(),
                {"Coulomb friction coefficient mu"});
     v.quantity("viscous_friction", viscous_friction, Dimension::kViscosity, Bounds::non_negative(),

@@ -7,6 +7,9 @@
 
 namespace needlesteer {
 
+/// simulation.free_motion (the order is its names): auto picks pcg or factorized by mesh size.
+enum class FreeMotion { kAuto, kPcg, kFactorized };
+
 struct SimConfig {
   double dt = 0.02;                 // s (50 Hz, paper IV.B; "0.02 ms" in the paper is a typo)
   int newton_iterations = 1;        // linearized implicit Euler = 1
@@ -19,7 +22,7 @@ struct SimConfig {
   double refactor_rotation_threshold = 0.05;  // rad: refactor when an element rotated more since
   double pcg_tolerance = 1e-10;               // relative residual of the free-motion PCG
   int pcg_max_iterations = 100;
-  std::string free_motion = "auto";           // auto | pcg | factorized (fem/tissue_system.hpp)
+  FreeMotion free_motion = FreeMotion::kAuto;  // fem/tissue_system.hpp
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("dt", dt, Dimension::kTime, Bounds::positive(), {"time step = control period", "paper IV.B: 50 Hz"});
@@ -43,7 +46,7 @@ struct SimConfig {
                {"tissue free motion: PCG relative residual tolerance"});
     v.integer("pcg_max_iterations", pcg_max_iterations, Bounds::at_least(1),
               {"tissue free motion: PCG iteration cap (not converging: the trial diverges)"});
-    v.choice("free_motion", free_motion, {"auto", "pcg", "factorized"},
+    enum_choice(v, "free_motion", free_motion, {"auto", "pcg", "factorized"},
              {"tissue free motion between refactorizations: pcg solves the current system to pcg_tolerance "
               "(preconditioned by the last factorization); factorized takes the last factorization's solve (one "
               "solve a step, the system assembled only to refactorize: a frozen-tangent implicit Euler step, exact "

@@ -12,8 +12,6 @@ std::shared_ptr<const SimModel> SimModel::create(std::shared_ptr<const TissueMod
                                                  const std::vector<std::string>& entry_faces) {
   NS_CHECK(!entry_faces.empty(), "SimModel: at least one entry face");
   NS_CHECK(tissue && needle, "SimModel: tissue and needle models are required");
-  if (insertion.friction != "none" && insertion.friction != "coulomb" && insertion.friction != "viscous")
-    throw InputError("insertion.friction", "unknown friction model '" + insertion.friction + "'");
   std::shared_ptr<SimModel> m(new SimModel());
   m->tissue_ = std::move(tissue);
   m->needle_ = std::move(needle);

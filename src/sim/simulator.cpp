@@ -20,7 +20,9 @@ constexpr int kFactorizedFromFreeNodes = 2000;
 
 TissueSolverOptions solver_options(const SimConfig& c, int free_nodes) {
   TissueSolverOptions o;
-  o.free_motion = c.free_motion == "auto" ? (free_nodes >= kFactorizedFromFreeNodes ? "factorized" : "pcg") : c.free_motion;
+  const bool factorized = c.free_motion == FreeMotion::kAuto ? free_nodes >= kFactorizedFromFreeNodes
+                                                             : c.free_motion == FreeMotion::kFactorized;
+  o.free_motion = factorized ? FreeMotionSolve::kFactorized : FreeMotionSolve::kPcg;
   o.backend = c.linear_solver;
   o.refactor_every = c.refactor_every;
   o.refactor_rotation_threshold = c.refactor_rotation_threshold;
@@ -220,8 +222,8 @@ void Simulator::build_constraint_set(const SimState& state) {
       add_point(ConstraintPointKind::kContact, -1, M.rest_locator().locate_nearest(best.rest_point), L, 1, dirs);
     }
   }
-  const bool viscous = ins.friction == "viscous" && ins.viscous_friction > 0;
-  const int shaft_rows = (ins.friction == "coulomb" || viscous) ? 3 : 2;
+  const bool viscous = ins.friction == ShaftFriction::kViscous && ins.viscous_friction > 0;
+  const int shaft_rows = (ins.friction == ShaftFriction::kCoulomb || viscous) ? 3 : 2;
   double s_newest = 0.0;
   for (std::size_t i = 0; i < state.shaft_points.size(); ++i) {
     const TetLocation& at = state.shaft_points[i].at;
@@ -272,7 +274,7 @@ void Simulator::build_constraint_set(const SimState& state) {
         else lambda_warm_[p.first_row] = state.tip_force[2];
         break;
       case ConstraintPointKind::kShaft:
-        blk.kind = ins.friction == "coulomb" ? BlockKind::kLateralFriction : BlockKind::kBilateral;
+        blk.kind = ins.friction == ShaftFriction::kCoulomb ? BlockKind::kLateralFriction : BlockKind::kBilateral;
         blk.friction_coefficient = ins.friction_coefficient;
         blk.bound_constant = ins.shaft_grip * ins.constraint_spacing;
         lambda_warm_.segment(p.first_row, p.rows) = state.shaft_points[p.shaft_index].force.head(p.rows);
@@ -307,7 +309,7 @@ void Simulator::build_constraint_set(const SimState& state) {
     for (const auto& p : points_)
       if (p.kind == ConstraintPointKind::kShaft)
         for (int r = 0; r < 2; ++r) problem_.W(p.first_row + r, p.first_row + r) += 1.0 / ins.shaft_lateral_stiffness;
-  if (ins.friction == "viscous" && ins.viscous_friction > 0)
+  if (ins.friction == ShaftFriction::kViscous && ins.viscous_friction > 0)
     for (const auto& p : points_)
       if (p.kind == ConstraintPointKind::kShaft)  // lambda = -(eta L / h) g: compliance h / (eta L)
         problem_.W(p.first_row + 2, p.first_row + 2) += h / (ins.viscous_friction * ins.constraint_spacing);

@@ -11,10 +11,11 @@
 #include <string>
 
 #include "core/verification.hpp"
+#include "sim/sim_config.hpp"
 
 namespace needlesteer {
 
 /// `free_motion`: simulation.free_motion of both set-ups (the tests run "pcg" and "factorized").
-VerificationTable verify_insertion(const std::string& free_motion = "auto");
+VerificationTable verify_insertion(FreeMotion free_motion = FreeMotion::kAuto);
 
 }  // namespace needlesteer

@@ -67,7 +67,7 @@ SkinInsertionStats run_skin_insertion(const InsertionConfig& insertion, const Si
   double gap_depth_lo = 1e300, gap_depth_hi = -1e300;
   const int steps = 500;
   // Axial Coulomb bound of one shaft point without lateral force (0 without friction).
-  const double grip = insertion.friction == "coulomb" ? insertion.shaft_grip * insertion.constraint_spacing : 0.0;
+  const double grip = insertion.friction == ShaftFriction::kCoulomb ? insertion.shaft_grip * insertion.constraint_spacing : 0.0;
   for (int k = 1; k <= steps; ++k) {
     const int tip_body_before = state.tip_body;
     const double points_before = static_cast<double>(state.shaft_points.size());

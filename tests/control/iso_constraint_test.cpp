@@ -99,20 +99,20 @@ TEST(IsoConstraint, LinearizesAboutTheLastIncrementOrTheHeldPose) {
   probe.inner.ref.entry_point = Vec3(0.05, 0.0, 0.0);
   ControlContext ctx;
   ctx.probe = &probe;
-  for (const std::string at : {"previous-step", "current-pose"}) {
+  for (const LinearizeAt at : {LinearizeAt::kPreviousStep, LinearizeAt::kCurrentPose}) {
     IsoConstraintConfig cfg;
     cfg.linearize_at = at;
     IsoConstraintController c(cfg, ObjectiveWeights{}, setup_with(5e-3, 0.2));
     ctx.eef = Pose{};
     const Vec6 first = c.command(ctx);
-    EXPECT_LT(probe.centre().norm(), 1e-15) << at << ": nothing commanded yet, the held pose";
+    EXPECT_LT(probe.centre().norm(), 1e-15) << static_cast<int>(at) << ": nothing commanded yet, the held pose";
     ASSERT_GT(first.head<3>().norm(), 1e-5);  // guard: it moves
     ctx.eef = ctx.eef.moved_by(first);        // the ideal robot went there
     const Vec6 second = c.command(ctx);
-    const Vec3 expected = at == "previous-step" ? ctx.eef.moved_by(first).p : ctx.eef.p;
-    EXPECT_LT((probe.centre() - expected).norm(), 1e-12) << at;
+    const Vec3 expected = at == LinearizeAt::kPreviousStep ? ctx.eef.moved_by(first).p : ctx.eef.p;
+    EXPECT_LT((probe.centre() - expected).norm(), 1e-12) << static_cast<int>(at);
     // Either way the commanded increment (not the correction from the operating point) meets the limits.
-    EXPECT_LE(second.head<3>().norm(), 5e-3 * 0.02 * (1 + 1e-12)) << at;
+    EXPECT_LE(second.head<3>().norm(), 5e-3 * 0.02 * (1 + 1e-12)) << static_cast<int>(at);
   }
 }
 

@@ -33,7 +33,7 @@ TrialConfig short_liver_config() {
   c.targets.centre = Vec3(-0.030, 0.0, 0.035);
   c.targets.radius = 0.003;
   c.insertion.constraint_spacing = 0.01;
-  c.insertion.friction = "coulomb";
+  c.insertion.friction = ShaftFriction::kCoulomb;
   c.robot.kind = "ur3e";
   c.robot.max_linear_speed = 0.025;
   c.controller.kind = "iso-constraint";

@@ -83,7 +83,7 @@ TEST(TissueSystem, FactorizedFreeMotionKeepsTheEquilibriumAndBoundsTheTransient)
   auto m = gel();
   TissueSystem exact_sys(m, exact(), 0.02);
   TissueSolverOptions frozen;
-  frozen.free_motion = "factorized";
+  frozen.free_motion = FreeMotionSolve::kFactorized;
   frozen.refactor_every = 1000;  // refactorized only when an element rotated 0.05 rad (the default)
   TissueSystem frozen_sys(m, frozen, 0.02);
   const Vec3 g(0, -9.81, 0);
@@ -96,16 +96,13 @@ TEST(TissueSystem, FactorizedFreeMotionKeepsTheEquilibriumAndBoundsTheTransient)
   EXPECT_LT(transient, 4e-3);  // ...that stays close: 4e-4 after 20 steps (the element rotations refactorize it)
   // Both settle on the same static equilibrium (400 steps = 8 s; the PCG path as the reference).
   TissueSolverOptions pcg = frozen;
-  pcg.free_motion = "pcg";
+  pcg.free_motion = FreeMotionSolve::kPcg;
   pcg.pcg_tolerance = 1e-12;
   TissueSystem pcg_sys(m, pcg, 0.02);
   const TissueState ea = run(pcg_sys, 400, g), eb = run(frozen_sys, 400, g);
   const Eigen::VectorXd ue = ea.x - m->rest_positions();
   EXPECT_LT((ea.x - eb.x).norm(), 1e-9 * ue.norm());  // 9e-16 reached
   EXPECT_LT(eb.v.norm(), 1e-9);                       // m/s: at rest (2e-15)
-  TissueSolverOptions bad;
-  bad.free_motion = "jacobi";
-  EXPECT_THROW(TissueSystem(m, bad, 0.02), InputError);
 }
 
 TEST(TissueSystem, RefactorsOnRotationThresholdAndCount) {

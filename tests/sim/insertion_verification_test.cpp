@@ -5,7 +5,7 @@
 
 namespace needlesteer {
 
-class InsertionVerification : public ::testing::TestWithParam<const char*> {};
+class InsertionVerification : public ::testing::TestWithParam<FreeMotion> {};
 
 // Both free-motion schemes (simulation.free_motion): the exact PCG and the factorized step.
 TEST_P(InsertionVerification, EveryRowPasses) {
@@ -16,6 +16,6 @@ TEST_P(InsertionVerification, EveryRowPasses) {
                                                         << " computed " << row.computed;
 }
 
-INSTANTIATE_TEST_SUITE_P(FreeMotion, InsertionVerification, ::testing::Values("pcg", "factorized"));
+INSTANTIATE_TEST_SUITE_P(FreeMotion, InsertionVerification, ::testing::Values(FreeMotion::kPcg, FreeMotion::kFactorized));
 
 }  // namespace needlesteer

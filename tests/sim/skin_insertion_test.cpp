@@ -11,7 +11,7 @@ namespace {
 
 TEST(SkinInsertion, WithoutFrictionTheGapForceIsZero) {
   InsertionConfig ins;
-  ins.friction = "none";
+  ins.friction = ShaftFriction::kNone;
   const SkinInsertionStats st = run_skin_insertion(ins);
   EXPECT_EQ(st.punctures, 2);
   EXPECT_GE(st.gap_steps, 10);
