@@ -30,6 +30,16 @@ std::string capitalized(std::string_view s) {
 
 }  // namespace
 
+bool uses_log_axis(const std::vector<double>& peaks) {
+  double hi = 0.0, lo = 0.0;
+  for (double p : peaks)
+    if (p > 0.0) {
+      hi = std::max(hi, p);
+      lo = lo == 0.0 ? p : std::min(lo, p);
+    }
+  return lo > 0.0 && hi > kLogAxisPeakRatio * lo;
+}
+
 std::vector<ErrorTimeCurve> error_time_curves(const std::vector<const SeriesGroup*>& groups,
                                               std::vector<std::string>& messages) {
   // Load every trial's series once; the grid of a scenario depends on all its controllers.
@@ -119,17 +129,35 @@ void draw_error_time_figure(const FigureInputs& inputs, const std::vector<ErrorT
       const cv::Rect r = single ? fig.panel(0, metric, 1, 2) : fig.panel(metric, col, 2, n);
       Axes ax(fig.canvas(), r);
       double t_end = 0.0, y_max = 0.0;
+      std::vector<double> peaks, positive_means;  // per controller; every positive mean of the panel
       for (const auto& c : curves) {
         if (c.scenario != scenarios[static_cast<size_t>(col)]) continue;
         t_end = std::max(t_end, c.t.back());
+        double peak = 0.0;
         for (const auto& m : metric == 0 ? c.distance : c.angle)
-          if (m.n > 0) y_max = std::max(y_max, m.mean + m.sd);
+          if (m.n > 0) {
+            y_max = std::max(y_max, m.mean + m.sd);
+            peak = std::max(peak, m.mean);
+            if (m.mean > 0.0) positive_means.push_back(m.mean);
+          }
+        peaks.push_back(peak);
       }
       ax.set_x(nice_ticks(0.0, t_end, 7));
-      ax.set_y(nice_ticks(0.0, y_max > 0.0 ? y_max : 1.0, 6));
+      const bool log_axis = uses_log_axis(peaks) && !positive_means.empty();
+      if (log_axis) {
+        // The bottom at the 5th percentile of the means, so the first instants near zero error
+        // do not stretch the axis over decades nobody reads.
+        const auto at = positive_means.begin() + static_cast<long>(positive_means.size() / 20);
+        std::nth_element(positive_means.begin(), at, positive_means.end());
+        ax.set_y_log(decade_ticks(*at, y_max));
+      } else {
+        ax.set_y(nice_ticks(0.0, y_max > 0.0 ? y_max : 1.0, 6));
+      }
       const std::string panel_title =
           capitalized(scenario_label(scenarios[static_cast<size_t>(col)])) + (metric == 0 ? ": distance" : ": angle");
-      ax.frame(panel_title, "time (s)", metric == 0 ? "distance error (mm)" : "angular error theta1 (rad)");
+      const std::string y_label = std::string(metric == 0 ? "distance error (mm" : "angular error theta1 (rad") +
+                                  (log_axis ? ", log scale)" : ")");
+      ax.frame(panel_title, "time (s)", y_label);
       for (int pass = 0; pass < 2; ++pass)  // bands first, so no band hides a line
         for (const auto& c : curves) {
           if (c.scenario != scenarios[static_cast<size_t>(col)]) continue;

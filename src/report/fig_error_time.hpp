@@ -3,7 +3,8 @@
 // one line per controller (mean over trials) with a +/- 1 sample-standard-deviation band, one
 // panel column per scenario. Each trial's stored series is resampled by linear interpolation
 // onto a time axis common to all controllers of a scenario; at a time past a trial's end that
-// trial no longer counts (the CSV's n says how many trials each point averages).
+// trial no longer counts (the CSV's n says how many trials each point averages). A panel whose
+// controllers differ by over an order of magnitude gets a logarithmic y axis.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -27,6 +28,11 @@ std::vector<ErrorTimeCurve> error_time_curves(const std::vector<const SeriesGrou
                                               std::vector<std::string>& messages);
 /// Exactly what is plotted: scenario, controller, t_s, n, distance mean/sd (mm), angle mean/sd (rad).
 TextTable error_time_table(const std::vector<ErrorTimeCurve>& curves);
+/// A panel's y axis is logarithmic when one controller's peak mean error is over this many times
+/// another's (open-loop's millimetres would flatten the closed-loop controllers' hundredths).
+inline constexpr double kLogAxisPeakRatio = 10.0;
+/// Whether a panel whose controllers peak at `peaks` (mean error, any unit) uses a log axis.
+bool uses_log_axis(const std::vector<double>& peaks);
 /// Draws the figure (1600+ x 1000 px) to `png`.
 void draw_error_time_figure(const FigureInputs& inputs, const std::vector<ErrorTimeCurve>& curves,
                             const std::string& title, const std::filesystem::path& png);

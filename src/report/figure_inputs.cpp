@@ -97,6 +97,25 @@ int trial_count(const std::vector<const SeriesGroup*>& groups) {
   return n;
 }
 
+std::string trial_count_label(const std::vector<const SeriesGroup*>& groups) {
+  std::vector<std::pair<std::string, int>> per;  // controller, trials over every scenario
+  for (const auto* g : groups) {
+    auto it = std::find_if(per.begin(), per.end(), [&](const auto& p) { return p.first == g->controller; });
+    if (it == per.end()) it = per.insert(per.end(), {g->controller, 0});
+    it->second += static_cast<int>(g->trials.size());
+  }
+  const int total = trial_count(groups);
+  const auto trials = [](int n) { return std::to_string(n) + (n == 1 ? " finished trial" : " finished trials"); };
+  if (per.empty()) return trials(0);
+  if (std::all_of(per.begin(), per.end(), [&](const auto& p) { return p.second == per.front().second; }))
+    return trials(per.front().second) + " x " + std::to_string(per.size()) +
+           (per.size() == 1 ? " controller" : " controllers");
+  std::string out = trials(total) + ":";
+  for (size_t i = 0; i < per.size(); ++i)
+    out += (i == 0 ? " " : ", ") + per[i].first + " " + std::to_string(per[i].second);
+  return out;
+}
+
 FigureInputs::FigureInputs(const std::vector<std::filesystem::path>& files, std::vector<std::string>& messages) {
   for (const auto& f : files) {
     std::unique_ptr<RunDatabase> db;

@@ -75,5 +75,9 @@ class FigureInputs {
 std::string controller_label(const std::string& controller);
 /// Total number of trials in `groups`.
 int trial_count(const std::vector<const SeriesGroup*>& groups);
+/// The trials of `groups` counted per controller, for a figure's title: "4 finished trials x 3
+/// controllers" when every controller has as many, else "10 finished trials: fcn 4, iso-constraint 6"
+/// (controllers in their first appearance's order), so a reader sees how many runs each curve pools.
+std::string trial_count_label(const std::vector<const SeriesGroup*>& groups);
 
 }  // namespace needlesteer::report

@@ -13,8 +13,7 @@ namespace needlesteer::report {
 namespace {
 
 std::string title_for(const char* figure, const FigureInputs& in, const std::vector<const SeriesGroup*>& groups) {
-  return std::string(figure) + " - " + in.study_names(groups) + " (" + std::to_string(trial_count(groups)) +
-         " finished trials)";
+  return std::string(figure) + " - " + in.study_names(groups) + " (" + trial_count_label(groups) + ")";
 }
 
 }  // namespace

@@ -36,6 +36,18 @@ Ticks nice_ticks(double lo, double hi, int target) {
   return t;
 }
 
+Ticks decade_ticks(double lo, double hi) {
+  const int a = static_cast<int>(std::floor(std::log10(lo)));
+  const int b = std::max(a + 1, static_cast<int>(std::ceil(std::log10(std::max(hi, lo)))));
+  Ticks t;
+  t.lo = std::pow(10.0, a);
+  t.hi = std::pow(10.0, b);
+  t.step = 10.0;  // a ratio on a logarithmic axis
+  for (int k = a; k <= b; ++k) t.values.push_back(std::pow(10.0, k));
+  t.decimals = std::max(0, -a);
+  return t;
+}
+
 std::string format_tick(double v, int decimals) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);

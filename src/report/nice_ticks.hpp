@@ -14,6 +14,8 @@ struct Ticks {
 
 /// About `target` ticks covering [lo, hi]. A degenerate range is widened around its value.
 Ticks nice_ticks(double lo, double hi, int target = 6);
+/// Ticks at the powers of ten that cover [lo, hi] (0 < lo <= hi), for a logarithmic axis.
+Ticks decade_ticks(double lo, double hi);
 /// A tick value as text with `decimals` digits ("0.25", "10", "-0.5"; never "-0").
 std::string format_tick(double v, int decimals);
 /// The nearest nice number (1, 2, 5 x 10^k) to x > 0: rounded, or the next one up (ceil).

@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "report/plot_text.hpp"
@@ -63,7 +64,9 @@ void Axes::set_x_categories(std::vector<std::string> names) {
 }
 
 cv::Point2d Axes::to_local(double x, double y) const {
-  const double u = (x - x_.lo) / (x_.hi - x_.lo), v = (y - y_.lo) / (y_.hi - y_.lo);
+  const double u = (x - x_.lo) / (x_.hi - x_.lo);
+  const double v = log_y_ ? (std::log10(std::max(y, y_.lo)) - std::log10(y_.lo)) / (std::log10(y_.hi) - std::log10(y_.lo))
+                          : (y - y_.lo) / (y_.hi - y_.lo);
   return {u * (plot_.width - 1), (1.0 - v) * (plot_.height - 1)};
 }
 

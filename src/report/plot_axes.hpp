@@ -19,7 +19,16 @@ class Axes {
   Axes(cv::Mat& canvas, cv::Rect panel, const PlotStyle& style = default_style());
 
   void set_x(const Ticks& t) { x_ = t; }
-  void set_y(const Ticks& t) { y_ = t; }
+  void set_y(const Ticks& t) {
+    y_ = t;
+    log_y_ = false;
+  }
+  /// A logarithmic y axis over the positive range of `t` (decade_ticks); values at or below t.lo
+  /// are drawn at the axis' bottom, NaN still breaks a line.
+  void set_y_log(const Ticks& t) {
+    y_ = t;
+    log_y_ = true;
+  }
   /// A categorical x axis: category i sits at x = i, the range is [-0.5, n - 0.5].
   void set_x_categories(std::vector<std::string> names);
 
@@ -47,6 +56,7 @@ class Axes {
   cv::Rect panel_, plot_;
   const PlotStyle& style_;
   Ticks x_, y_;
+  bool log_y_ = false;
   std::vector<std::string> categories_;
 };
 

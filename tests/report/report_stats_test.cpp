@@ -5,7 +5,10 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "report/fig_error_time.hpp"
+#include "report/figure_inputs.hpp"
 #include "report/nice_ticks.hpp"
+#include "report/plot_axes.hpp"
 #include "report/scenario.hpp"
 #include "report/series_stats.hpp"
 #include "report_fixture.hpp"
@@ -28,6 +31,46 @@ TEST(NiceTicks, CoverRangeWithRoundSteps) {
   const Ticks flat = nice_ticks(2.0, 2.0);  // degenerate range is widened
   EXPECT_LT(flat.lo, 2.0);
   EXPECT_GT(flat.hi, 2.0);
+}
+
+TEST(NiceTicks, DecadeTicksCoverThePositiveRange) {
+  const Ticks t = decade_ticks(0.013, 2.7);
+  EXPECT_DOUBLE_EQ(t.lo, 0.01);
+  EXPECT_DOUBLE_EQ(t.hi, 10.0);
+  ASSERT_EQ(t.values.size(), 4u);
+  EXPECT_DOUBLE_EQ(t.values[1], 0.1);
+  EXPECT_EQ(t.decimals, 2);
+  EXPECT_EQ(decade_ticks(0.5, 0.5).values.size(), 2u);  // one decade at least
+}
+
+TEST(PlotAxes, LogAxisMapsDecadesToEqualHeights) {
+  cv::Mat canvas(400, 600, CV_8UC3);
+  Axes ax(canvas, cv::Rect(0, 0, 600, 400));
+  ax.set_x(nice_ticks(0.0, 1.0));
+  ax.set_y_log(decade_ticks(0.01, 10.0));
+  const double bottom = ax.to_px(0, 0.01).y, top = ax.to_px(0, 10.0).y;
+  EXPECT_LT(top, bottom);
+  EXPECT_NEAR(ax.to_px(0, 0.1).y - ax.to_px(0, 1.0).y, (bottom - top) / 3, 1e-9);
+  EXPECT_DOUBLE_EQ(ax.to_px(0, 0.0).y, bottom);  // zero (no log) sits on the axis' bottom
+  EXPECT_TRUE(std::isnan(ax.to_px(0, std::nan("")).y));
+  ax.set_y(nice_ticks(0.0, 10.0));  // back to linear
+  EXPECT_NEAR(ax.to_px(0, 5.0).y, (ax.to_px(0, 0.0).y + ax.to_px(0, 10.0).y) / 2, 1e-9);
+}
+
+TEST(ErrorTimeFigure, LogAxisOnlyWhenControllersDifferByAnOrderOfMagnitude) {
+  EXPECT_TRUE(uses_log_axis({3.0, 0.05, 0.02}));  // open-loop's millimetres against hundredths
+  EXPECT_FALSE(uses_log_axis({0.19, 0.05, 0.02}));
+  EXPECT_FALSE(uses_log_axis({0.0, 0.02}));  // a zero peak has no decade
+  EXPECT_FALSE(uses_log_axis({}));
+}
+
+TEST(FigureTitles, CountTrialsPerController) {
+  SeriesGroup fcn{ScenarioKind::kStaticStraight, "fcn", std::vector<TrialRef>(4)};
+  SeriesGroup iso{ScenarioKind::kStaticStraight, "iso-constraint", std::vector<TrialRef>(4)};
+  SeriesGroup iso_curved{ScenarioKind::kStaticStraight, "iso-constraint", std::vector<TrialRef>(2)};
+  EXPECT_EQ(trial_count_label({&fcn, &iso}), "4 finished trials x 2 controllers");
+  EXPECT_EQ(trial_count_label({&fcn}), "4 finished trials x 1 controller");
+  EXPECT_EQ(trial_count_label({&fcn, &iso, &iso_curved}), "10 finished trials: fcn 4, iso-constraint 6");
 }
 
 TEST(SeriesStats, InterpolateIsLinearAndNaNOutside) {
