@@ -25,6 +25,7 @@ find_package(CLI11 REQUIRED)                         # CLI11::CLI11
 find_package(OpenCVModules REQUIRED)                 # OpenCV::core/imgproc/imgcodecs
 find_package(Gmsh REQUIRED)                          # Gmsh::Gmsh
 find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)               # nlohmann_json::nlohmann_json
 if(TARGET yaml-cpp AND NOT TARGET yaml-cpp::yaml-cpp)
   add_library(yaml-cpp::yaml-cpp INTERFACE IMPORTED)
   target_link_libraries(yaml-cpp::yaml-cpp INTERFACE yaml-cpp)

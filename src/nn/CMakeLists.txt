@@ -1,1 +1,1 @@
-ns_add_layer(nn DEPS needlesteer::core yaml-cpp::yaml-cpp)
+ns_add_layer(nn DEPS needlesteer::core nlohmann_json::nlohmann_json)

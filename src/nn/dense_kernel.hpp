@@ -1,10 +1,10 @@
 #pragma once
 // The inner loop of the forward pass: one fully connected layer at batch 1, on zero-padded
-// row-major float32 storage. The project builds for baseline x86-64 (SSE2), where Eigen's
-// matrix-vector product runs the 14-512-512-512-6 FCN in ~48 us (2-core Xeon, Sapphire Rapids,
-// 2 MB L2 per core: bench/nn_forward_bench.cpp). An AVX2 + FMA kernel chosen at run time brings
-// it to ~31 us, about the cache bandwidth for its 2.1 MB of weights. It is a target attribute,
-// not a -march flag, so no Eigen code is compiled twice for two instruction sets (ODR).
+// row-major float32 storage. The project builds for baseline x86-64 (SSE2); an AVX2 + FMA kernel
+// chosen at run time runs the FCN near the cache bandwidth its weights allow, well ahead of
+// Eigen's SSE2 product (bench/nn_forward_bench.cpp; numbers: docs/results/2026-12-15-benchmarks.md).
+// It is a target attribute, not a -march flag, so no Eigen code is compiled twice for two
+// instruction sets (ODR).
 namespace needlesteer::nn::detail {
 
 inline constexpr int kRowBlock = 8;  // rows are padded to a multiple of this (one kernel block)

@@ -15,10 +15,9 @@
 #include <limits>
 #include <string_view>
 
-#include <yaml-cpp/yaml.h>
-
 #include "core/error.hpp"
-#include "nn/json_writer.hpp"
+#include "core/quoted_text.hpp"
+#include "nn/json.hpp"
 
 namespace needlesteer::nn {
 
@@ -179,74 +178,64 @@ std::uint32_t read_u32(const unsigned char* p) {
   return v;
 }
 
-// The header's members, each parsed by yaml-cpp on its own (a YAML reader accepts JSON); the
-// provenance stays text.
+// The header, parsed; the provenance is also kept as the exact text the file holds.
 class Header {
  public:
   Header(std::string_view text, std::string where) : where_(std::move(where)) {
     try {
-      members_ = json_object_members(text);
+      doc_ = parse_json(text);
     } catch (const JsonSyntaxError& e) {
-      throw InputError(where_, std::string("the header is not a JSON object: ") + e.what());
+      throw InputError(where_, "the header is not a JSON object: at byte " + std::to_string(e.offset()) + ": " + e.what());
     }
-    for (std::size_t i = 0; i < members_.size(); ++i)
-      for (std::size_t j = 0; j < i; ++j)
-        if (members_[i].first == members_[j].first)
-          throw InputError(where_, "the header has \"" + std::string(members_[i].first) + "\" twice");
+    if (!doc_.value.is_object()) throw InputError(where_, "the header is not a JSON object");
+  }
+
+  const Json& node(const char* name) const {
+    const auto it = doc_.value.find(name);
+    if (it == doc_.value.end()) throw InputError(where_, std::string("the header has no \"") + name + "\"");
+    return *it;
   }
 
   std::string_view text(const char* name) const {
-    for (const auto& [k, v] : members_)
+    for (const auto& [k, v] : doc_.members)
       if (k == name) return v;
     throw InputError(where_, std::string("the header has no \"") + name + "\"");
   }
 
-  YAML::Node node(const char* name) const {
-    const std::string_view t = text(name);
-    try {
-      return YAML::Load(std::string(t));
-    } catch (const YAML::Exception& e) {
-      throw InputError(where_, std::string("header field ") + name + ": " + e.msg);
-    }
-  }
-
-  const std::string& where() const { return where_; }
-
  private:
   std::string where_;
-  std::vector<std::pair<std::string_view, std::string_view>> members_;
+  JsonDocument doc_;
 };
 
-// Typed access to a parsed JSON value; `field` names it in messages (architecture.hidden).
+// Typed access to a header value; `field` names it in messages (architecture.hidden).
 class Field {
  public:
-  Field(YAML::Node node, std::string field, const std::string& where)
-      : n_(std::move(node)), field_(std::move(field)), where_(where) {}
+  Field(const Json& node, std::string field, const std::string& where) : n_(node), field_(std::move(field)), where_(where) {}
 
   Field operator[](const char* key) const {
-    if (!n_.IsMap()) fail("is not an object");
-    const YAML::Node child = n_[key];
-    if (!child) throw InputError(where_, "header field " + field_ + "." + key + " is missing");
-    return Field(child, field_ + "." + key, where_);
+    if (!n_.is_object()) fail("is not an object");
+    const auto it = n_.find(key);
+    if (it == n_.end()) throw InputError(where_, "header field " + field_ + "." + key + " is missing");
+    return Field(*it, field_ + "." + key, where_);
   }
   std::size_t size() const { return n_.size(); }
   Field at(std::size_t i) const { return Field(n_[i], field_ + "[" + std::to_string(i) + "]", where_); }
 
   std::int64_t integer() const {
-    // JSON numbers load as plain scalars (tag "?"), JSON strings as quoted ones ("!").
-    if (!n_.IsScalar() || n_.Tag() != "?") fail("is not an integer");
-    try {
-      return n_.as<long long>();
-    } catch (const YAML::Exception&) {
-      fail("is not an integer");
+    if (n_.is_number_unsigned()) {
+      const auto v = n_.get<std::uint64_t>();
+      if (v > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) fail("is too large");
+      return static_cast<std::int64_t>(v);
     }
+    if (!n_.is_number_integer()) fail("is not an integer");
+    return n_.get<std::int64_t>();
   }
   std::string string() const {
-    if (!n_.IsScalar() || n_.Tag() != "!") fail("is not a string");
-    return n_.as<std::string>();
+    if (!n_.is_string()) fail("is not a string");
+    return n_.get<std::string>();
   }
   Field list() const {
-    if (!n_.IsSequence()) fail("is not a list");
+    if (!n_.is_array()) fail("is not a list");
     return *this;
   }
   template <class Int>
@@ -271,7 +260,7 @@ class Field {
   }
 
  private:
-  YAML::Node n_;
+  const Json& n_;
   std::string field_;
   const std::string& where_;
 };
@@ -497,8 +486,9 @@ ModelFile read_model_file(const fs::path& path) {
   const std::vector<unsigned char> bytes = read_bytes(path, where);
   const std::size_t size = bytes.size();
 
+  // Compared as views: an empty file has no data pointer to hand memcmp (UB even for 0 bytes).
   const std::size_t magic_n = std::min<std::size_t>(size, sizeof kMagic);
-  if (std::memcmp(bytes.data(), kMagic, magic_n) != 0)
+  if (std::string_view(reinterpret_cast<const char*>(bytes.data()), magic_n) != std::string_view(kMagic, magic_n))
     throw InputError(where, "not a needlesteer model file (magic " + hex_bytes(bytes.data(), magic_n) +
                                 ", expected " + hex_bytes(reinterpret_cast<const unsigned char*>(kMagic), 8) + ")");
   if (size < kPreambleBytes)
@@ -580,9 +570,8 @@ ModelFile read_model_file(const fs::path& path) {
   check_scaler(m.input_scaler, m.arch.input_size, "input_scaler", where);
   check_scaler(m.output_scaler, m.arch.output_size, "output_scaler", where);
 
-  const std::string_view provenance = header.text("provenance");
-  if (provenance.empty() || provenance.front() != '{') throw InputError(where, "header field provenance is not an object");
-  m.provenance_json = std::string(provenance);
+  if (!header.node("provenance").is_object()) throw InputError(where, "header field provenance is not an object");
+  m.provenance_json = std::string(header.text("provenance"));
   m.payload_hash = actual_hash;
   return m;
 }
@@ -611,21 +600,18 @@ void write_model_file(const fs::path& path, ModelFile& model) {
       throw InputError(where, "unexpected tensor " + entry.first);
   const std::string_view provenance = trim(model.provenance_json);
   try {
-    json_object_members(provenance);
+    if (!parse_json(provenance).value.is_object()) throw JsonSyntaxError(0, "it is not an object");
   } catch (const JsonSyntaxError& e) {
     throw InputError(where, std::string("provenance_json is not a JSON object: ") + e.what());
   }
 
   // Payload: the weights in expected_tensors order, then the scalers, each 8-byte aligned.
   std::string payload;
-  JsonWriter tensors;
-  tensors.begin_array();
+  Json tensors = Json::array();
   auto add = [&](const std::string& name, const char* dtype, const std::vector<int>& shape, const void* data,
                  std::size_t n) {
     payload.resize((payload.size() + kTensorAlign - 1) / kTensorAlign * kTensorAlign, '\0');
-    tensors.begin_object().key("name").string(name).key("dtype").string(dtype).key("shape").begin_array();
-    for (const int d : shape) tensors.integer(d);
-    tensors.end_array().key("offset").integer(static_cast<std::int64_t>(payload.size())).end_object();
+    tensors.push_back({{"name", name}, {"dtype", dtype}, {"shape", shape}, {"offset", payload.size()}});
     payload.append(static_cast<const char*>(data), n);
   };
   for (const auto& [name, shape] : wanted) {
@@ -638,32 +624,27 @@ void write_model_file(const fs::path& path, ModelFile& model) {
   for (std::size_t i = 0; i < scalers.size(); ++i)
     add(scalers[i].first, "float64", scalers[i].second, scaler_src[i]->data(),
         sizeof(double) * static_cast<std::size_t>(scaler_src[i]->size()));
-  tensors.end_array();
   const std::string hash = hex16(fnv1a64(reinterpret_cast<const unsigned char*>(payload.data()), payload.size()));
 
-  JsonWriter h;
-  h.begin_object().key("format").string(kFormatName).key("format_version").integer(kModelFormatVersion);
-  h.key("architecture").begin_object().key("kind").string(a.kind);
-  h.key("input_size").integer(a.input_size).key("output_size").integer(a.output_size);
+  Json arch = {{"kind", a.kind}, {"input_size", a.input_size}, {"output_size", a.output_size}};
   if (a.kind == "fcn") {
-    h.key("hidden").begin_array();
-    for (const int w : a.hidden) h.integer(w);
-    h.end_array();
+    arch["hidden"] = a.hidden;
   } else {
-    h.key("width").integer(a.width).key("blocks").integer(a.blocks);
+    arch["width"] = a.width;
+    arch["blocks"] = a.blocks;
   }
-  h.end_object();
-  h.key("inputs").begin_array();
-  for (const auto& s : model.inputs) h.string(s);
-  h.end_array().key("outputs").begin_array();
-  for (const auto& s : model.outputs) h.string(s);
-  h.end_array();
-  h.key("tensors").raw(tensors.str());
-  h.key("payload_bytes").integer(static_cast<std::int64_t>(payload.size()));
-  h.key("payload_fnv1a64").string(hash);
-  h.key("provenance").raw(provenance);
-  h.end_object();
-  const std::string& header = h.str();
+  const Json h = {{"format", kFormatName},
+                  {"format_version", kModelFormatVersion},
+                  {"architecture", std::move(arch)},
+                  {"inputs", model.inputs},
+                  {"outputs", model.outputs},
+                  {"tensors", std::move(tensors)},
+                  {"payload_bytes", payload.size()},
+                  {"payload_fnv1a64", hash}};
+  // The provenance goes in as the last member, verbatim: it round-trips byte for byte.
+  std::string header = json_text(h, JsonLayout::kCompact);
+  header.pop_back();
+  header.append(",\"provenance\":").append(provenance).append("}");
 
   std::string file(kMagic, sizeof kMagic);
   append_le_u32(file, kModelFormatVersion);

@@ -9,10 +9,10 @@ if(NEEDLESTEER_FUZZ)
     ${_src}/study/study_loader.cpp ${_src}/study/cross_checks.cpp ${_src}/study/hash.cpp
     ${_src}/study/key_suggestion.cpp ${_src}/study/overrides.cpp ${_src}/study/value_text.cpp
     ${_src}/study/yaml_file.cpp ${_src}/study/yaml_reader.cpp ${_src}/study/yaml_writer.cpp
-    ${_src}/learn/training_loader.cpp ${_src}/nn/model_file.cpp ${_src}/nn/json_writer.cpp
+    ${_src}/learn/training_loader.cpp ${_src}/nn/model_file.cpp ${_src}/nn/json.cpp
     ${_src}/core/units.cpp ${_src}/core/quoted_text.cpp)
   target_include_directories(input_fuzz PRIVATE "${_src}" "${PROJECT_BINARY_DIR}/generated")
-  target_link_libraries(input_fuzz PRIVATE Eigen3::Eigen yaml-cpp::yaml-cpp)
+  target_link_libraries(input_fuzz PRIVATE Eigen3::Eigen yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json)
   target_compile_features(input_fuzz PRIVATE cxx_std_20)
   target_compile_options(input_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
                          -fno-omit-frame-pointer)

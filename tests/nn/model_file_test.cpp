@@ -12,9 +12,8 @@
 #include <string>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
 #include "core/error.hpp"
+#include "nn/json.hpp"
 #include "nn/model_file.hpp"
 #include "nn_test_models.hpp"
 
@@ -207,41 +206,41 @@ TEST_F(NnModelFile, LayoutFollowsTheSchema) {
   EXPECT_EQ(file.substr(0, 8), std::string("NSMODEL\0", 8));
   EXPECT_EQ(u32_at(file, 8), 1u);
   const Parts parts = split(file);
-  const YAML::Node h = YAML::Load(parts.header);
-  EXPECT_EQ(h["format"].as<std::string>(), "needlesteer-model");
-  EXPECT_EQ(h["format_version"].as<int>(), 1);
-  EXPECT_EQ(h["architecture"]["kind"].as<std::string>(), "rfcn");
-  EXPECT_EQ(h["architecture"]["width"].as<int>(), 16);
-  EXPECT_EQ(h["architecture"]["blocks"].as<int>(), 2);
-  EXPECT_EQ(h["inputs"].as<std::vector<std::string>>(), default_input_names());
-  EXPECT_EQ(h["outputs"].as<std::vector<std::string>>(), default_output_names());
-  EXPECT_EQ(h["payload_bytes"].as<std::size_t>(), parts.payload.size());
+  const Json h = Json::parse(parts.header);  // as Python's json.loads would read it
+  EXPECT_EQ(h["format"], "needlesteer-model");
+  EXPECT_EQ(h["format_version"], 1);
+  EXPECT_EQ(h["architecture"]["kind"], "rfcn");
+  EXPECT_EQ(h["architecture"]["width"], 16);
+  EXPECT_EQ(h["architecture"]["blocks"], 2);
+  EXPECT_EQ(h["inputs"].get<std::vector<std::string>>(), default_input_names());
+  EXPECT_EQ(h["outputs"].get<std::vector<std::string>>(), default_output_names());
+  EXPECT_EQ(h["payload_bytes"].get<std::size_t>(), parts.payload.size());
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(parts.payload)));
-  EXPECT_EQ(h["payload_fnv1a64"].as<std::string>(), hex);
+  EXPECT_EQ(h["payload_fnv1a64"], hex);
   EXPECT_EQ(m.payload_hash, hex);
-  EXPECT_EQ(h["provenance"]["training"]["epochs"].as<int>(), 200);
+  EXPECT_EQ(h["provenance"]["training"]["epochs"], 200);
 
   // Every tensor, read the way numpy's frombuffer does, is the one written; weights come first
   // in state_dict order, as the schema's example shows.
   const auto expected = expected_tensors(m.arch);
   ASSERT_EQ(h["tensors"].size(), expected.size() + 4);
-  EXPECT_EQ(h["tensors"][0]["name"].as<std::string>(), "inp.weight");
-  EXPECT_EQ(h["tensors"][0]["offset"].as<int>(), 0);
+  EXPECT_EQ(h["tensors"][0]["name"], "inp.weight");
+  EXPECT_EQ(h["tensors"][0]["offset"], 0);
   for (const auto& t : h["tensors"]) {
-    const std::string name = t["name"].as<std::string>();
-    const auto shape = t["shape"].as<std::vector<int>>();
-    const auto offset = t["offset"].as<std::size_t>();
+    const auto name = t["name"].get<std::string>();
+    const auto shape = t["shape"].get<std::vector<int>>();
+    const auto offset = t["offset"].get<std::size_t>();
     std::size_t n = 1;
     for (const int d : shape) n *= static_cast<std::size_t>(d);
     if (name.starts_with("input_") || name.starts_with("output_")) {
-      EXPECT_EQ(t["dtype"].as<std::string>(), "float64") << name;
+      EXPECT_EQ(t["dtype"], "float64") << name;
       const StandardScaler& s = name.starts_with("input_") ? m.input_scaler : m.output_scaler;
       const Eigen::VectorXd& v = name.ends_with("_mean") ? s.mean : s.scale;
       ASSERT_EQ(n, static_cast<std::size_t>(v.size())) << name;
       EXPECT_EQ(parts.payload.compare(offset, 8 * n, reinterpret_cast<const char*>(v.data()), 8 * n), 0) << name;
     } else {
-      EXPECT_EQ(t["dtype"].as<std::string>(), "float32") << name;
+      EXPECT_EQ(t["dtype"], "float32") << name;
       const auto& w = m.weights.at(name);
       ASSERT_EQ(n, static_cast<std::size_t>(w.size())) << name;
       EXPECT_EQ(shape[0], w.rows()) << name;
@@ -303,8 +302,18 @@ TEST_F(NnModelFile, RefusesAFileTruncatedInsideTheHeader) {
   expect_refused(p, "truncated: 40 bytes");
   write_all(p, std::string("NSMODEL\0\1\0", 10));
   expect_refused(p, "truncated: 10 bytes");
+}
+
+// An empty file has no bytes to compare with the magic (and no data pointer: UBSan caught a
+// memcmp on it); a one-byte file either starts the magic or does not.
+TEST_F(NnModelFile, RefusesAnEmptyAndAOneByteFile) {
+  const fs::path p = dir_ / "short.nsmodel";
   write_all(p, "");
-  expect_refused(p, "truncated: 0 bytes");
+  expect_refused(p, "truncated: 0 bytes, shorter than the 16-byte preamble");
+  write_all(p, "N");
+  expect_refused(p, "truncated: 1 bytes, shorter than the 16-byte preamble");
+  write_all(p, "x");
+  expect_refused(p, "not a needlesteer model file (magic 78, expected 4E 53 4D 4F 44 45 4C 00)");
 }
 
 TEST_F(NnModelFile, RefusesATrailingByte) {
@@ -348,6 +357,35 @@ TEST_F(NnModelFile, RefusesAHeaderThatIsNotJson) {
   const fs::path p = good_file();
   edit_header(p, "\"format\":", "format:");  // YAML would take it; JSON does not
   expect_refused(p, "the header is not a JSON object");
+}
+
+TEST_F(NnModelFile, RefusesAHeaderWithANameTwice) {
+  const fs::path p = good_file();
+  edit_header(p, "\"format_version\":1,", "\"format_version\":1,\"format_version\":1,");
+  expect_refused(p, "the header is not a JSON object: at byte");
+  expect_refused(p, "the name \"format_version\" is given twice in one object");
+}
+
+TEST_F(NnModelFile, RefusesAHeaderThatIsAnArray) {
+  const fs::path p = good_file();
+  std::string file = read_all(p);
+  const std::string header = "[1]";
+  const auto h = static_cast<std::uint32_t>(header.size());
+  file.replace(12, 4, reinterpret_cast<const char*>(&h), 4);
+  write_all(p, file.substr(0, 16) + header);
+  expect_refused(p, "the header is not a JSON object");
+}
+
+TEST_F(NnModelFile, RefusesAnIntegerTooLarge) {
+  const fs::path p = good_file();
+  edit_header(p, "\"payload_bytes\":", "\"payload_bytes\":18446744073709551615,\"x\":");
+  expect_refused(p, "header field payload_bytes is too large");
+}
+
+TEST_F(NnModelFile, RefusesAFractionalSize) {
+  const fs::path p = good_file();
+  edit_header(p, "\"input_size\":14", "\"input_size\":14.0");
+  expect_refused(p, "header field architecture.input_size is not an integer");
 }
 
 TEST_F(NnModelFile, RefusesAnotherFormatName) {
@@ -490,6 +528,50 @@ TEST_F(NnModelFile, ProvenanceIsKeptVerbatimWithoutSurroundingSpace) {
   const fs::path p = dir_ / "m.nsmodel";
   write_model_file(p, m);
   EXPECT_EQ(read_model_file(p).provenance_json, "{\"a\" :\t[ 1, 2.50 ],\n \"b\": {}}");
+}
+
+// ---- the shipped models ----------------------------------------------------------------------
+
+// Every model in models/ (written before the header moved to nlohmann/json) still loads, and
+// writing what was read gives the file back byte for byte: the format's bytes did not move.
+TEST_F(NnModelFile, ShippedModelsReadAndRewriteByteForByte) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(NEEDLESTEER_SOURCE_DIR) / "models")) {
+    if (e.path().extension() != ".nsmodel") continue;
+    ++n;
+    ModelFile m = read_model_file(e.path());
+    const fs::path copy = dir_ / e.path().filename();
+    write_model_file(copy, m);
+    const std::string original = read_all(e.path()), rewritten = read_all(copy);
+    EXPECT_EQ(rewritten.size(), original.size()) << e.path();
+    EXPECT_TRUE(rewritten == original) << e.path() << "\n" << split(rewritten).header;
+    EXPECT_EQ(split(rewritten).header, split(original).header) << e.path();
+  }
+  EXPECT_GE(n, 3);
+}
+
+// The header of a small fixed model, byte for byte as the format (and every file written so far)
+// spells it: compact JSON, members in this order, the provenance verbatim at the end.
+TEST_F(NnModelFile, HeaderBytesAreTheFormats) {
+  ModelFile m = random_model(fcn({2}), 14);
+  m.provenance_json = "{\"k\": [1, 2.5]}";
+  const fs::path p = dir_ / "tiny.nsmodel";
+  write_model_file(p, m);
+  const std::string header = split(read_all(p)).header;
+  const std::string want =
+      R"({"format":"needlesteer-model","format_version":1,"architecture":{"kind":"fcn","input_size":14,)"
+      R"("output_size":6,"hidden":[2]},"inputs":["x","y","z","rx","ry","rz","e_x","e_y","e_z","theta1",)"
+      R"("theta2","rcm_x","rcm_y","rcm_z"],"outputs":["dx","dy","dz","drx","dry","drz"],"tensors":[)"
+      R"({"name":"hidden.0.weight","dtype":"float32","shape":[2,14],"offset":0},)"
+      R"({"name":"hidden.0.bias","dtype":"float32","shape":[2],"offset":112},)"
+      R"({"name":"out.weight","dtype":"float32","shape":[6,2],"offset":120},)"
+      R"({"name":"out.bias","dtype":"float32","shape":[6],"offset":168},)"
+      R"({"name":"input_mean","dtype":"float64","shape":[14],"offset":192},)"
+      R"({"name":"input_scale","dtype":"float64","shape":[14],"offset":304},)"
+      R"({"name":"output_mean","dtype":"float64","shape":[6],"offset":416},)"
+      R"({"name":"output_scale","dtype":"float64","shape":[6],"offset":464}],"payload_bytes":512,)"
+      R"("payload_fnv1a64":")" + m.payload_hash + R"(","provenance":{"k": [1, 2.5]}})";
+  EXPECT_EQ(header, want);
 }
 
 // ---- scaler ----------------------------------------------------------------------------------
