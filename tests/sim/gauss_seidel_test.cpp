@@ -31,51 +31,60 @@ ConstraintProblem chain_problem(double mu) {
   return p;
 }
 
-TEST(GaussSeidel, FrictionSlidesAndSticksAndRespectsBound) {
-  ConstraintProblem p = chain_problem(0.2);
-  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(9);
+// Solves `p` with `s` from lambda = 0; the forces land in `lambda`.
+GaussSeidelReport solve_from_zero(const ConstraintProblem& p, Eigen::VectorXd& lambda, const GaussSeidelSettings& s) {
+  lambda = Eigen::VectorXd::Zero(p.rows());
   GaussSeidelSolver pgs;
-  GaussSeidelSettings s;
-  s.tolerance = 1e-13;
-  const auto rep = pgs.solve(p, lambda, s);
-  EXPECT_TRUE(rep.converged);
+  return pgs.solve(p, lambda, s);
+}
+
+// Checks the lateral-friction law of every block of `p` at `lambda` and returns how many slide:
+// the axial force stays within its bound c + mu |lateral| (relative slack `slack`); with
+// `closed_gaps`, a sliding block's force opposes its slip, a sticking block's axial gap is closed
+// and every block's lateral gaps are closed.
+int check_friction_law(const ConstraintProblem& p, const Eigen::VectorXd& lambda, double slack, bool closed_gaps) {
   const Eigen::VectorXd g = p.g_free + p.W * lambda;
   int sliding = 0;
-  for (int b = 0; b < 3; ++b) {
-    const double bound = 0.2 * lambda.segment<2>(3 * b).norm();
-    ASSERT_GT(bound, 0.01);  // guard: the lateral forces are non-trivial
-    EXPECT_LE(std::abs(lambda[3 * b + 2]), bound * (1 + 1e-12));
-    if (std::abs(lambda[3 * b + 2]) > bound * (1 - 1e-9)) {
-      ++sliding;
-      EXPECT_LE(lambda[3 * b + 2] * g[3 * b + 2], 0.0);  // friction opposes the slip
+  for (const ConstraintBlock& b : p.blocks) {
+    const int r = b.first_row;
+    const double bound = b.bound_constant + b.friction_coefficient * lambda.segment<2>(r).norm();
+    EXPECT_LE(std::abs(lambda[r + 2]), bound * (1 + slack)) << "block at row " << r;
+    const bool slides = std::abs(lambda[r + 2]) >= bound * (1 - 1e-9);
+    sliding += slides;
+    if (!closed_gaps) continue;
+    if (slides) {
+      EXPECT_LE(lambda[r + 2] * g[r + 2], 0.0) << "block at row " << r;  // friction opposes the slip
     } else {
-      EXPECT_NEAR(g[3 * b + 2], 0.0, 1e-12);
+      EXPECT_NEAR(g[r + 2], 0.0, 1e-12) << "block at row " << r;
     }
-    EXPECT_NEAR(g[3 * b], 0.0, 1e-12);
-    EXPECT_NEAR(g[3 * b + 1], 0.0, 1e-12);
+    EXPECT_NEAR(g[r], 0.0, 1e-12) << "block at row " << r;
+    EXPECT_NEAR(g[r + 1], 0.0, 1e-12) << "block at row " << r;
   }
-  EXPECT_GE(sliding, 1);
+  return sliding;
+}
+
+TEST(GaussSeidel, FrictionSlidesAndSticksAndRespectsBound) {
+  const ConstraintProblem p = chain_problem(0.2);
+  Eigen::VectorXd lambda;
+  EXPECT_TRUE(solve_from_zero(p, lambda, {.tolerance = 1e-13}).converged);
+  for (int b = 0; b < 3; ++b) ASSERT_GT(0.2 * lambda.segment<2>(3 * b).norm(), 0.01);  // guard: non-trivial lateral forces
+  EXPECT_GE(check_friction_law(p, lambda, 1e-12, true), 1);
 }
 
 TEST(GaussSeidel, LargeFrictionSticksEverywhere) {
-  ConstraintProblem p = chain_problem(100.0);
-  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(9);
-  GaussSeidelSolver pgs;
-  GaussSeidelSettings s;
-  s.tolerance = 1e-13;
-  pgs.solve(p, lambda, s);
+  const ConstraintProblem p = chain_problem(100.0);
+  Eigen::VectorXd lambda;
+  solve_from_zero(p, lambda, {.tolerance = 1e-13});
   const Eigen::VectorXd direct = p.W.ldlt().solve(-p.g_free);
   EXPECT_LT((lambda - direct).norm(), 1e-9 * direct.norm());
 }
 
 TEST(GaussSeidel, WarmStartFromSolutionConvergesImmediately) {
-  ConstraintProblem p = chain_problem(0.2);
-  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(9);
+  const ConstraintProblem p = chain_problem(0.2);
+  Eigen::VectorXd lambda;
+  const GaussSeidelSettings s{.tolerance = 1e-10, .direct_start = false};  // the sweeps' own warm start
+  const auto cold = solve_from_zero(p, lambda, s);
   GaussSeidelSolver pgs;
-  GaussSeidelSettings s;
-  s.tolerance = 1e-10;
-  s.direct_start = false;  // the sweeps' own warm start
-  const auto cold = pgs.solve(p, lambda, s);
   const auto warm = pgs.solve(p, lambda, s);
   EXPECT_GE(cold.iterations, 2);
   EXPECT_LE(warm.iterations, 1);
@@ -96,30 +105,17 @@ TEST(GaussSeidel, DirectStageSolvesIllConditionedFrictionInFewSweeps) {
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(p.W);
   ASSERT_GT(es.eigenvalues().maxCoeff() / es.eigenvalues().minCoeff(), 500.0);  // guard: ill conditioned
 
-  GaussSeidelSolver pgs;
-  GaussSeidelSettings sweeps;
-  sweeps.direct_start = false;
-  sweeps.tolerance = 1e-13;
-  sweeps.max_iterations = 200000;
-  Eigen::VectorXd ref = Eigen::VectorXd::Zero(m);
-  const auto slow = pgs.solve(p, ref, sweeps);
+  Eigen::VectorXd ref;
+  const auto slow = solve_from_zero(p, ref, {.max_iterations = 200000, .tolerance = 1e-13, .direct_start = false});
   ASSERT_TRUE(slow.converged);
   EXPECT_GT(slow.iterations, 100) << slow.iterations;
 
-  GaussSeidelSettings fast;
-  fast.tolerance = 1e-10;
-  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(m);
-  const auto rep = pgs.solve(p, lambda, fast);
+  Eigen::VectorXd lambda;
+  const auto rep = solve_from_zero(p, lambda, {.tolerance = 1e-10});
   EXPECT_TRUE(rep.converged);
   EXPECT_LE(rep.iterations, 3);
   EXPECT_LT((lambda - ref).norm(), 1e-6 * ref.norm());
-  int sliding = 0;
-  for (int b = 0; b < nb; ++b) {
-    const double bound = 0.01 + 0.3 * lambda.segment<2>(3 * b).norm();
-    EXPECT_LE(std::abs(lambda[3 * b + 2]), bound * (1 + 1e-12));
-    sliding += std::abs(lambda[3 * b + 2]) > bound * (1 - 1e-9);
-  }
-  EXPECT_GE(sliding, 1);  // guard: the laws were active
+  EXPECT_GE(check_friction_law(p, lambda, 1e-12, false), 1);  // guard: the laws were active
 }
 
 /// A constraint problem stored by tests/sim/data: "m nblocks", a line per block "kind first_row
@@ -160,20 +156,8 @@ TEST(GaussSeidel, DirectStageSettlesSlowSlidingBoundsOfARealStep) {
   const auto rep = pgs.solve(p, lambda, s);
   EXPECT_TRUE(rep.converged) << rep.iterations << " " << rep.residual;
   EXPECT_LE(rep.iterations, 2);
-  const Eigen::VectorXd g = p.g_free + p.W * lambda;
-  int sliding = 0;
-  for (const ConstraintBlock& b : p.blocks) {
-    const int r = b.first_row;
-    const double bound = b.bound_constant + b.friction_coefficient * lambda.segment<2>(r).norm();
-    EXPECT_LE(std::abs(lambda[r + 2]), bound * (1 + 1e-9));
-    if (std::abs(lambda[r + 2]) >= bound * (1 - 1e-9)) {
-      ++sliding;
-      EXPECT_LE(lambda[r + 2] * g[r + 2], 0.0);
-    }
-    EXPECT_NEAR(g[r], 0.0, 1e-12);  // lateral rows closed (m; the gaps are ~1e-5 m before)
-    EXPECT_NEAR(g[r + 1], 0.0, 1e-12);
-  }
-  EXPECT_EQ(sliding, 10);  // guard: the slow case, every axial row on its bound
+  // The lateral rows closed (the gaps are ~1e-5 m before); the slow case: every axial row on its bound.
+  EXPECT_EQ(check_friction_law(p, lambda, 1e-9, true), 10);
 
   // Without the direct stage the sweeps do not get there within the cap.
   GaussSeidelSettings sweeps = s;
@@ -183,14 +167,8 @@ TEST(GaussSeidel, DirectStageSettlesSlowSlidingBoundsOfARealStep) {
 }
 
 TEST(GaussSeidel, IterationCapIsReported) {
-  ConstraintProblem p = chain_problem(0.2);
-  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(9);
-  GaussSeidelSolver pgs;
-  GaussSeidelSettings s;
-  s.max_iterations = 1;
-  s.tolerance = 1e-15;
-  s.direct_start = false;
-  const auto rep = pgs.solve(p, lambda, s);
+  Eigen::VectorXd lambda;
+  const auto rep = solve_from_zero(chain_problem(0.2), lambda, {.max_iterations = 1, .tolerance = 1e-15, .direct_start = false});
   EXPECT_EQ(rep.iterations, 1);
   EXPECT_FALSE(rep.converged);
   EXPECT_GT(rep.residual, 1e-15);

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <functional>
 #include <regex>
 
 #include "core/error.hpp"
@@ -44,6 +45,71 @@ std::string table_columns(Database& db, const std::string& table) {
   std::string out;
   while (st.step()) out += st.column_text(0) + " " + st.column_text(1) + ",";
   return out;
+}
+
+// The columns of `table` in a database made fresh at `dir`/fresh.sqlite: what an upgrade must reach.
+std::string fresh_columns(const ScratchDir& dir, const std::string& table) {
+  ResultsDb db(dir / "fresh.sqlite", ResultsDb::Open::kCreate);
+  return table_columns(db.db(), table);
+}
+
+// Drops the sample columns that a later schema added (older files lack them).
+template <std::size_t N>
+void drop_sample_columns(Database& raw, const char* const (&columns)[N]) {
+  for (const char* c : columns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
+}
+
+// A fresh database at `p` made into one of schema `version`: the columns each later schema added
+// are dropped and user_version set; the rows are the caller's.
+void make_old_schema_file(const std::filesystem::path& p, int version) {
+  { ResultsDb db(p, ResultsDb::Open::kCreate); }
+  Database raw(p, Database::Mode::kReadWrite);
+  if (version < 6) drop_sample_columns(raw, kSampleReferenceColumns);
+  if (version < 5) drop_sample_columns(raw, kSampleGeometryColumns);
+  if (version < 4) raw.exec("ALTER TABLE trial DROP COLUMN owner; ALTER TABLE trial DROP COLUMN heartbeat");
+  if (version < 3) drop_sample_columns(raw, {"exec_dx", "exec_dy", "exec_dz", "exec_drx", "exec_dry", "exec_drz"});
+  raw.exec("PRAGMA user_version = " + std::to_string(version));
+}
+
+// A schema-`version` file holding one sample row (`values`, in that schema's column order) opens
+// upgraded: the sample columns are the fresh ones in their order, and the row matches `where`.
+void expect_sample_row_upgraded(const ScratchDir& dir, int version, const std::string& values,
+                                const std::string& where) {
+  const std::string fresh = fresh_columns(dir, "sample");
+  make_old_schema_file(dir / "r.sqlite", version);
+  {
+    Database raw(dir / "r.sqlite", Database::Mode::kReadWrite);
+    raw.exec("PRAGMA foreign_keys = OFF");
+    raw.exec("INSERT INTO sample VALUES (" + values + ")");
+    EXPECT_NE(table_columns(raw, "sample"), fresh);  // guard: the columns are gone
+  }
+  ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kExisting);
+  EXPECT_EQ(db.db().query_int("PRAGMA user_version"), kResultsSchemaVersion);
+  EXPECT_EQ(table_columns(db.db(), "sample"), fresh);
+  EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM sample WHERE " + where), 1);
+}
+
+// Runs `child(k)` in `n` forked processes at once and expects each to exit 0 (its return value is
+// the exit status; an exception is reported on stderr and fails it).
+void expect_children_succeed(int n, const std::function<int(int)>& child) {
+  std::vector<pid_t> kids;
+  for (int k = 0; k < n; ++k) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      try {
+        _exit(child(k));
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "child %d: %s\n", k, e.what());  // the parent's failure says why
+        _exit(3);
+      }
+    }
+    kids.push_back(pid);
+  }
+  for (pid_t pid : kids) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
+  }
 }
 
 std::string error_of(const std::filesystem::path& p, ResultsDb::Open mode) {
@@ -173,19 +239,12 @@ TEST(ResultsDb, PendingRowsAreAddedOnce) {
 
 TEST(ResultsDb, UpgradesASchema2FileInPlaceAndRefusesSchema1) {
   ScratchDir dir("store");
-  { ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kCreate); }
+  make_old_schema_file(dir / "r.sqlite", 2);
   {
-    // Make it a schema-2 file: the sample table without the executed-command columns, one row.
+    // One row in the schema-2 sample table (no executed-command columns).
     Database raw(dir / "r.sqlite", Database::Mode::kReadWrite);
-    for (const char* c : {"exec_dx", "exec_dy", "exec_dz", "exec_drx", "exec_dry", "exec_drz"})
-      raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
-    for (const char* c : kSampleReferenceColumns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
-    for (const char* c : kSampleGeometryColumns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
-    raw.exec("ALTER TABLE trial DROP COLUMN owner");
-    raw.exec("ALTER TABLE trial DROP COLUMN heartbeat");
     raw.exec("PRAGMA foreign_keys = OFF");
     raw.exec("INSERT INTO sample VALUES (7, 0, 1,2,3,4,5,6, 7,8,9,10,11,12,13,14, 15,16,17,18,19,20)");
-    raw.exec("PRAGMA user_version = 2");
   }
   {
     ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kExisting);
@@ -207,141 +266,67 @@ TEST(ResultsDb, UpgradesASchema2FileInPlaceAndRefusesSchema1) {
 // succeed (the second finds it upgraded).
 TEST(ResultsDb, UpgradesASchema3FileToTheClaimColumns) {
   ScratchDir dir("store");
-  const auto columns = [](Database& db) { return table_columns(db, "trial"); };
-  std::string fresh;
-  {
-    ResultsDb db(dir / "fresh.sqlite", ResultsDb::Open::kCreate);
-    fresh = columns(db.db());
-  }
+  const std::string fresh = fresh_columns(dir, "trial");
   for (const char* name : {"a.sqlite", "b.sqlite"}) {
-    { ResultsDb db(dir / name, ResultsDb::Open::kCreate); }
+    make_old_schema_file(dir / name, 3);
     Database raw(dir / name, Database::Mode::kReadWrite);
     raw.exec("INSERT INTO study (name, source_path, yaml, resolved_yaml, content_hash, trials, seed, program_version,"
              " git_revision, host, threads, created_at) VALUES ('s', 's', '', '', 'h', 1, 1, '', '', '', 1, '')");
     raw.exec("INSERT INTO variant (study_id, idx, name, controller, overrides_yaml, resolved_yaml) VALUES (1, 0, 'v', 'c', '', '')");
-    raw.exec("ALTER TABLE trial DROP COLUMN owner");
-    raw.exec("ALTER TABLE trial DROP COLUMN heartbeat");
-    for (const char* c : kSampleReferenceColumns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
-    for (const char* c : kSampleGeometryColumns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
     raw.exec("INSERT INTO trial (variant_id, trial_index, seed, status) VALUES (1, 0, 3, 'running')");
-    raw.exec("PRAGMA user_version = 3");
   }
   {
     ResultsDb db(dir / "a.sqlite", ResultsDb::Open::kExisting);
     EXPECT_EQ(db.db().query_int("PRAGMA user_version"), kResultsSchemaVersion);
-    EXPECT_EQ(columns(db.db()), fresh);
+    EXPECT_EQ(table_columns(db.db(), "trial"), fresh);
     const auto states = db.trial_states();
     ASSERT_EQ(states.size(), 1u);
     EXPECT_EQ(states.begin()->second.status, TrialStatus::kRunning);
     EXPECT_FALSE(states.begin()->second.owner.has_value());  // a crash's row: taken over at once
   }
   // Several processes upgrading one file at once.
-  std::vector<pid_t> kids;
-  for (int k = 0; k < 3; ++k) {
-    const pid_t pid = fork();
-    if (pid == 0) {
-      try {
-        ResultsDb db(dir / "b.sqlite", ResultsDb::Open::kExisting);
-        _exit(db.db().query_int("PRAGMA user_version") == kResultsSchemaVersion ? 0 : 2);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "child %d: %s\n", k, e.what());  // the parent's failure says why
-        _exit(3);
-      }
-    }
-    kids.push_back(pid);
-  }
-  for (pid_t pid : kids) {
-    int status = 0;
-    waitpid(pid, &status, 0);
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
-  }
+  expect_children_succeed(3, [&](int) {
+    ResultsDb db(dir / "b.sqlite", ResultsDb::Open::kExisting);
+    return db.db().query_int("PRAGMA user_version") == kResultsSchemaVersion ? 0 : 2;
+  });
   Database raw(dir / "b.sqlite", Database::Mode::kReadWrite);
-  EXPECT_EQ(columns(raw), fresh);
+  EXPECT_EQ(table_columns(raw, "trial"), fresh);
 }
 
 // 4 -> 5 adds the needle-frame geometry to the sample table, NULL in the rows already there; the
 // upgraded table has the fresh one's columns in its order (the recorder inserts by position).
 TEST(ResultsDb, UpgradesASchema4FileToTheSampleGeometryColumns) {
   ScratchDir dir("store");
-  const auto columns = [](Database& db) { return table_columns(db, "sample"); };
-  std::string fresh;
-  {
-    ResultsDb db(dir / "fresh.sqlite", ResultsDb::Open::kCreate);
-    fresh = columns(db.db());
-  }
+  const std::string fresh = fresh_columns(dir, "sample");
   EXPECT_NE(fresh.find("tip_x REAL,tip_y REAL,tip_z REAL,aim_x REAL,aim_y REAL,aim_z REAL,entry_x REAL"),
             std::string::npos)
       << fresh;
-  { ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kCreate); }
-  {
-    Database raw(dir / "r.sqlite", Database::Mode::kReadWrite);
-    for (const char* c : kSampleReferenceColumns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
-    for (const char* c : kSampleGeometryColumns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
-    raw.exec("PRAGMA foreign_keys = OFF");
-    raw.exec("INSERT INTO sample VALUES (7, 0, 1,2,3,4,5,6, 7,8,9,10,11,12,13,14, 15,16,17,18,19,20, 21,22,23,24,25,26)");
-    raw.exec("PRAGMA user_version = 4");
-    EXPECT_NE(columns(raw), fresh);  // guard: the columns are gone
-  }
-  ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kExisting);
-  EXPECT_EQ(db.db().query_int("PRAGMA user_version"), kResultsSchemaVersion);
-  EXPECT_EQ(columns(db.db()), fresh);
-  EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM sample WHERE exec_drz = 26 AND tip_x IS NULL AND aim_y IS NULL"
-                              " AND entry_z IS NULL"),
-            1);
+  expect_sample_row_upgraded(dir, 4, "7, 0, 1,2,3,4,5,6, 7,8,9,10,11,12,13,14, 15,16,17,18,19,20, 21,22,23,24,25,26",
+                             "exec_drz = 26 AND tip_x IS NULL AND aim_y IS NULL AND entry_z IS NULL");
 }
 
 // 5 -> 6 adds the target step to the sample table, NULL in the rows already there, in the fresh
 // table's column order.
 TEST(ResultsDb, UpgradesASchema5FileToTheSampleReferenceColumns) {
   ScratchDir dir("store");
-  const auto columns = [](Database& db) { return table_columns(db, "sample"); };
-  std::string fresh;
-  {
-    ResultsDb db(dir / "fresh.sqlite", ResultsDb::Open::kCreate);
-    fresh = columns(db.db());
-  }
+  const std::string fresh = fresh_columns(dir, "sample");
   EXPECT_NE(fresh.find("entry_z REAL,ref_dx REAL,ref_dy REAL,ref_dz REAL"), std::string::npos) << fresh;
-  { ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kCreate); }
-  {
-    Database raw(dir / "r.sqlite", Database::Mode::kReadWrite);
-    for (const char* c : kSampleReferenceColumns) raw.exec(std::string("ALTER TABLE sample DROP COLUMN ") + c);
-    raw.exec("PRAGMA foreign_keys = OFF");
-    raw.exec("INSERT INTO sample VALUES (7, 0, 1,2,3,4,5,6, 7,8,9,10,11,12,13,14, 15,16,17,18,19,20, 21,22,23,24,25,26,"
-             " 27,28,29,30,31,32,33,34,35)");
-    raw.exec("PRAGMA user_version = 5");
-    EXPECT_NE(columns(raw), fresh);  // guard: the columns are gone
-  }
-  ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kExisting);
-  EXPECT_EQ(db.db().query_int("PRAGMA user_version"), kResultsSchemaVersion);
-  EXPECT_EQ(columns(db.db()), fresh);
-  EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM sample WHERE entry_z = 35 AND ref_dx IS NULL AND ref_dz IS NULL"), 1);
+  expect_sample_row_upgraded(dir, 5,
+                             "7, 0, 1,2,3,4,5,6, 7,8,9,10,11,12,13,14, 15,16,17,18,19,20, 21,22,23,24,25,26,"
+                             " 27,28,29,30,31,32,33,34,35",
+                             "entry_z = 35 AND ref_dx IS NULL AND ref_dz IS NULL");
 }
 
 // Several processes creating one new database at once: one creates it, the others use it, and
 // one study row results (insert_study_unless_present).
 TEST(ResultsDb, ProcessesCreatingOneDatabaseAtOnceAgreeOnOneStudy) {
   ScratchDir dir("store");
-  std::vector<pid_t> kids;
-  for (int k = 0; k < 4; ++k) {
-    const pid_t pid = fork();
-    if (pid == 0) {
-      try {
-        ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kCreate);
-        std::vector<VariantRecord> variants = {{0, 0, "a", "open-loop", "", ""}};
-        const auto stored = db.insert_study_unless_present(sample_study(), variants);
-        _exit(stored && stored->content_hash != sample_study().content_hash ? 2 : 0);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "child %d: %s\n", k, e.what());  // the parent's failure says why
-        _exit(3);
-      }
-    }
-    kids.push_back(pid);
-  }
-  for (pid_t pid : kids) {
-    int status = 0;
-    waitpid(pid, &status, 0);
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
-  }
+  expect_children_succeed(4, [&](int) {
+    ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kCreate);
+    std::vector<VariantRecord> variants = {{0, 0, "a", "open-loop", "", ""}};
+    const auto stored = db.insert_study_unless_present(sample_study(), variants);
+    return stored && stored->content_hash != sample_study().content_hash ? 2 : 0;
+  });
   ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kExisting);
   EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM study"), 1);
   EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM variant"), 1);
