@@ -7,12 +7,13 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "core/error.hpp"
-#include "core/quoted_text.hpp"
+#include "nn/json.hpp"
 #include "report/paired_comparison.hpp"
 #include "store/results_db.hpp"
 #include "store/results_summary.hpp"
@@ -22,14 +23,7 @@ namespace {
 
 using namespace needlesteer;
 
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-std::string json_optional(const std::optional<std::string>& s) { return s ? json_quote(*s) : "null"; }
+nn::Json optional_text(const std::optional<std::string>& s) { return s ? nn::Json(*s) : nn::Json(); }
 
 std::string ms(double v) {
   if (!std::isfinite(v)) return "-";
@@ -38,32 +32,43 @@ std::string ms(double v) {
   return buf;
 }
 
-void print_json(std::ostream& out, const StudyRecord& s, const std::vector<VariantStats>& stats) {
-  out << "{\n  \"study\": {\"name\": " << json_quote(s.name) << ", \"source_path\": " << json_quote(s.source_path)
-      << ", \"content_hash\": " << json_quote(s.content_hash) << ", \"trials\": " << s.trials
-      << ", \"seed\": " << s.seed << ", \"program_version\": " << json_quote(s.program_version)
-      << ", \"git_revision\": " << json_quote(s.git_revision) << ", \"host\": " << json_quote(s.host)
-      << ", \"threads\": " << s.threads << ", \"shard\": " << json_optional(s.shard)
-      << ", \"created_at\": " << json_quote(s.created_at) << ", \"started_at\": " << json_optional(s.started_at)
-      << ", \"finished_at\": " << json_optional(s.finished_at) << "},\n  \"variants\": [";
-  for (size_t i = 0; i < stats.size(); ++i) {
-    const VariantStats& v = stats[i];
-    out << (i ? "," : "") << "\n    {\"name\": " << json_quote(v.name) << ", \"controller\": " << json_quote(v.controller)
-        << ", \"trials\": " << v.total << ", \"status\": {";
+nn::Json summary_json(const StudyRecord& s, const std::vector<VariantStats>& stats) {
+  nn::Json variants = nn::Json::array();
+  for (const VariantStats& v : stats) {
+    nn::Json status = nn::Json::object();
     for (int k = 0; k < 6; ++k)
-      out << (k ? ", " : "") << json_quote(std::string(to_string(static_cast<TrialStatus>(k)))) << ": "
-          << v.by_status[static_cast<size_t>(k)];
-    out << "}, \"end_tip_error_m\": {\"mean\": " << json_number(v.end_error_mean)
-        << ", \"std\": " << json_number(v.end_error_std) << ", \"median\": " << json_number(v.end_error_median)
-        << ", \"max\": " << json_number(v.end_error_max) << "}, \"end_theta1_mean_rad\": "
-        << json_number(v.end_theta1_mean) << ", \"end_theta2_mean_rad\": " << json_number(v.end_theta2_mean)
-        << ", \"timings_ms\": {\"mm\": " << json_number(v.end_mm_ms) << ", \"inv\": " << json_number(v.end_inv_ms)
-        << ", \"fe\": " << json_number(v.end_fe_ms) << ", \"step\": " << json_number(v.mean_step_ms) << "}"
-        << ", \"samples\": {\"total\": " << v.samples << ", \"relabelled\": " << v.relabelled
-        << ", \"off_label_share\": " << json_number(v.off_label_share)
-        << ", \"mean_relative_difference\": " << json_number(v.mean_relative_difference) << "}}";
+      status[std::string(to_string(static_cast<TrialStatus>(k)))] = v.by_status[static_cast<size_t>(k)];
+    variants.push_back({{"name", v.name},
+                        {"controller", v.controller},
+                        {"trials", v.total},
+                        {"status", std::move(status)},
+                        {"end_tip_error_m",
+                         {{"mean", v.end_error_mean}, {"std", v.end_error_std}, {"median", v.end_error_median},
+                          {"max", v.end_error_max}}},
+                        {"end_theta1_mean_rad", v.end_theta1_mean},
+                        {"end_theta2_mean_rad", v.end_theta2_mean},
+                        {"timings_ms",
+                         {{"mm", v.end_mm_ms}, {"inv", v.end_inv_ms}, {"fe", v.end_fe_ms}, {"step", v.mean_step_ms}}},
+                        {"samples",
+                         {{"total", v.samples},
+                          {"relabelled", v.relabelled},
+                          {"off_label_share", v.off_label_share},
+                          {"mean_relative_difference", v.mean_relative_difference}}}});
   }
-  out << "\n  ]\n}\n";
+  const nn::Json study = {{"name", s.name},
+                          {"source_path", s.source_path},
+                          {"content_hash", s.content_hash},
+                          {"trials", s.trials},
+                          {"seed", s.seed},
+                          {"program_version", s.program_version},
+                          {"git_revision", s.git_revision},
+                          {"host", s.host},
+                          {"threads", s.threads},
+                          {"shard", optional_text(s.shard)},
+                          {"created_at", s.created_at},
+                          {"started_at", optional_text(s.started_at)},
+                          {"finished_at", optional_text(s.finished_at)}};
+  return {{"study", study}, {"variants", std::move(variants)}};
 }
 
 void print_text(std::ostream& out, const StudyRecord& s, const std::vector<VariantStats>& stats) {
@@ -127,7 +132,7 @@ const cli::Registrar kRegister{"results", 40, [](CLI::App& app, int& result) {
     const auto stats = variant_stats(db.db());
     std::ostringstream out;
     if (args->json)
-      print_json(out, *study, stats);
+      out << nn::json_text(summary_json(*study, stats), nn::JsonLayout::kIndented) << "\n";
     else
       print_text(out, *study, stats);
     std::cout << out.str();

@@ -4,8 +4,8 @@
 #include <fstream>
 #include <iterator>
 
-#include "learn/json.hpp"
 #include "needlesteer/version.hpp"
+#include "nn/json.hpp"
 #include "nn/model_file.hpp"
 #include "store/results_db.hpp"
 
@@ -26,36 +26,40 @@ std::string shell_word(const std::string& w) {
 
 }  // namespace
 
-std::string datasets_json(const std::vector<DatabaseUse>& databases) {
-  std::vector<std::string> items;
+nn::Json datasets_value(const std::vector<DatabaseUse>& databases) {
+  nn::Json items = nn::Json::array();
   for (const auto& d : databases)
-    items.push_back(JsonObject()
-                        .str("path", d.path.string())
-                        .str("study", d.study_name)
-                        .str("study_source_path", d.study_source_path)
-                        .str("content_hash", d.content_hash)
-                        .integer("rows_read", d.rows_read)
-                        .integer("rows_used", d.rows_used)
-                        .integer("insertions", d.insertions)
-                        .dump());
-  return json_array(items);
+    items.push_back({{"path", d.path.string()},
+                     {"study", d.study_name},
+                     {"study_source_path", d.study_source_path},
+                     {"content_hash", d.content_hash},
+                     {"rows_read", d.rows_read},
+                     {"rows_used", d.rows_used},
+                     {"insertions", d.insertions}});
+  return items;
+}
+
+std::string datasets_json(const std::vector<DatabaseUse>& databases) {
+  return nn::json_text(datasets_value(databases), nn::JsonLayout::kSpaced);
+}
+
+nn::Json test_rmse_value(const Rmse& r, const nn::StandardScaler& output_scaler, const std::vector<std::string>& names) {
+  nn::Json standardized = nn::Json::object(), physical = nn::Json::object();
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    const auto i = static_cast<Eigen::Index>(j);
+    standardized[names[j]] = r.per_output[i];
+    physical[names[j]] = r.per_output[i] * output_scaler.scale[i];
+  }
+  return {{"overall_standardized", r.overall},
+          {"standardized", std::move(standardized)},
+          {"physical", std::move(physical)},
+          {"physical_units", "m (" + names[0] + ", " + names[1] + ", " + names[2] + "), rad (" + names[3] + ", " +
+                                 names[4] + ", " + names[5] + ")"}};
 }
 
 std::string test_rmse_json(const Rmse& r, const nn::StandardScaler& output_scaler,
                            const std::vector<std::string>& names) {
-  JsonObject standardized, physical;
-  for (std::size_t j = 0; j < names.size(); ++j) {
-    const auto i = static_cast<Eigen::Index>(j);
-    standardized.num(names[j], r.per_output[i]);
-    physical.num(names[j], r.per_output[i] * output_scaler.scale[i]);
-  }
-  return JsonObject()
-      .num("overall_standardized", r.overall)
-      .raw("standardized", standardized.dump())
-      .raw("physical", physical.dump())
-      .str("physical_units", "m (" + names[0] + ", " + names[1] + ", " + names[2] + "), rad (" + names[3] + ", " +
-                                 names[4] + ", " + names[5] + ")")
-      .dump();
+  return nn::json_text(test_rmse_value(r, output_scaler, names), nn::JsonLayout::kSpaced);
 }
 
 std::vector<std::string> provenance_commands(const std::vector<DatabaseUse>& databases,
@@ -69,16 +73,13 @@ std::vector<std::string> provenance_commands(const std::vector<DatabaseUse>& dat
   return out;
 }
 
-std::string provenance_json(const std::vector<std::string>& commands, const std::string& training_json) {
-  std::vector<std::string> items;
-  for (const auto& c : commands) items.push_back(json_quote(c));
-  return JsonObject()
-      .str("program_version", kVersion)
-      .str("git_revision", kGitRevision)
-      .str("created_at", utc_now_iso8601())
-      .raw("commands", json_array(items))
-      .raw("training", training_json)
-      .dump();
+std::string provenance_json(const std::vector<std::string>& commands, nn::Json training) {
+  const nn::Json p = {{"program_version", kVersion},
+                      {"git_revision", kGitRevision},
+                      {"created_at", utc_now_iso8601()},
+                      {"commands", commands},
+                      {"training", std::move(training)}};
+  return nn::json_text(p, nn::JsonLayout::kSpaced);
 }
 
 std::string this_command_line(const std::string& fallback) {

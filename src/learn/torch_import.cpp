@@ -71,6 +71,9 @@ ImportedModule import_torchscript(const std::filesystem::path& path, const nn::A
                                   const RowMatrixXf& probe_inputs) {
   const std::string where = path.string();
   if (!std::filesystem::is_regular_file(path)) throw InputError(where, "no such TorchScript module");
+  // Said here, not left to libtorch's zip reader, whose message for it is about a central directory.
+  if (std::error_code ec; std::filesystem::file_size(path, ec) == 0 && !ec)
+    throw InputError(where, "is empty (0 bytes), not a TorchScript module (torch.jit.save)");
   torch::jit::Module module;
   try {
     module = torch::jit::load(path.string(), torch::kCPU);

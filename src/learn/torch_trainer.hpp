@@ -1,7 +1,7 @@
 #pragma once
 // The fcn / rfcn networks in libtorch and their Adam training (paper III.C), behind a header
-// without torch includes (libtorch headers cost ~30 s per translation unit; only
-// torch_trainer.cpp and torch_import.cpp include them). Parameter names are exactly
+// without torch includes (libtorch's headers are slow to compile; only torch_trainer.cpp and
+// torch_import.cpp include them). Parameter names are exactly
 // schema/model_format.md's (hidden.K.*, out.* / inp.*, blocks.K.fc1.*, blocks.K.fc2.*, out.*), so
 // weights() maps 1:1 onto nn::Weights (float32 row-major [out x in], biases [n x 1]).
 #include <atomic>

@@ -8,7 +8,6 @@
 #include "core/rng.hpp"
 #include "core/stopwatch.hpp"
 #include "learn/epoch_progress.hpp"
-#include "learn/json.hpp"
 #include "learn/lr_schedule.hpp"
 #include "learn/provenance.hpp"
 #include "learn/torch_import.hpp"
@@ -64,29 +63,26 @@ RunStart run_start(const Context& c, const RunOutcome& o, std::optional<double> 
 }
 
 // The run as the model file's provenance.training records it.
-std::string training_json(const Context& c, const RunOutcome& o, const std::string& rmse_json) {
-  JsonObject split;
+nn::Json training_value(const Context& c, const RunOutcome& o, nn::Json test_rmse) {
+  nn::Json split = nn::Json::object();
   const char* names[] = {"train", "validation", "test"};
-  for (std::size_t p = 0; p < kParts; ++p)
-    split.raw(names[p], JsonObject().integer("samples", o.samples[p]).integer("insertions", o.insertions[p]).dump());
-  return JsonObject()
-      .integer("run_id", o.run_id)
-      .str("database", o.database.string())
-      .str("name", c.spec.config.train.name)
-      .str("scenario", c.spec.config.train.scenario)
-      .str("status", o.status)
-      .str("architecture", describe_architecture(c.arch))
-      .raw("seed", std::to_string(c.spec.config.train.seed))
-      .integer("threads", c.threads)
-      .num("initial_loss", o.initial_loss)
-      .num("final_loss", o.final_loss)
-      .raw("best_epoch", o.best_epoch > 0 ? std::to_string(o.best_epoch) : "null")
-      .integer("epochs_run", o.epochs_run)
-      .raw("split", split.dump())
-      .raw("test_rmse", rmse_json)
-      .raw("datasets", datasets_json(c.dataset.databases))
-      .str("resolved_yaml", c.spec.resolved_yaml)
-      .dump();
+  for (std::size_t p = 0; p < kParts; ++p) split[names[p]] = {{"samples", o.samples[p]}, {"insertions", o.insertions[p]}};
+  return {{"run_id", o.run_id},
+          {"database", o.database.string()},
+          {"name", c.spec.config.train.name},
+          {"scenario", c.spec.config.train.scenario},
+          {"status", o.status},
+          {"architecture", describe_architecture(c.arch)},
+          {"seed", c.spec.config.train.seed},
+          {"threads", c.threads},
+          {"initial_loss", o.initial_loss},
+          {"final_loss", o.final_loss},
+          {"best_epoch", o.best_epoch > 0 ? nn::Json(o.best_epoch) : nn::Json()},
+          {"epochs_run", o.epochs_run},
+          {"split", std::move(split)},
+          {"test_rmse", std::move(test_rmse)},
+          {"datasets", datasets_value(c.dataset.databases)},
+          {"resolved_yaml", c.spec.resolved_yaml}};
 }
 
 // Writes the model file and completes the run row.
@@ -94,7 +90,7 @@ void finish(Context& c, TrainingRecorder& rec, RunOutcome& o, const nn::Weights&
             const Stopwatch& wall) {
   o.test_rmse.resize(nn::kModelOutputs);
   for (int j = 0; j < nn::kModelOutputs; ++j) o.test_rmse[j] = test.per_output[j] * c.data.output_scaler.scale[j];
-  const std::string rmse = test_rmse_json(test, c.data.output_scaler, nn::layout_output_names(c.dataset.layout));
+  const nn::Json rmse = test_rmse_value(test, c.data.output_scaler, nn::layout_output_names(c.dataset.layout));
   nn::ModelFile& m = o.model;
   m.arch = c.arch;
   m.inputs = nn::layout_input_names(c.dataset.layout);
@@ -103,14 +99,14 @@ void finish(Context& c, TrainingRecorder& rec, RunOutcome& o, const nn::Weights&
   m.output_scaler = c.data.output_scaler;
   m.weights = weights;
   m.provenance_json = provenance_json(provenance_commands(c.dataset.databases, c.options.command_line),
-                                      training_json(c, o, rmse));
+                                      training_value(c, o, rmse));
   if (o.model_path.has_parent_path()) std::filesystem::create_directories(o.model_path.parent_path());
   nn::write_model_file(o.model_path, m);
   RunEnd end;
   end.final_loss = o.final_loss;
   if (o.best_epoch > 0) end.best_epoch = o.best_epoch;
   end.epochs_run = o.epochs_run;
-  end.test_rmse_json = rmse;
+  end.test_rmse_json = nn::json_text(rmse, nn::JsonLayout::kSpaced);
   end.model_path = o.model_path.string();
   end.model_hash = m.payload_hash;
   end.status = o.status;
@@ -141,7 +137,7 @@ void import_module(Context& c, TrainingRecorder& rec, RunOutcome& o, const Stopw
     if (!(diff <= 1e-4 * size))
       throw InputError(c.options.import_module.string(),
                        "the module's forward() differs from " + describe_architecture(c.arch) +
-                           " with its own weights (max difference " + json_number(diff) +
+                           " with its own weights (max difference " + nn::json_number(diff) +
                            " on standardized outputs): it is not the network of schema/model_format.md");
   }
   const Rmse test = net.evaluate(TensorSet(c.data.part(Part::kTest)));

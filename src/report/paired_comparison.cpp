@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "core/quoted_text.hpp"
+#include "nn/json.hpp"
 
 namespace needlesteer::report {
 namespace {
@@ -40,13 +40,6 @@ std::string fmt(const char* f, double v) {
   if (!std::isfinite(v)) return "-";
   char buf[48];
   std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }
 
@@ -170,27 +163,38 @@ std::string comparison_text(const PairedComparison& c) {
 }
 
 std::string comparison_json(const PairedComparison& c) {
-  std::ostringstream out;
-  out << "{\n  \"study\": " << json_quote(c.study) << ",\n  \"a\": " << json_quote(c.a)
-      << ",\n  \"b\": " << json_quote(c.b) << ",\n  \"difference\": \"a - b\",\n  \"done\": {\"a\": " << c.done_a
-      << ", \"b\": " << c.done_b << "},\n  \"pairs\": " << c.pairs << ",\n  \"confidence_level\": 0.95,\n"
-      << "  \"metrics\": {";
-  for (size_t i = 0; i < c.metrics.size(); ++i) {
-    const MetricComparison& m = c.metrics[i];
+  nn::Json metrics = nn::Json::object();
+  for (const MetricComparison& m : c.metrics) {
     const WilcoxonResult& w = m.wilcoxon;
-    out << (i ? "," : "") << "\n    " << json_quote(m.key) << ": {\"unit\": " << json_quote(m.unit)
-        << ", \"n\": " << m.n << ", \"mean_a\": " << json_number(m.mean_a) << ", \"mean_b\": "
-        << json_number(m.mean_b) << ", \"mean_diff\": " << json_number(m.diff.mean)
-        << ", \"sd_diff\": " << json_number(m.diff.sd) << ", \"ci95\": [" << json_number(m.diff.lo) << ", "
-        << json_number(m.diff.hi) << "],\n      \"wilcoxon\": {\"p\": " << json_number(w.p) << ", \"method\": "
-        << json_quote(to_string(w.method)) << ", \"w_plus\": " << json_number(w.w_plus)
-        << ", \"w_minus\": " << json_number(w.w_minus) << ", \"z\": " << json_number(w.z)
-        << ", \"nonzero\": " << w.n << ", \"zeros\": " << w.zeros << ", \"tied_ranks\": " << (w.ties ? "true" : "false")
-        << "},\n      \"a_better\": " << m.a_better << ", \"b_better\": " << m.b_better << ", \"ties\": " << m.ties
-        << "}";
+    metrics[m.key] = {{"unit", m.unit},
+                      {"n", m.n},
+                      {"mean_a", m.mean_a},
+                      {"mean_b", m.mean_b},
+                      {"mean_diff", m.diff.mean},
+                      {"sd_diff", m.diff.sd},
+                      {"ci95", {m.diff.lo, m.diff.hi}},
+                      {"wilcoxon",
+                       {{"p", w.p},
+                        {"method", to_string(w.method)},
+                        {"w_plus", w.w_plus},
+                        {"w_minus", w.w_minus},
+                        {"z", w.z},
+                        {"nonzero", w.n},
+                        {"zeros", w.zeros},
+                        {"tied_ranks", w.ties}}},
+                      {"a_better", m.a_better},
+                      {"b_better", m.b_better},
+                      {"ties", m.ties}};
   }
-  out << "\n  }\n}\n";
-  return out.str();
+  const nn::Json j = {{"study", c.study},
+                      {"a", c.a},
+                      {"b", c.b},
+                      {"difference", "a - b"},
+                      {"done", {{"a", c.done_a}, {"b", c.done_b}}},
+                      {"pairs", c.pairs},
+                      {"confidence_level", 0.95},
+                      {"metrics", std::move(metrics)}};
+  return nn::json_text(j, nn::JsonLayout::kIndented) + "\n";
 }
 
 }  // namespace needlesteer::report

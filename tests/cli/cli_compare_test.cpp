@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "cli/exit_codes.hpp"
 #include "cli_run.hpp"
+#include "nn/json.hpp"
 #include "store/results_db.hpp"
 
 namespace needlesteer {
@@ -61,13 +64,26 @@ TEST(CliCompare, PrintsPairedTableAndJson) {
 
   const auto json = run_cli("results " + db + " --compare iso obj --json", dir.path());
   ASSERT_EQ(json.code, exit_code::kOk) << json.err;
-  EXPECT_NE(json.out.find("\"pairs\": 6"), std::string::npos) << json.out;
+  const nn::Json j = nn::parse_json(json.out).value;  // strict JSON, one object
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : j.items()) keys.push_back(k);
+  EXPECT_EQ(keys, (std::vector<std::string>{"study", "a", "b", "difference", "done", "pairs", "confidence_level",
+                                            "metrics"}));
+  EXPECT_EQ(j["pairs"], 6);
+  const nn::Json& end = j["metrics"]["end_error_mm"];
+  EXPECT_EQ(end["wilcoxon"]["p"], 0.15625);
+  EXPECT_EQ(end["wilcoxon"]["method"], "exact");
+  EXPECT_EQ(end["wilcoxon"]["w_plus"], 18);
+  EXPECT_EQ(end["wilcoxon"]["w_minus"], 3);
+  EXPECT_EQ(end["a_better"], 2);
+  EXPECT_EQ(end["b_better"], 4);
+  EXPECT_EQ(end["ties"], 0);
+  EXPECT_EQ(j["metrics"]["rcm_push_mm"]["n"], 0);
+  EXPECT_TRUE(j["metrics"]["rcm_push_mm"]["mean_a"].is_null());  // NaN written as null
   EXPECT_NE(json.out.find("\"p\": 0.15625, \"method\": \"exact\", \"w_plus\": 18, \"w_minus\": 3"),
             std::string::npos)
-      << json.out;
-  EXPECT_NE(json.out.find("\"a_better\": 2, \"b_better\": 4, \"ties\": 0"), std::string::npos) << json.out;
-  EXPECT_NE(json.out.find("\"rcm_push_mm\": {\"unit\": \"mm\", \"n\": 0, \"mean_a\": null"), std::string::npos)
-      << json.out;
+      << json.out;  // a container of scalars stays on one line
+  EXPECT_TRUE(json.out.ends_with("}\n")) << json.out;
 
   const auto plain = run_cli("results " + db, dir.path());  // without --compare: the summary as before
   ASSERT_EQ(plain.code, exit_code::kOk) << plain.err;

@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "cli/exit_codes.hpp"
 #include "cli_run.hpp"
+#include "nn/json.hpp"
 #include "store/results_db.hpp"
 #include "store/trial_recorder.hpp"
 
@@ -56,9 +59,33 @@ TEST(CliResults, PrintsTablesAndJson) {
   const auto json = run_cli("results --json '" + (dir / "r.sqlite").string() + "'", dir.path());
   ASSERT_EQ(json.code, exit_code::kOk) << json.err;
   EXPECT_NE(json.out.find("\"name\": \"cli \\\"quoted\\\"\""), std::string::npos) << json.out;
-  EXPECT_NE(json.out.find("\"done\": 3"), std::string::npos) << json.out;
-  EXPECT_NE(json.out.find("\"median\": 0.002"), std::string::npos) << json.out;
-  EXPECT_NE(json.out.find("\"median\": 0.004"), std::string::npos) << json.out;  // iso: 2, 4, 6 mm
+  const nn::Json j = nn::parse_json(json.out).value;  // strict JSON, one object
+  const auto keys = [](const nn::Json& o) {
+    std::vector<std::string> k;
+    for (const auto& item : o.items()) k.push_back(item.key());
+    return k;
+  };
+  EXPECT_EQ(keys(j), (std::vector<std::string>{"study", "variants"}));
+  EXPECT_EQ(keys(j["study"]),
+            (std::vector<std::string>{"name", "source_path", "content_hash", "trials", "seed", "program_version",
+                                      "git_revision", "host", "threads", "shard", "created_at", "started_at",
+                                      "finished_at"}));
+  EXPECT_EQ(j["study"]["name"], "cli \"quoted\"");
+  ASSERT_EQ(j["variants"].size(), 2u);
+  const nn::Json& open = j["variants"][0];
+  EXPECT_EQ(keys(open), (std::vector<std::string>{"name", "controller", "trials", "status", "end_tip_error_m",
+                                                  "end_theta1_mean_rad", "end_theta2_mean_rad", "timings_ms",
+                                                  "samples"}));
+  EXPECT_EQ(keys(open["status"]),
+            (std::vector<std::string>{"pending", "running", "done", "failed", "diverged", "interrupted"}));
+  EXPECT_EQ(keys(open["end_tip_error_m"]), (std::vector<std::string>{"mean", "std", "median", "max"}));
+  EXPECT_EQ(keys(open["timings_ms"]), (std::vector<std::string>{"mm", "inv", "fe", "step"}));
+  EXPECT_EQ(keys(open["samples"]),
+            (std::vector<std::string>{"total", "relabelled", "off_label_share", "mean_relative_difference"}));
+  EXPECT_EQ(open["status"]["done"], 3);
+  EXPECT_EQ(open["end_tip_error_m"]["median"], 0.002);
+  EXPECT_EQ(j["variants"][1]["end_tip_error_m"]["median"], 0.004);  // iso: 2, 4, 6 mm
+  EXPECT_TRUE(j["study"]["shard"].is_null());
 }
 
 TEST(CliResults, ExitCodesForBadInput) {

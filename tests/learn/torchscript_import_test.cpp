@@ -5,6 +5,7 @@
 #include <torch/script.h>
 
 #include "core/error.hpp"
+#include "learn/torch_import.hpp"
 #include "learn/torch_trainer.hpp"
 #include "learn/training_run.hpp"
 #include "learn_test_util.hpp"
@@ -213,6 +214,28 @@ TEST_F(Import, AMismatchingModuleIsAnInputErrorNamingTheTensor) {
   }
   Database db(dir_ / "data.sqlite", Database::Mode::kReadWrite);
   EXPECT_EQ(db.query_int("SELECT COUNT(*) FROM training_run"), 0);  // nothing stored for a refused module
+}
+
+// The shortest files a TorchScript reader can meet: refused with the file's name and what is
+// wrong, without a crash inside libtorch.
+TEST(ImportFile, RefusesAnEmptyAndAOneByteFile) {
+  ScratchDir dir("learn");
+  nn::Architecture arch;
+  arch.hidden = {4};
+  const RowMatrixXf probe = RowMatrixXf::Zero(2, arch.input_size);
+  const auto refused = [&](const std::filesystem::path& p, const std::string& problem) {
+    try {
+      import_torchscript(p, arch, probe);
+      ADD_FAILURE() << "imported " << p;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where(), p.string());
+      EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(problem), std::string::npos) << e.what();
+    }
+  };
+  refused(write_file(dir.path() / "empty.pt", ""), "is empty (0 bytes), not a TorchScript module");
+  refused(write_file(dir.path() / "one.pt", "P"), "not a TorchScript module (torch.jit.save)");
+  refused(dir.path() / "missing.pt", "no such TorchScript module");
 }
 
 }  // namespace

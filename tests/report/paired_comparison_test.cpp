@@ -1,12 +1,12 @@
 // The paired comparison on a small database whose differences are chosen by hand: pairing by trial
 // index over trials done in both variants, units, NULL metrics, win counts, and the JSON form.
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <vector>
 
 #include "core/error.hpp"
+#include "nn/json.hpp"
 #include "report/paired_comparison.hpp"
 #include "store/results_db.hpp"
 #include "store/store_test_util.hpp"
@@ -163,17 +163,20 @@ TEST(PairedComparison, TextAndJsonCarryTheNumbers) {
   EXPECT_NE(text.find("end error (mm)"), std::string::npos) << text;
   EXPECT_NE(text.find("7.7250"), std::string::npos) << text;  // mean A
   EXPECT_NE(text.find("0.1589"), std::string::npos) << text;  // the angle's p
-  const YAML::Node j = YAML::Load(comparison_json(c));  // JSON is YAML: checks the syntax too
-  EXPECT_EQ(j["a"].as<std::string>(), "iso");
-  EXPECT_EQ(j["pairs"].as<int>(), 10);
-  const YAML::Node end = j["metrics"]["end_error_mm"];
-  EXPECT_EQ(end["n"].as<int>(), 10);
-  EXPECT_NEAR(end["mean_diff"].as<double>(), 1.225, 1e-12);
-  EXPECT_NEAR(end["ci95"][0].as<double>(), c.metrics[0].diff.lo, 1e-12);
-  EXPECT_EQ(end["wilcoxon"]["method"].as<std::string>(), "exact");
-  EXPECT_EQ(end["a_better"].as<int>(), 3);
-  EXPECT_NEAR(j["metrics"]["end_theta1_rad"]["wilcoxon"]["p"].as<double>(), 0.15885294, 1e-8);
-  EXPECT_TRUE(j["metrics"]["rcm_push_mm"]["mean_a"].IsNull());
+  const nn::Json j = nn::parse_json(comparison_json(c)).value;  // strict JSON
+  EXPECT_EQ(j["a"], "iso");
+  EXPECT_EQ(j["pairs"], 10);
+  EXPECT_EQ(j["confidence_level"], 0.95);
+  const nn::Json& end = j["metrics"]["end_error_mm"];
+  EXPECT_EQ(end["n"], 10);
+  EXPECT_NEAR(end["mean_diff"].get<double>(), 1.225, 1e-12);
+  EXPECT_EQ(end["ci95"][0].get<double>(), c.metrics[0].diff.lo);  // numbers read back bit-exact
+  EXPECT_EQ(end["ci95"][1].get<double>(), c.metrics[0].diff.hi);
+  EXPECT_EQ(end["wilcoxon"]["method"], "exact");
+  EXPECT_EQ(end["wilcoxon"]["tied_ranks"], c.metrics[0].wilcoxon.ties);
+  EXPECT_EQ(end["a_better"], 3);
+  EXPECT_NEAR(j["metrics"]["end_theta1_rad"]["wilcoxon"]["p"].get<double>(), 0.15885294, 1e-8);
+  EXPECT_TRUE(j["metrics"]["rcm_push_mm"]["mean_a"].is_null());
 }
 
 }  // namespace
