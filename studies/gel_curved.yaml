@@ -1,103 +1,26 @@
 # Gel phantom, static, curved trajectory (paper IV.B, Fig. 8 second column): obj-constraint vs
-# iso-constraint on the same 200 trials. Each trial draws a circular arc from the entry point,
-# tangent to the entry direction, 10 cm long along the arc (equal insertion length).
-#
-# 200 insertions of 10 cm into a soft gelatin box clamped on its bottom face; the arc's plane and
-# curvature are drawn per trial; every variant runs the same 200 trials.
+# iso-constraint and the fcn on the same 200 trials. Each trial draws a circular arc from the
+# entry point, tangent to the entry direction, 10 cm long along the arc; the arc's plane and
+# curvature are drawn per trial. Everything else is gel_straight.yaml's.
 #
 #   needlesteer validate studies/gel_curved.yaml        # check it, print every resolved key
 #   needlesteer study studies/gel_curved.yaml           # -> results/gel_curved.sqlite
-#
-# Values are SI numbers or strings with units ("8 kPa", "2 mm/s"); see schema/study.md.
+
+base: gel_straight.yaml
 
 study:
   description: "Gel phantom, static tissue, curved 10 cm trajectories (paper IV.B)"
-  seed: 2024
-  trials: 200                     # per variant (paper IV.B)
-
-tissue:
-  mesh:
-    source: box
-    size: [12 cm, 8 cm, 8 cm]     # x is the insertion axis; the entry face is x = 0
-    origin: [0, -4 cm, -4 cm]
-    cells_x: 10                   # 10 x 4 x 4 cells x 6 tets = 960 tets (Table II: ~1000)
-    cells_y: 4                    # even: the entry point is a node on a mirror plane
-    cells_z: 4
-    split: mirrored               # the mesh is mirror symmetric about y = 0 and z = 0
-  material:
-    young_modulus: 15 kPa         # soft gelatin
-    poisson_ratio: 0.45
-    density: 1000 kg/m^3
-  clamp: y-                       # the gel rests on its bottom face
-  motion:
-    waveform: none                # static gel (gel_moving uses a sine here)
-
-needle:
-  length: 15 cm
-  nodes: 13                       # paper IV.B
-  young_modulus: 200 GPa
-  poisson_ratio: 0.3
-  outer_radius: 0.723 mm
-
-start:
-  entry_point: [0, 0, 0]          # centre of the entry face
-  direction: [1, 0, 0]
-  orientation: trajectory         # needle along the trajectory (paper III.A.1, second start pose)
-                                  # "normal" (bending needed) is the data-collection pose: measured
-                                  # iso end error 17 mm over 4 trials; the stiff needle cannot turn
-                                  # 0.1-0.35 rad inside the gel by base motion alone
-  tip_offset: 2 mm                # the tip starts just outside the gel
 
 trajectory:
   shape: arc                      # circular arc, tangent to the entry direction at the entry point
   min_curvature: 0.2              # 1/m (radius 5 m)
-                                  # measured (8 trials, iso mean end error, rcm weight 0.05):
-                                  # 0.5-1.5 1/m 0.61 mm, 0.2-0.5 0.24 mm (with rcm 5: 3.4 and 1.3 mm;
-                                  # 2-5 1/m 14 mm): base motion turns the tip little at depth
-  max_curvature: 0.5              # 1/m (radius 2 m)
-  length: 10 cm                   # paper IV.B
-  target_speed: 2 mm/s            # the virtual target slides along the path
+  max_curvature: 0.5              # 1/m (radius 2 m): base motion turns the tip little at depth, so
+                                  # tighter arcs end off target (steerability_gel.yaml maps how far)
 
-targets:
-  max_angle: 20 deg               # targets in a cone around the entry direction
-
-simulation:
-  dt: 20 ms                       # 50 Hz control period
-
-insertion:
-  constraint_spacing: 10 mm       # paper IV.C
-  friction: coulomb
-  friction_coefficient: 0.3
-  shaft_lateral_stiffness: 100 N/mm   # the tissue's give around the shaft: rigid lateral rows can lock (README, "Learning")
-
-robot:
-  kind: ideal                     # gel experiments: the EEF reaches the command within the limits
-  max_linear_speed: 5 mm/s
-  max_angular_speed: 0.2 rad/s
-
-controller:
-  kind: iso-constraint            # the variants below compare both inverse-FE controllers
-  weights:
-    position: 1                   # e_p (m)
-    theta1: 0.02                  # m per rad: 1 rad of tip misalignment counts like 20 mm
-    theta2: 0.005                 # m per rad: base axis vs entry-point vector
-    rcm: 0.1                      # e_rcm (m): soft; the controllers steer by pushing the tissue at
-                                  # the entry. Measured, 8 trials, iso end error / entry push (mm),
-                                  # straight and curved: rcm 5 0.26 / 0.00, 1.29 / -; 0.1 0.05 / 0.19,
-                                  # 0.29 / 0.64; 0.05 0.03 / 0.25, 0.24 / 2.4
-    rcm_radius: 1 mm              # the RCM weight doubles at a 1 mm entry push, x10 at 3 mm: keeps
-                                  # the push small (without it iso swung the base on targets near
-                                  # the clamped bottom: the worst 8 straight trials pushed 2-7 mm)
-  look_ahead: 20 mm               # theta_1 aims 20 mm down the path from the tip (pure pursuit)
-
-variants:                         # identical trials (targets, seeds) for every variant
+variants:                         # gel_straight's without the open-loop baseline (it cannot curve)
   - name: obj-constraint          # Baksic 2020 (paper ref. [19])
     controller: {kind: obj-constraint}
   - name: iso-constraint          # Ha 2024 (paper ref. [20])
     controller: {kind: iso-constraint}
-  - name: fcn                     # the paper's learned controller (III.B), trained on
-    controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}   # studies/dataset_gel.yaml
-
-record:
-  every: 1                        # every 20 ms step of the time series
-  shape_every: 50                 # the needle shape once a second
+  - name: fcn                     # the paper's learned controller (III.B)
+    controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}

@@ -8,6 +8,7 @@
 #   needlesteer validate studies/gel_straight.yaml      # check it, print every resolved key
 #   needlesteer study studies/gel_straight.yaml         # -> results/gel_straight.sqlite
 #
+# gel_curved, gel_moving, gel_skin, dataset_gel and the sweeps inherit from this file (`base:`).
 # Values are SI numbers or strings with units ("8 kPa", "2 mm/s"); see schema/study.md.
 
 study:
@@ -42,10 +43,9 @@ needle:
 start:
   entry_point: [0, 0, 0]          # centre of the entry face
   direction: [1, 0, 0]
-  orientation: trajectory         # needle along the trajectory (paper III.A.1, second start pose)
-                                  # "normal" (bending needed) is the data-collection pose: measured
-                                  # iso end error 17 mm over 4 trials; the stiff needle cannot turn
-                                  # 0.1-0.35 rad inside the gel by base motion alone
+  orientation: trajectory         # needle along the trajectory (paper III.A.1, second start pose):
+                                  # from "normal" the stiff needle cannot turn inside the gel by base
+                                  # motion alone (numbers: docs/results/README.md)
   tip_offset: 2 mm                # the tip starts just outside the gel
 
 trajectory:
@@ -63,7 +63,8 @@ insertion:
   constraint_spacing: 10 mm       # paper IV.C
   friction: coulomb
   friction_coefficient: 0.3
-  shaft_lateral_stiffness: 100 N/mm   # the tissue's give around the shaft: rigid lateral rows can lock (README, "Learning")
+  shaft_lateral_stiffness: 100 N/mm   # the tissue's give around the shaft: rigid lateral rows can lock
+                                      # (docs/results/2026-12-21-gel-rigid-rows.md)
 
 robot:
   kind: ideal                     # gel experiments: the EEF reaches the command within the limits
@@ -76,13 +77,10 @@ controller:
     position: 1                   # e_p (m)
     theta1: 0.02                  # m per rad: 1 rad of tip misalignment counts like 20 mm
     theta2: 0.005                 # m per rad: base axis vs entry-point vector
-    rcm: 0.1                      # e_rcm (m): soft; the controllers steer by pushing the tissue at
-                                  # the entry. Measured, 8 trials, iso end error / entry push (mm),
-                                  # straight and curved: rcm 5 0.26 / 0.00, 1.29 / -; 0.1 0.05 / 0.19,
-                                  # 0.29 / 0.64; 0.05 0.03 / 0.25, 0.24 / 2.4
-    rcm_radius: 1 mm              # the RCM weight doubles at a 1 mm entry push, x10 at 3 mm: keeps
-                                  # the push small (without it iso swung the base on targets near
-                                  # the clamped bottom: the worst 8 straight trials pushed 2-7 mm)
+    rcm: 0.1                      # e_rcm (m): soft, since the controllers steer by pushing the tissue
+                                  # at the entry (numbers: docs/results/2026-12-15-controller-choices.md)
+    rcm_radius: 1 mm              # the RCM weight doubles at a 1 mm entry push, x10 at 3 mm: keeps the
+                                  # push small on targets near the clamped bottom
   look_ahead: 20 mm               # theta_1 aims 20 mm down the path from the tip (pure pursuit)
 
 variants:                         # identical trials (targets, seeds) for every variant

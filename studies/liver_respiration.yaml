@@ -7,7 +7,7 @@
 #   needlesteer figures results/liver_respiration.sqlite  # Fig. 11
 #   needlesteer render results/liver_respiration.sqlite --trial 0   # the scene, as Fig. 10
 #
-# Anatomy: the liver phantom made with the Gmsh API (mesh/liver_phantom.hpp, schema/study.md):
+# Anatomy: the liver phantom made with the Gmsh API (src/mesh/liver_phantom.hpp, schema/study.md):
 # a right and a left lobe, about 22 x 15 x 10 cm, E 8 kPa, nu 0.4 (paper IV.D), and the abdominal
 # wall in front of the right lobe, 15 mm thick, 10 mm in front of the liver, E 20 kPa, nu 0.3.
 # Axes: x left-right, y superior (head +), z anterior (front +). Respiration (Lujan's cos^2n) drives
@@ -15,6 +15,7 @@
 # at half the liver's amplitude. The trajectory is the paper's two parts: skin entry point -> liver surface
 # (embedded in the wall; carried across the gap) -> tumour (embedded in the liver, so the tumour
 # moves with it). 200 tumours uniformly in a 15 mm ball 50 mm inside the right lobe.
+# dataset_liver.yaml and dagger_liver.yaml inherit from this file (`base:`).
 
 study:
   description: "Liver phantom with abdominal wall, respiration and the UR3e: rfcn vs iso-constraint vs obj-constraint"
@@ -33,7 +34,7 @@ tissue:
     density: 1060 kg/m^3
   clamp: diaphragm                # the diaphragm-side surface, driven by respiration
   motion:
-    waveform: lujan               # z(t) = z0 - b cos^2n(pi t / tau - phi), REFERENCES.md
+    waveform: lujan               # z(t) = z0 - b cos^2n(pi t / tau - phi) (docs/references.md)
     axis_amplitudes: [1.3 mm, -11.9 mm, 3.8 mm]   # peak to peak, inhale: inferior and anterior
     period: 4 s
     lujan_exponent: 2
@@ -42,10 +43,9 @@ tissue:
     volume: skin                  # body 1: the 3D physical group "skin" (the abdominal wall)
     clamp: skin_rim               # held at its four edges
     motion_gain: [1, 1, 0.5]      # the wall moves with the liver, anterior-posterior at half its
-                                  # amplitude. Measured (iso-constraint, 4 trials): a wall that does
-                                  # not follow the liver's 11.9 mm superior-inferior slide
-                                  # ([0, 0, 0.5]) ends 6.0 mm off (34 trials; 12 mm mesh: 1.8 mm),
-                                  # this one 0.68 mm: the liver then shears the needle at the wall
+                                  # amplitude: a wall that does not follow the liver's slide lets the
+                                  # liver shear the needle at the wall
+                                  # (numbers: docs/results/2026-12-17-liver-interface.md)
     material:
       young_modulus: 20 kPa       # paper IV.D
       poisson_ratio: 0.3
@@ -80,10 +80,9 @@ simulation:
 insertion:
   constraint_spacing: 10 mm
   friction: viscous               # axial shaft friction proportional to inserted length and sliding
-  viscous_friction: 1000 N s/m^2  # speed: 0.1 N at 5 cm and 2 mm/s (Barnett 2015's friction share).
-                                  # Measured (iso-constraint, 2 trials, no respiration): with coulomb
-                                  # (mu 0.3 or 0.1) the needle stops cutting 10 mm inside the liver,
-                                  # the push grows to 5 N and a liver element inverts; viscous: done
+  viscous_friction: 1000 N s/m^2  # speed: 0.1 N at 5 cm and 2 mm/s (Barnett 2015's friction share);
+                                  # with Coulomb friction the needle stalls inside the liver
+                                  # (numbers: docs/results/2026-12-21-liver-respiration.md)
 
 robot:
   kind: ur3e                      # Cartesian motion controller dynamics, 20 ms latency, +-0.03 mm

@@ -30,12 +30,11 @@ network:
   layout: needle-frame-ref        # needle-frame (e_p, tip and aim directions, e_rcm, entry in the EEF
                                   # frame; Delta X there too) and the virtual target's step over the
                                   # period (schema/model_format.md). Without the step the network cannot
-                                  # tell a sliding target from one stopped at the path's end and ran
-                                  # 0.028 mm past it: gel_straight's first 50, 0.037 mm (needle-frame,
-                                  # 3 rounds) against 0.023 mm (needle-frame-ref, 2 rounds) (README)
-  hidden: [256, 256, 256]         # paper IV.A: 512. At 512 the weights (2.1 MB) are as large as the
-                                  # core's L2 and the forward pass (0.033 ms a step, read cold after the
-                                  # FE step) made the fcn step slower than obj-constraint's (README)
+                                  # tell a sliding target from one stopped at the path's end
+                                  # (numbers: docs/results/2026-12-18-gel-input-layouts.md)
+  hidden: [256, 256, 256]         # paper IV.A: 512. At 512 the weights are as large as the core's L2
+                                  # cache and the fcn step is slower than obj-constraint's
+                                  # (numbers: docs/results/2026-12-21-step-timings.md)
 
 optimizer:
   learning_rate: 1e-3

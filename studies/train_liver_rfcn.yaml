@@ -28,7 +28,7 @@ data:
 network:
   kind: rfcn
   layout: needle-frame            # e_p, tip and aim directions, e_rcm, entry in the EEF frame; Delta X
-                                  # there too (schema/model_format.md; the gel's, README "Learning")
+                                  # there too (schema/model_format.md; the gel's, docs/learning.md)
   width: 256                      # paper IV.A: blocks of 2 FC layers of 256
   blocks: 3                       # paper IV.A: 3 residual blocks
 

@@ -25,11 +25,12 @@ void read_into(const std::filesystem::path& file, std::vector<StudyLayer>& out, 
   if (layer.root.IsNull())
     throw InputError(layer.source.name,
                      "the study file is empty; expected a mapping with study, tissue, needle, ... sections");
-  const YAML::Node base = layer.root.IsMap() ? layer.root["base"] : YAML::Node();
-  if (!base.IsDefined()) {
+  // Not a mapping: no base; the reader reports the file's shape.
+  if (!layer.root.IsMap() || !layer.root["base"].IsDefined()) {
     out.push_back(std::move(layer));
     return;
   }
+  const YAML::Node base = layer.root["base"];
   const std::string where = yaml_where(base, layer.source);
   if (!base.IsScalar() || base.Scalar().empty())
     throw InputError(where, "base: expected the path of the study file this one inherits from (relative to "

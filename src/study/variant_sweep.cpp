@@ -61,13 +61,13 @@ std::optional<double> plain_number(const std::string& s) {
   return x;
 }
 
-YAML::Node tree_at(const std::vector<std::string>& parts, YAML::Node leaf) {
-  for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
-    YAML::Node m(YAML::NodeType::Map);
-    m[*it] = leaf;
-    leaf = m;
-  }
-  return leaf;
+// {a: {b: leaf}} for parts a, b. Built top down: assigning to a yaml-cpp handle rebinds the
+// node it shares, so a handle on the axis value (`leaf`) must never be assigned to.
+YAML::Node tree_at(const std::vector<std::string>& parts, const YAML::Node& leaf, std::size_t i = 0) {
+  if (i == parts.size()) return leaf;
+  YAML::Node m(YAML::NodeType::Map);
+  m[parts[i]] = tree_at(parts, leaf, i + 1);
+  return m;
 }
 
 class SweepParser {
@@ -259,8 +259,9 @@ std::vector<SweptVariant> expand_sweep(const YAML::Node& sweep, const YamlSource
   FlatValues keys;
   write_yaml([&](ConfigVisitor& v) { probe.visit_fields(v); }, 0, nullptr, &keys);
   const std::vector<SetEntry> sets = parser.sets(axes, keys);
-  const YAML::Node variant = sweep["variant"];
-  if (variant.IsDefined() && !variant.IsNull() && !variant.IsMap())
+  // A missing key is an invalid node in yaml-cpp (its type cannot be asked): an empty one stands in.
+  const YAML::Node variant = sweep["variant"].IsDefined() ? sweep["variant"] : YAML::Node(YAML::NodeType::Null);
+  if (!variant.IsNull() && !variant.IsMap())
     parser.fail(variant, "variant", "expected a mapping of the keys every generated variant sets (no name)");
 
   std::size_t total = 1;
