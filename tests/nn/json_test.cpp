@@ -66,9 +66,12 @@ TEST(NnJson, NumbersAreTheShortestTextThatReadsBackExactly) {
     EXPECT_EQ(json_text(Json(v), JsonLayout::kCompact), s);
   }
   // std::to_chars' shortest form (what the shipped models' provenance holds), not printf's
-  // %.17g nor the library's own dump ("1.0", "1e-05" spelled otherwise).
+  // %.17g (0.10000000000000001) nor the library's own dump (1.0, 10000000000.0).
   EXPECT_EQ(json_number(0.1), "0.1");
   EXPECT_EQ(json_number(1.0), "1");
+  EXPECT_EQ(Json(1.0).dump(), "1.0");
+  EXPECT_EQ(json_number(1e10), "1e+10");
+  EXPECT_EQ(Json(1e10).dump(), "10000000000.0");
   EXPECT_EQ(json_number(1e-5), "1e-05");
   EXPECT_EQ(json_number(1e22), "1e+22");
   EXPECT_EQ(json_number(0.27136524108915705), "0.27136524108915705");
