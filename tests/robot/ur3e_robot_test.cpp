@@ -25,6 +25,24 @@ RobotConfig ur3e_config() {
   return c;
 }
 
+// Quick and direct: no latency, a 20x error gain and a 10 rad/s rotation limit, so what a test
+// sees is the controller's convergence, not the default limits.
+RobotConfig stiff_config() {
+  RobotConfig c = ur3e_config();
+  c.ur3e.latency = 0.0;
+  c.ur3e.error_scale = 20.0;
+  c.max_angular_speed = 10.0;
+  return c;
+}
+
+// Commands `target` for `periods` control periods, from the robot's time 0 on.
+void hold_command(Robot& r, const Pose& target, int periods) {
+  for (int k = 0; k < periods; ++k) {
+    r.command(target, k * kDt);
+    r.advance(kDt);
+  }
+}
+
 double rotation_error(const Pose& a, const Pose& b) { return so3_log(a.R * b.R.transpose()).norm(); }
 
 TEST(Ur3eRobot, AutoMountingStartsAtTheInitialPoseAndHomeJoints) {
@@ -34,27 +52,18 @@ TEST(Ur3eRobot, AutoMountingStartsAtTheInitialPoseAndHomeJoints) {
   EXPECT_LT(rotation_error(r.actual_pose(), kInitial), 1e-12);
   EXPECT_LT((r.joints() - ur3e::home_joints()).norm(), 1e-15);
   // Holding the initial command keeps it there.
-  for (int k = 0; k < 50; ++k) {
-    r.command(kInitial, k * kDt);
-    r.advance(kDt);
-  }
+  hold_command(r, kInitial, 50);
   EXPECT_LT((r.actual_pose().p - kInitial.p).norm(), 1e-12);
 }
 
 TEST(Ur3eRobot, HighGainsWithoutLatencyConvergeToTheCommand) {
-  RobotConfig c = ur3e_config();
-  c.ur3e.latency = 0.0;
-  c.ur3e.error_scale = 20.0;
+  RobotConfig c = stiff_config();
   c.max_linear_speed = 1.0;
-  c.max_angular_speed = 10.0;
   Ur3eRobot r(c);
   r.reset(kInitial, 1);
   const Pose target = kInitial.moved_by((Vec6() << 5e-3, -3e-3, 4e-3, 0.05, -0.03, 0.02).finished());
   ASSERT_GT((target.p - kInitial.p).norm(), 5e-3);
-  for (int k = 0; k < 50; ++k) {
-    r.command(target, k * kDt);
-    r.advance(kDt);
-  }
+  hold_command(r, target, 50);
   EXPECT_LT((r.actual_pose().p - target.p).norm(), 1e-7);
   EXPECT_LT(rotation_error(r.actual_pose(), target), 1e-6);
 }
@@ -136,12 +145,10 @@ TEST(Ur3eRobot, SineTrackingLagIsTheLatencyPlusTheControllerLag) {
 }
 
 TEST(Ur3eRobot, JointSpeedLimitsAreNeverExceeded) {
-  RobotConfig c = ur3e_config();
+  RobotConfig c = stiff_config();
   c.ur3e.error_scale = 50.0;
   c.ur3e.joint_speed_scale = 0.1;
-  c.ur3e.latency = 0.0;
   c.max_linear_speed = 1.0;
-  c.max_angular_speed = 10.0;
   Ur3eRobot r(c);
   r.reset(kInitial, 1);
   const Pose target = kInitial.moved_by((Vec6() << 0.05, 0.03, -0.04, 0.4, 0.2, -0.3).finished());
@@ -174,10 +181,7 @@ TEST(Ur3eRobot, FixedMountingConvertsBetweenSimulationAndRobotFrames) {
   // A sim-frame displacement along +x moves the EEF along sim +x (base -y).
   Pose target = initial;
   target.p.x() += 2e-3;
-  for (int k = 0; k < 50; ++k) {
-    r.command(target, k * kDt);
-    r.advance(kDt);
-  }
+  hold_command(r, target, 50);
   const Vec3 moved = r.actual_pose().p - initial.p;
   EXPECT_NEAR(moved.x(), 2e-3, 1e-6);
   EXPECT_LT(std::hypot(moved.y(), moved.z()), 1e-6);
@@ -204,11 +208,7 @@ TEST(Ur3eRobot, CommandOutsideTheWorkspaceIsANumericalError) {
 // Winding wrist 3 (a flange spin commanded step by step, as a cable would wind) reaches
 // its -360 deg limit after about one turn.
 TEST(Ur3eRobot, DrivingIntoAJointPositionLimitIsANumericalError) {
-  RobotConfig c = ur3e_config();
-  c.ur3e.latency = 0.0;
-  c.ur3e.error_scale = 20.0;
-  c.max_angular_speed = 10.0;
-  Ur3eRobot r(c);
+  Ur3eRobot r(stiff_config());
   r.reset(kInitial, 1);
   Pose target = kInitial;
   double min_q6 = 0.0;
@@ -229,11 +229,8 @@ TEST(Ur3eRobot, DrivingIntoAJointPositionLimitIsANumericalError) {
 }
 
 TEST(Ur3eRobot, ReachingAWristSingularityIsANumericalError) {
-  RobotConfig c = ur3e_config();
+  RobotConfig c = stiff_config();
   c.ur3e.mounting = "fixed";
-  c.ur3e.latency = 0.0;
-  c.ur3e.error_scale = 20.0;
-  c.max_angular_speed = 10.0;
   Vec6 q = ur3e::home_joints();
   q[4] = -0.1;  // wrist 2 near zero: joints 4 and 6 nearly aligned
   Ur3eRobot r(c);
@@ -242,14 +239,7 @@ TEST(Ur3eRobot, ReachingAWristSingularityIsANumericalError) {
   Vec6 qs = q;
   qs[4] = -1e-4;
   const Pose target = ur3e_flange_pose(qs);
-  EXPECT_THROW(
-      {
-        for (int k = 0; k < 200; ++k) {
-          r.command(target, k * kDt);
-          r.advance(kDt);
-        }
-      },
-      NumericalError);
+  EXPECT_THROW(hold_command(r, target, 200), NumericalError);
 }
 
 TEST(Ur3eRobot, NoiseIsBoundedSeededAndClonedWithTheState) {
