@@ -21,21 +21,10 @@ namespace needlesteer {
 namespace {
 
 MeshConfig box(Vec3 size, int nx, int ny, int nz) {
-  MeshConfig c;
-  c.size = size;
-  c.origin = Vec3::Zero();
-  c.cells_x = nx;
-  c.cells_y = ny;
-  c.cells_z = nz;
-  return c;
+  return {.size = size, .origin = Vec3::Zero(), .cells_x = nx, .cells_y = ny, .cells_z = nz};
 }
 
-TissueMaterial material(double E, double nu) {
-  TissueMaterial m;
-  m.young_modulus = E;
-  m.poisson_ratio = nu;
-  return m;
-}
+TissueMaterial material(double E, double nu) { return {.young_modulus = E, .poisson_ratio = nu}; }
 
 Eigen::VectorXd force_at(const TissueModel& model, const Eigen::VectorXd& x) {
   std::vector<Mat3> R;

@@ -16,23 +16,11 @@ namespace needlesteer {
 namespace {
 
 TetMesh box(Vec3 origin, Vec3 size, int nx, int ny, int nz) {
-  MeshConfig c;
-  c.origin = origin;
-  c.size = size;
-  c.cells_x = nx;
-  c.cells_y = ny;
-  c.cells_z = nz;
-  return make_box_mesh(c);
+  return make_box_mesh({.size = size, .origin = origin, .cells_x = nx, .cells_y = ny, .cells_z = nz});
 }
 
 TissueMaterial material(double E, double nu, double density, double alpha, double beta) {
-  TissueMaterial m;
-  m.young_modulus = E;
-  m.poisson_ratio = nu;
-  m.density = density;
-  m.rayleigh_mass = alpha;
-  m.rayleigh_stiffness = beta;
-  return m;
+  return {.young_modulus = E, .poisson_ratio = nu, .density = density, .rayleigh_mass = alpha, .rayleigh_stiffness = beta};
 }
 
 // Two different bodies: a soft block clamped at y- and a stiffer, lighter, more damped slab

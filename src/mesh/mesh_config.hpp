@@ -7,15 +7,17 @@
 
 namespace needlesteer {
 
+// Every member has an initializer, so a designated initializer names only the fields it sets
+// (make_box_mesh({.size = ..., .cells_x = ...})) without -Wmissing-field-initializers.
 struct MeshConfig {
   std::string source = "box";      // box | gmsh | liver_phantom
   Vec3 size{0.12, 0.08, 0.08};     // box edge lengths along x, y, z (m)
   Vec3 origin{0.0, -0.04, -0.04};  // box corner with the smallest coordinates (m)
   int cells_x = 10, cells_y = 4, cells_z = 4;  // hexahedral cells, 6 tetrahedra each
   std::string split = "mirrored";  // kuhn | mirrored (symmetric about the mid-planes)
-  std::string file;                // .msh path (source: gmsh), relative to the study file
+  std::string file{};              // .msh path (source: gmsh), relative to the study file
   double scale = 1.0;              // multiplies file coordinates into metres
-  std::string volume;              // 3D physical group taken as this body ("": every tet)
+  std::string volume{};            // 3D physical group taken as this body ("": every tet)
   double mesh_size = 0.024;        // liver_phantom: liver element size (m)
   double skin_mesh_size = 0.010;   // liver_phantom: abdominal-wall element size (m)
 

@@ -15,23 +15,13 @@
 namespace needlesteer {
 namespace {
 
+// nx 1 cm cells along x from x0, 2 x 2 cells of 2 x 2 cm across.
 TetMesh box(double x0, int nx) {
-  MeshConfig c;
-  c.origin = Vec3(x0, 0, 0);
-  c.size = Vec3(0.01 * nx, 0.02, 0.02);
-  c.cells_x = nx;
-  c.cells_y = 2;
-  c.cells_z = 2;
-  return make_box_mesh(c);
+  return make_box_mesh({.size = Vec3(0.01 * nx, 0.02, 0.02), .origin = Vec3(x0, 0, 0), .cells_x = nx, .cells_y = 2, .cells_z = 2});
 }
 
 TissueMaterial material(double E, double density, double alpha, double beta) {
-  TissueMaterial m;
-  m.young_modulus = E;
-  m.density = density;
-  m.rayleigh_mass = alpha;
-  m.rayleigh_stiffness = beta;
-  return m;
+  return {.young_modulus = E, .density = density, .rayleigh_mass = alpha, .rayleigh_stiffness = beta};
 }
 
 std::vector<TissueBody> two_bodies() {

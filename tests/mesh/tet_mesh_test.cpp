@@ -14,13 +14,17 @@ namespace needlesteer {
 namespace {
 
 MeshConfig small_box() {
-  MeshConfig c;
-  c.size = {0.03, 0.02, 0.04};
-  c.origin = {0.01, -0.01, 0.0};
-  c.cells_x = 3;
-  c.cells_y = 2;
-  c.cells_z = 4;
-  return c;
+  return {.size = {0.03, 0.02, 0.04}, .origin = {0.01, -0.01, 0.0}, .cells_x = 3, .cells_y = 2, .cells_z = 4};
+}
+
+// What validate() says of `mesh`, read from `where`: the InputError's message, "" when it passes.
+std::string validation_error(const TetMesh& mesh, const std::string& where) {
+  try {
+    mesh.validate(where);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 TEST(BoxMesh, DefaultConfigHas960Tets) {
@@ -113,23 +117,14 @@ TEST(TetMesh, UnknownTagNamesTheKnownOnes) {
 TEST(TetMesh, InvertedAndDegenerateElementsAreNamed) {
   TetMesh mesh = make_box_mesh(small_box());
   std::swap(mesh.tets[7][0], mesh.tets[7][1]);
-  try {
-    mesh.validate("test.msh");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("inverted tetrahedron 7"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("volume -"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("test.msh"), std::string::npos) << msg;
-  }
+  const std::string inverted = validation_error(mesh, "test.msh");
+  EXPECT_NE(inverted.find("inverted tetrahedron 7"), std::string::npos) << inverted;
+  EXPECT_NE(inverted.find("volume -"), std::string::npos) << inverted;
+  EXPECT_NE(inverted.find("test.msh"), std::string::npos) << inverted;
   mesh = make_box_mesh(small_box());
   mesh.tets[3][3] = mesh.tets[3][2];  // zero volume
-  EXPECT_THROW(mesh.validate("m"), InputError);
-  try {
-    mesh.validate("m");
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("degenerate tetrahedron 3"), std::string::npos) << e.what();
-  }
+  const std::string degenerate = validation_error(mesh, "m");
+  EXPECT_NE(degenerate.find("degenerate tetrahedron 3"), std::string::npos) << degenerate;
 }
 
 TEST(BoxMesh, RejectsBadConfig) {
