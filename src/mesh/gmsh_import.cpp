@@ -3,7 +3,9 @@
 #include <gmsh.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
+#include <initializer_list>
 #include <map>
 #include <unordered_map>
 
@@ -64,6 +66,35 @@ std::vector<int> volume_entities(const std::string& where, const std::string& vo
                               "'; it has: " + (names.empty() ? "none" : names));
 }
 
+/// A Gmsh element type taken as a simplex, and its node count.
+struct SimplexType {
+  int gmsh_type;
+  std::size_t nodes;
+};
+
+/// The corner nodes (Gmsh node tags) of the elements of dimension `dim` in `entity` (-1: all)
+/// whose type is one of `accepted`: N corners each, which lead an element's node list in Gmsh's
+/// ordering. Other element types are passed over.
+template <std::size_t N>
+std::vector<std::array<std::size_t, N>> simplex_corners(int dim, int entity, std::initializer_list<SimplexType> accepted) {
+  std::vector<int> types;
+  std::vector<std::vector<std::size_t>> elem_tags, elem_nodes;
+  gmsh::model::mesh::getElements(types, elem_tags, elem_nodes, dim, entity);
+  std::vector<std::array<std::size_t, N>> out;
+  for (std::size_t k = 0; k < types.size(); ++k) {
+    std::size_t per = 0;
+    for (const SimplexType& a : accepted)
+      if (a.gmsh_type == types[k]) per = a.nodes;
+    if (per == 0) continue;
+    for (std::size_t e = 0; e * per < elem_nodes[k].size(); ++e) {
+      std::array<std::size_t, N> corners;
+      std::copy_n(elem_nodes[k].begin() + static_cast<std::ptrdiff_t>(e * per), N, corners.begin());
+      out.push_back(corners);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 TetMesh tet_mesh_from_gmsh_model(const std::string& where, double scale, const std::string& volume) {
@@ -76,16 +107,8 @@ TetMesh tet_mesh_from_gmsh_model(const std::string& where, double scale, const s
   std::vector<std::array<std::size_t, 4>> raw_tets;
   const std::vector<int> entities = volume.empty() ? std::vector<int>{-1} : volume_entities(where, volume);
   for (int entity : entities) {
-    std::vector<int> types;
-    std::vector<std::vector<std::size_t>> elem_tags, elem_nodes;
-    gmsh::model::mesh::getElements(types, elem_tags, elem_nodes, 3, entity);
-    for (std::size_t k = 0; k < types.size(); ++k) {
-      const int per = types[k] == kTet4 ? 4 : types[k] == kTet10 ? 10 : 0;
-      if (per == 0) continue;
-      for (std::size_t e = 0; e * per < elem_nodes[k].size(); ++e)
-        raw_tets.push_back({elem_nodes[k][e * per], elem_nodes[k][e * per + 1], elem_nodes[k][e * per + 2],
-                            elem_nodes[k][e * per + 3]});
-    }
+    const auto corners = simplex_corners<4>(3, entity, {{kTet4, 4}, {kTet10, 10}});
+    raw_tets.insert(raw_tets.end(), corners.begin(), corners.end());
   }
   if (raw_tets.empty())
     throw InputError(where, volume.empty() ? std::string("the mesh has no tetrahedra (a 3D mesh is required)")
@@ -125,27 +148,20 @@ TetMesh tet_mesh_from_gmsh_model(const std::string& where, double scale, const s
     std::vector<int> surfaces;
     gmsh::model::getEntitiesForPhysicalGroup(2, ptag, surfaces);
     for (int entity : surfaces) {
-      std::vector<int> ftypes;
-      std::vector<std::vector<std::size_t>> ftags, fnodes;
-      gmsh::model::mesh::getElements(ftypes, ftags, fnodes, 2, entity);
-      for (std::size_t k = 0; k < ftypes.size(); ++k) {
-        const int per = ftypes[k] == kTri3 ? 3 : ftypes[k] == kTri6 ? 6 : 0;
-        if (per == 0) continue;
-        for (std::size_t f = 0; f * per < fnodes[k].size(); ++f) {
-          Tri tri;
-          bool ok = true;
-          for (int a = 0; a < 3; ++a) {
-            const auto it = id_of.find(fnodes[k][f * per + a]);
-            ok = ok && it != id_of.end();
-            if (ok) tri[a] = it->second;
-          }
-          if (!ok) continue;  // a surface triangle not on the tet mesh: nothing to tag
-          std::array<int, 3> key = tri;
-          std::sort(key.begin(), key.end());
-          const auto it = outward.find(key);
-          if (it == outward.end()) continue;  // not on this body's boundary (an interface inside it)
-          mesh.faces.push_back({it->second, tag});
+      for (const auto& corners : simplex_corners<3>(2, entity, {{kTri3, 3}, {kTri6, 6}})) {
+        Tri tri;
+        bool ok = true;
+        for (int a = 0; a < 3; ++a) {
+          const auto it = id_of.find(corners[static_cast<std::size_t>(a)]);
+          ok = ok && it != id_of.end();
+          if (ok) tri[a] = it->second;
         }
+        if (!ok) continue;  // a surface triangle not on the tet mesh: nothing to tag
+        std::array<int, 3> key = tri;
+        std::sort(key.begin(), key.end());
+        const auto it = outward.find(key);
+        if (it == outward.end()) continue;  // not on this body's boundary (an interface inside it)
+        mesh.faces.push_back({it->second, tag});
       }
     }
   }
