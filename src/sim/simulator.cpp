@@ -19,16 +19,14 @@ constexpr double kPulledOut = 1e-6;
 constexpr int kFactorizedFromFreeNodes = 2000;
 
 TissueSolverOptions solver_options(const SimConfig& c, int free_nodes) {
-  TissueSolverOptions o;
   const bool factorized = c.free_motion == FreeMotion::kAuto ? free_nodes >= kFactorizedFromFreeNodes
                                                              : c.free_motion == FreeMotion::kFactorized;
-  o.free_motion = factorized ? FreeMotionSolve::kFactorized : FreeMotionSolve::kPcg;
-  o.backend = c.linear_solver;
-  o.refactor_every = c.refactor_every;
-  o.refactor_rotation_threshold = c.refactor_rotation_threshold;
-  o.pcg_tolerance = c.pcg_tolerance;
-  o.pcg_max_iterations = c.pcg_max_iterations;
-  return o;
+  return {.backend = c.linear_solver,
+          .refactor_every = c.refactor_every,
+          .refactor_rotation_threshold = c.refactor_rotation_threshold,
+          .pcg_tolerance = c.pcg_tolerance,
+          .pcg_max_iterations = c.pcg_max_iterations,
+          .free_motion = factorized ? FreeMotionSolve::kFactorized : FreeMotionSolve::kPcg};
 }
 
 /// Two unit vectors completing t (unit) to a right-handed orthonormal frame (t, n1, n2).

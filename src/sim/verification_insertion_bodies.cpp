@@ -14,15 +14,10 @@ namespace {
 
 constexpr double kSkinOuter = -0.013, kSkinInner = -0.005;  // m: x of the skin's faces; the gel starts at 0
 
+// 4 x 4 cells across, even and split mirrored: the axis lies on both mirror planes.
 TetMesh box(double x0, double length, int cells_x) {
-  MeshConfig c;
-  c.origin = Vec3(x0, -0.02, -0.02);
-  c.size = Vec3(length, 0.04, 0.04);
-  c.cells_x = cells_x;
-  c.cells_y = 4;  // even, mirrored split: the axis lies on both mirror planes
-  c.cells_z = 4;
-  c.split = "mirrored";
-  return make_box_mesh(c);
+  return make_box_mesh({.size = Vec3(length, 0.04, 0.04), .origin = Vec3(x0, -0.02, -0.02), .cells_x = cells_x,
+                        .cells_y = 4, .cells_z = 4, .split = "mirrored"});
 }
 
 std::vector<int> rim(const TetMesh& m) {
