@@ -32,7 +32,7 @@ FigureReport make_figures(const std::vector<std::filesystem::path>& databases, c
   FigureReport rep;
   const FigureInputs in(databases, rep.messages);
   std::filesystem::create_directories(options.out_dir);
-  auto out = [&](const char* file) {
+  auto out = [&](const std::string& file) {
     rep.written.push_back(options.out_dir / file);
     return rep.written.back();
   };
@@ -40,17 +40,21 @@ FigureReport make_figures(const std::vector<std::filesystem::path>& databases, c
   auto all = gel;
   all.insert(all.end(), liver.begin(), liver.end());
 
-  if (wanted("fig8")) {
-    const auto curves = error_time_curves(gel, rep.messages);
+  // Fig. 8 and 11: the error-vs-time figure of `runs` and its CSV, or why it is absent.
+  auto error_time_figure = [&](const std::string& key, const auto& runs, const char* title,
+                               const std::string& stem, const std::string& absent) {
+    const auto curves = error_time_curves(runs, rep.messages);
     if (curves.empty()) {
-      rep.messages.push_back("fig8: absent: no finished gel trials with stored steps");
-    } else {
-      draw_error_time_figure(in, curves, title_for("Fig. 8: tracking error during insertion", in, gel),
-                             out("fig8_error_vs_time.png"));
-      write_text_file(out("fig8_error_vs_time.csv"), to_csv(error_time_table(curves)));
-      ++rep.drawn;
+      rep.messages.push_back(key + ": absent: " + absent);
+      return;
     }
-  }
+    draw_error_time_figure(in, curves, title_for(title, in, runs), out(stem + ".png"));
+    write_text_file(out(stem + ".csv"), to_csv(error_time_table(curves)));
+    ++rep.drawn;
+  };
+  if (wanted("fig8"))
+    error_time_figure("fig8", gel, "Fig. 8: tracking error during insertion", "fig8_error_vs_time",
+                      "no finished gel trials with stored steps");
   if (wanted("fig9")) {
     if (gel.empty()) {
       rep.messages.push_back("fig9: absent: no finished gel trials");
@@ -62,17 +66,9 @@ FigureReport make_figures(const std::vector<std::filesystem::path>& databases, c
       ++rep.drawn;
     }
   }
-  if (wanted("fig11")) {
-    const auto curves = liver.empty() ? std::vector<ErrorTimeCurve>{} : error_time_curves(liver, rep.messages);
-    if (curves.empty()) {
-      rep.messages.push_back("fig11: absent: no liver runs (a study on a Gmsh/liver mesh or with an rfcn controller)");
-    } else {
-      draw_error_time_figure(in, curves, title_for("Fig. 11: liver with respiration", in, liver),
-                             out("fig11_liver.png"));
-      write_text_file(out("fig11_liver.csv"), to_csv(error_time_table(curves)));
-      ++rep.drawn;
-    }
-  }
+  if (wanted("fig11"))
+    error_time_figure("fig11", liver, "Fig. 11: liver with respiration", "fig11_liver",
+                      "no liver runs (a study on a Gmsh/liver mesh or with an rfcn controller)");
   if (wanted("table1")) {
     std::string why;
     if (const auto t = training_table(in, why)) {

@@ -3,7 +3,6 @@
 // the CSV equals SQL aggregates of the same file, unfinished trials are counted, and swept
 // studies stay out of the pooled Fig. 8/9.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -19,14 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 using test::FixtureStudy;
 using test::num;
-using test::sql_double;
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("ns_sweeps_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return test::scratch_dir("ns_sweeps", name); }
 
 // A variant's resolved YAML: the world's E (Pa) and Coulomb mu, the controller's model scales,
 // and an arc of one curvature (k > 0) or a straight path.
@@ -49,7 +42,7 @@ const std::map<std::string, std::string>* row_of(const std::vector<std::map<std:
 }
 
 double variant_mean_mm(const fs::path& db, const std::string& variant) {
-  return 1e3 * sql_double(db, "SELECT avg(t.end_tip_error) FROM trial t JOIN variant v ON v.id = t.variant_id "
+  return 1e3 * test::sql_double(db, "SELECT avg(t.end_tip_error) FROM trial t JOIN variant v ON v.id = t.variant_id "
                               "WHERE t.status = 'done' AND v.name = '" + variant + "'");
 }
 

@@ -2,7 +2,6 @@
 // the images have the expected size and are not blank, output is deterministic, and absent
 // inputs give clear messages while the other figures are still drawn.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,12 +20,7 @@ using test::box_yaml;
 using test::FixtureStudy;
 using test::sql_double;
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("ns_report_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return test::scratch_dir("ns_report", name); }
 
 FixtureStudy gel(const std::string& name, const std::string& waveform, const std::string& shape) {
   FixtureStudy s;

@@ -85,18 +85,24 @@ double enumerated_p(const std::vector<double>& ranks, double w_observed) {
   return extreme / std::ldexp(1.0, n);
 }
 
+// The bookkeeping of a signed-rank result: method, sample size after zeros, zeros, ties, W+ and W-.
+void expect_ranks(const WilcoxonResult& w, WilcoxonMethod method, int n, int zeros, bool ties, double w_plus,
+                  double w_minus) {
+  EXPECT_EQ(w.method, method);
+  EXPECT_EQ(w.n, n);
+  EXPECT_EQ(w.zeros, zeros);
+  EXPECT_EQ(w.ties, ties);
+  EXPECT_DOUBLE_EQ(w.w_plus, w_plus);
+  EXPECT_DOUBLE_EQ(w.w_minus, w_minus);
+}
+
 TEST(PairedStats, WilcoxonExactSmallSample) {
   // |d| = 0.3, 0.1, 0.7, 1.1, 0.9, 0.45 -> ranks 2, 1, 4, 6, 5, 3; negatives -0.1 (1) and
   // -0.45 (3): W- = 4, W+ = 17. Sums <= 4 of distinct ranks: {}, 1, 2, 3, 4, 1+2, 1+3: 7 of 64,
   // two-sided p = 14/64 = 0.21875.
   const std::vector<double> d{0.3, -0.1, 0.7, 1.1, 0.9, -0.45};
   const WilcoxonResult w = wilcoxon_signed_rank(d);
-  EXPECT_EQ(w.method, WilcoxonMethod::kExact);
-  EXPECT_EQ(w.n, 6);
-  EXPECT_EQ(w.zeros, 0);
-  EXPECT_FALSE(w.ties);
-  EXPECT_DOUBLE_EQ(w.w_plus, 17.0);
-  EXPECT_DOUBLE_EQ(w.w_minus, 4.0);
+  expect_ranks(w, WilcoxonMethod::kExact, 6, 0, false, 17.0, 4.0);
   EXPECT_NEAR(enumerated_p({2, 1, 4, 6, 5, 3}, 17.0), 14.0 / 64.0, 1e-15);
   EXPECT_NEAR(w.p, 14.0 / 64.0, 1e-15);
   EXPECT_TRUE(std::isnan(w.z));
@@ -136,12 +142,7 @@ TEST(PairedStats, WilcoxonNormalApproximationWithTiesAndZeros) {
   // z = (28.5 - 18 - 0.5)/sqrt(50.375) = 1.40893991, p = erfc(z/sqrt 2) = 0.15885294.
   const std::vector<double> d{0, 0, 1, -1, 2, 2, 2, -3, 4, 5};
   const WilcoxonResult w = wilcoxon_signed_rank(d);
-  EXPECT_EQ(w.method, WilcoxonMethod::kNormal);
-  EXPECT_EQ(w.n, 8);
-  EXPECT_EQ(w.zeros, 2);
-  EXPECT_TRUE(w.ties);
-  EXPECT_DOUBLE_EQ(w.w_plus, 28.5);
-  EXPECT_DOUBLE_EQ(w.w_minus, 7.5);
+  expect_ranks(w, WilcoxonMethod::kNormal, 8, 2, true, 28.5, 7.5);
   EXPECT_NEAR(w.z, 10.0 / std::sqrt(50.375), 1e-12);
   EXPECT_NEAR(w.z, 1.40893991, 1e-8);
   EXPECT_NEAR(w.p, 0.15885294, 1e-8);

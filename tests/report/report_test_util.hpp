@@ -2,6 +2,7 @@
 // Helpers for the report tests: read CSV files and look at PNG pixels.
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -13,6 +14,14 @@
 #include <vector>
 
 namespace needlesteer::test {
+
+/// A fresh, empty directory <temp>/<prefix>_<pid>/<name>, left behind for a look after a failure.
+inline std::filesystem::path scratch_dir(const std::string& prefix, const std::string& name) {
+  const std::filesystem::path d = std::filesystem::temp_directory_path() / (prefix + "_" + std::to_string(getpid())) / name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
 
 /// Rows of a CSV without quoted cells, as header -> value maps.
 inline std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::path& p) {

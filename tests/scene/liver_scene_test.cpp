@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <numbers>
 #include <string>
+#include <tuple>
 
 #include "core/error.hpp"
 #include "fem/tissue_static.hpp"
@@ -172,16 +173,11 @@ std::string write_user_msh() {
     occ::getCenterOfMass(dim, tag, x, y, z);
     (z > 19.9 ? outer : z < 10.1 ? inner : rim).push_back(tag);
   }
-  const auto group = [](int dim, const std::vector<int>& tags, const char* name) {
+  const std::vector<std::tuple<int, std::vector<int>, const char*>> groups = {
+      {3, {liver}, "liver"},    {3, {skin}, "skin"},        {2, dia, "diaphragm"}, {2, rest, "liver_surface"},
+      {2, outer, "skin_outer"}, {2, inner, "skin_inner"}, {2, rim, "skin_rim"}};
+  for (const auto& [dim, tags, name] : groups)
     gmsh::model::setPhysicalName(dim, gmsh::model::addPhysicalGroup(dim, tags), name);
-  };
-  group(3, {liver}, "liver");
-  group(3, {skin}, "skin");
-  group(2, dia, "diaphragm");
-  group(2, rest, "liver_surface");
-  group(2, outer, "skin_outer");
-  group(2, inner, "skin_inner");
-  group(2, rim, "skin_rim");
   gmsh::option::setNumber("Mesh.MeshSizeMax", 10);
   gmsh::model::mesh::generate(3);
   gmsh::write(path.string());
