@@ -16,14 +16,13 @@ LearnedController::LearnedController(std::string kind, const nn::ModelFile& mode
 }
 
 Vec6 LearnedController::command(const ControlContext& ctx) {
-  nn::SampleGeometry g;  // as control/insertion_trial.cpp stores a sample
+  nn::SampleGeometry g{.e_p = ctx.objectives.e_p,  // as control/insertion_trial.cpp stores a sample
+                       .e_rcm = ctx.objectives.e_rcm,
+                       .tip_direction = ctx.tip_direction,
+                       .aim_direction = ctx.aim_direction,
+                       .entry_point = ctx.entry_point,
+                       .target_step = ctx.target_step};
   g.paper << ctx.eef.to_vector(), ctx.objectives.vector();
-  g.e_p = ctx.objectives.e_p;
-  g.e_rcm = ctx.objectives.e_rcm;
-  g.tip_direction = ctx.tip_direction;
-  g.aim_direction = ctx.aim_direction;
-  g.entry_point = ctx.entry_point;
-  g.target_step = ctx.target_step;
   nn::layout_input(layout_, g, input_);
   Vec6 delta = nn::output_from_layout(layout_, g.paper.segment<3>(3), net_.predict(input_));
   const Vec3 roll_axis = ctx.eef.R.col(0);

@@ -2,7 +2,10 @@
 // labels every recorded sample with what it would command in the state reached.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "control/insertion_trial.hpp"
+#include "control_test_util.hpp"
 #include "core/error.hpp"
 
 namespace needlesteer {
@@ -11,12 +14,7 @@ namespace {
 // The default gel on a coarse mesh, a 1 cm straight trajectory tilted 10 degrees off the entry
 // axis, so that the open-loop push and the expert's correction differ.
 TrialConfig tilted_config() {
-  TrialConfig c;
-  c.tissue.mesh.cells_x = 6;
-  c.tissue.mesh.cells_y = 4;
-  c.tissue.mesh.cells_z = 4;
-  c.trajectory.length = 0.01;
-  c.targets.max_angle = 0.17;
+  TrialConfig c = testing::coarse_gel_trial(0.01, 0.17);
   c.record.every = 1;
   c.record.shape_every = 0;
   c.dataset.record = true;
@@ -24,9 +22,7 @@ TrialConfig tilted_config() {
 }
 
 TrialResult run_trial(const TrialConfig& c) {
-  auto program = make_trial_program(c);
-  StopFlag stop{false};
-  TrialResult r = program->run(3, 42, stop);
+  TrialResult r = testing::run_trial_program(c, 3, 42);
   EXPECT_EQ(r.status, TrialStatus::kDone) << r.reason;
   return r;
 }
@@ -72,12 +68,17 @@ TEST(ExpertRelabelling, LabelsAreTheExpertsTheMotionIsTheDriversUnchanged) {
   EXPECT_GT((r.samples.back().output - e.samples.back().output).norm(), 0.0);
 }
 
-TEST(ExpertRelabelling, ObjConstraintLabelsToo) {
+// A run of tilted_config() driven by `driver`, each `every`-th step's sample labelled by `expert`.
+TrialResult labelled_run(const std::string& driver, const std::string& expert, int every) {
   TrialConfig c = tilted_config();
-  c.controller.kind = "open-loop";
-  c.dataset.label_with = "obj-constraint";
-  c.dataset.every = 4;
-  const TrialResult r = run_trial(c);
+  c.controller.kind = driver;
+  c.dataset.label_with = expert;
+  c.dataset.every = every;
+  return run_trial(c);
+}
+
+TEST(ExpertRelabelling, ObjConstraintLabelsToo) {
+  const TrialResult r = labelled_run("open-loop", "obj-constraint", 4);
   ASSERT_EQ(static_cast<int>(r.samples.size()), (r.n_steps + 3) / 4);
   for (const LearningSample& x : r.samples) {
     EXPECT_TRUE(x.relabelled);
@@ -86,11 +87,7 @@ TEST(ExpertRelabelling, ObjConstraintLabelsToo) {
 }
 
 TEST(ExpertRelabelling, SelfOrTheDriversOwnKindIsPlainCloning) {
-  TrialConfig c = tilted_config();
-  c.controller.kind = "obj-constraint";
-  c.dataset.label_with = "obj-constraint";
-  c.dataset.every = 5;
-  const TrialResult r = run_trial(c);
+  const TrialResult r = labelled_run("obj-constraint", "obj-constraint", 5);
   ASSERT_FALSE(r.samples.empty());
   for (const LearningSample& x : r.samples) {
     EXPECT_FALSE(x.relabelled);

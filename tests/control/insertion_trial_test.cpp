@@ -10,18 +10,14 @@
 
 #include "control/insertion_trial.hpp"
 #include "control/state_vtu.hpp"
+#include "control_test_util.hpp"
 
 namespace needlesteer {
 namespace {
 
 // The default gel on a coarser mesh, a straight trajectory along the entry axis (max_angle 0).
 TrialConfig straight_config(double length) {
-  TrialConfig c;
-  c.tissue.mesh.cells_x = 6;
-  c.tissue.mesh.cells_y = 4;
-  c.tissue.mesh.cells_z = 4;
-  c.trajectory.length = length;
-  c.targets.max_angle = 0.0;
+  TrialConfig c = testing::coarse_gel_trial(length, 0.0);
   c.record.shape_every = 10;
   return c;
 }
@@ -33,9 +29,7 @@ TrialConfig straight_config(double length) {
 TEST(InsertionTrial, ShortStraightInsertionEndsDoneWithSensibleRecords) {
   TrialConfig c = straight_config(0.01);
   c.tissue.clamp = "x+";
-  auto program = make_trial_program(c);
-  StopFlag stop{false};
-  const TrialResult r = program->run(0, 42, stop);
+  const TrialResult r = testing::run_trial_program(c, 0, 42);
   ASSERT_EQ(r.status, TrialStatus::kDone) << r.reason;
   ASSERT_FALSE(r.steps.empty());
   EXPECT_EQ(r.steps.back().step, r.n_steps - 1);  // the last step is kept
@@ -73,9 +67,7 @@ TEST(InsertionTrial, DatasetSamplesHoldTheControllersInputAndOutput) {
   c.record.every = 1;
   c.dataset.record = true;
   c.dataset.every = 3;
-  auto program = make_trial_program(c);
-  StopFlag stop{false};
-  const TrialResult r = program->run(0, 42, stop);
+  const TrialResult r = testing::run_trial_program(c, 0, 42);
   ASSERT_EQ(r.status, TrialStatus::kDone) << r.reason;
   ASSERT_EQ(static_cast<int>(r.samples.size()), (r.n_steps + 2) / 3);
   ASSERT_EQ(static_cast<int>(r.steps.size()), r.n_steps);
@@ -102,7 +94,7 @@ TEST(InsertionTrial, DatasetSamplesHoldTheControllersInputAndOutput) {
   // runs on after the target stops, so there are such steps.
   c.controller.kind = "open-loop";
   c.dataset.every = 1;
-  const TrialResult lag = make_trial_program(c)->run(0, 42, stop);
+  const TrialResult lag = testing::run_trial_program(c, 0, 42);
   ASSERT_EQ(lag.status, TrialStatus::kDone) << lag.reason;
   const double v = c.trajectory.target_speed, h = c.simulation.dt, L = c.trajectory.length;
   int moving = 0, stopped = 0;
@@ -181,8 +173,7 @@ TEST(InsertionTrial, AReferenceAheadRidesTheTissuesPrescribedMotion) {
   c.controller.kind = "open-loop";
   c.trajectory.length = 0.01;
   c.dataset.record = true;
-  StopFlag stop{false};
-  const TrialResult r = make_trial_program(c)->run(0, 42, stop);
+  const TrialResult r = testing::run_trial_program(c, 0, 42);
   ASSERT_EQ(r.status, TrialStatus::kDone) << r.reason;
   const double h = c.simulation.dt;
   double largest = 0.0;
@@ -207,9 +198,7 @@ TEST(InsertionTrial, StopFlagInterrupts) {
 TEST(InsertionTrial, NaNProducingConfigDivergesInsteadOfCrashing) {
   TrialConfig c = straight_config(0.01);
   c.simulation.gravity = Vec3(kNaN, 0, 0);  // poisons the first free motion
-  auto program = make_trial_program(c);
-  StopFlag stop{false};
-  const TrialResult r = program->run(0, 1, stop);
+  const TrialResult r = testing::run_trial_program(c, 0, 1);
   EXPECT_EQ(r.status, TrialStatus::kDiverged);
   EXPECT_FALSE(r.reason.empty());
 }

@@ -6,6 +6,7 @@
 
 #include "control/insertion_trial.hpp"
 #include "control/internal_model.hpp"
+#include "control_test_util.hpp"
 #include "core/error.hpp"
 
 namespace needlesteer {
@@ -14,15 +15,9 @@ namespace {
 // The default gel on a coarse mesh, a 1.5 cm straight trajectory tilted off the entry axis, so the
 // controllers must steer (their Jacobians matter).
 TrialConfig tilted_config(const std::string& controller) {
-  TrialConfig c;
-  c.tissue.mesh.cells_x = 6;
-  c.tissue.mesh.cells_y = 4;
-  c.tissue.mesh.cells_z = 4;
-  c.trajectory.length = 0.015;
-  c.targets.max_angle = 0.17;
+  TrialConfig c = testing::coarse_gel_trial(0.015, 0.17, controller);
   c.record.every = 1;
   c.record.shape_every = 0;
-  c.controller.kind = controller;
   return c;
 }
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "control/insertion_trial.hpp"
+#include "control_test_util.hpp"
 
 namespace needlesteer {
 namespace {
@@ -10,23 +11,13 @@ namespace {
 // (trial 3: 5 deg, its end 3.5 mm off the axis; the needle starts normal to the face: the
 // controller must steer).
 TrialConfig steering_config(const char* kind) {
-  TrialConfig c;
-  c.tissue.mesh.cells_x = 6;
-  c.tissue.mesh.cells_y = 4;
-  c.tissue.mesh.cells_z = 4;
-  c.trajectory.length = 0.04;
-  c.targets.max_angle = 0.17;
+  TrialConfig c = testing::coarse_gel_trial(0.04, 0.17, kind);
   c.start.tip_offset = 1e-3;
-  c.controller.kind = kind;
   c.record.shape_every = 0;
   return c;
 }
 
-TrialResult run_trial(const TrialConfig& c) {
-  auto program = make_trial_program(c);
-  StopFlag stop{false};
-  return program->run(3, 11, stop);
-}
+TrialResult run_trial(const TrialConfig& c) { return testing::run_trial_program(c, 3, 11); }
 
 // The requirement: the end error the paper reports for each controller on the straight gel
 // (docs/references.md#the-paper: iso-constraint 0.12 mm, obj-constraint 0.24 mm). Measured: iso

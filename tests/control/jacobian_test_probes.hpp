@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "control/controller.hpp"
+#include "control/insertion_trial.hpp"
 #include "control/objectives.hpp"
 #include "sim/sim_fixture.hpp"
 
@@ -76,16 +77,8 @@ struct PreparedGelStep final : ObjectiveProbe {
     return objectives_of(scratch);
   }
 
-  Objectives objectives_of(const SimState& s) const {
-    ObjectiveInputs in;
-    in.target = ref.target;
-    in.target_tangent = ref.target_tangent;
-    in.needle = s.needle.x;
-    in.tip_direction = s.needle.tip_direction();
-    in.base_direction = s.needle.base.R.col(0);
-    in.entry_point = ref.entry_point;
-    return compute_objectives(in);
-  }
+  /// T of `s` against these references, as the trial computes it.
+  Objectives objectives_of(const SimState& s) const { return InsertionRun::objectives_against(s, ref); }
 
   /// The controller's view of this prepared step.
   ControlContext context(const ObjectiveWeights& w) const {

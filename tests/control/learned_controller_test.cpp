@@ -8,6 +8,7 @@
 
 #include "control/insertion_trial.hpp"
 #include "control/learned_controller.hpp"
+#include "control_test_util.hpp"
 #include "core/error.hpp"
 #include "nn/mlp.hpp"
 #include "nn/nn_test_models.hpp"
@@ -126,13 +127,7 @@ TEST(LearnedController, RefusesAModelOfTheOtherArchitecture) {
 class LearnedInsertion : public nn::testing::ScratchDir {};
 
 TEST_F(LearnedInsertion, RunsAShortInsertionFromAModelFileAndRefusesBadOnes) {
-  TrialConfig c;
-  c.tissue.mesh.cells_x = 6;
-  c.tissue.mesh.cells_y = 4;
-  c.tissue.mesh.cells_z = 4;
-  c.trajectory.length = 0.005;
-  c.targets.max_angle = 0.0;
-  c.controller.kind = "fcn";
+  TrialConfig c = testing::coarse_gel_trial(0.005, 0.0, "fcn");
   c.controller.model = "missing.nsmodel";
   try {
     InsertionModel bad(c, dir_.string());
@@ -149,9 +144,7 @@ TEST_F(LearnedInsertion, RunsAShortInsertionFromAModelFileAndRefusesBadOnes) {
   c.controller.kind = "rfcn";
   EXPECT_THROW(InsertionModel(c, dir_.string()), InputError);
   c.controller.kind = "fcn";
-  auto program = make_trial_program(c, dir_.string());
-  StopFlag stop{false};
-  const TrialResult r = program->run(0, 1, stop);
+  const TrialResult r = testing::run_trial_program(c, 0, 1, dir_.string());
   ASSERT_EQ(r.status, TrialStatus::kDone) << r.reason;
   ASSERT_FALSE(r.steps.empty());
   EXPECT_GT(r.steps.back().depth, 0.002);  // the network's pushes inserted the needle
@@ -166,7 +159,7 @@ TEST_F(LearnedInsertion, RunsAShortInsertionFromAModelFileAndRefusesBadOnes) {
   nn::write_model_file(dir_ / "local.nsmodel", local);
   c.controller.model = "local.nsmodel";
   c.dataset.record = true;
-  const TrialResult rl = make_trial_program(c, dir_.string())->run(0, 1, stop);
+  const TrialResult rl = testing::run_trial_program(c, 0, 1, dir_.string());
   ASSERT_EQ(rl.status, TrialStatus::kDone) << rl.reason;
   EXPECT_GT(rl.steps.back().depth, 0.002);
   ASSERT_FALSE(rl.samples.empty());
