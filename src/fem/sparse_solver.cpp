@@ -4,6 +4,7 @@
 #include <Eigen/SparseCholesky>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <variant>
 
 #include "core/error.hpp"
@@ -18,24 +19,26 @@ namespace needlesteer {
 constexpr int kSimplicialFromUnknowns = 500;
 constexpr int kSupernodalFromUnknowns = 2000;
 
+// The backends by their `linear_solver` names.
+constexpr std::pair<SparseBackend, std::string_view> kBackendNames[] = {
+    {SparseBackend::kEigenLdlt, "eigen-ldlt"},
+    {SparseBackend::kCholmodSimplicial, "cholmod-simplicial"},
+    {SparseBackend::kCholmodSupernodal, "cholmod-supernodal"}};
+
 SparseBackend sparse_backend_from_name(std::string_view name, int num_unknowns) {
   if (name == "auto") {
     if (num_unknowns >= kSupernodalFromUnknowns) return SparseBackend::kCholmodSupernodal;
     return num_unknowns >= kSimplicialFromUnknowns ? SparseBackend::kCholmodSimplicial : SparseBackend::kEigenLdlt;
   }
-  if (name == "eigen-ldlt") return SparseBackend::kEigenLdlt;
-  if (name == "cholmod-simplicial") return SparseBackend::kCholmodSimplicial;
-  if (name == "cholmod-supernodal") return SparseBackend::kCholmodSupernodal;
+  for (const auto& [backend, backend_name] : kBackendNames)
+    if (name == backend_name) return backend;
   throw InputError("linear_solver", "unknown sparse solver \"" + std::string(name) +
                                         "\" (auto | eigen-ldlt | cholmod-simplicial | cholmod-supernodal)");
 }
 
 std::string_view sparse_backend_name(SparseBackend backend) {
-  switch (backend) {
-    case SparseBackend::kEigenLdlt: return "eigen-ldlt";
-    case SparseBackend::kCholmodSimplicial: return "cholmod-simplicial";
-    case SparseBackend::kCholmodSupernodal: return "cholmod-supernodal";
-  }
+  for (const auto& [b, name] : kBackendNames)
+    if (b == backend) return name;
   return "?";
 }
 
