@@ -207,13 +207,8 @@ void ResultsDb::finish_run() {
 }
 
 std::map<TrialKey, TrialStatus> ResultsDb::trial_statuses() {
-  Statement st(db_, "SELECT variant_id, trial_index, status FROM trial");
   std::map<TrialKey, TrialStatus> out;
-  while (st.step()) {
-    const auto status = trial_status_from_string(st.column_text(2));
-    NS_CHECK(status.has_value(), "unknown trial status in the database");
-    out[{st.column_int(0), static_cast<int>(st.column_int(1))}] = *status;
-  }
+  for (const auto& [key, state] : trial_states()) out.emplace_hint(out.end(), key, state.status);
   return out;
 }
 

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "store/results_db.hpp"
@@ -15,7 +17,6 @@ namespace needlesteer {
 namespace {
 
 using testing::ScratchDir;
-using testing::synthetic_result;
 
 // A database holding trials `indices` of a two-variant study with `hash`.
 void make_shard(const std::filesystem::path& path, const std::string& hash, const std::vector<int>& indices) {
@@ -30,7 +31,7 @@ void make_shard(const std::filesystem::path& path, const std::string& hash, cons
   db.insert_study(s, v);
   TrialRecorder rec(db.db());
   for (int i : indices)
-    for (int k = 0; k < 2; ++k) rec.record({v[k].id, i}, 100 + i, synthetic_result(100 * k + i, 3 + i));
+    for (int k = 0; k < 2; ++k) rec.record({v[k].id, i}, 100 + i, testing::synthetic_result(100 * k + i, 3 + i));
 }
 
 // Every stored value by (variant idx, trial index[, step]), ids aside.
@@ -68,31 +69,29 @@ TEST(Merge, ShardsMergeIntoWhatOneDatabaseHolds) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out.sqlite.partial"));
 }
 
-TEST(Merge, RefusesShardsOfDifferentStudies) {
-  ScratchDir dir("merge");
-  make_shard(dir / "s0.sqlite", "h1", {0, 2});
-  make_shard(dir / "s1.sqlite", "h2", {1, 3});
-  try {
-    merge_databases(dir / "out.sqlite", {dir / "s0.sqlite", dir / "s1.sqlite"});
-    FAIL() << "merged shards of different studies";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("another study"), std::string::npos) << e.what();
+// Shards of different studies, and overlapping shards, are refused and leave no output.
+TEST(Merge, RefusesShardsOfDifferentStudiesOrOverlappingShardsAndLeavesNoOutput) {
+  struct Case {
+    std::string hash1;
+    std::vector<int> indices1;
+    std::string error;
+  };
+  for (const Case& c : {Case{"h2", {1, 3}, "another study"}, Case{"h", {2, 3}, "overlapping"}}) {
+    SCOPED_TRACE(c.error);
+    ScratchDir dir("merge");
+    make_shard(dir / "s0.sqlite", "h", {0, 2});
+    make_shard(dir / "s1.sqlite", c.hash1, c.indices1);
+    try {
+      const MergeReport r = merge_databases(dir / "out.sqlite", {dir / "s0.sqlite", dir / "s1.sqlite"});
+      ADD_FAILURE() << "merged " << r.shards << " shards";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.error), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.sqlite"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.sqlite.partial"));
   }
-  EXPECT_FALSE(std::filesystem::exists(dir / "out.sqlite"));
-}
-
-TEST(Merge, RefusesOverlappingShardsAndLeavesNoOutput) {
   ScratchDir dir("merge");
   make_shard(dir / "s0.sqlite", "h", {0, 2});
-  make_shard(dir / "s1.sqlite", "h", {2, 3});
-  try {
-    merge_databases(dir / "out.sqlite", {dir / "s0.sqlite", dir / "s1.sqlite"});
-    FAIL() << "merged overlapping shards";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("overlapping"), std::string::npos) << e.what();
-  }
-  EXPECT_FALSE(std::filesystem::exists(dir / "out.sqlite"));
-  EXPECT_FALSE(std::filesystem::exists(dir / "out.sqlite.partial"));
   EXPECT_THROW(merge_databases(dir / "o2.sqlite", {dir / "s0.sqlite", dir / "s0.sqlite"}), InputError);
 }
 
@@ -116,7 +115,7 @@ TEST(VariantStats, CountsAndEndErrorStatistics) {
   TrialRecorder rec(db.db());
   const double errors[] = {1e-3, 2e-3, 4e-3};
   for (int i = 0; i < 3; ++i) {
-    TrialResult r = synthetic_result(i, 2);
+    TrialResult r = testing::synthetic_result(i, 2);
     r.steps.back().tip_error = errors[i];
     rec.record({v[0].id, i}, i, r);
   }

@@ -1,38 +1,10 @@
 #pragma once
 // Helpers for the store tests: scratch directories and a deterministic synthetic trial.
-#include <unistd.h>
-
-#include <filesystem>
-#include <string>
-
 #include "core/rng.hpp"
 #include "core/trial.hpp"
+#include "scratch_dir.hpp"
 
 namespace needlesteer::testing {
-
-/// A fresh, empty directory under the system temp dir, removed with the object.
-class ScratchDir {
- public:
-  explicit ScratchDir(const std::string& tag) {
-    path_ = std::filesystem::temp_directory_path() /
-            ("needlesteer_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter()++));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  static int& counter() {
-    static int c = 0;
-    return c;
-  }
-  std::filesystem::path path_;
-};
 
 /// A plausible trial result whose numbers depend only on `seed`.
 inline TrialResult synthetic_result(std::uint64_t seed, int n_steps, TrialStatus status = TrialStatus::kDone) {
