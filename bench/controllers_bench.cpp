@@ -14,6 +14,7 @@
 #include <chrono>
 
 #include <algorithm>
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <vector>
@@ -113,6 +114,21 @@ void controller_step(benchmark::State& st, const std::string& study_file, const 
   st.counters["total_ms"] = median(total);
   st.counters["pcg"] = pcg / static_cast<double>(total.size());  // mean per step
 }
+// Registers `fn` for each of `variants` as "<name>/<variant, '-' as '_'>" (BENCHMARK_CAPTURE's
+// names), timed by the steps' recorded times in ms over `iterations` steps.
+bool register_variants(const char* name, void (*fn)(benchmark::State&, const std::string&), int iterations,
+                       std::initializer_list<const char*> variants) {
+  for (const char* v : variants) {
+    std::string case_name = v;
+    std::replace(case_name.begin(), case_name.end(), '-', '_');
+    benchmark::RegisterBenchmark((std::string(name) + "/" + case_name).c_str(), fn, std::string(v))
+        ->UseManualTime()
+        ->Iterations(iterations)
+        ->Unit(benchmark::kMillisecond);
+  }
+  return true;
+}
+
 void BM_ControllerStep(benchmark::State& st, const std::string& variant) {
   controller_step(st, "gel_straight.yaml", variant, 0.085);
 }
@@ -206,31 +222,19 @@ BENCHMARK_CAPTURE(BM_StepPaired, obj_vs_obj, std::string("obj-constraint"), std:
 void BM_ControllerStep14k(benchmark::State& st, const std::string& variant) {
   controller_step(st, "gel_straight.yaml", variant, 0.05, 0, {24, 10, 10});
 }
-BENCHMARK_CAPTURE(BM_ControllerStep14k, iso_constraint, std::string("iso-constraint"))
-    ->UseManualTime()->Iterations(100)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ControllerStep14k, obj_constraint, std::string("obj-constraint"))
-    ->UseManualTime()->Iterations(100)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ControllerStep14k, open_loop, std::string("open-loop"))
-    ->UseManualTime()->Iterations(100)->Unit(benchmark::kMillisecond);
+[[maybe_unused]] const bool kStep14kRegistered =
+    register_variants("BM_ControllerStep14k", BM_ControllerStep14k, 100, {"iso-constraint", "obj-constraint", "open-loop"});
 
 // The liver rows: liver_respiration's trial 0 from 5 cm, the same for every controller.
 void BM_LiverStep(benchmark::State& st, const std::string& variant) {
   controller_step(st, "liver_respiration.yaml", variant, 0.05);
 }
-BENCHMARK_CAPTURE(BM_ControllerStep, iso_constraint, std::string("iso-constraint"))
-    ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ControllerStep, obj_constraint, std::string("obj-constraint"))
-    ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
-// The paper's MLP row: the shipped FCN (models/gel_fcn.nsmodel); Inv is its forward pass.
-BENCHMARK_CAPTURE(BM_ControllerStep, fcn, std::string("fcn"))
-    ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
+// fcn: the paper's MLP row, the shipped FCN (models/gel_fcn.nsmodel); Inv is its forward pass.
+[[maybe_unused]] const bool kStepRegistered =
+    register_variants("BM_ControllerStep", BM_ControllerStep, 300, {"iso-constraint", "obj-constraint", "fcn"});
 // The liver rows: the shipped RFCN (models/liver_rfcn.nsmodel) against the inverse-FE controllers.
-BENCHMARK_CAPTURE(BM_LiverStep, rfcn, std::string("rfcn"))
-    ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_LiverStep, iso_constraint, std::string("iso-constraint"))
-    ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_LiverStep, obj_constraint, std::string("obj-constraint"))
-    ->UseManualTime()->Iterations(300)->Unit(benchmark::kMillisecond);
+[[maybe_unused]] const bool kLiverRegistered =
+    register_variants("BM_LiverStep", BM_LiverStep, 300, {"rfcn", "iso-constraint", "obj-constraint"});
 
 }  // namespace
 }  // namespace needlesteer

@@ -123,9 +123,9 @@ double time_factorization(const Gel& g) {
   return sw.elapsed_ms();
 }
 
-// The timed part of the Table II rows: steps at 2 mm/s (the paper's insertion speed), the
-// factorization alone timed on the first 20 of them.
-void time_insertion_steps(benchmark::State& st, Gel& g) {
+// The timed part of the rows: steps at 2 mm/s (the paper's insertion speed), the factorization
+// alone timed (outside the manual time) on the first `factorizations` of them.
+void time_insertion_steps(benchmark::State& st, Gel& g, std::size_t factorizations) {
   std::vector<double> mm, fe, fact, pgs;
   SolverWork work;
   for (auto _ : st) {
@@ -135,7 +135,7 @@ void time_insertion_steps(benchmark::State& st, Gel& g) {
     pgs.push_back(g.last.solver_iterations);
     work.add(g.last);
     st.SetIterationTime(1e-3 * (g.last.mm_ms + g.last.fe_ms));
-    if (fact.size() < 20) fact.push_back(time_factorization(g));
+    if (fact.size() < factorizations) fact.push_back(time_factorization(g));
   }
   report(st, g, mm, fe, fact, pgs);
   work.report(st);
@@ -147,7 +147,7 @@ void time_insertion_steps(benchmark::State& st, Gel& g) {
 void BM_Table2Step(benchmark::State& st) {
   Gel g(10, 4, 4, st.range(0) != 0);
   g.insert_to(0.09, 0.02);  // setup: fast insertion to 9 cm; the 500 timed steps reach 10 cm
-  time_insertion_steps(st, g);
+  time_insertion_steps(st, g, 20);
 }
 BENCHMARK(BM_Table2Step)->Arg(0)->Arg(1)->UseManualTime()->Iterations(500)->Unit(benchmark::kMillisecond);
 
@@ -156,7 +156,7 @@ BENCHMARK(BM_Table2Step)->Arg(0)->Arg(1)->UseManualTime()->Iterations(500)->Unit
 void BM_Table2Skin(benchmark::State& st) {
   Gel g(10, 4, 4, true, st.range(0) != 0);
   g.insert_to(0.09, 0.02);
-  time_insertion_steps(st, g);
+  time_insertion_steps(st, g, 20);
 }
 BENCHMARK(BM_Table2Skin)->Arg(0)->Arg(1)->UseManualTime()->Iterations(500)->Unit(benchmark::kMillisecond);
 
@@ -170,19 +170,7 @@ void BM_StepVsMeshSize(benchmark::State& st) {
   if (st.range(3) > 0) sc.free_motion = st.range(3) == 1 ? FreeMotion::kPcg : FreeMotion::kFactorized;
   Gel g(cells[scale][0], cells[scale][1], cells[scale][2], true, false, sc);
   g.insert_to(0.01, 0.05);
-  std::vector<double> mm, fe, fact, pgs;
-  SolverWork work;
-  for (auto _ : st) {
-    g.advance(2e-3 * g.model->sim().dt);
-    mm.push_back(g.last.mm_ms);
-    fe.push_back(g.last.fe_ms);
-    pgs.push_back(g.last.solver_iterations);
-    work.add(g.last);
-    st.SetIterationTime(1e-3 * (g.last.mm_ms + g.last.fe_ms));
-  }
-  fact.push_back(time_factorization(g));
-  report(st, g, mm, fe, fact, pgs);
-  work.report(st);
+  time_insertion_steps(st, g, 1);  // one factorization: the large meshes take seconds each
 }
 // Arg 3: simulation.free_motion 0 auto (today's default), 1 pcg (the scheme before issue 15 at
 // every size); before / after in one run.
