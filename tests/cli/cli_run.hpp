@@ -11,6 +11,8 @@
 #include <string>
 #include <string_view>
 
+#include "scratch_dir.hpp"
+
 namespace needlesteer::testing {
 
 /// Concatenation by append (GCC 12 warns falsely, -Wrestrict, on chains of string operator+).
@@ -46,25 +48,9 @@ inline CliResult run_cli(const std::string& args, const std::filesystem::path& s
   return r;
 }
 
-/// A fresh scratch directory, removed with the object.
-class CliScratch {
- public:
-  explicit CliScratch(const std::string& tag) {
-    static int counter = 0;
-    path_ = std::filesystem::temp_directory_path() /
-            ("needlesteer_cli_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~CliScratch() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path operator/(const std::string& n) const { return path_ / n; }
-
- private:
-  std::filesystem::path path_;
+/// A fresh scratch directory for a CLI test, removed with the object.
+struct CliScratch : ScratchDir {
+  explicit CliScratch(const std::string& tag) : ScratchDir("cli_" + tag) {}
 };
 
 }  // namespace needlesteer::testing
