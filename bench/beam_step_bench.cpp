@@ -6,7 +6,7 @@
 #include "fem/beam_static.hpp"
 #include "fem/beam_system.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 BeamState bent_state(const BeamModel& m) {
@@ -43,6 +43,6 @@ void BM_BeamSolve(benchmark::State& st) {
 BENCHMARK(BM_BeamSolve)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::fem
 
 BENCHMARK_MAIN();

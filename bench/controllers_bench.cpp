@@ -27,7 +27,7 @@
 #define NS_SOURCE_DIR "."
 #endif
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 double median(std::vector<double> v) {
@@ -237,6 +237,6 @@ void BM_LiverStep(benchmark::State& st, const std::string& variant) {
     register_variants("BM_LiverStep", BM_LiverStep, 300, {"rfcn", "iso-constraint", "obj-constraint"});
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::study
 
 BENCHMARK_MAIN();

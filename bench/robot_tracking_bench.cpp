@@ -11,7 +11,7 @@
 #include "robot/tracking.hpp"
 #include "robot/ur3e_kinematics.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 namespace {
 
 constexpr double kDt = 0.02;  // 50 Hz
@@ -99,10 +99,10 @@ BENCHMARK(BM_Ur3eUpdate50Hz)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Ur3eIkNearest);
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::control
 
 int main(int argc, char** argv) {
-  needlesteer::print_tracking_table();
+  needlesteer::control::print_tracking_table();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

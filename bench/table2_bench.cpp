@@ -20,7 +20,7 @@
 #include "mesh/box_mesh.hpp"
 #include "sim/simulator.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 struct Gel {
@@ -179,6 +179,6 @@ BENCHMARK(BM_StepVsMeshSize)->UseManualTime()->Args({0, 0, 0, 1})->Args({0, 0, 0
 BENCHMARK(BM_StepVsMeshSize)->UseManualTime()->Args({3, 0, 0, 1})->Args({3, 0, 0, 0})->Iterations(10)->Unit(benchmark::kMillisecond);
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::study
 
 BENCHMARK_MAIN();

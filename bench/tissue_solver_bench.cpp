@@ -9,7 +9,7 @@
 #include "fem/tissue_system.hpp"
 #include "mesh/box_mesh.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 namespace {
 
 // Gel boxes of 12 x 8 x 8 cm; cells chosen for ~1k, 4k, 16k, 64k tets (6 per cell).
@@ -106,5 +106,5 @@ BENCHMARK(BM_Assemble)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Step)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::sim
 BENCHMARK_MAIN();

@@ -1,4 +1,5 @@
 #pragma once
+#include "test_namespaces.hpp"
 // A scratch directory for the tests that write files (databases, CLI outputs).
 #include <unistd.h>
 

@@ -1,4 +1,5 @@
 #pragma once
+#include "test_namespaces.hpp"
 // The check every *_verification_test makes of its layer's table: each row passes and computed
 // something, and is printed so that a run's log holds the numbers.
 #include <gtest/gtest.h>

@@ -12,6 +12,7 @@
 namespace {
 
 using namespace needlesteer;
+using namespace needlesteer::cli;  // and through it every layer (core/layers.hpp)
 
 struct FiguresArgs {
   std::vector<std::string> dbs;

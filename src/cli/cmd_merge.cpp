@@ -10,6 +10,7 @@
 namespace {
 
 using namespace needlesteer;
+using namespace needlesteer::cli;  // and through it every layer (core/layers.hpp)
 
 struct MergeArgs {
   std::string out;

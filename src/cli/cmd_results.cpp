@@ -22,6 +22,7 @@
 namespace {
 
 using namespace needlesteer;
+using namespace needlesteer::cli;  // and through it every layer (core/layers.hpp)
 
 nn::Json optional_text(const std::optional<std::string>& s) { return s ? nn::Json(*s) : nn::Json(); }
 

@@ -27,6 +27,7 @@
 namespace {
 
 using namespace needlesteer;
+using namespace needlesteer::cli;  // and through it every layer (core/layers.hpp)
 
 struct StudyArgs {
   std::string file, db, shard;

@@ -17,6 +17,7 @@
 namespace {
 
 using namespace needlesteer;
+using namespace needlesteer::cli;  // and through it every layer (core/layers.hpp)
 
 struct TrainArgs {
   std::string file, import_module;

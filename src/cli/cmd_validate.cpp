@@ -26,15 +26,15 @@ const needlesteer::cli::Registrar kRegister{"validate", 20, [](CLI::App& app, in
   cmd->add_option("--set", args->set, "override a key: key.path=value (repeatable; variants.<name>.key=value for one variant)");
   auto* trials = cmd->add_option("--trials", args->trials, "trials per variant (overrides study.trials)");
   cmd->callback([args, trials, &result] {
-    needlesteer::StudyOverrides o;
+    needlesteer::study::StudyOverrides o;
     o.set = args->set;
     if (trials->count() > 0) o.trials = args->trials;
-    const needlesteer::Study s = needlesteer::load_study(args->file, o);
+    const needlesteer::study::Study s = needlesteer::study::load_study(args->file, o);
     // A Gmsh file that does not load, a tag the study names that the mesh lacks, a bad model
     // file: the errors `study` would stop at, before it touches a database.
     const std::string base_dir = std::filesystem::path(args->file).parent_path().string();
-    needlesteer::build_programs(
-        s, [&](const needlesteer::VariantSpec& v) { return needlesteer::make_trial_program(v.config, base_dir); });
+    needlesteer::study::build_programs(
+        s, [&](const needlesteer::study::VariantSpec& v) { return needlesteer::control::make_trial_program(v.config, base_dir); });
     std::cout << "# resolved study from " << s.source_path << " (content hash " << s.content_hash << ", "
               << s.variants.size() << " variant(s) x " << s.trials << " trials)\n"
               << s.inheritance_comment() << s.resolved_yaml;

@@ -85,11 +85,11 @@ const needlesteer::cli::Registrar kRegister{"verify", 60, [](CLI::App& app, int&
     std::optional<ReferenceScale> scale;
     if (!args->scale.empty()) scale = parse_scale(args->scale);
     using Group = std::pair<std::string, std::function<needlesteer::VerificationTable()>>;
-    const std::vector<Group> groups = {{"tissue", needlesteer::verify_tissue},
-                                       {"beam", needlesteer::verify_beam},
-                                       {"coupling", needlesteer::verify_coupling},
-                                       {"insertion", [] { return needlesteer::verify_insertion(); }},
-                                       {"robot", needlesteer::verify_robot}};
+    const std::vector<Group> groups = {{"tissue", needlesteer::fem::verify_tissue},
+                                       {"beam", needlesteer::fem::verify_beam},
+                                       {"coupling", needlesteer::sim::verify_coupling},
+                                       {"insertion", [] { return needlesteer::sim::verify_insertion(); }},
+                                       {"robot", needlesteer::robot::verify_robot}};
     std::printf("%-9s | %-78s | %13s | %13s | %9s | %8s | %s\n", "group", "case", "reference", "computed",
                 "rel. err", "tol.", "pass");
     int failed = 0, total = 0;

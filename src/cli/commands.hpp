@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Subcommand registry. Each subcommand lives in its own cmd_<name>.cpp and registers itself
 // with a file-scope registrar (the CLI sources are linked straight into the executable, so
 // every registrar runs):

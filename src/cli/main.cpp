@@ -1,5 +1,6 @@
 // needlesteer: the command-line front end. Data goes to stdout, messages and progress to stderr.
 #include <algorithm>
+#include "core/layers.hpp"
 #include <csignal>
 #include <iostream>
 

@@ -1,4 +1,5 @@
 #include "control/controller.hpp"
+#include "core/layers.hpp"
 
 #include "control/iso_constraint_controller.hpp"
 #include "control/learned_controller.hpp"
@@ -6,7 +7,7 @@
 #include "control/open_loop_controller.hpp"
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 Vec6 limit_increment(const Vec6& delta, const RobotConfig& robot, double dt) {
   Vec6 out = delta;
@@ -29,4 +30,4 @@ std::unique_ptr<Controller> make_controller(const ControllerConfig& config, cons
                    "unknown controller '" + config.kind + "' (known: open-loop, obj-constraint, iso-constraint, fcn, rfcn)");
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The steering controller interface (docs/model.md#controllers). Once per control step the trial program
 // hands the controller what it observes and gets back the commanded EEF pose increment
 // Delta X = (dx, dy, dz, rx, ry, rz) (m, rad; world frame, core/pose.hpp's convention); the
@@ -19,7 +20,7 @@
 #include "robot/robot_config.hpp"
 #include "sim/simulator.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 /// Evaluates the objectives after the current (prepared) step finished with another base pose.
 class ObjectiveProbe {
@@ -92,4 +93,4 @@ Vec6 limit_increment(const Vec6& delta, const RobotConfig& robot, double dt);
 /// The controller named by config.kind. Throws InputError for an unknown kind.
 std::unique_ptr<Controller> make_controller(const ControllerConfig& config, const ControllerSetup& setup);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,10 +1,11 @@
 #pragma once
+#include "core/layers.hpp"
 // Controllers (docs/model.md#controllers). Owned by the control layer.
 #include <string>
 
 #include "core/config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 /// Weights of the objective vector T (eq. 12): E = diag(w) T. T mixes metres and radians, so the
 /// angle weights say how many metres one radian is worth.
@@ -233,4 +234,4 @@ struct RecordConfig {
   }
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,4 +1,5 @@
 #include "control/damped_least_squares.hpp"
+#include "core/layers.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
@@ -7,7 +8,7 @@
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 namespace {
 
@@ -89,4 +90,4 @@ Vec6 inverse_step(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<c
   return bounded_least_squares(J, e, config, robot.max_linear_speed * dt, robot.max_angular_speed * dt, roll_axis);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

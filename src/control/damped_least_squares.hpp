@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The damped (Tikhonov) least-squares step shared by the inverse-FE controllers (eq. 8-9):
 //   Delta X = argmin ||e + J Delta X||^2 + damping^2 Delta X^T S Delta X,
 //   S = diag(1, 1, 1, l^2, l^2, l^2), l = rotation_length (m/rad),
@@ -10,16 +11,16 @@
 #include "core/pose.hpp"
 #include "robot/robot_config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 /// J (k x 6): weighted objective rows per EEF increment (m/m, m/rad); e (k) the weighted
 /// objective values. Returns Delta X (6: m, rad), world frame, not yet scaled by gain.
 Vec6 damped_least_squares(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& e,
                           const InverseSolveConfig& config);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 /// The step within the robot's reach of one period (a trust region): the damped least-squares
 /// step above with the smallest damping >= config.damping for which
@@ -33,9 +34,9 @@ Vec6 bounded_least_squares(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eig
                            const InverseSolveConfig& config, double max_translation, double max_rotation,
                            const Vec3& roll_axis = Vec3::Zero());
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 /// The step config.limit asks for: bounded_least_squares with the robot's limits over dt
 /// (trust-region) or damped_least_squares (scale; the caller clamps with limit_increment).
@@ -45,4 +46,4 @@ Vec6 inverse_step(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<c
                   const InverseSolveConfig& config, const RobotConfig& robot, double dt,
                   const Vec3& roll_axis = Vec3::Zero());
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,4 +1,5 @@
 #include "control/insertion_trial.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,7 @@
 #include "core/stopwatch.hpp"
 #include "scene/target_sampler.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 namespace {
 
 bool finite(const Vec3& v) { return v.allFinite(); }
@@ -357,4 +358,4 @@ std::unique_ptr<TrialProgram> make_trial_program(const TrialConfig& config, cons
   return std::make_unique<InsertionTrialProgram>(config, base_dir);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The needle-insertion trial (docs/design.md#the-step-pipeline): the program the runner calls for every trial.
 //
 // InsertionModel is the immutable, shared part of a variant (mesh, tissue model, beam model,
@@ -31,7 +32,7 @@
 #include "scene/tissue_scene.hpp"
 #include "sim/simulator.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 /// Shared, immutable per-variant data.
 class InsertionModel {
@@ -144,4 +145,4 @@ class InsertionRun {
 /// makes an InsertionRun per trial and records per record.every / record.shape_every.
 std::unique_ptr<TrialProgram> make_trial_program(const TrialConfig& config, const std::string& base_dir = "");
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,10 +1,11 @@
 #include "control/internal_model.hpp"
+#include "core/layers.hpp"
 
 #include <string>
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 TissueMaterial believed_material(const TissueMaterial& world, const InternalModelConfig& model) {
   TissueMaterial m = world;
@@ -38,4 +39,4 @@ InsertionConfig believed_insertion(const InsertionConfig& world, const InternalM
 
 bool is_model_based(const std::string& kind) { return kind == "iso-constraint" || kind == "obj-constraint"; }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

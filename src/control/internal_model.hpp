@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The controller's own model of the world (controller.internal_model, control/controller_config.hpp):
 // the world's tissue and insertion settings with the model's factors applied. InsertionModel
 // builds a second scene and simulation model from them; the world's stay as they are.
@@ -7,7 +8,7 @@
 #include "sim/insertion_config.hpp"
 #include "control/controller_config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 /// One body's material as the controller believes it. InputError (key
 /// controller.internal_model.poisson_ratio_scale) when the scaled Poisson ratio leaves (-1, 0.5).
@@ -20,4 +21,4 @@ InsertionConfig believed_insertion(const InsertionConfig& world, const InternalM
 /// Whether a controller kind steers with a simulation model (iso-constraint, obj-constraint).
 bool is_model_based(const std::string& kind);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,9 +1,10 @@
 #include "control/iso_constraint_controller.hpp"
+#include "core/layers.hpp"
 
 #include "control/damped_least_squares.hpp"
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 IsoConstraintController::IsoConstraintController(const IsoConstraintConfig& config, const ObjectiveWeights& weights,
                                                  const ControllerSetup& setup)
@@ -27,4 +28,4 @@ Vec6 IsoConstraintController::command(const ControlContext& ctx) {
   return previous_;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

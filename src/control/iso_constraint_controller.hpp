@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // iso-constraint (Ha 2024, the paper's ref. [20]; docs/model.md#controllers): every control step, J (8 x 6)
 // of the weighted objectives by central differences over 12 finishes of the prepared step with
 // perturbed base poses (eq. 10, control/jacobian_fd.hpp), then the damped least-squares step
@@ -15,7 +16,7 @@
 #include "control/controller.hpp"
 #include "control/jacobian_fd.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 class IsoConstraintController final : public Controller {
  public:
@@ -40,4 +41,4 @@ class IsoConstraintController final : public Controller {
   Vec6 previous_ = Vec6::Zero();  // the last increment returned (the next operating point)
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,8 +1,9 @@
 #include "control/jacobian_fd.hpp"
+#include "core/layers.hpp"
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 Vec6 axis_increment(int i, double step) {
   NS_CHECK(i >= 0 && i < 6, "axis_increment: axis out of range");
@@ -27,4 +28,4 @@ FdJacobian central_difference_jacobian(const ObjectiveProbe& probe, const Pose& 
   return out;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The iso-constraint Jacobian (paper eq. 10): column i of J (8 x 6) is
 //   (E(X moved by +delta_i e_i) - E(X moved by -delta_i e_i)) / (2 delta_i),
 // E = diag(w) T the weighted objectives after the prepared step finished with the base at the
@@ -9,7 +10,7 @@
 #include "control/controller.hpp"
 #include "control/objectives.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 using Mat86 = Eigen::Matrix<double, 8, 6>;
 
@@ -25,4 +26,4 @@ FdJacobian central_difference_jacobian(const ObjectiveProbe& probe, const Pose& 
 /// The world increment of EEF axis i (0-2 translation, 3-5 rotation) of size `step`.
 Vec6 axis_increment(int i, double step);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,8 +1,9 @@
 #include "control/learned_controller.hpp"
+#include "core/layers.hpp"
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 LearnedController::LearnedController(std::string kind, const nn::ModelFile& model, const ControllerSetup& setup)
     : kind_(std::move(kind)),
@@ -30,4 +31,4 @@ Vec6 LearnedController::command(const ControlContext& ctx) {
   return limit_increment(delta, robot_, dt_);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

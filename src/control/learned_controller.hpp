@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // fcn / rfcn (the paper's learned inverse model, III.B): Delta X = f(EEF pose, T) by a network
 // trained on an expert's insertions (`needlesteer train`), in place of the inverse-FE step.
 // The input is built exactly as the dataset's samples are (control/insertion_trial.cpp: the EEF
@@ -13,7 +14,7 @@
 #include "control/controller.hpp"
 #include "nn/mlp.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 class LearnedController final : public Controller {
  public:
@@ -32,4 +33,4 @@ class LearnedController final : public Controller {
   double dt_;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

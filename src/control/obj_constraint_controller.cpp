@@ -1,4 +1,5 @@
 #include "control/obj_constraint_controller.hpp"
+#include "core/layers.hpp"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -8,7 +9,7 @@
 #include "control/objectives.hpp"
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 namespace {
 
 /// Two unit vectors normal to unit a, as the rows of a (2 x 3) matrix.
@@ -153,4 +154,4 @@ Vec6 ObjConstraintController::command(const ControlContext& ctx) {
   return limit_increment(step, robot_, dt_);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // obj-constraint (Baksic 2020, the paper's ref. [19]; docs/model.md#controllers): the objectives become
 // linearized "virtual objective" rows of this step's constraint problem, the 6 EEF DOFs its
 // extra unknowns (actuators), and one solve in constraint space gives the command; no finite
@@ -24,7 +25,7 @@
 
 #include "control/controller.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 class ObjConstraintController final : public Controller {
  public:
@@ -54,4 +55,4 @@ class ObjConstraintController final : public Controller {
   Eigen::MatrixXd S_, jac_;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

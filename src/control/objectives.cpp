@@ -1,11 +1,12 @@
 #include "control/objectives.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 Vec8 Objectives::vector() const {
   Vec8 v;
@@ -71,4 +72,4 @@ Mat3 weighted_rcm_derivative(const Vec3& e_rcm, const ObjectiveWeights& w) {
   return w.rcm * ((1.0 + e_rcm.squaredNorm() / r2) * Mat3::Identity() + (2.0 / r2) * e_rcm * e_rcm.transpose());
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

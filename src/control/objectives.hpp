@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The paper's objective vector T (eq. 6, 7, 12): what every controller drives to zero.
 //   T = (e_x, e_y, e_z, theta_1, theta_2, e_rcm_x, e_rcm_y, e_rcm_z)
 //   e_p     = q_target - q_tip                          (m, eq. 6)
@@ -14,7 +15,7 @@
 #include "control/controller_config.hpp"
 #include "core/pose.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 using Vec8 = Eigen::Matrix<double, 8, 1>;
 
@@ -56,4 +57,4 @@ Vec3 weighted_rcm(const Vec3& e_rcm, const ObjectiveWeights& w);
 /// d weighted_rcm / d e_rcm (3 x 3): rcm ((1 + |e|^2 / r^2) I + 2 e e^T / r^2).
 Mat3 weighted_rcm_derivative(const Vec3& e_rcm, const ObjectiveWeights& w);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,8 +1,9 @@
 #include "control/open_loop_controller.hpp"
+#include "core/layers.hpp"
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 OpenLoopController::OpenLoopController(const ControllerSetup& setup) {
   const double n = setup.insertion_axis.norm();
@@ -15,4 +16,4 @@ OpenLoopController::OpenLoopController(const ControllerSetup& setup) {
 
 Vec6 OpenLoopController::command(const ControlContext&) { return increment_; }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

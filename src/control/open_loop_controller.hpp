@@ -1,11 +1,12 @@
 #pragma once
+#include "core/layers.hpp"
 // The open-loop baseline (docs/model.md#controllers): pushes the needle base straight along the initial
 // needle axis at the insertion speed, ignoring the objectives. Its command is a fixed
 // increment per step, so the commanded pose after k steps is start + k * v * dt * axis whatever
 // the robot actually did (a lagging robot catches up; nothing is fed back).
 #include "control/controller.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 class OpenLoopController final : public Controller {
  public:
@@ -18,4 +19,4 @@ class OpenLoopController final : public Controller {
   Vec6 increment_ = Vec6::Zero();  // per step: (v dt axis, 0)
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,11 +1,12 @@
 #include "control/state_vtu.hpp"
+#include "core/layers.hpp"
 
 #include <system_error>
 
 #include "core/error.hpp"
 #include "mesh/vtu_writer.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 std::vector<std::filesystem::path> write_state_vtu(const std::filesystem::path& dir, const std::string& stem,
                                                    const InsertionRun& run) {
@@ -38,4 +39,4 @@ std::vector<std::filesystem::path> write_state_vtu(const std::filesystem::path& 
   return paths;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Everything one trial of one variant needs: the resolved study minus study-level settings.
 // The YAML layout of a study mirrors this struct (study/ adds `study:` and `variants:`).
 #include "control/controller_config.hpp"
@@ -9,7 +10,7 @@
 #include "sim/insertion_config.hpp"
 #include "sim/sim_config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 
 struct TrialConfig {
   TissueConfig tissue;
@@ -41,4 +42,4 @@ struct TrialConfig {
   }
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,10 +1,11 @@
 #include "fem/beam_element.hpp"
+#include "core/layers.hpp"
 
 #include <cmath>
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 Mat3 so3_left_jacobian_inverse(const Vec3& theta) {
   const double t2 = theta.squaredNorm();
@@ -78,4 +79,4 @@ Vec12 element_force(const BeamModel& model, const ElementFrame& frame, const Ele
   return -(jac.B.transpose() * fd);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The co-rotational 3D beam element (Battini & Pacoste 2002 element frame, Crisfield style).
 // Element frame: e1 along the chord xb - xa; e2, e3 from q = (R_a y + R_b y) / 2 (y = node-frame
 // y axis): e3 = e1 x q / |e1 x q|, e2 = e3 x e1. Deformational DOFs d (7): axial stretch
@@ -12,7 +13,7 @@
 #include "fem/beam_model.hpp"
 #include "fem/beam_state.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 using Mat7x12 = Eigen::Matrix<double, 7, 12>;
 using Mat3x12 = Eigen::Matrix<double, 3, 12>;
@@ -39,4 +40,4 @@ Vec12 element_force(const BeamModel& model, const ElementFrame& frame, const Ele
 /// Inverse of the left Jacobian of SO(3): d(log R) = Jl^-1(theta) w for R <- exp(w) R.
 Mat3 so3_left_jacobian_inverse(const Vec3& theta);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

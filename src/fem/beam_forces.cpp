@@ -1,9 +1,10 @@
 #include "fem/beam_forces.hpp"
+#include "core/layers.hpp"
 
 #include "core/error.hpp"
 #include "fem/beam_element.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 ElementJacobians jacobians_of(const BeamState& s, int e) { return element_jacobians(s.frames[e], s.R[e], s.R[e + 1]); }
@@ -86,4 +87,4 @@ Vec6 base_wrench(const BeamModel& model, const BeamState& s) {
   return -f.head<6>();
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

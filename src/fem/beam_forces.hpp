@@ -1,11 +1,12 @@
 #pragma once
+#include "core/layers.hpp"
 // Assembled beam quantities on all 6n DOFs (world frame, DOF order of fem/beam_model.hpp).
 #include <Eigen/Core>
 
 #include "fem/beam_model.hpp"
 #include "fem/beam_state.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 /// How the tangent stiffness is formed.
 enum class BeamTangent {
@@ -32,4 +33,4 @@ void beam_mass(const BeamModel& model, const BeamState& state, Eigen::MatrixXd& 
 /// Its negative is the load the needle puts on the robot.
 Vec6 base_wrench(const BeamModel& model, const BeamState& state);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

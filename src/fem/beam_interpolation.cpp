@@ -1,11 +1,12 @@
 #include "fem/beam_interpolation.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "fem/beam_element.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 struct Local {
@@ -126,4 +127,4 @@ double project_onto_beam(const BeamModel& model, const BeamState& state, const V
   return out;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Points on the needle's centreline for the needle-tissue coupling (docs/model.md#coupling): the point
 // and tangent at a rest abscissa s in [0, L] (0 at the base), its Jacobian with respect to the
 // node DOFs, and the projection of a world point onto the needle.
@@ -11,7 +12,7 @@
 #include "fem/beam_model.hpp"
 #include "fem/beam_state.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 struct BeamPoint {
   Vec3 position = Vec3::Zero();  // p(s), world (m)
@@ -42,4 +43,4 @@ Eigen::Matrix<double, 3, Eigen::Dynamic> beam_point_jacobian_free(const BeamMode
 /// continuous across element ends; ties go to the smaller s). Accurate to about 1e-12 L.
 double project_onto_beam(const BeamModel& model, const BeamState& state, const Vec3& y);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,4 +1,5 @@
 #include "fem/beam_model.hpp"
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -6,7 +7,7 @@
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 BeamSection circular_tube(double ro, double ri, double nu) {
@@ -118,4 +119,4 @@ BeamModel::BeamModel(const NeedleConfig& c) {
     for (int j = 0; j < 7; ++j) k_def_(i, j) = k_local_(def[i], def[j]);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

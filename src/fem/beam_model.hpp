@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The needle's immutable beam model (docs/model.md#needle): geometry, section, material, and the
 // element matrices in the element frame. Built once per variant from NeedleConfig and shared
 // read-only by all trials; the per-trial data is BeamState (fem/beam_state.hpp).
@@ -16,7 +17,7 @@
 
 #include "fem/needle_config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 using Mat12 = Eigen::Matrix<double, 12, 12>;
 using Vec12 = Eigen::Matrix<double, 12, 1>;
@@ -76,4 +77,4 @@ class BeamModel {
   Mat7 k_def_;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,9 +1,10 @@
 #include "fem/beam_state.hpp"
+#include "core/layers.hpp"
 
 #include "core/error.hpp"
 #include "fem/beam_element.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 BeamState make_rest_state(const BeamModel& model, const Pose& base) {
   BeamState s;
@@ -50,4 +51,4 @@ void apply_displacement(const BeamModel& model, BeamState& s, const Eigen::Ref<c
   update_frames(model, s);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

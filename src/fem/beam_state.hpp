@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Per-trial state of the needle beam: copyable by value (a few kB for 13 nodes), never touches
 // the model. Node orientations are rotation matrices R_i (node frame -> world; the node frame's
 // x axis is the local needle axis); at rest every R_i equals the base rotation.
@@ -9,7 +10,7 @@
 #include "core/pose.hpp"
 #include "fem/beam_model.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 /// Co-rotational frame of one element, a function of its two nodes (fem/beam_element.hpp).
 struct ElementFrame {
@@ -41,4 +42,4 @@ void place_base_rigidly(const BeamModel& model, BeamState& state, const Pose& ba
 /// The base pose follows node 0. Velocities are left unchanged.
 void apply_displacement(const BeamModel& model, BeamState& state, const Eigen::Ref<const Eigen::VectorXd>& dq);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

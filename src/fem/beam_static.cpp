@@ -1,4 +1,5 @@
 #include "fem/beam_static.hpp"
+#include "core/layers.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -7,7 +8,7 @@
 #include "core/error.hpp"
 #include "fem/beam_forces.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 BeamStaticResult solve_static(const BeamModel& model, BeamState& state, const Eigen::VectorXd& load,
                           const BeamStaticOptions& opt) {
@@ -55,4 +56,4 @@ BeamStaticResult solve_static(const BeamModel& model, BeamState& state, const Ei
   return res;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Static equilibrium of the needle with its base clamped, for verification and for setting up
 // pre-bent needles: Newton with the consistent tangent, load stepping, convergence checks.
 #include <Eigen/Core>
@@ -6,7 +7,7 @@
 #include "fem/beam_model.hpp"
 #include "fem/beam_state.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 struct BeamStaticOptions {
   int load_steps = 10;        // the load is applied in equal fractions
@@ -26,4 +27,4 @@ struct BeamStaticResult {
 BeamStaticResult solve_static(const BeamModel& model, BeamState& state, const Eigen::VectorXd& load,
                           const BeamStaticOptions& options = {});
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,8 +1,9 @@
 #include "fem/beam_system.hpp"
+#include "core/layers.hpp"
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 BeamSystem::BeamSystem(const BeamModel& model) : model_(&model) {
   const int n = model.dofs(), nf = model.free_dofs();
@@ -84,4 +85,4 @@ void advance_beam(const BeamModel& model, double h, BeamState& state,
   update_frames(model, state);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // One implicit-Euler step of the needle, in the pieces the coupling (sim/) calls, same form as
 // the tissue's (SOFA's EulerImplicitSolver, K = -df/dx, Rayleigh alpha/beta):
 //   A dv = b,  A = M (1 + h alpha) + h (h + beta) K,  b = h (f(x) - (alpha M + (h + beta) K) v),
@@ -17,7 +18,7 @@
 #include "fem/beam_model.hpp"
 #include "fem/beam_state.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 class BeamSystem {
  public:
@@ -79,4 +80,4 @@ class BeamSystem {
 void advance_beam(const BeamModel& model, double h, BeamState& state,
                   const Eigen::Ref<const Eigen::VectorXd>& dv_free, const Pose& base_end);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,11 +1,12 @@
 #include "fem/elastica.hpp"
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <string>
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 // State (theta, theta', x, y) along s in [0, 1] (lengths in units of L).
@@ -54,4 +55,4 @@ ElasticaTip elastica_cantilever_tip(double alpha, int steps) {
   return {u.x, u.y, u.th, k0};
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

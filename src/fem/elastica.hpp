@@ -1,10 +1,11 @@
 #pragma once
+#include "core/layers.hpp"
 // Independent large-deflection reference: the cantilever elastica with a tip load P normal to
 // the undeformed axis (fixed direction). With theta(s) the slope angle (toward the load),
 //   theta'' = -(P / EI) cos(theta),  theta(0) = 0,  theta'(L) = 0,
 // solved by shooting on theta'(0) (RK4, bisection); tip coordinates by integrating
 // x' = cos(theta), y' = sin(theta) with the same RK4 steps.
-namespace needlesteer {
+namespace needlesteer::fem {
 
 struct ElasticaTip {
   double axial = 0;       // tip coordinate along the undeformed axis, x(L) / L
@@ -17,4 +18,4 @@ struct ElasticaTip {
 /// RK4 steps along the beam. Throws InputError for alpha outside (0, 20].
 ElasticaTip elastica_cantilever_tip(double alpha, int steps = 2000);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

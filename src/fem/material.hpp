@@ -1,10 +1,11 @@
 #pragma once
+#include "core/layers.hpp"
 // Tissue material: isotropic linear elasticity (co-rotational), lumped mass, Rayleigh damping.
 #include <string_view>
 
 #include "core/config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 struct TissueMaterial {
   double young_modulus = 15e3;      // Pa
@@ -35,4 +36,4 @@ struct TissueMaterial {
   }
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,10 +1,11 @@
 #pragma once
+#include "core/layers.hpp"
 // The needle: a co-rotational 3D beam, 6 DOF per node, clamped at its base to the EEF pose.
 #include <string>
 
 #include "core/config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 struct NeedleConfig {
   double length = 0.15;            // m
@@ -42,4 +43,4 @@ struct NeedleConfig {
   }
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

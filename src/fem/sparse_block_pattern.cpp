@@ -1,10 +1,11 @@
 #include "fem/sparse_block_pattern.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 SparseBlockPattern::SparseBlockPattern(const std::vector<Tet>& tets, const std::vector<int>& node_to_block,
                                        int num_blocks)
@@ -71,4 +72,4 @@ void SparseBlockPattern::add_diagonal(SparseMatrix& M, int k, int c, double d) c
   M.valuePtr()[M.outerIndexPtr()[3 * k + c] + diag_offset_[k] + c] += d;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Fixed sparsity pattern of a node-block (3x3) symmetric matrix assembled from tets, over a
 // subset of "active" nodes (all nodes for K, the free nodes for the implicit system A).
 // The pattern is built once; per element and node pair (a, b) it stores where the 3x3 block
@@ -11,7 +12,7 @@
 
 #include "mesh/tet_mesh.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
@@ -53,4 +54,4 @@ class SparseBlockPattern {
   std::vector<int> diag_offset_;  // (num_blocks): offset of the diagonal block's first row inside its column
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,4 +1,5 @@
 #include "fem/sparse_solver.hpp"
+#include "core/layers.hpp"
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/SparseCholesky>
@@ -9,7 +10,7 @@
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 // Supernodal factorizes fastest from the gel size up, but its OpenBLAS level-3 calls share one
 // process-wide allocation mutex that parallel trials contend for, and factorizations are reused
@@ -94,4 +95,4 @@ void SparseSolver::solve_many(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen:
   std::visit([&](auto& s) { X = s.solve(B); }, impl_->solver);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Sparse direct solvers for symmetric positive definite systems behind one class:
 // Eigen SimplicialLDLT, CHOLMOD simplicial LDLT, CHOLMOD supernodal LLT (each object owns its
 // own cholmod_common: one solver per trial is thread-safe by construction). The symbolic
@@ -10,7 +11,7 @@
 
 #include "fem/sparse_block_pattern.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 enum class SparseBackend { kEigenLdlt, kCholmodSimplicial, kCholmodSupernodal };
 
@@ -48,4 +49,4 @@ class SparseSolver {
   bool factorized_ = false;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,4 +1,5 @@
 #include "fem/tet_element.hpp"
+#include "core/layers.hpp"
 
 #include <Eigen/LU>
 #include <cmath>
@@ -6,7 +7,7 @@
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 double lame_lambda(double E, double nu) { return E * nu / ((1 + nu) * (1 - 2 * nu)); }
 double lame_mu(double E, double nu) { return E / (2 * (1 + nu)); }
@@ -63,4 +64,4 @@ Mat3 polar_rotation(const Mat3& F) {
   throw NumericalError("polar decomposition did not converge");
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

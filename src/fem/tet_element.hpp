@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // One linear tetrahedron, co-rotational linear elasticity.
 //
 // Rotation choice: the polar decomposition F = R S of the deformation gradient
@@ -17,7 +18,7 @@
 #include "core/pose.hpp"
 #include "fem/material.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 using Mat12 = Eigen::Matrix<double, 12, 12>;
 using Vec12 = Eigen::Matrix<double, 12, 1>;
@@ -42,4 +43,4 @@ Mat3 deformation_gradient(const TetRest& rest, const std::array<Vec3, 4>& x);
 /// Rotation of the polar decomposition of F (det F > 0 required; NumericalError otherwise).
 Mat3 polar_rotation(const Mat3& F);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

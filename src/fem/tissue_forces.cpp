@@ -1,10 +1,11 @@
 #include "fem/tissue_forces.hpp"
+#include "core/layers.hpp"
 
 #include <string>
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 inline std::array<Vec3, 4> element_positions(const Eigen::VectorXd& x, const Tet& t) {
@@ -130,4 +131,4 @@ double strain_energy(const TissueModel& model, const Eigen::VectorXd& x, const s
   return energy;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

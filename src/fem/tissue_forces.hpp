@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Co-rotational elastic forces and stiffness of a whole tissue body (see tet_element.hpp).
 // Sign convention: f is the internal elastic force on the nodes (N); K = -df/dx (N/m),
 // positive semi-definite.
@@ -7,7 +8,7 @@
 
 #include "fem/tissue_model.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 /// Polar rotation of every element at node positions x ((3n) m) into R (resized once).
 /// NumericalError naming the element when one is inverted (det F <= 0) or x is not finite.
@@ -44,4 +45,4 @@ Eigen::VectorXd gravity_force(const TissueModel& model, const Vec3& g);
 /// Elastic strain energy sum_e 1/2 u_e^T K0 u_e, u_e = R^T x_e - X_e (J).
 double strain_energy(const TissueModel& model, const Eigen::VectorXd& x, const std::vector<Mat3>& R);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

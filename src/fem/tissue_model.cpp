@@ -1,11 +1,12 @@
 #include "fem/tissue_model.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <string>
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 void check_material(const TissueMaterial& m, const std::string& body) {
@@ -106,4 +107,4 @@ void TissueModel::scatter_free(const Eigen::Ref<const Eigen::VectorXd>& free, Ei
   for (int k = 0; k < num_free_nodes(); ++k) full.segment<3>(3 * free_nodes_[k]) = free.segment<3>(3 * k);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

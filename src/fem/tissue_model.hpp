@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The immutable model of the tissue: one or several bodies (a liver and a skin layer), each with
 // its own mesh, material and Dirichlet (fixed) nodes, merged into one block-diagonal system:
 // body b owns a contiguous range of nodes and tets of the merged mesh and no element couples two
@@ -17,7 +18,7 @@
 #include "fem/tet_element.hpp"
 #include "mesh/tet_mesh.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 /// One tissue body: its mesh, material and Dirichlet nodes (ids into its own mesh).
 struct TissueBody {
@@ -81,4 +82,4 @@ class TissueModel {
   SparseBlockPattern full_pattern_, free_pattern_;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,8 +1,9 @@
 #include "fem/tissue_state.hpp"
+#include "core/layers.hpp"
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 TissueState TissueState::at_rest(const TissueModel& model) {
   TissueState s;
@@ -25,4 +26,4 @@ void TissueState::set_fixed_targets(const Eigen::VectorXd& targets) {
   fixed_target = targets;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

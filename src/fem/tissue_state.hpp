@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The per-trial state of one tissue body: positions, velocities, element rotations, and the
 // prescribed positions of the fixed nodes at the end of the current step. Plain values: copying
 // it is a save, assigning it back a restore (the iso-constraint controller does that 12 times
@@ -9,7 +10,7 @@
 #include "core/pose.hpp"
 #include "fem/tissue_model.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 struct TissueState {
   Eigen::VectorXd x;             // (3n) m, current node positions
@@ -26,4 +27,4 @@ struct TissueState {
   void set_fixed_targets(const Eigen::VectorXd& targets);
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

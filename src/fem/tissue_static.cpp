@@ -1,4 +1,5 @@
 #include "fem/tissue_static.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +9,7 @@
 #include "fem/sparse_solver.hpp"
 #include "fem/tissue_forces.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 TissueStaticResult solve_static(const TissueModel& model, TissueState& state, const Eigen::VectorXd& f_ext,
                           const TissueStaticOptions& options) {
@@ -61,4 +62,4 @@ TissueStaticResult solve_static(const TissueModel& model, TissueState& state, co
   return result;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Quasi-static equilibrium of a tissue body: Newton on f(x) + f_ext = 0 with the co-rotational
 // tangent, K(x) dx = f_ext + f(x), fixed nodes held at their targets. For verification cases
 // and initial sag under gravity.
@@ -8,7 +9,7 @@
 #include "fem/tissue_model.hpp"
 #include "fem/tissue_state.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 struct TissueStaticOptions {
   int max_iterations = 50;
@@ -27,4 +28,4 @@ struct TissueStaticResult {
 TissueStaticResult solve_static(const TissueModel& model, TissueState& state, const Eigen::VectorXd& f_ext,
                           const TissueStaticOptions& options = {});
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

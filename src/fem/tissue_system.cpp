@@ -1,4 +1,5 @@
 #include "fem/tissue_system.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +8,7 @@
 #include "core/error.hpp"
 #include "fem/tissue_forces.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 TissueSystem::TissueSystem(std::shared_ptr<const TissueModel> model, const TissueSolverOptions& options, double dt)
     : model_(std::move(model)),
@@ -183,4 +184,4 @@ void TissueSystem::integrate(TissueState& state, const Eigen::VectorXd& dv) cons
   if (!state.x.allFinite()) throw NumericalError("tissue: non-finite positions after the step");
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The implicit Euler system of the tissue ("MM" phase of a step) and its solves ("FE"). With
 // several bodies (fem/tissue_model.hpp) it is their block-diagonal union: each body's block has
 // its own alpha, beta (A = M_b (1 + h alpha_b) + h (h + beta_b) K_b), the solves are shared.
@@ -39,7 +40,7 @@
 #include "fem/tissue_state.hpp"
 #include "mesh/tet_locator.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 /// How the free motion is solved between refactorizations (see above).
 enum class FreeMotionSolve { kPcg, kFactorized };
@@ -115,4 +116,4 @@ class TissueSystem {
   TissueSolveStats stats_;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,4 +1,5 @@
 #include "fem/verification_beam.hpp"
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -12,7 +13,7 @@
 #include "fem/beam_static.hpp"
 #include "fem/elastica.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -185,4 +186,4 @@ VerificationTable verify_beam() {
   return t;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,4 +1,5 @@
 #include "fem/verification_tissue.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <array>
@@ -17,7 +18,7 @@
 #include "fem/verification_tissue_bodies.hpp"
 #include "mesh/box_mesh.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 MeshConfig box(Vec3 size, int nx, int ny, int nz) {
@@ -240,4 +241,4 @@ VerificationTable verify_tissue() {
   return table;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

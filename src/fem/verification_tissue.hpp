@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Tissue FEM verification cases for `needlesteer verify` and the ctest label "verification":
 // rigid-motion invariance of the elastic force, uniaxial tension (E and nu recovered), the
 // constant-strain patch test, convergence of a clamped block under gravity with refinement,
@@ -6,8 +7,8 @@
 // (fem/verification_tissue_bodies.hpp).
 #include "core/verification.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 VerificationTable verify_tissue();
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

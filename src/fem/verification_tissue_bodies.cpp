@@ -1,4 +1,5 @@
 #include "fem/verification_tissue_bodies.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +13,7 @@
 #include "fem/tissue_system.hpp"
 #include "mesh/box_mesh.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 TetMesh box(Vec3 origin, Vec3 size, int nx, int ny, int nz) {
@@ -127,4 +128,4 @@ void add_tissue_bodies_rows(VerificationTable& table) {
   uniaxial_rows(table);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Verification of a tissue model with several bodies (fem/tissue_model.hpp): two disjoint bodies
 // in one model move exactly as each simulated alone (implicit Euler steps under gravity, each
 // with its own material and Rayleigh damping; and the static sag), and each body's Young's
@@ -6,8 +7,8 @@
 // --only tissue`.
 #include "core/verification.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 
 void add_tissue_bodies_rows(VerificationTable& table);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

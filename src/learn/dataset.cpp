@@ -1,4 +1,5 @@
 #include "learn/dataset.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>

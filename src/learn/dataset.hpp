@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The learning samples of one or more results databases (view `dataset_sample`,
 // schema/results.sql): inputs (14: EEF pose m/rad, T) and outputs (6: Delta X m/rad) per row,
 // grouped by insertion (database, variant, trial index).

@@ -1,4 +1,5 @@
 #include "learn/epoch_progress.hpp"
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <cstdio>

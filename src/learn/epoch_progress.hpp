@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Training progress on stderr: one line per epoch (train and validation loss, learning rate,
 // samples/s, ETA), plus the opening and closing summaries. Nothing with --quiet (no stream).
 #include <ostream>

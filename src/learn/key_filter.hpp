@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // A section body restricted to one of its keys, so list keys (which ConfigVisitor cannot visit)
 // can be written and documented between the scalar keys of their section.
 #include <string>

@@ -1,4 +1,5 @@
 #include "learn/lr_schedule.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>

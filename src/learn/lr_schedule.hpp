@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The learning rate per epoch (optimizer.schedule): none, step, plateau (on the validation
 // loss, like PyTorch's ReduceLROnPlateau with threshold 0) or cosine (half a cosine over the
 // epochs, like CosineAnnealingLR with T_max = epochs).

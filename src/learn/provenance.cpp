@@ -1,4 +1,5 @@
 #include "learn/provenance.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <fstream>

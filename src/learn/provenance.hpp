@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The JSON texts of a run: datasets_json and test_rmse_json (training_run columns) and the
 // model file's provenance (schema/model_format.md: commands, training run, datasets).
 #include <string>

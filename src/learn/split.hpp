@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The split by insertion (all samples of one trial in the same part, seeded) and the
 // standardized float32 matrices the network trains on (scalers fitted on the training part).
 #include <array>

@@ -1,5 +1,6 @@
 // TorchScript import: the second (and last) libtorch translation unit of learn/.
 #include "learn/torch_import.hpp"
+#include "core/layers.hpp"
 
 #include <torch/script.h>
 

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // `needlesteer train --import MODULE.pt`: weights trained elsewhere (PyTorch, saved with
 // torch.jit.save) brought in through TorchScript. No torch includes here (see torch_trainer.hpp).
 #include <filesystem>

@@ -1,5 +1,6 @@
 // The one training translation unit with libtorch in it (see torch_trainer.hpp).
 #include "learn/torch_trainer.hpp"
+#include "core/layers.hpp"
 
 #include <dlfcn.h>
 #include <torch/torch.h>

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The fcn / rfcn networks in libtorch and their Adam training (paper III.C), behind a header
 // without torch includes (libtorch's headers are slow to compile; only torch_trainer.cpp and
 // torch_import.cpp include them). Parameter names are exactly

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The training file (`needlesteer train FILE.yaml`, schema/train.md): typed sections described
 // once by visit_fields() (scalars, read by the study reader) and visit_lists() (the list keys,
 // which ConfigVisitor has no type for: read, written and documented by learn/ itself).

@@ -1,4 +1,5 @@
 #include "learn/training_loader.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <charconv>

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // load_training: training file -> YAML tree -> TrainingConfig (+ --set, --threads) -> checks ->
 // resolved YAML. The same reader as studies (study/yaml_reader.hpp): unknown keys, types, bounds
 // and choices are InputErrors "file:line:column: key.path: what; expected ...".

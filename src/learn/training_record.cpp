@@ -1,4 +1,5 @@
 #include "learn/training_record.hpp"
+#include "core/layers.hpp"
 
 #include <unistd.h>
 

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The `training_run` and `training_epoch` rows (schema/results.sql) of one run: the run is
 // inserted as 'running' before the first epoch, each epoch is committed as it ends, and the
 // run row is completed at the end (so a crash leaves a 'running' row with its epochs).

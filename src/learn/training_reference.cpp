@@ -1,4 +1,5 @@
 #include "learn/training_reference.hpp"
+#include "core/layers.hpp"
 
 #include <vector>
 

@@ -1,4 +1,5 @@
 #include "learn/training_run.hpp"
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // One `needlesteer train` run: data -> split -> scalers -> Adam epochs with early stopping ->
 // the model file and the training_run / training_epoch rows; or, with an import module, the
 // module's weights evaluated and stored instead of trained.

@@ -1,11 +1,12 @@
 #include "mesh/box_mesh.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <array>
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 
 TetMesh make_box_mesh(const MeshConfig& config) {
   const int nx = config.cells_x, ny = config.cells_y, nz = config.cells_z;
@@ -77,4 +78,4 @@ TetMesh make_box_mesh(const MeshConfig& config) {
   return mesh;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

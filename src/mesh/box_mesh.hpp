@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Structured tetrahedral box (the gel): cells_x * cells_y * cells_z hexahedra, 6 tets each
 // (Kuhn split along the main diagonal: conforming across cells, every tet positively oriented),
 // boundary triangles tagged "x-", "x+", "y-", "y+", "z-", "z+".
@@ -8,7 +9,7 @@
 #include "mesh/mesh_config.hpp"
 #include "mesh/tet_mesh.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 
 /// The box's face tags, in tag-id order: face f lies on axis f / 2, on its low side when f is even.
 inline constexpr std::array<std::string_view, 6> kBoxFaceTags{"x-", "x+", "y-", "y+", "z-", "z+"};
@@ -23,4 +24,4 @@ inline int box_face_index(std::string_view name) {
 /// Box of `config.size` (m) at `config.origin` (m). InputError on a non-positive size or cell count.
 TetMesh make_box_mesh(const MeshConfig& config);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

@@ -1,4 +1,5 @@
 #include "mesh/gmsh_import.hpp"
+#include "core/layers.hpp"
 
 #include <gmsh.h>
 
@@ -13,7 +14,7 @@
 #include "mesh/box_mesh.hpp"
 #include "mesh/liver_phantom.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 namespace {
 
 std::mutex& gmsh_mutex() {
@@ -229,4 +230,4 @@ TetMesh load_mesh(const MeshConfig& config, const std::string& base_dir) {
   return std::move(load_mesh_volumes(config, {config.volume}, base_dir).front());
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Import of Gmsh meshes (.msh) through the Gmsh C++ API. Linear tets (type 4) become the
 // elements; triangles (type 2) in 2D physical groups become tagged boundary faces named by
 // their physical names ("physical <tag>" when unnamed). Gmsh is not thread-safe: every call is
@@ -10,7 +11,7 @@
 #include "mesh/mesh_config.hpp"
 #include "mesh/tet_mesh.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 
 /// Scoped use of the Gmsh API: holds the process-wide Gmsh mutex, initializes Gmsh silently
 /// (General.Terminal = 0, no config files) and finalizes it on destruction. Every use of gmsh::
@@ -46,4 +47,4 @@ TetMesh load_mesh(const MeshConfig& config, const std::string& base_dir = "");
 std::vector<TetMesh> load_mesh_volumes(const MeshConfig& config, const std::vector<std::string>& volumes,
                                        const std::string& base_dir = "");
 
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

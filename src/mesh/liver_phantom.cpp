@@ -1,4 +1,5 @@
 #include "mesh/liver_phantom.hpp"
+#include "core/layers.hpp"
 
 #include <gmsh.h>
 
@@ -9,7 +10,7 @@
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 namespace {
 
 namespace occ = gmsh::model::occ;
@@ -119,4 +120,4 @@ void make_liver_phantom_model(const MeshConfig& config) {
   }
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The liver phantom (paper IV.D; the CT-derived 3D-IRCADb-02 mesh is not available offline), made
 // with the Gmsh API (OpenCASCADE kernel) on any machine. Frame: x left-right (+ to the patient's
 // left), y superior-inferior (+ towards the head), z anterior-posterior (+ to the front), metres.
@@ -19,11 +20,11 @@
 //            (the wall's four edges, held).
 #include "mesh/mesh_config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 
 /// Builds and meshes the phantom as the current Gmsh model; call inside a GmshSession
 /// (mesh/gmsh_import.hpp). `config.mesh_size` (liver) and `config.skin_mesh_size` (wall) set the
 /// element sizes. InputError if a size is not positive or Gmsh fails.
 void make_liver_phantom_model(const MeshConfig& config);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

@@ -1,11 +1,12 @@
 #pragma once
+#include "core/layers.hpp"
 // Where a tissue mesh comes from: the structured box generator (the gel), a Gmsh .msh file, or
 // the liver phantom generated with the Gmsh API (mesh/liver_phantom.hpp).
 #include <string>
 
 #include "core/config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 
 // Every member has an initializer, so a designated initializer names only the fields it sets
 // (make_box_mesh({.size = ..., .cells_x = ...})) without -Wmissing-field-initializers.
@@ -53,4 +54,4 @@ struct MeshConfig {
   }
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

@@ -1,4 +1,5 @@
 #include "mesh/tet_locator.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +7,7 @@
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 
 Eigen::VectorXd flatten_positions(const std::vector<Vec3>& nodes) {
   Eigen::VectorXd x(3 * nodes.size());
@@ -156,4 +157,4 @@ TetLocation TetLocator::locate_nearest(const Vec3& p) const {
   return best;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

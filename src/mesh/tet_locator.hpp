@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Point location in a tetrahedral mesh: which tet contains a world point, and its barycentric
 // coordinates. A uniform grid of tet bounding boxes makes a query O(1) on average.
 // Build it on the rest positions (material points of the shaft constraints) or on any current
@@ -9,7 +10,7 @@
 
 #include "mesh/tet_mesh.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 
 struct TetLocation {
   int tet = -1;                     // element index
@@ -51,4 +52,4 @@ class TetLocator {
 /// Node positions of a mesh as one (3n) vector (m), node-major: x0 y0 z0 x1 ...
 Eigen::VectorXd flatten_positions(const std::vector<Vec3>& nodes);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

@@ -1,11 +1,12 @@
 #include "mesh/tet_mesh.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <sstream>
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 
 double signed_tet_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   return (b - a).cross(c - a).dot(d - a) / 6.0;
@@ -103,4 +104,4 @@ std::vector<Tri> boundary_triangles(const std::vector<Tet>& tets) {
   return out;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // A linear tetrahedral mesh: nodes (m), positively oriented tets, tagged boundary triangles.
 #include <array>
 #include <string>
@@ -7,7 +8,7 @@
 
 #include "core/pose.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 
 using Tet = std::array<int, 4>;   // node ids; orientation: signed volume > 0
 using Tri = std::array<int, 3>;   // node ids of a boundary triangle (outward normal, right hand)
@@ -48,4 +49,4 @@ std::vector<Tri> boundary_triangles(const std::vector<Tet>& tets);
 /// Signed volume of the tet (a, b, c, d): ((b-a) x (c-a)) . (d-a) / 6 (m^3).
 double signed_tet_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

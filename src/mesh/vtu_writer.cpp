@@ -1,11 +1,12 @@
 #include "mesh/vtu_writer.hpp"
+#include "core/layers.hpp"
 
 #include <fstream>
 #include <iomanip>
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 
 int VtuGrid::add_points(const Eigen::VectorXd& xyz) {
   NS_CHECK(xyz.size() % 3 == 0, "VtuGrid::add_points: size not a multiple of 3");
@@ -142,4 +143,4 @@ VtuGrid VtuGrid::from_points(const std::vector<Vec3>& pts) {
   return g;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // VTK unstructured grid (.vtu, XML, ascii) for ParaView: points, cells of mixed kinds
 // (tets for tissue, polylines for the needle and trajectory, vertices for constraint points),
 // point and cell data arrays. Grids can be appended into one (arrays missing in one part are
@@ -10,7 +11,7 @@
 #include "core/pose.hpp"
 #include "mesh/tet_mesh.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 
 enum class VtuCellType : int { kVertex = 1, kPolyLine = 4, kTriangle = 5, kTetra = 10 };
 
@@ -58,4 +59,4 @@ class VtuGrid {
   std::vector<Array> point_data_, cell_data_;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

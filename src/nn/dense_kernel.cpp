@@ -1,4 +1,5 @@
 #include "nn/dense_kernel.hpp"
+#include "core/layers.hpp"
 
 #include <Eigen/Core>
 

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The inner loop of the forward pass: one fully connected layer at batch 1, on zero-padded
 // row-major float32 storage. The project builds for baseline x86-64 (SSE2); an AVX2 + FMA kernel
 // chosen at run time runs the FCN near the cache bandwidth its weights allow, well ahead of

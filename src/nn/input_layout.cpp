@@ -1,4 +1,5 @@
 #include "nn/input_layout.hpp"
+#include "core/layers.hpp"
 
 #include "core/pose.hpp"
 

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // What the network sees and says: the input and output layouts of a model (schema/model_format.md).
 //  - paper (14 -> 6): the EEF pose and T of eq. 11-12 in, Delta X of eq. 13 out, world frame. The
 //    paper's choice; theta_1 and theta_2 are angles without a direction, and the small errors

@@ -1,4 +1,5 @@
 #include "nn/json.hpp"
+#include "core/layers.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // JSON: one library (nlohmann/json) and one text form. Every JSON text the program writes (the
 // model header, the training provenance and columns, `results --json`, the paired comparison)
 // goes through json_text, so numbers are spelled alike everywhere and a model written twice is

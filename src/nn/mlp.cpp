@@ -1,4 +1,5 @@
 #include "nn/mlp.hpp"
+#include "core/layers.hpp"
 
 #include <string>
 

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The inverse model's forward pass in float32 (no libtorch): the fcn / rfcn networks of a model
 // file with its scalers (float64) around them. Eigen storage; the layers run an AVX2 kernel
 // where the CPU has one (nn/dense_kernel.hpp). Allocation-free after construction; not

@@ -1,4 +1,5 @@
 #include "nn/model_file.hpp"
+#include "core/layers.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

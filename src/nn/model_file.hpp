@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The model file (.nsmodel, schema/model_format.md): architecture, input/output layout, both
 // StandardScalers, weights and provenance in one file. Written by `needlesteer train`, read by
 // the fcn / rfcn controllers. No libtorch here: the controllers run a plain Eigen forward pass.

@@ -1,4 +1,5 @@
 #include "report/fig_end_errors.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 

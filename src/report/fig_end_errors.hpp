@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Fig. 9 style: end-of-insertion errors per scenario and controller as Tukey box plots
 // (box: quartiles, bar: median, diamond: mean, whiskers: furthest data within 1.5 IQR,
 // circles: outliers), distance |q_target - q_tip| (mm) and theta_1 (rad), from trial.end_tip_error

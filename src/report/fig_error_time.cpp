@@ -1,4 +1,5 @@
 #include "report/fig_error_time.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Fig. 8 / Fig. 11 style: distance error (mm) and angular error theta_1 (rad) against time (s),
 // one line per controller (mean over trials) with a +/- 1 sample-standard-deviation band, one
 // panel column per scenario. Each trial's stored series is resampled by linear interpolation

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Figures of swept studies (issue 13): the end-of-insertion distance error as Tukey box plots
 // against a swept quantity, one box per controller, a panel per second quantity.
 //   mismatch      studies/mismatch_gel.yaml: the controller's model against the world. The

@@ -1,4 +1,5 @@
 #include "report/figure_inputs.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The runs behind one figure set: several databases (one per study) combined, their finished
 // trials grouped by (scenario, controller). Variants of different studies with the same
 // controller name are the same series.

@@ -1,4 +1,5 @@
 #include "report/figure_set.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 

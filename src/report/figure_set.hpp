@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // `needlesteer figures`: the paper's figure set from stored runs (never re-simulated):
 //   fig8   error vs time per gel scenario      fig8_error_vs_time.png + .csv
 //   fig9   end-of-insertion box plots          fig9_end_errors.png + .csv

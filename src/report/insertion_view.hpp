@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // `needlesteer render`: one stored insertion drawn as the paper's Fig. 7 and Fig. 10 show it: the
 // tissue at rest (the box of tissue.mesh; a Gmsh mesh or the liver phantom rebuilt from the
 // stored study, each body's silhouette: liver and skin), the needle at several instants (shape table), the

@@ -1,4 +1,5 @@
 #include "report/nice_ticks.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>

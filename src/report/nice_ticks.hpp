@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // "Nice" axis ranges and tick values (1, 2, 5 x 10^k steps; Heckbert, Graphics Gems I, 1990).
 #include <string>
 #include <vector>

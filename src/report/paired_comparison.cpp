@@ -1,4 +1,5 @@
 #include "report/paired_comparison.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // `needlesteer results DB --compare A B`: two variants of one study, paired by trial index.
 // Trial i of every variant has the same seed and target, so the differences d_i = A_i - B_i over
 // the trials done in both variants are paired observations; per metric: means, the mean

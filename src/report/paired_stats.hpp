@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Statistics of paired differences d_i = a_i - b_i: Student's t quantile (for the confidence
 // interval of the mean difference) and the two-sided Wilcoxon signed-rank test. Pure functions,
 // no database, so they can be checked against hand computations.

@@ -1,4 +1,5 @@
 #include "report/plot_axes.hpp"
+#include "core/layers.hpp"
 
 #include <opencv2/imgproc.hpp>
 

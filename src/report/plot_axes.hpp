@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // One panel of a figure on a cv::Mat: data-to-pixel mapping, grid, ticks with numbers, axis
 // labels with units, and the marks (lines, shaded bands, box plots). Data are drawn into the plot
 // area only (clipped); call frame() first and spine() after the data.

@@ -1,4 +1,5 @@
 #include "report/plot_figure.hpp"
+#include "core/layers.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>

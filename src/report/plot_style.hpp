@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Look of every figure: the Okabe-Ito colour-blind-safe palette (Okabe & Ito 2008, as in
 // Wong, Nature Methods 8:441, 2011), Hershey font sizes legible at 1600 px wide, line widths.
 #include <opencv2/core.hpp>

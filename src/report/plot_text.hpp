@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Anti-aliased Hershey text with alignment, and vertical (rotated) text for y-axis labels.
 #include <opencv2/core.hpp>
 #include <string>

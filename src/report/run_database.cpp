@@ -1,4 +1,5 @@
 #include "report/run_database.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +11,8 @@
 
 namespace needlesteer::report {
 
-static_assert(kResultsSchemaVersion == needlesteer::kResultsSchemaVersion &&
-                  kResultsApplicationId == needlesteer::kResultsApplicationId,
+static_assert(kResultsSchemaVersion == needlesteer::store::kResultsSchemaVersion &&
+                  kResultsApplicationId == needlesteer::store::kResultsApplicationId,
               "the figures read the results schema the store writes");
 
 int VariantRow::done_count() const {

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // One results database as the figures see it: the study, its variants (with their scenario) and
 // the trial rows; step series and needle shapes are read on demand. Read-only, never re-simulates.
 #include <array>

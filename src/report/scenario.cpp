@@ -1,4 +1,5 @@
 #include "report/scenario.hpp"
+#include "core/layers.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -116,14 +117,14 @@ ScenarioInfo classify_scenario(std::string_view variant_yaml, std::string_view s
   info.model_young_modulus_scale =
       number_or({"controller", "internal_model", "young_modulus_scale"}, Dimension::kDimensionless, 1.0);
   info.model_friction_scale = number_or({"controller", "internal_model", "friction_scale"}, Dimension::kDimensionless, 1.0);
-  const std::string waveform = text_or(child(root, {"tissue", "motion", "waveform"}), MotionConfig{}.waveform);
-  const std::string shape = text_or(child(root, {"trajectory", "shape"}), TrajectoryConfig{}.shape);
+  const std::string waveform = text_or(child(root, {"tissue", "motion", "waveform"}), scene::MotionConfig{}.waveform);
+  const std::string shape = text_or(child(root, {"trajectory", "shape"}), scene::TrajectoryConfig{}.shape);
   const bool moving = waveform != "none" || (!child(root, {"tissue", "motion", "waveform"}) &&
                                              name.find("moving") != std::string::npos);
   const bool curved = shape == "arc" || (!child(root, {"trajectory", "shape"}) &&
                                          (name.find("curve") != std::string::npos || name.find("arc") != std::string::npos));
   if (shape == "arc") {
-    const TrajectoryConfig defaults;
+    const scene::TrajectoryConfig defaults;  // header-only: the defaults of scene's config
     info.min_curvature = number_or({"trajectory", "min_curvature"}, Dimension::kDimensionless, defaults.min_curvature);
     info.max_curvature = number_or({"trajectory", "max_curvature"}, Dimension::kDimensionless, defaults.max_curvature);
   }

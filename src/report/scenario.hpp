@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Which experiment a variant's trials belong to (paper IV.B / IV.D), read from its resolved YAML:
 // static/moving tissue (tissue.motion.waveform), straight/curved path (trajectory.shape),
 // gel box or liver phantom (tissue.mesh.source, or "liver" in the study name).

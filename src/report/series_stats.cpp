@@ -1,4 +1,5 @@
 #include "report/series_stats.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>

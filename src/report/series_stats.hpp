@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Statistics of stored series: resampling onto a common time axis (linear interpolation),
 // mean and spread per time, and the five-number summary of box plots.
 #include <span>

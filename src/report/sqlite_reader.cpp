@@ -1,4 +1,5 @@
 #include "report/sqlite_reader.hpp"
+#include "core/layers.hpp"
 
 #include <sqlite3.h>
 

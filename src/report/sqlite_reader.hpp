@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Read-only access to a results database through the raw SQLite C API: a small RAII wrapper
 // (the report layer only reads; the store layer owns writing).
 #include <filesystem>

@@ -1,4 +1,5 @@
 #include "report/tables.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>

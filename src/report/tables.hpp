@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Table I (training runs: initial loss, final loss, best epoch) and Table II (phase timings
 // MM / Inv / FE per controller at the end of insertion, ms and % of the step), as text tables.
 #include <optional>

@@ -1,4 +1,5 @@
 #include "report/text_table.hpp"
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // A table of text cells written as CSV (RFC 4180 quoting) or as a GitHub Markdown table.
 #include <filesystem>
 #include <string>

@@ -1,11 +1,12 @@
 #include "robot/cartesian_motion_controller.hpp"
+#include "core/layers.hpp"
 
 #include <Eigen/Cholesky>
 #include <string>
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 namespace {
 
 Vec3 clamped(const Vec3& v, double max_norm) {
@@ -72,4 +73,4 @@ const Vec6& CartesianMotionController::update(const Vec6& q_measured, const Pose
   return q_;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // A Cartesian motion controller in the style of the FZI cartesian_controllers
 // (docs/references.md#fzi-cartesian_controllers; Scherzinger et al., IROS 2017 "forward dynamics compliance control").
 // Each controller update (driver rate, 500 Hz by default):
@@ -18,7 +19,7 @@
 #include "robot/robot_config.hpp"
 #include "robot/ur3e_kinematics.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 
 class CartesianMotionController {
  public:
@@ -48,4 +49,4 @@ class CartesianMotionController {
   Ur3eFrames frames_;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

@@ -1,6 +1,7 @@
 #include "robot/delay_line.hpp"
+#include "core/layers.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 
 const Pose& DelayLine::output_at(double t) {
   // Tolerance for times that are sums of periods (1 ns): a command due "now" is delivered.
@@ -16,4 +17,4 @@ const Pose& DelayLine::output_at(double t) {
   return output_;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Command latency as a delay line: a pose issued at time t becomes visible at t + latency
 // (ROS 2 transport + controller). Zero-order hold: the output is the latest delivered pose.
 #include <cstddef>
@@ -6,7 +7,7 @@
 
 #include "core/pose.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 
 class DelayLine {
  public:
@@ -37,4 +38,4 @@ class DelayLine {
   Pose output_;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

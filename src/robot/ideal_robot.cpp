@@ -1,4 +1,5 @@
 #include "robot/ideal_robot.hpp"
+#include "core/layers.hpp"
 
 #include <string>
 
@@ -6,7 +7,7 @@
 #include "core/trial.hpp"
 #include "robot/pose_speed_limiter.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 
 void require_finite_pose(const Pose& pose, const char* what) {
   if (!pose.p.allFinite() || !pose.R.allFinite()) throw NumericalError(std::string(what) + ": non-finite EEF pose");
@@ -37,4 +38,4 @@ void IdealRobot::advance(double dt) {
 
 Vec6 IdealRobot::joints() const { return Vec6::Constant(kNaN); }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

@@ -1,10 +1,11 @@
 #pragma once
+#include "core/layers.hpp"
 // The ideal robot (gel experiments, paper IV.B): each advance(dt) the EEF moves to the
 // command, at most max_linear_speed * dt in translation and max_angular_speed * dt in
 // rotation. No latency, no noise, no joints (joints() is NaN). Works in the sim frame.
 #include "robot/robot.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 
 class IdealRobot final : public Robot {
  public:
@@ -29,4 +30,4 @@ class IdealRobot final : public Robot {
 /// Throws NumericalError naming `what` when the pose has a non-finite entry.
 void require_finite_pose(const Pose& pose, const char* what);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

@@ -1,6 +1,7 @@
 #include "robot/pose_speed_limiter.hpp"
+#include "core/layers.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 
 Pose step_towards(const Pose& from, const Pose& to, double max_step_p, double max_step_r) {
   Pose out = to;
@@ -13,4 +14,4 @@ Pose step_towards(const Pose& from, const Pose& to, double max_step_p, double ma
   return out;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The robot that holds the needle base (docs/model.md#robot). The trial loop drives it once per
 // control period (50 Hz):
 //
@@ -35,7 +36,7 @@
 #include "core/pose.hpp"
 #include "robot/robot_config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 
 class Robot {
  public:
@@ -70,4 +71,4 @@ class Robot {
 /// Builds the robot of `config` (validated; InputError on inconsistent values).
 std::unique_ptr<Robot> make_robot(const RobotConfig& config);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

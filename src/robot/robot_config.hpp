@@ -1,11 +1,12 @@
 #pragma once
+#include "core/layers.hpp"
 // Which robot moves the needle base and how (docs/model.md#robot, docs/references.md#ur3e).
 // Owned by the robot layer.
 #include <string>
 
 #include "core/config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 
 /// The UR3e arm and its FZI-style Cartesian motion controller (docs/references.md#fzi-cartesian_controllers).
 struct Ur3eConfig {
@@ -95,4 +96,4 @@ struct RobotConfig {
   }
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

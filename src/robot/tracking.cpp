@@ -1,4 +1,5 @@
 #include "robot/tracking.hpp"
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <limits>
@@ -6,7 +7,7 @@
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 
 TrackingStats track_reference(Robot& robot, const PoseReference& reference, double duration, double dt,
                               double settle, std::uint64_t seed, double max_lag, double lag_step) {
@@ -51,4 +52,4 @@ TrackingStats track_reference(Robot& robot, const PoseReference& reference, doub
   return s;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

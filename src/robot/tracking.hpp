@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Tracking of a reference EEF motion by a robot: the numbers the bench and the tests report
 // (issue 4: lag and error for a 2 mm/s insertion and a 12 mm / 4 s respiration-like motion).
 #include <functional>
@@ -6,7 +7,7 @@
 #include "core/pose.hpp"
 #include "robot/robot.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 
 /// Reference EEF pose (sim frame) as a function of time (s).
 using PoseReference = std::function<Pose(double t)>;
@@ -26,4 +27,4 @@ struct TrackingStats {
 TrackingStats track_reference(Robot& robot, const PoseReference& reference, double duration, double dt,
                               double settle, std::uint64_t seed = 1, double max_lag = 1.0, double lag_step = 1e-3);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

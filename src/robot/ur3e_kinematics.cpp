@@ -1,9 +1,10 @@
 #include "robot/ur3e_kinematics.hpp"
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <limits>
 
-namespace needlesteer {
+namespace needlesteer::robot {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
@@ -133,4 +134,4 @@ bool ur3e_within_limits(const Vec6& q) {
   return true;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

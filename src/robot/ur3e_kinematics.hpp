@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // UR3e kinematics from the official standard-DH table (docs/references.md#ur3e: Universal Robots ROS 2
 // description, config/ur3e): T_{i-1,i} = Rz(q_i) Tz(d_i) Tx(a_i) Rx(alpha_i).
 // Frame 0 is the robot base, frame 6 the flange (tool0). The EEF (needle base) is a fixed tool
@@ -17,7 +18,7 @@
 
 #include "core/pose.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
@@ -79,4 +80,4 @@ class Ur3eKinematics {
 /// True when every joint is within its position limit.
 bool ur3e_within_limits(const Vec6& q);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

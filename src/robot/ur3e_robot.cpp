@@ -1,4 +1,5 @@
 #include "robot/ur3e_robot.hpp"
+#include "core/layers.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <sstream>
@@ -8,7 +9,7 @@
 #include "robot/ideal_robot.hpp"
 #include "robot/pose_speed_limiter.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 namespace {
 
 void require(bool ok, const char* key, const char* what) {
@@ -140,4 +141,4 @@ double Ur3eRobot::min_singular_value() const {
   return std::sqrt(std::max(eig.eigenvalues()[0], 0.0));
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

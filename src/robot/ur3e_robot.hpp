@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The UR3e arm driven by the FZI-style Cartesian motion controller (docs/model.md#robot, issue 4).
 // Signal path of a command (sim frame -> robot base frame through the registration):
 //   command(target_sim, t) -> base^-1 target -> delay line (latency) -> speed limiter
@@ -20,7 +21,7 @@
 #include "robot/robot.hpp"
 #include "robot/ur3e_kinematics.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 
 class Ur3eRobot final : public Robot {
  public:
@@ -67,4 +68,4 @@ class Ur3eRobot final : public Robot {
   double peak_speed_ratio_ = 0.0;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

@@ -1,4 +1,5 @@
 #include "robot/verification.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <string>
@@ -8,7 +9,7 @@
 #include "robot/robot.hpp"
 #include "robot/ur3e_kinematics.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -177,4 +178,4 @@ VerificationTable verify_robot() {
   return t;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

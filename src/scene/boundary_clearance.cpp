@@ -1,9 +1,10 @@
 #include "scene/boundary_clearance.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <limits>
 
-namespace needlesteer {
+namespace needlesteer::scene {
 
 // Closest point on a triangle by Voronoi regions (Ericson, Real-Time Collision Detection 5.1.5).
 double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
@@ -40,4 +41,4 @@ double BoundaryClearance::operator()(const Vec3& p) const {
   return d;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

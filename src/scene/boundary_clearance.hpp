@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Distance from a point to a tetrahedral mesh's boundary (its boundary triangles, rest
 // positions). Target sampling keeps targets this far inside the gel.
 #include <vector>
@@ -6,7 +7,7 @@
 #include "core/pose.hpp"
 #include "mesh/tet_mesh.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 
 /// Distance from p to triangle (a, b, c) (m).
 double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
@@ -21,4 +22,4 @@ class BoundaryClearance {
   std::vector<std::array<Vec3, 3>> triangles_;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

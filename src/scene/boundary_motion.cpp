@@ -1,11 +1,12 @@
 #include "scene/boundary_motion.hpp"
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <numbers>
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 
 BoundaryMotion::BoundaryMotion(const MotionConfig& c) {
   if (c.waveform == "none") kind_ = Kind::kNone;
@@ -51,4 +52,4 @@ Vec3 BoundaryMotion::velocity(double t) const {
   return Vec3::Zero();
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Prescribed motion of the clamped face (the moving gel; respiration on the liver's diaphragm
 // surface): a translation d(t) = w(t) a applied to every clamped node, a = amplitude * direction
 // or, when non-zero, axis_amplitudes (per axis, in phase).
@@ -10,7 +11,7 @@
 #include "core/pose.hpp"
 #include "scene/scene_config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 
 class BoundaryMotion {
  public:
@@ -32,4 +33,4 @@ class BoundaryMotion {
   int n_ = 1;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

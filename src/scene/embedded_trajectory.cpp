@@ -1,4 +1,5 @@
 #include "scene/embedded_trajectory.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +7,7 @@
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 
 EmbeddedTrajectory::EmbeddedTrajectory(const PathShape& shape, const TetMesh& mesh, const TetLocator& rest_locator,
                                        double spacing)
@@ -113,4 +114,4 @@ void EmbeddedTrajectory::polyline(const Eigen::VectorXd& x, std::vector<Vec3>& o
   for (int i = 0; i < sample_count(); ++i) out[static_cast<size_t>(i)] = sample(i, x);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // A trajectory embedded in the tissue's material frame (docs/model.md#scenarios): the rest-frame path is
 // sampled every `spacing` along its arc length, each sample is embedded by barycentric
 // coordinates in its rest tetrahedron, and the deformed path at any time is the polyline through
@@ -15,7 +16,7 @@
 #include "mesh/tet_locator.hpp"
 #include "scene/path_shape.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 
 class EmbeddedTrajectory {
  public:
@@ -62,4 +63,4 @@ inline double virtual_target_abscissa(double t, double speed, double length) {
   return s < 0.0 ? 0.0 : (s > length ? length : s);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

@@ -1,10 +1,11 @@
 #include "scene/path_shape.hpp"
+#include "core/layers.hpp"
 
 #include <cmath>
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 
 PathShape PathShape::straight(const Vec3& entry, const Vec3& direction, double length) {
   return arc(entry, direction, Vec3::Zero(), 0.0, length);
@@ -41,4 +42,4 @@ Vec3 PathShape::tangent(double s) const {
   return std::cos(a) * d_ + std::sin(a) * m_;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The trajectory's geometry in the tissue's rest (material) frame, before embedding: a straight
 // line or a circular arc starting at the entry point, parameterized by arc length s in
 // [0, length] (m).
@@ -7,7 +8,7 @@
 //             d the unit tangent at the entry, m the unit normal (towards the centre), m . d = 0.
 #include "core/pose.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 
 class PathShape {
  public:
@@ -28,4 +29,4 @@ class PathShape {
   double curvature_ = 0.0, length_ = 0.0;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Scenario description: the tissue body (and an optional skin body), boundary conditions and
 // motion, where the needle starts, the trajectory and how targets are sampled (docs/model.md#scenarios).
 // Owned by the scene layer.
@@ -8,7 +9,7 @@
 #include "fem/material.hpp"
 #include "mesh/mesh_config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 
 /// Prescribed periodic motion of the clamped nodes (the moving gel; respiration on the liver's
 /// diaphragm-side surface).
@@ -183,4 +184,4 @@ struct TargetConfig {
   }
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

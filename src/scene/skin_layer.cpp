@@ -1,11 +1,12 @@
 #include "scene/skin_layer.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 
 #include "core/error.hpp"
 #include "mesh/box_mesh.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 
 namespace {
 
@@ -50,4 +51,4 @@ std::vector<int> skin_clamped_nodes(const TetMesh& skin_mesh, const SkinConfig& 
   return ids;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

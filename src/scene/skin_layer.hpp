@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The skin body of TissueConfig::skin (paper IV.D): a box slab in front of one face of the tissue
 // box, the gap between them, the box's lateral extent and cells.
 #include <string>
@@ -8,7 +9,7 @@
 #include "mesh/tet_mesh.hpp"
 #include "scene/scene_config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 
 /// The slab's box mesh settings: in front of the tissue box's face `entry_face` (x-, x+, y-, y+,
 /// z-, z+), `skin.gap` away from it, `skin.thickness` thick with `skin.cells` cells across; the
@@ -21,4 +22,4 @@ MeshConfig skin_box(const MeshConfig& tissue, const SkinConfig& skin, const std:
 std::vector<int> skin_clamped_nodes(const TetMesh& skin_mesh, const SkinConfig& skin, const std::string& entry_face,
                                     const std::string& tissue_clamp);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

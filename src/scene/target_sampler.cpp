@@ -1,4 +1,5 @@
 #include "scene/target_sampler.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +9,7 @@
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 namespace {
 
 // Rest-frame path checks: inside everywhere (sampled every 2 mm; with a target body, inside it
@@ -174,4 +175,4 @@ double longest_path(const TrajectoryConfig& trajectory, const TargetConfig& targ
   return trajectory.length;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Per-trial trajectory and target sampling (paper Fig. 4, IV.B): the target lies
 // trajectory.length from the entry point (straight: Euclidean; arc: along the arc, so every
 // trial inserts the same length), within targets.max_angle of the entry direction, inside the
@@ -20,7 +21,7 @@
 #include "scene/path_shape.hpp"
 #include "scene/scene_config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 
 /// Draws the rest-frame trajectory of one trial. `direction` is the unit entry direction.
 /// `target_body` (several bodies: the body the targets lie in, e.g. the liver under the skin):
@@ -79,4 +80,4 @@ inline Rng trajectory_rng(std::uint64_t trial_seed, int trial_index) {
   return Rng::for_trial(trial_seed, rng_stream::kTarget, static_cast<std::uint64_t>(trial_index));
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

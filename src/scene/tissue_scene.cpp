@@ -1,4 +1,5 @@
 #include "scene/tissue_scene.hpp"
+#include "core/layers.hpp"
 
 #include "core/error.hpp"
 #include "mesh/box_mesh.hpp"
@@ -8,7 +9,7 @@
 #include <algorithm>
 #include <limits>
 
-namespace needlesteer {
+namespace needlesteer::scene {
 
 Vec3 face_centre(const TetMesh& mesh, const std::string& name) {
   const int tag = mesh.tag_id(name);
@@ -135,4 +136,4 @@ Pose TissueScene::needle_start_pose(const NeedleStartConfig& start, double needl
   return {tip - needle_length * axis, rotation_between(Vec3::UnitX(), axis)};
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

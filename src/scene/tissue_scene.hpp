@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The scenario's immutable part (docs/model.md#scenarios): the tissue built from TissueConfig (mesh from
 // the box generator, a Gmsh file or the liver phantom; the clamped face = Dirichlet nodes moving
 // with the prescribed motion (the moving gel, respiration on the liver's diaphragm surface), the
@@ -18,7 +19,7 @@
 #include "scene/path_shape.hpp"
 #include "scene/scene_config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 
 class TissueScene {
  public:
@@ -75,4 +76,4 @@ class TissueScene {
 /// Area-weighted centre of the boundary faces tagged `name` (m). InputError for an unknown tag.
 Vec3 face_centre(const TetMesh& mesh, const std::string& name);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

@@ -1,6 +1,7 @@
 #include "sim/constraint_problem.hpp"
+#include "core/layers.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 
 void ConstraintProblem::resize(int m) {
   if (W.rows() != m) W.resize(m, m);
@@ -10,4 +11,4 @@ void ConstraintProblem::resize(int m) {
   blocks.clear();
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The constraint problem of one step in constraint space (paper eq. 3):
 //   g = g_free + W lambda,
 // where lambda (m) are the constraint forces (N), W (m x m) the Delassus operator at position
@@ -8,7 +9,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-namespace needlesteer {
+namespace needlesteer::sim {
 
 enum class BlockKind {
   /// 1-3 rows, g = 0 (lateral rows of a shaft or tip point, viscous axial rows).
@@ -42,4 +43,4 @@ struct ConstraintProblem {
   void resize(int m);
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

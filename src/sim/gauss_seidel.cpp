@@ -1,4 +1,5 @@
 #include "sim/gauss_seidel.hpp"
+#include "core/layers.hpp"
 
 #include <Eigen/LU>
 
@@ -8,7 +9,7 @@
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 namespace {
 
 Eigen::Matrix3d invert_block(const Eigen::MatrixXd& W, int r, int n, int block_index) {
@@ -258,4 +259,4 @@ GaussSeidelReport GaussSeidelSolver::solve(const ConstraintProblem& problem, Eig
   return report;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

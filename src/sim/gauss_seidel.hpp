@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Projected Gauss-Seidel by constraint block (paper II; SOFA GenericConstraintSolver): each sweep
 // solves every block exactly against the current forces of the others, then projects it onto its
 // law (contact: lambda >= 0; friction: the axial force on its bound). Warm-started from the
@@ -19,7 +20,7 @@
 
 #include "sim/constraint_problem.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 
 struct GaussSeidelSettings {
   int max_iterations = 1000;
@@ -57,4 +58,4 @@ class GaussSeidelSolver {
   Eigen::VectorXd rhs_, trial_, gap_;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

@@ -1,11 +1,12 @@
 #pragma once
+#include "core/layers.hpp"
 // The needle-tissue insertion model (docs/model.md#coupling): puncture, tip constraint, shaft points,
 // axial friction. Owned by the sim layer.
 #include <string>
 
 #include "core/config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 
 /// The axial shaft friction law (the order is insertion.friction's names).
 enum class ShaftFriction { kNone, kCoulomb, kViscous };
@@ -48,4 +49,4 @@ struct InsertionConfig {
   }
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

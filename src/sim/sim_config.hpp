@@ -1,11 +1,12 @@
 #pragma once
+#include "core/layers.hpp"
 // Time stepping, linear solvers and the constraint solver (paper II, docs/model.md#time-step).
 // Owned by the sim layer: add fields here (with visit_fields entries) as the solver grows.
 #include <string>
 
 #include "core/config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 
 /// simulation.free_motion (the order is its names): auto picks pcg or factorized by mesh size.
 enum class FreeMotion { kAuto, kPcg, kFactorized };
@@ -57,4 +58,4 @@ struct SimConfig {
   }
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

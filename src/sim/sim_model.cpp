@@ -1,10 +1,11 @@
 #include "sim/sim_model.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 
 std::shared_ptr<const SimModel> SimModel::create(std::shared_ptr<const TissueModel> tissue,
                                                  std::shared_ptr<const BeamModel> needle, const SimConfig& sim,
@@ -36,4 +37,4 @@ std::shared_ptr<const SimModel> SimModel::create(std::shared_ptr<const TissueMod
   return m;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

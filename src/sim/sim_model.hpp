@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The immutable model of a needle insertion (docs/design.md#model-and-state): the tissue (one or several bodies,
 // fem/tissue_model.hpp), the needle, the solver and insertion settings, and the derived lookup
 // data (rest-mesh point locator over every body, each body's entry surface). Built once per
@@ -13,7 +14,7 @@
 #include "sim/insertion_config.hpp"
 #include "sim/sim_config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 
 class SimModel {
  public:
@@ -52,4 +53,4 @@ class SimModel {
   std::vector<std::vector<Tri>> entry_triangles_;  // per body
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The per-trial state of an insertion: plain values, copyable. Copying it is a save, assigning
 // it back a restore; it holds no model data and no solver workspace (that is Simulator's).
 #include <Eigen/Core>
@@ -8,7 +9,7 @@
 #include "fem/tissue_state.hpp"
 #include "mesh/tet_locator.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 
 /// A shaft constraint point: a material point of the tissue held on the needle shaft.
 struct ShaftPoint {
@@ -36,4 +37,4 @@ struct SimState {
   int step = 0;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

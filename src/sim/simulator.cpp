@@ -1,4 +1,5 @@
 #include "sim/simulator.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +8,7 @@
 #include "core/stopwatch.hpp"
 #include "fem/beam_interpolation.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 namespace {
 
 // m: how far the first entry point must be ahead of the tip for the needle to be out (round-off
@@ -471,4 +472,4 @@ StepReport Simulator::step(SimState& state, const Pose& base_end) {
   return finish(state, base_end, state);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

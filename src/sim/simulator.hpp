@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // One simulation step of the needle insertion (paper eq. 1-4, docs/design.md#the-step-pipeline), in two calls:
 //
 //   Simulator sim(model);                      // per-trial workspace (systems, caches, scratch)
@@ -43,7 +44,7 @@
 #include "sim/sim_state.hpp"
 #include "sim/step_linearization.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 
 /// Diagnostics and outputs of one step.
 struct StepReport {
@@ -179,4 +180,4 @@ class Simulator {
   Eigen::VectorXd needle_dv_, tissue_dv_, full_dq_;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

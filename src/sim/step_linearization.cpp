@@ -1,8 +1,9 @@
 // Simulator::linearize: the same algebra as Simulator::finish, kept affine (see the header).
 #include "core/error.hpp"
+#include "core/layers.hpp"
 #include "sim/simulator.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 
 void Simulator::linearize(const SimState& state, StepLinearization& out) const {
   NS_CHECK(prepared_, "Simulator::linearize without prepare");
@@ -31,4 +32,4 @@ void Simulator::linearize(const SimState& state, StepLinearization& out) const {
   }
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The prepared step as an affine map of the needle-base increment and the constraint forces,
 // for controllers that solve in constraint space (obj-constraint, Baksic 2020).
 //
@@ -12,7 +13,7 @@
 // node 0 being the base. The tissue side of the correction is in W.
 #include <Eigen/Core>
 
-namespace needlesteer {
+namespace needlesteer::sim {
 
 struct StepLinearization {
   Eigen::VectorXd dq0;                      // (6 n) m, rad
@@ -22,4 +23,4 @@ struct StepLinearization {
   Eigen::Matrix<double, Eigen::Dynamic, 6> B;   // (m x 6)
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

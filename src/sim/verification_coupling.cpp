@@ -1,4 +1,5 @@
 #include "sim/verification_coupling.hpp"
+#include "core/layers.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -7,7 +8,7 @@
 #include "core/rng.hpp"
 #include "sim/gauss_seidel.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 namespace {
 
 Eigen::MatrixXd random_matrix(Rng& rng, int r, int c) {
@@ -167,4 +168,4 @@ VerificationTable verify_coupling() {
   return table;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

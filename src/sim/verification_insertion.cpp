@@ -1,4 +1,5 @@
 #include "sim/verification_insertion.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +15,7 @@
 #include "sim/simulator.hpp"
 #include "sim/verification_insertion_bodies.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 namespace {
 
 void add_point_force(const TissueModel& tissue, const TetLocation& at, const Vec3& f, Eigen::VectorXd& f_ext) {
@@ -122,4 +123,4 @@ VerificationTable verify_insertion(FreeMotion free_motion) {
   return table;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Verification of the insertion model (issue 3, "Straight insertion into the gel"): the needle
 // pushed straight along the centre axis of a gel box whose mesh is mirror symmetric about the
 // two planes through that axis (mesh split "mirrored", far face clamped), so by symmetry the exact
@@ -13,9 +14,9 @@
 #include "core/verification.hpp"
 #include "sim/sim_config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 
 /// `free_motion`: simulation.free_motion of both set-ups (the tests run "pcg" and "factorized").
 VerificationTable verify_insertion(FreeMotion free_motion = FreeMotion::kAuto);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

@@ -1,4 +1,5 @@
 #include "sim/verification_insertion_bodies.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,7 @@
 #include "mesh/box_mesh.hpp"
 #include "sim/simulator.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 namespace {
 
 constexpr double kSkinOuter = -0.013, kSkinInner = -0.005;  // m: x of the skin's faces; the gel starts at 0
@@ -136,4 +137,4 @@ void add_skin_insertion_rows(VerificationTable& table, const SimConfig& sim) {
                    st.gap_steps > 0 ? 1.0 + st.gap_ratio_err : 0.0, 1e-12});
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Verification of the insertion model over several bodies: the needle pushed straight along the
 // centre axis through a skin slab (8 mm, E 20 kPa, nu 0.3, held at its rim), a 5 mm gap and a
 // gel (15 kPa), all mirror symmetric about the two planes through the axis. Checks two puncture
@@ -14,7 +15,7 @@
 #include "sim/insertion_config.hpp"
 #include "sim/sim_model.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 
 /// What the skin + gap + gel insertion measured.
 struct SkinInsertionStats {
@@ -44,4 +45,4 @@ SkinInsertionStats run_skin_insertion(const InsertionConfig& insertion, const Si
 
 void add_skin_insertion_rows(VerificationTable& table, const SimConfig& sim = {});
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

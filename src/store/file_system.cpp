@@ -1,11 +1,12 @@
 #include "store/file_system.hpp"
+#include "core/layers.hpp"
 
 #include <sys/vfs.h>
 
 #include <cstdlib>
 #include <string_view>
 
-namespace needlesteer {
+namespace needlesteer::store {
 
 std::optional<FileSystemKind> remote_file_system_kind(unsigned long long f_type) {
   // Magic numbers from linux/magic.h and the file systems' sources.
@@ -37,4 +38,4 @@ std::optional<FileSystemKind> remote_file_system(const std::filesystem::path& pa
   return remote_file_system_kind(static_cast<unsigned long long>(fs.f_type));
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::store

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Which file system holds a results database: SQLite on a network file system is not supported
 // (its POSIX locks are unreliable there and WAL's shared-memory index does not work across
 // machines, so two machines writing one file corrupt it; sqlite.org/wal.html, "WAL does not work
@@ -9,7 +10,7 @@
 #include <optional>
 #include <string>
 
-namespace needlesteer {
+namespace needlesteer::store {
 
 struct FileSystemKind {
   std::string name;      // "nfs", "smb", "cifs", "fuse", ...
@@ -24,4 +25,4 @@ std::optional<FileSystemKind> remote_file_system_kind(unsigned long long f_type)
 /// NEEDLESTEER_TEST_FS_TYPE (an f_type in hex, e.g. 0x6969) stands for what statfs says.
 std::optional<FileSystemKind> remote_file_system(const std::filesystem::path& path);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::store

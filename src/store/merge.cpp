@@ -1,11 +1,12 @@
 #include "store/merge.hpp"
+#include "core/layers.hpp"
 
 #include <set>
 
 #include "core/error.hpp"
 #include "store/results_db.hpp"
 
-namespace needlesteer {
+namespace needlesteer::store {
 namespace {
 
 // Column names of `table` except those in `skip`, comma-separated and prefixed.
@@ -114,4 +115,4 @@ MergeReport merge_databases(const std::filesystem::path& out, const std::vector<
   return report;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::store

@@ -1,11 +1,12 @@
 #pragma once
+#include "core/layers.hpp"
 // `needlesteer merge`: combines the shard databases of one study into one database that holds
 // exactly what a single run would have stored (trial and step rows equal, ids aside).
 #include <filesystem>
 #include <string>
 #include <vector>
 
-namespace needlesteer {
+namespace needlesteer::store {
 
 struct MergeReport {
   int shards = 0;
@@ -18,4 +19,4 @@ struct MergeReport {
 /// Writes to "<out>.partial" and renames at the end: a failed merge leaves no `out`.
 MergeReport merge_databases(const std::filesystem::path& out, const std::vector<std::filesystem::path>& shards);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::store

@@ -1,4 +1,5 @@
 #include "store/results_db.hpp"
+#include "core/layers.hpp"
 
 #include <sqlite3.h>
 
@@ -10,7 +11,7 @@
 #include "core/error.hpp"
 #include "needlesteer/results_schema.hpp"
 
-namespace needlesteer {
+namespace needlesteer::store {
 namespace {
 
 Database::Mode db_mode(const std::filesystem::path& path, ResultsDb::Open mode) {
@@ -236,4 +237,4 @@ void ResultsDb::add_pending(const std::vector<std::pair<TrialKey, std::uint64_t>
   tx.commit();
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::store

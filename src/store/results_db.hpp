@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The results database of one study (schema/results.sql): opening with the ownership and
 // version checks, the study and variant records, and the trial bookkeeping the runner needs.
 // One study per database. Connections: the runner's (this class, main thread) and the writer's
@@ -14,7 +15,7 @@
 #include "core/trial.hpp"
 #include "store/sqlite.hpp"
 
-namespace needlesteer {
+namespace needlesteer::store {
 
 /// PRAGMA application_id of our files (0x4E52544B) and the schema version this program writes.
 inline constexpr std::int64_t kResultsApplicationId = 0x4E52544B;
@@ -105,4 +106,4 @@ class ResultsDb {
   Database db_;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::store

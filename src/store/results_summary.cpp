@@ -1,11 +1,12 @@
 #include "store/results_summary.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::store {
 namespace {
 
 double median(std::vector<double> v) {
@@ -102,4 +103,4 @@ std::vector<VariantStats> variant_stats(Database& db) {
   return out;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::store

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Per-variant statistics of a results database: what `needlesteer results` and the runner's
 // closing table show. Errors are over trials with status `done`; std is the population standard
 // deviation (as the variant_summary view).
@@ -9,7 +10,7 @@
 #include "core/trial.hpp"
 #include "store/sqlite.hpp"
 
-namespace needlesteer {
+namespace needlesteer::store {
 
 struct VariantStats {
   int idx = 0;
@@ -36,4 +37,4 @@ struct VariantStats {
 /// One entry per variant, in study order.
 std::vector<VariantStats> variant_stats(Database& db);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::store

@@ -1,11 +1,12 @@
 #include "store/sqlite.hpp"
+#include "core/layers.hpp"
 
 #include <sqlite3.h>
 
 #include <cmath>
 #include <limits>
 
-namespace needlesteer {
+namespace needlesteer::store {
 
 Database::Database(const std::filesystem::path& path, Mode mode) : path_(path) {
   const int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX |
@@ -138,4 +139,4 @@ void Transaction::commit() {
   open_ = false;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::store

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Thin RAII wrappers over the SQLite C API: a connection, a prepared statement, a transaction.
 // Errors become StoreError (an I/O or database failure: exit code 1), carrying SQLite's message
 // and the database path. NaN doubles are stored as NULL (SQLite's own rule) and read back as NaN.
@@ -12,7 +13,7 @@
 struct sqlite3;
 struct sqlite3_stmt;
 
-namespace needlesteer {
+namespace needlesteer::store {
 
 /// A database or file-system failure (not bad user input).
 class StoreError : public std::runtime_error {
@@ -107,4 +108,4 @@ class Transaction {
   bool open_ = true;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::store

@@ -1,4 +1,5 @@
 #include "store/trial_claim.hpp"
+#include "core/layers.hpp"
 
 #include <signal.h>
 #include <unistd.h>
@@ -13,7 +14,7 @@
 #include <set>
 #include <sstream>
 
-namespace needlesteer {
+namespace needlesteer::store {
 namespace {
 
 // Start time of process `pid` in clock ticks since boot (field 22 of /proc/<pid>/stat), or "-".
@@ -114,4 +115,4 @@ bool claim_is_live(const std::optional<std::string>& owner, double heartbeat, do
   return process_alive(*o);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::store

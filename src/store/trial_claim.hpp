@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Trial claims: how several `needlesteer study` processes share one results database on one
 // machine (docs/cli.md#several-workers).
 //
@@ -24,7 +25,7 @@
 #include <optional>
 #include <string>
 
-namespace needlesteer {
+namespace needlesteer::store {
 
 /// Heartbeat period and the age at which a claim is taken over (seconds).
 struct ClaimTiming {
@@ -72,4 +73,4 @@ std::string this_host_name();
 /// NULL) is held by a live worker at time `now`: see the rules at the top of this file.
 bool claim_is_live(const std::optional<std::string>& owner, double heartbeat, double now, const ClaimTiming& timing);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::store

@@ -1,9 +1,10 @@
 #include "store/trial_recorder.hpp"
+#include "core/layers.hpp"
 
 #include <bit>
 #include <cstring>
 
-namespace needlesteer {
+namespace needlesteer::store {
 
 struct TrialRecorder::Statements {
   explicit Statements(Database& db)
@@ -174,4 +175,4 @@ std::string encode_shape_nodes(const NeedleShape& shape) {
   return out;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::store

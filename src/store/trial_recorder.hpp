@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Writes trial outcomes into a results database: one transaction per finished trial (its row
 // with the summary metrics of core/trial.hpp `summarize`, its step series and needle shapes),
 // so a crash never leaves half a trial and loses at most the trials still in flight.
@@ -13,7 +14,7 @@
 #include "store/sqlite.hpp"
 #include "store/trial_claim.hpp"
 
-namespace needlesteer {
+namespace needlesteer::store {
 
 class TrialRecorder {
  public:
@@ -48,4 +49,4 @@ class TrialRecorder {
 /// Needle nodes as the `shape.nodes` blob: little-endian float64 x, y, z per node.
 std::string encode_shape_nodes(const NeedleShape& shape);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::store

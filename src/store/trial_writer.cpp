@@ -1,4 +1,5 @@
 #include "store/trial_writer.hpp"
+#include "core/layers.hpp"
 
 #include <sqlite3.h>
 
@@ -7,7 +8,7 @@
 #include "core/error.hpp"
 #include "store/trial_recorder.hpp"
 
-namespace needlesteer {
+namespace needlesteer::store {
 
 TrialWriter::TrialWriter(const std::filesystem::path& db_path, std::size_t capacity, CommittedFn on_committed,
                          std::string owner, ClaimTiming timing)
@@ -134,4 +135,4 @@ void TrialWriter::loop(const std::filesystem::path& db_path) {
   }
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::store

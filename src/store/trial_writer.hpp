@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The single writer thread: workers hand it trial events through a bounded queue (a slow disk
 // slows the workers down instead of piling results up in memory); it owns its own connection
 // and commits one transaction per finished trial. It also claims trials for the workers (a
@@ -19,7 +20,7 @@
 #include "store/results_db.hpp"
 #include "store/trial_claim.hpp"
 
-namespace needlesteer {
+namespace needlesteer::store {
 
 class TrialWriter {
  public:
@@ -72,4 +73,4 @@ class TrialWriter {
   std::thread thread_;
 };
 
-}  // namespace needlesteer
+}  // namespace needlesteer::store

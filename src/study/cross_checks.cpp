@@ -1,11 +1,12 @@
 #include "study/cross_checks.hpp"
+#include "core/layers.hpp"
 
 #include "core/error.hpp"
 #include "mesh/box_mesh.hpp"
 #include "scene/target_sampler.hpp"
 #include "study/value_text.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 
 void check_cross_fields(const TrialConfig& c, const std::string& where, const std::string& scope) {
   const auto fail = [&](const std::string& what) { throw InputError(where, scope + ": " + what); };
@@ -51,4 +52,4 @@ void check_cross_fields(const TrialConfig& c, const std::string& where, const st
   }
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

@@ -1,10 +1,11 @@
 #pragma once
+#include "core/layers.hpp"
 // Content hash of a resolved study: equal texts, equal hashes, on every platform.
 #include <cstdint>
 #include <string>
 #include <string_view>
 
-namespace needlesteer {
+namespace needlesteer::study {
 
 /// FNV-1a, 64 bits.
 std::uint64_t fnv1a64(std::string_view bytes);
@@ -12,4 +13,4 @@ std::uint64_t fnv1a64(std::string_view bytes);
 /// fnv1a64 as 16 lower-case hex digits.
 std::string content_hash_hex(std::string_view bytes);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

@@ -1,4 +1,5 @@
 #include "study/overrides.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -7,7 +8,7 @@
 #include "core/error.hpp"
 #include "study/yaml_file.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 std::vector<std::string> split_path(const std::string& path) {
@@ -82,4 +83,4 @@ SetItem parse_set_item(const std::string& item) {
   return s;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // `--set key.path=value` items: a key path into the study (study.*, tissue.*, ..., or
 // variants.<name>.* for one variant) and a value read as YAML ("8 kPa", "[0, 1, 0]", "true").
 // An item becomes a one-key YAML tree that the ordinary reader applies, so it gets the same
@@ -9,7 +10,7 @@
 
 #include "study/yaml_reader.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 
 struct SetItem {
   std::string text;     // as given on the command line
@@ -24,4 +25,4 @@ struct SetItem {
 /// Parses "key.path=value". Throws InputError on a malformed item.
 SetItem parse_set_item(const std::string& item);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

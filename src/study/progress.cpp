@@ -1,11 +1,12 @@
 #include "study/progress.hpp"
+#include "core/layers.hpp"
 
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 std::string fixed(double v, int digits) {
@@ -127,4 +128,4 @@ void print_variant_table(std::ostream& out, const std::vector<VariantStats>& sta
   }
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

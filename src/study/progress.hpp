@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Progress of a study run on stderr: a live bar (done/total, failures, rate, ETA) when stderr is
 // a terminal, one line per `every` trials otherwise (logs, SLURM), nothing with --quiet; and the
 // closing table per variant (trials by status, end tip error mean/std/median/max in mm).
@@ -11,7 +12,7 @@
 #include "store/results_summary.hpp"
 #include "study/runner.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 
 class Progress : public RunObserver {
  public:
@@ -43,4 +44,4 @@ void print_variant_table(std::ostream& out, const std::vector<VariantStats>& sta
 /// "1:05:09" / "4:07" / "12 s".
 std::string format_duration(double seconds);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

@@ -1,9 +1,10 @@
 #include "study/reference_table.hpp"
+#include "core/layers.hpp"
 
 #include "study/key_suggestion.hpp"
 #include "study/value_text.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 // A table cell: '|' escaped, line breaks as spaces.
@@ -81,4 +82,4 @@ std::string render_reference_tables(const std::vector<ReferenceTable>& tables) {
   return out;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The key tables of the generated file references (schema/study.md, schema/train.md): a
 // ConfigVisitor that lists the keys a visit_fields() visits, and their markdown.
 #include <cstddef>
@@ -8,7 +9,7 @@
 
 #include "core/config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 
 /// One key of a reference table.
 struct ReferenceRow {
@@ -52,4 +53,4 @@ std::string markdown_code(const std::string& s);
 /// The tables with rows as markdown ("### `path`", the doc, the key table).
 std::string render_reference_tables(const std::vector<ReferenceTable>& tables);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

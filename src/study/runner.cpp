@@ -1,4 +1,5 @@
 #include "study/runner.hpp"
+#include "core/layers.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/info.h>
@@ -20,7 +21,7 @@
 #include "study/key_suggestion.hpp"
 #include "study/runner_math_threads.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 bool parse_int(std::string_view s, int& out) {
@@ -252,4 +253,4 @@ RunReport run_study(const Study& study, const std::vector<std::unique_ptr<TrialP
   return report;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Runs a study's trials in parallel into its results database (docs/design.md, "Storage").
 //
 // Trials: variant x trial index; trial i of every variant has seed trial_seed(study.seed, i), so
@@ -30,7 +31,7 @@
 #include "store/trial_claim.hpp"
 #include "study/study.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 
 /// "--shard I/N": this run holds the trials with trial_index % count == index.
 struct Shard {
@@ -111,4 +112,4 @@ RunReport run_study(const Study& study, const std::vector<std::unique_ptr<TrialP
 /// Number of worker threads `requested` means (0: the cores available to this process).
 int resolve_threads(int requested);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

@@ -1,11 +1,12 @@
 #include "study/runner_math_threads.hpp"
+#include "core/layers.hpp"
 
 #include <dlfcn.h>
 
 #include <cstdlib>
 #include <initializer_list>
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 // Looked up at run time: the libraries are optional dependencies of the solvers below us.
 void call_if_loaded(const char* symbol, int n) {
@@ -28,4 +29,4 @@ void pin_math_threads_in_this_thread() {
   call_if_loaded("omp_set_num_threads", 1);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

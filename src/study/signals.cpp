@@ -1,11 +1,12 @@
 #include "study/signals.hpp"
+#include "core/layers.hpp"
 
 #include <signal.h>
 #include <unistd.h>
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 // The CLI's exit code for an interrupted run (cli/exit_codes.hpp kInterrupted: 128 + SIGINT).
@@ -51,4 +52,4 @@ StopSignals::~StopSignals() {
   g_flag.store(nullptr);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

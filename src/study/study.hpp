@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // A loaded, resolved study: the unit of reproducibility (docs/design.md).
 // Contract between the YAML loader (study/study_loader.*) and the runner/store/CLI.
 #include <cstdint>
@@ -9,7 +10,7 @@
 
 #include "control/trial_config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 
 /// One compared configuration, run on the same trials (same targets and seeds) as the others.
 struct VariantSpec {
@@ -53,4 +54,4 @@ Study load_study(const std::filesystem::path& file, const StudyOverrides& overri
 /// variant runs the same trial with the same seed (identical targets).
 std::uint64_t trial_seed(std::uint64_t study_seed, int trial_index);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

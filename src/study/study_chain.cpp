@@ -1,11 +1,12 @@
 #include "study/study_chain.hpp"
+#include "core/layers.hpp"
 
 #include <system_error>
 
 #include "core/error.hpp"
 #include "study/yaml_file.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 std::filesystem::path identity(const std::filesystem::path& p) {
@@ -70,4 +71,4 @@ std::vector<StudyLayer> read_study_chain(const std::filesystem::path& file) {
   return out;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

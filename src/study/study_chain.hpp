@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Study inheritance: a study file may name another as its `base:`; the chain of files it
 // inherits from, read and parsed, each with its own source so messages name the right file.
 #include <filesystem>
@@ -9,7 +10,7 @@
 
 #include "study/yaml_reader.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 
 /// One file of a study's chain.
 struct StudyLayer {
@@ -26,4 +27,4 @@ struct StudyLayer {
 /// file name, and for an empty file.
 std::vector<StudyLayer> read_study_chain(const std::filesystem::path& file);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // The layout of a study file: a `study:` section, the base TrialConfig sections at top level,
 // and `variants:` (a list of TrialConfig overrides, read separately by the loader).
 #include <string>
@@ -6,7 +7,7 @@
 #include "control/trial_config.hpp"
 #include "core/config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 
 /// Study-level settings (the `study:` section).
 struct StudySettings {
@@ -39,4 +40,4 @@ inline void visit_variant(ConfigVisitor& v, std::string& name, TrialConfig& conf
   config.visit_fields(v);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

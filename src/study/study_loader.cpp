@@ -1,6 +1,7 @@
 // load_study: file -> YAML tree -> base TrialConfig (+ --set) -> variants (+ variant --set)
 // -> cross-field checks -> resolved YAML and content hash.
 #include "core/error.hpp"
+#include "core/layers.hpp"
 #include "core/rng.hpp"
 #include "study/cross_checks.hpp"
 #include "nn/model_file.hpp"
@@ -15,7 +16,7 @@
 #include "study/yaml_reader.hpp"
 #include "study/yaml_writer.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 // Names appear in `--set variants.<name>.k=v` and in file names: keep them to one safe token.
@@ -185,4 +186,4 @@ std::uint64_t trial_seed(std::uint64_t study_seed, int trial_index) {
   return splitmix64(a);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

@@ -1,11 +1,12 @@
 #include "study/study_reference.hpp"
+#include "core/layers.hpp"
 
 #include <vector>
 
 #include "study/reference_table.hpp"
 #include "study/study_document.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 constexpr const char* kIntro = R"(# Study file reference
@@ -131,4 +132,4 @@ std::string study_reference_markdown() {
   return std::string(kIntro) + render_reference_tables(tables) + render_reference_tables(variant_tables);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

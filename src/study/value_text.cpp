@@ -1,4 +1,5 @@
 #include "study/value_text.hpp"
+#include "core/layers.hpp"
 
 #include <array>
 #include <charconv>
@@ -6,7 +7,7 @@
 
 #include "core/quoted_text.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 
 std::string format_number(double x) {
   std::array<char, 64> buf{};
@@ -60,4 +61,4 @@ std::string format_vector3(const Vec3& v) {
   return s.append(format_number(v.z())).append("]");
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

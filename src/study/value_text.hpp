@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Text forms of config values shared by the YAML writer, the parser's messages and the
 // study reference, so all three print a value the same way.
 #include <string>
@@ -6,7 +7,7 @@
 
 #include "core/config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 
 /// Shortest text that parses back to exactly `x` ("0.02", "2e+11", "15000").
 std::string format_number(double x);
@@ -20,4 +21,4 @@ std::string yaml_string(std::string_view s);
 /// "[x, y, z]" with format_number.
 std::string format_vector3(const Vec3& v);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

@@ -1,4 +1,5 @@
 #include "study/variant_sweep.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -10,7 +11,7 @@
 #include "study/value_text.hpp"
 #include "study/yaml_writer.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 // A product of axes beyond this is a typo, not a study (the shipped sweeps have 33 and 45).
@@ -307,4 +308,4 @@ std::vector<SweptVariant> expand_sweep(const YAML::Node& sweep, const YamlSource
   return out;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

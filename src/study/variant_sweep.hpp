@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // `variants: - sweep: {...}`: one entry that generates variants over the cartesian product of
 // named axes. A `set` entry ties a key to an axis (`r`), or to the base value scaled by it
 // (`base * r`, `base / r`), so that values that must agree (a controller's belief factor and
@@ -12,7 +13,7 @@
 #include "control/trial_config.hpp"
 #include "study/yaml_reader.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 
 struct SweptVariant {
   std::string name;
@@ -24,4 +25,4 @@ struct SweptVariant {
 std::vector<SweptVariant> expand_sweep(const YAML::Node& sweep, const YamlSource& source, const TrialConfig& base,
                                        const std::string& path);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

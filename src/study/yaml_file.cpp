@@ -1,4 +1,5 @@
 #include "study/yaml_file.hpp"
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -7,7 +8,7 @@
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 
 std::string read_input_file(const std::filesystem::path& file, std::string_view what) {
   // A regular file or a pipe (`<(...)`), of a size an input file can have: a directory or a
@@ -77,4 +78,4 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   }
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Reading a YAML input file (a study, a training file) into a tree, with errors as InputErrors.
 #include <filesystem>
 #include <string>
@@ -6,7 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-namespace needlesteer {
+namespace needlesteer::study {
 
 /// The file's bytes. Throws InputError(file, "cannot read the <what>").
 std::string read_input_file(const std::filesystem::path& file, std::string_view what);
@@ -19,4 +20,4 @@ std::size_t first_invalid_utf8(std::string_view text);
 /// is text that is not UTF-8 (the study's strings go into the database's TEXT columns).
 YAML::Node parse_yaml(const std::string& text, const std::string& file);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

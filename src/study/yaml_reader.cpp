@@ -1,4 +1,5 @@
 #include "study/yaml_reader.hpp"
+#include "core/layers.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -9,7 +10,7 @@
 #include "study/key_suggestion.hpp"
 #include "study/value_text.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 class KeyLister final : public ConfigVisitor {
@@ -241,4 +242,4 @@ void apply_yaml(const YAML::Node& node, const YamlSource& source, const VisitBod
   body(reader);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

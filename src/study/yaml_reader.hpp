@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // YAML -> typed config: a ConfigVisitor that reads a yaml-cpp mapping into any struct with
 // visit_fields(). Keys present overwrite the struct's values, missing keys keep them, so the
 // same reader applies the file, a variant's overrides and `--set` items in turn.
@@ -11,7 +12,7 @@
 
 #include "core/config.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 
 /// Where nodes come from, for messages.
 struct YamlSource {
@@ -33,4 +34,4 @@ std::string yaml_where(const YAML::Node& node, const YamlSource& source);
 /// The keys `body` visits at its own level, in visiting order.
 std::vector<std::string> config_keys(const VisitBody& body);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

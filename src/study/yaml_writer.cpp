@@ -1,8 +1,9 @@
 #include "study/yaml_writer.hpp"
+#include "core/layers.hpp"
 
 #include "study/value_text.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 class Writer final : public ConfigVisitor {
@@ -65,4 +66,4 @@ std::string write_yaml(const VisitBody& body, int indent, const FlatValues* base
   return out;
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

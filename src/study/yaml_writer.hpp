@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Typed config -> YAML: every key with its value in SI, numbers in the shortest text that reads
 // back to the same double, so parsing the output gives the identical config. A comment after a
 // quantity names its SI unit. Deterministic: the same config always gives the same bytes.
@@ -7,7 +8,7 @@
 
 #include "study/yaml_reader.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 
 /// "key.path" -> value text of every leaf (as written, without the unit comment).
 using FlatValues = std::map<std::string, std::string>;
@@ -18,4 +19,4 @@ using FlatValues = std::map<std::string, std::string>;
 std::string write_yaml(const VisitBody& body, int indent = 0, const FlatValues* baseline = nullptr,
                        FlatValues* flat = nullptr);
 
-}  // namespace needlesteer
+}  // namespace needlesteer::study

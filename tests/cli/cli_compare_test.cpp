@@ -1,6 +1,7 @@
 // End-to-end: `needlesteer results DB --compare A B [--json]` on a small database, and its exit
 // codes for an unknown variant (bad input) and A == B (usage).
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <string>
@@ -11,7 +12,7 @@
 #include "nn/json.hpp"
 #include "store/results_db.hpp"
 
-namespace needlesteer {
+namespace needlesteer::cli {
 namespace {
 
 using testing::CliScratch;
@@ -105,4 +106,4 @@ TEST(CliCompare, UnknownVariantIsBadInputAndSameVariantIsUsage) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::cli

@@ -2,12 +2,13 @@
 // control step; shards + merge and thread counts give the same sample table as one run, and a
 // resume adds nothing.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "cli/exit_codes.hpp"
 #include "cli_run.hpp"
 #include "store/sqlite.hpp"
 
-namespace needlesteer {
+namespace needlesteer::cli {
 namespace {
 
 using testing::cat;
@@ -112,4 +113,4 @@ TEST(CliDataset, RelabelledSamplesKeepTheExecutedCommandAndResultsReportTheDisag
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::cli

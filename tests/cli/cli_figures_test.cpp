@@ -1,6 +1,7 @@
 // End-to-end: figures and the insertion view drawn from a database made by a real (small)
 // study, not a synthetic fixture.
 #include <gtest/gtest.h>
+#include "test_namespaces.hpp"
 
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>

@@ -1,13 +1,14 @@
 // End-to-end: a study whose fcn variant names a bad model file is refused with exit 3 by
 // `validate` and `study`, naming the file and what is wrong, and nothing is written.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <fstream>
 
 #include "cli/exit_codes.hpp"
 #include "cli_run.hpp"
 
-namespace needlesteer {
+namespace needlesteer::cli {
 namespace {
 
 using testing::cat;
@@ -39,4 +40,4 @@ TEST(CliLearned, BadModelFilesAreInputErrorsAndNothingRuns) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::cli

@@ -1,6 +1,7 @@
 // End-to-end: `needlesteer results` and `needlesteer merge` on databases written through the
 // store, and their exit codes for bad input.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <fstream>
 #include <string>
@@ -12,7 +13,7 @@
 #include "store/results_db.hpp"
 #include "store/trial_recorder.hpp"
 
-namespace needlesteer {
+namespace needlesteer::cli {
 namespace {
 
 using testing::CliScratch;
@@ -124,4 +125,4 @@ TEST(CliMerge, MergesShardsAndRefusesOtherStudies) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::cli

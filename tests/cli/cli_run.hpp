@@ -1,4 +1,5 @@
 #pragma once
+#include "test_namespaces.hpp"
 // Runs the real needlesteer executable (NEEDLESTEER_EXE) as a subprocess for end-to-end tests.
 #include <sys/wait.h>
 #include <unistd.h>

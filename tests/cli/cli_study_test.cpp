@@ -2,6 +2,7 @@
 // refusals, exit codes for usage errors and bad studies, two processes on one database, and the
 // network file system check.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <cstdlib>
 #include <fstream>
@@ -13,7 +14,7 @@
 #include "store/sqlite.hpp"
 #include "study/runner_test_util.hpp"
 
-namespace needlesteer {
+namespace needlesteer::cli {
 namespace {
 
 using testing::cat;
@@ -238,4 +239,4 @@ TEST(CliStudy, ADatabaseOnANetworkFileSystemIsRefused) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::cli

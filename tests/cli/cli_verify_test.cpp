@@ -3,11 +3,12 @@
 // the references of the cases whose name contains TEXT, marks them in the table), here the
 // gravity column's u_top = rho g L^2 / 2E by 1.01: as an E or a density 1% off would move it.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "cli/exit_codes.hpp"
 #include "cli_run.hpp"
 
-namespace needlesteer {
+namespace needlesteer::cli {
 namespace {
 
 using testing::CliScratch;
@@ -44,4 +45,4 @@ TEST(CliVerify, AScaleThatMatchesNoCaseIsAUsageError) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::cli

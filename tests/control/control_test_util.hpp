@@ -1,4 +1,5 @@
 #pragma once
+#include "test_namespaces.hpp"
 // Set-up shared by the control tests: a trial on a coarse default gel, and running one trial of it.
 #include <cstdint>
 #include <string>

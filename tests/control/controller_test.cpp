@@ -1,10 +1,11 @@
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "control/controller.hpp"
 #include "control/open_loop_controller.hpp"
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 namespace {
 
 TEST(LimitIncrement, ClampsTranslationAndRotationSeparatelyKeepingDirections) {
@@ -44,4 +45,4 @@ TEST(OpenLoopController, UnknownKindIsAnInputError) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::control

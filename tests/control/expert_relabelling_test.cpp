@@ -1,6 +1,7 @@
 // dataset.label_with (expert relabelling, DAgger): the study's controller drives, another one
 // labels every recorded sample with what it would command in the state reached.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <string>
 
@@ -8,7 +9,7 @@
 #include "control_test_util.hpp"
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 namespace {
 
 // The default gel on a coarse mesh, a 1 cm straight trajectory tilted 10 degrees off the entry
@@ -108,4 +109,4 @@ TEST(ExpertRelabelling, LabelsNeedRecordedSamples) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +13,7 @@
 #include "control/state_vtu.hpp"
 #include "control_test_util.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 namespace {
 
 // The default gel on a coarser mesh, a straight trajectory along the entry axis (max_angle 0).
@@ -300,4 +301,4 @@ TEST(StateVtu, TissueFileHoldsEveryBody) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::control

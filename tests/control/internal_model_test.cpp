@@ -3,13 +3,14 @@
 // controller on the world's own model; with other parameters it commands other steps while the
 // world stays the world.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "control/insertion_trial.hpp"
 #include "control/internal_model.hpp"
 #include "control_test_util.hpp"
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 namespace {
 
 // The default gel on a coarse mesh, a 1.5 cm straight trajectory tilted off the entry axis, so the
@@ -142,4 +143,4 @@ TEST(InternalModelConfig, BelievedValuesAreTheWorldsTimesTheFactors) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::control

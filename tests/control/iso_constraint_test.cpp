@@ -1,4 +1,5 @@
 #include "control/iso_constraint_controller.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +12,7 @@
 #include "control/jacobian_test_probes.hpp"
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 namespace {
 
 using test::setup_with;
@@ -171,4 +172,4 @@ TEST(DampedLeastSquares, SolvesExactlyWithoutDampingAndShrinksWithIt) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,10 +1,11 @@
 // End to end: short insertions of both inverse-FE controllers through the trial program.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "control/insertion_trial.hpp"
 #include "control_test_util.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 namespace {
 
 // A coarse default gel, a 4 cm straight trajectory up to 10 deg off the needle's initial axis
@@ -50,4 +51,4 @@ TEST(InverseInsertion, IsoConstraintReachesTheTarget) { expect_reaches_target("i
 TEST(InverseInsertion, ObjConstraintReachesTheTarget) { expect_reaches_target("obj-constraint", 0.24e-3); }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,10 +1,11 @@
 #include "control/jacobian_fd.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 
 #include "control/jacobian_test_probes.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 namespace {
 
 /// Forward differences (one-sided) with the same steps, for comparison.
@@ -81,4 +82,4 @@ TEST(JacobianFd, WeightsScaleTheRows) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::control

@@ -1,4 +1,5 @@
 #pragma once
+#include "test_namespaces.hpp"
 // Objective probes for the inverse-controller tests: a rigid straight needle (analytic) and a
 // real prepared simulator step (the small gel box of tests/sim).
 #include <algorithm>

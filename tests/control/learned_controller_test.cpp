@@ -1,6 +1,7 @@
 // The fcn / rfcn controllers: the network's Delta X with the roll held and the speed limits, the
 // input built as the dataset's samples are, and a short insertion with a model file.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +14,7 @@
 #include "nn/mlp.hpp"
 #include "nn/nn_test_models.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 namespace {
 
 using nn::testing::random_model;
@@ -127,7 +128,7 @@ TEST(LearnedController, RefusesAModelOfTheOtherArchitecture) {
 class LearnedInsertion : public nn::testing::ScratchDir {};
 
 TEST_F(LearnedInsertion, RunsAShortInsertionFromAModelFileAndRefusesBadOnes) {
-  TrialConfig c = testing::coarse_gel_trial(0.005, 0.0, "fcn");
+  TrialConfig c = needlesteer::testing::coarse_gel_trial(0.005, 0.0, "fcn");
   c.controller.model = "missing.nsmodel";
   try {
     InsertionModel bad(c, dir_.string());
@@ -144,7 +145,7 @@ TEST_F(LearnedInsertion, RunsAShortInsertionFromAModelFileAndRefusesBadOnes) {
   c.controller.kind = "rfcn";
   EXPECT_THROW(InsertionModel(c, dir_.string()), InputError);
   c.controller.kind = "fcn";
-  const TrialResult r = testing::run_trial_program(c, 0, 1, dir_.string());
+  const TrialResult r = needlesteer::testing::run_trial_program(c, 0, 1, dir_.string());
   ASSERT_EQ(r.status, TrialStatus::kDone) << r.reason;
   ASSERT_FALSE(r.steps.empty());
   EXPECT_GT(r.steps.back().depth, 0.002);  // the network's pushes inserted the needle
@@ -159,7 +160,7 @@ TEST_F(LearnedInsertion, RunsAShortInsertionFromAModelFileAndRefusesBadOnes) {
   nn::write_model_file(dir_ / "local.nsmodel", local);
   c.controller.model = "local.nsmodel";
   c.dataset.record = true;
-  const TrialResult rl = testing::run_trial_program(c, 0, 1, dir_.string());
+  const TrialResult rl = needlesteer::testing::run_trial_program(c, 0, 1, dir_.string());
   ASSERT_EQ(rl.status, TrialStatus::kDone) << rl.reason;
   EXPECT_GT(rl.steps.back().depth, 0.002);
   ASSERT_FALSE(rl.samples.empty());
@@ -172,4 +173,4 @@ TEST_F(LearnedInsertion, RunsAShortInsertionFromAModelFileAndRefusesBadOnes) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::control

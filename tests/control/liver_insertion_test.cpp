@@ -2,12 +2,13 @@
 // the abdominal wall, crosses the gap, punctures the breathing liver and reaches a tumour
 // 15 mm inside it under iso-constraint control; the trial ends done.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <cmath>
 
 #include "control/insertion_trial.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 namespace {
 
 // liver_respiration.yaml, but a near tumour (40 mm from the entry) and a faster virtual target.
@@ -66,4 +67,4 @@ TEST(LiverInsertion, ReachesANearTumourThroughTheWallUnderRespirationAndEndsDone
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::control

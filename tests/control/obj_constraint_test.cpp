@@ -1,4 +1,5 @@
 #include "control/obj_constraint_controller.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +8,7 @@
 #include "control/jacobian_test_probes.hpp"
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 namespace {
 
 using test::setup_with;
@@ -96,4 +97,4 @@ TEST(ObjConstraint, NeedsThePreparedSimulator) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::control

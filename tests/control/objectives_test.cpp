@@ -1,11 +1,12 @@
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <vector>
 
 #include "control/objectives.hpp"
 
-namespace needlesteer {
+namespace needlesteer::control {
 namespace {
 
 // A straight needle along x: base at -0.15, tip at +0.02, 13 nodes; entry point at the origin.
@@ -117,4 +118,4 @@ TEST(Objectives, RcmDerivativeMatchesFiniteDifferences) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::control

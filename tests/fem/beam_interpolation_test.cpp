@@ -1,11 +1,12 @@
 // Centreline interpolation, its Jacobian and the projection of points onto the needle.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "fem/beam_interpolation.hpp"
 #include "fem/beam_model.hpp"
 #include "fem/beam_static.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 struct Bent {
@@ -84,4 +85,4 @@ TEST(BeamInterpolation, ProjectionRecoversTheAbscissa) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

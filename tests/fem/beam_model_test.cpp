@@ -1,5 +1,6 @@
 // Beam model: section properties, element matrices, input checks, Timoshenko shear deflection.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -9,7 +10,7 @@
 #include "fem/beam_model.hpp"
 #include "fem/beam_static.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -98,4 +99,4 @@ TEST(BeamModel, LumpedAndConsistentMassCarryTheTotalMass) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,12 +1,13 @@
 // The needle's implicit-Euler step pieces: base response G, static limit, prescribed base.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "core/error.hpp"
 #include "fem/beam_forces.hpp"
 #include "fem/beam_static.hpp"
 #include "fem/beam_system.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 NeedleConfig damped() {
@@ -106,4 +107,4 @@ TEST(BeamSystem, NonFiniteStateIsANumericalError) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,10 +1,11 @@
 // The elastica reference against published values and the small-load limit.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "core/error.hpp"
 #include "fem/elastica.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 TEST(Elastica, MatchesBisshoppDrucker) {
@@ -35,4 +36,4 @@ TEST(Elastica, RejectsOutOfRangeLoad) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

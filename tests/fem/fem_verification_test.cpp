@@ -2,12 +2,13 @@
 // passes, and checks something: rows against zero are residuals whose scale is checked inside
 // (normalized by a non-zero scale, |f(deformed)| > 0 etc.).
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "fem/verification_beam.hpp"
 #include "fem/verification_tissue.hpp"
 #include "verification_rows.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 TEST(BeamVerification, AllRowsPass) {
@@ -23,4 +24,4 @@ TEST(TissueVerification, EveryRowPassesAndIsNonTrivial) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

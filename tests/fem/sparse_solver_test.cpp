@@ -1,11 +1,12 @@
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "core/error.hpp"
 #include "fem/sparse_solver.hpp"
 #include "fem/tissue_forces.hpp"
 #include "mesh/box_mesh.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 TEST(SparseSolver, BackendsAgreeOnTissueSystem) {
@@ -52,4 +53,4 @@ TEST(SparseSolver, Names) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,11 +1,12 @@
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <Eigen/Eigenvalues>
 
 #include "core/error.hpp"
 #include "fem/tet_element.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 const std::array<Vec3, 4> kRest{Vec3(0, 0, 0), Vec3(0.01, 0, 0), Vec3(0, 0.012, 0), Vec3(0.001, 0.002, 0.009)};
@@ -52,4 +53,4 @@ TEST(TetElement, DeformationGradientOfAffineMap) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,6 +1,7 @@
 // A TissueModel of several bodies: the merge bookkeeping and each body's own material in the
 // system (the physics of two bodies against each alone: fem/verification_tissue_bodies.cpp).
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -12,7 +13,7 @@
 #include "fem/tissue_system.hpp"
 #include "mesh/box_mesh.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 // nx 1 cm cells along x from x0, 2 x 2 cells of 2 x 2 cm across.
@@ -120,4 +121,4 @@ TEST(TissueBodies, BadInputNamesTheBody) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -8,7 +9,7 @@
 #include "fem/tissue_static.hpp"
 #include "mesh/box_mesh.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 TissueModel small_model(std::vector<int> fixed = {}) {
@@ -104,9 +105,9 @@ TEST(TissueForces, InvertedElementIsNumericalError) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::fem
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 // solve_static converges under a small load: the residual's round-off floor (about eps x
@@ -135,4 +136,4 @@ TEST(TissueStatic, SmallLoadsConvergeInAFewIterations) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,11 +1,12 @@
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "core/error.hpp"
 #include "fem/tissue_forces.hpp"
 #include "fem/tissue_system.hpp"
 #include "mesh/box_mesh.hpp"
 
-namespace needlesteer {
+namespace needlesteer::fem {
 namespace {
 
 std::shared_ptr<const TissueModel> gel() {
@@ -183,4 +184,4 @@ TEST(TissueSystem, NonFiniteStateIsNumericalError) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::fem

@@ -1,12 +1,13 @@
 // `needlesteer train` end to end: exit codes (0, 2, 3, 130), progress on stderr, --quiet, and
 // SIGTERM during training (the best model so far written, the run stored 'interrupted').
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "cli/cli_run.hpp"
 #include "cli/exit_codes.hpp"
 #include "learn_test_util.hpp"
 
-namespace needlesteer {
+namespace needlesteer::learn {
 namespace {
 
 using testing::make_dataset_db;
@@ -98,4 +99,4 @@ TEST_F(CliTrain, SigtermKeepsTheBestModelStoresInterruptedAndExits130) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::learn

@@ -1,6 +1,7 @@
 // Reading samples from results databases, the split by insertion, and the scalers fitted on the
 // training split only.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <map>
 #include <set>

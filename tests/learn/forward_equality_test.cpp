@@ -1,6 +1,7 @@
 // The controllers' Eigen forward pass (nn::InverseModel) equals the libtorch networks on the
 // same weights, and weights survive the model file and a set_weights round trip.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "core/rng.hpp"
 #include "learn/torch_trainer.hpp"

@@ -1,4 +1,5 @@
 #pragma once
+#include "test_namespaces.hpp"
 // Helpers for the learn tests: small synthetic results databases (a study, variants, trials and
 // sample rows written with the store API) whose outputs are a smooth function of the inputs, and
 // training files written next to them.

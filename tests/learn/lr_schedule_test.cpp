@@ -1,5 +1,6 @@
 // The learning-rate schedules, epoch by epoch.
 #include "learn/lr_schedule.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 

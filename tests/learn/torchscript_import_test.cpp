@@ -2,6 +2,7 @@
 // define(), since C++ cannot script a class) with the parameter names of schema/model_format.md,
 // as torch.jit.script(FCN(...)).save() writes them from Python. The only test file with libtorch.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 #include <torch/script.h>
 
 #include "core/error.hpp"

@@ -1,6 +1,7 @@
 // The training file: defaults, lists, --set, the resolved form, and the errors (file:line:col,
 // key path, "did you mean").
 #include "learn/training_loader.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 

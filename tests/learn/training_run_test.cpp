@@ -2,6 +2,7 @@
 // round-trips, the same seed and threads give the same weights bit for bit, a stop request
 // keeps the best model so far.
 #include "learn/training_run.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 #include <gmsh.h>
 
 #include <filesystem>
@@ -7,7 +8,7 @@
 #include "core/error.hpp"
 #include "mesh/gmsh_import.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 namespace {
 
 std::filesystem::path temp_dir() {
@@ -93,4 +94,4 @@ TEST(GmshImport, EmptyAndOneByteFilesAreInputErrorsNamingTheFile) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

@@ -2,6 +2,7 @@
 // boundary face of each body tagged with its group names, adult liver size, a surface resolution
 // near the paper's, finer meshes by mesh_size, the same mesh on every build.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <map>
@@ -10,7 +11,7 @@
 #include "core/error.hpp"
 #include "mesh/gmsh_import.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 namespace {
 
 MeshConfig phantom(double mesh_size = 0.024) {
@@ -141,4 +142,4 @@ TEST(LiverPhantom, AnUnknownVolumeListsTheGroupsTheModelHas) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

@@ -1,10 +1,11 @@
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "core/rng.hpp"
 #include "mesh/box_mesh.hpp"
 #include "mesh/tet_locator.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 namespace {
 
 TEST(TetLocator, FindsContainingTetAndReproducesThePoint) {
@@ -48,4 +49,4 @@ TEST(TetLocator, LocatesInDeformedConfiguration) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <array>
@@ -10,7 +11,7 @@
 #include "core/error.hpp"
 #include "mesh/box_mesh.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 namespace {
 
 MeshConfig small_box() {
@@ -137,4 +138,4 @@ TEST(BoxMesh, RejectsBadConfig) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

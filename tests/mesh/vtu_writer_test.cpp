@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -13,7 +14,7 @@
 #include "mesh/tet_locator.hpp"
 #include "mesh/vtu_writer.hpp"
 
-namespace needlesteer {
+namespace needlesteer::mesh {
 namespace {
 
 std::string read(const std::string& path) {
@@ -91,4 +92,4 @@ TEST(VtuWriter, WholeStateInOneFile) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::mesh

@@ -2,6 +2,7 @@
 // calls them every step, in every trial thread). Counted by interposing malloc, which Eigen and
 // operator new both end in; not under a sanitizer, which owns malloc itself.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <atomic>
 #include <cmath>

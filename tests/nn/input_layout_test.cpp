@@ -2,6 +2,7 @@
 // needle-frame one is invariant under a rigid motion of the whole scene, its Delta X frame is
 // the EEF's, and the names identify a layout.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "core/pose.hpp"
 #include "core/rng.hpp"

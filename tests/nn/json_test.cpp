@@ -1,6 +1,7 @@
 // nn/json.hpp, the one place JSON becomes text and text becomes JSON: the three layouts, the
 // numbers' spelling (the model file's bytes depend on it), and what the parser refuses.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <charconv>
 #include <cmath>

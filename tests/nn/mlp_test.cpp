@@ -1,6 +1,7 @@
 // The Eigen forward pass against a naive double-precision reference (the networks of
 // schema/model_format.md), the scalers around it, and the dense kernels on their own.
 #include <gmock/gmock.h>
+#include "core/layers.hpp"
 #include <gtest/gtest.h>
 
 #include <algorithm>

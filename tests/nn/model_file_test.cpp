@@ -1,6 +1,7 @@
 // The .nsmodel format (schema/model_format.md): bit-exact round trips, the byte layout a Python
 // reader relies on, and every kind of bad file refused with its path and its problem.
 #include <gmock/gmock.h>
+#include "core/layers.hpp"
 #include <gtest/gtest.h>
 
 #include <cstdint>

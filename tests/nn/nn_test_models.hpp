@@ -1,4 +1,5 @@
 #pragma once
+#include "core/layers.hpp"
 // Shared by the nn tests: random models (PyTorch's default init, so activations stay O(1)), a
 // naive double-precision reference forward pass, and a scratch directory.
 #include <gtest/gtest.h>

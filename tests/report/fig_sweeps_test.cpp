@@ -3,6 +3,7 @@
 // the CSV equals SQL aggregates of the same file, unfinished trials are counted, and swept
 // studies stay out of the pooled Fig. 8/9.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,6 +2,7 @@
 // the images have the expected size and are not blank, output is deterministic, and absent
 // inputs give clear messages while the other figures are still drawn.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,6 +2,7 @@
 // written with the asked size, show the palette's colours, are deterministic, and bad
 // selections give clear InputErrors.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 #include <unistd.h>
 
 #include "core/error.hpp"

@@ -1,6 +1,7 @@
 // The paired comparison on a small database whose differences are chosen by hand: pairing by trial
 // index over trials done in both variants, units, NULL metrics, win counts, and the JSON form.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <vector>

@@ -2,6 +2,7 @@
 // mean difference's confidence interval, and the Wilcoxon signed-rank test (exact by enumerating
 // the sign patterns here, normal approximation with ties and zeros worked out in the comments).
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <numbers>

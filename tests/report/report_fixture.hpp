@@ -1,4 +1,5 @@
 #pragma once
+#include "test_namespaces.hpp"
 // Test fixture: results databases made by executing schema/results.sql and inserting synthetic,
 // plausible rows (decaying tip error and angle, growing phase timings), so the figures can be
 // checked against SQL aggregates on the same file.

@@ -1,5 +1,6 @@
 // Units of the report layer: nice ticks, interpolation and statistics, scenario classification.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <vector>

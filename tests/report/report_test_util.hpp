@@ -1,4 +1,5 @@
 #pragma once
+#include "test_namespaces.hpp"
 // Helpers for the report tests: read CSV files and look at PNG pixels.
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>

@@ -1,5 +1,6 @@
 // Which experiment a stored variant belongs to, from its resolved YAML.
 #include "report/scenario.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 

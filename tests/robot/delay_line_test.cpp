@@ -1,11 +1,12 @@
 // Delay line and speed-limited stepping.
 #include "robot/delay_line.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 
 #include "robot/pose_speed_limiter.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 namespace {
 
 Pose at(double x) { return Pose{Vec3(x, 0, 0), Mat3::Identity()}; }
@@ -42,4 +43,4 @@ TEST(PoseSpeedLimiter, ClipsTranslationAndRotationIndependently) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

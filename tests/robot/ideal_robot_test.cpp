@@ -1,12 +1,13 @@
 // The ideal robot: reaches reachable commands each period, never faster than its limits.
 #include "robot/ideal_robot.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
 #include "core/trial.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 namespace {
 
 constexpr double kDt = 0.02;
@@ -69,4 +70,4 @@ TEST(IdealRobot, RejectsNonFiniteCommandsAndBadLimits) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

@@ -1,11 +1,12 @@
 // Every robot verification row passes, and the table covers FK, Jacobian, IK and latency.
 #include "robot/verification.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 
 #include "verification_rows.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 namespace {
 
 TEST(RobotVerification, AllRowsPass) {
@@ -15,4 +16,4 @@ TEST(RobotVerification, AllRowsPass) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

@@ -1,11 +1,12 @@
 // UR3e kinematics against hand-derived DH values, finite differences and IK round trips.
 #include "robot/ur3e_kinematics.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 
 #include "core/rng.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 namespace {
 
 using ur3e::kA;
@@ -154,4 +155,4 @@ TEST(Ur3eKinematics, UnreachablePoseHasNoSolution) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

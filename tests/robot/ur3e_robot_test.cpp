@@ -1,6 +1,7 @@
 // UR3e with the Cartesian motion controller: convergence, latency, speed limits, registration,
 // error outcomes, determinism. Tracking numbers are printed (and recorded as test properties).
 #include "robot/ur3e_robot.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +12,7 @@
 #include "core/trial.hpp"
 #include "robot/tracking.hpp"
 
-namespace needlesteer {
+namespace needlesteer::robot {
 namespace {
 
 constexpr double kDt = 0.02;  // 50 Hz control period
@@ -286,4 +287,4 @@ TEST(Ur3eRobot, BadConfigurationIsAnInputError) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::robot

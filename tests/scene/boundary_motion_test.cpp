@@ -1,11 +1,12 @@
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <cmath>
 
 #include "core/error.hpp"
 #include "scene/boundary_motion.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 namespace {
 
 MotionConfig motion(const std::string& waveform) {
@@ -92,4 +93,4 @@ TEST(BoundaryMotion, RejectsAZeroDirection) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

@@ -3,6 +3,7 @@
 // end, a material point of the liver) moving with the liver, a user's own .msh with the same
 // group names, and bad groups as input errors that list what the mesh has.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 #include <gmsh.h>
 #include <unistd.h>
 
@@ -19,7 +20,7 @@
 #include "scene/target_sampler.hpp"
 #include "scene/tissue_scene.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 namespace {
 
 // liver_respiration.yaml's tissue and start.
@@ -241,4 +242,4 @@ TEST(LiverScene, MissingOrWrongGroupsAreInputErrorsListingWhatTheFileHas) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

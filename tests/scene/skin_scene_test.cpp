@@ -1,6 +1,7 @@
 // tissue.skin: the skin slab as a second body in front of the entry face, the entry point on its
 // outer face, trajectories through the gap into the tissue, and the configuration errors.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <string>
@@ -11,7 +12,7 @@
 #include "scene/skin_layer.hpp"
 #include "scene/target_sampler.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 namespace {
 
 // The default 12 x 8 x 8 cm gel (entry face x = 0, clamped at y-), coarser, with a 6 mm skin.
@@ -152,4 +153,4 @@ TEST(SkinScene, NoSkinIsOneBody) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

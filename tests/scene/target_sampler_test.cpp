@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <vector>
@@ -7,7 +8,7 @@
 #include "scene/tissue_scene.hpp"
 #include "scene/target_sampler.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 namespace {
 
 struct Fixture {
@@ -191,4 +192,4 @@ TEST(TargetSampler, GridTargetsAreTheCellCentresOfTheAngleSquare) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

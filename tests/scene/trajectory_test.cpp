@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -8,7 +9,7 @@
 #include "scene/embedded_trajectory.hpp"
 #include "scene/path_shape.hpp"
 
-namespace needlesteer {
+namespace needlesteer::scene {
 namespace {
 
 MeshConfig small_box() {
@@ -109,4 +110,4 @@ TEST(VirtualTarget, SlidesAtItsSpeedAndStopsAtTheEnd) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::scene

@@ -1,9 +1,10 @@
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "sim/verification_coupling.hpp"
 #include "verification_rows.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 
 TEST(CouplingVerification, EveryRowPasses) {
   const VerificationTable table = verify_coupling();
@@ -11,4 +12,4 @@ TEST(CouplingVerification, EveryRowPasses) {
   testing::expect_rows_pass(table);
 }
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

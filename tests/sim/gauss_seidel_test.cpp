@@ -1,4 +1,5 @@
 #include "sim/gauss_seidel.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +14,7 @@
 
 #include "core/error.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 namespace {
 
 // A 3-point chain: coupled SPD W (m/N) with lateral-friction blocks.
@@ -200,4 +201,4 @@ TEST(GaussSeidel, SingularBlockAndNaNAreNumericalErrors) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

@@ -1,9 +1,10 @@
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "sim/verification_insertion.hpp"
 #include "verification_rows.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 
 class InsertionVerification : public ::testing::TestWithParam<FreeMotion> {};
 
@@ -16,4 +17,4 @@ TEST_P(InsertionVerification, EveryRowPasses) {
 
 INSTANTIATE_TEST_SUITE_P(FreeMotion, InsertionVerification, ::testing::Values(FreeMotion::kPcg, FreeMotion::kFactorized));
 
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

@@ -1,4 +1,5 @@
 #pragma once
+#include "test_namespaces.hpp"
 // A small gel box (x- entry face, clamped on x+) and a short needle along +x, for sim tests.
 #include <memory>
 

@@ -1,4 +1,5 @@
 #include "sim/simulator.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +12,7 @@
 #include "fem/tissue_forces.hpp"
 #include "sim/sim_fixture.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 namespace {
 
 using test::SmallInsertion;
@@ -319,4 +320,4 @@ TEST(Simulator, AbsurdStepIsANumericalError) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

@@ -2,11 +2,12 @@
 // without friction nothing holds the needle in the gap; retraction removes the gel's points and
 // frees the tip, and pushing on punctures the gel again.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "sim/simulator.hpp"
 #include "sim/verification_insertion_bodies.hpp"
 
-namespace needlesteer {
+namespace needlesteer::sim {
 namespace {
 
 TEST(SkinInsertion, WithoutFrictionTheGapForceIsZero) {
@@ -67,4 +68,4 @@ TEST(SkinInsertion, RetractionFreesTheTipAndTheGelIsPuncturedAgain) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::sim

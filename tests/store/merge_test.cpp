@@ -1,5 +1,6 @@
 // Merging shard databases, and the per-variant statistics.
 #include "store/merge.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +14,7 @@
 #include "store/trial_recorder.hpp"
 #include "store_test_util.hpp"
 
-namespace needlesteer {
+namespace needlesteer::store {
 namespace {
 
 using testing::ScratchDir;
@@ -147,4 +148,4 @@ TEST(VariantStats, CountsAndEndErrorStatistics) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::store

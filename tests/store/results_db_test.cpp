@@ -1,5 +1,6 @@
 // Opening, ownership and version checks of the results database, and the study records.
 #include "store/results_db.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,7 @@
 #include "store/sqlite.hpp"
 #include "store_test_util.hpp"
 
-namespace needlesteer {
+namespace needlesteer::store {
 namespace {
 
 using testing::ScratchDir;
@@ -333,4 +334,4 @@ TEST(ResultsDb, ProcessesCreatingOneDatabaseAtOnceAgreeOnOneStudy) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::store

@@ -1,4 +1,5 @@
 #pragma once
+#include "test_namespaces.hpp"
 // Helpers for the store tests: scratch directories and a deterministic synthetic trial.
 #include "core/rng.hpp"
 #include "core/trial.hpp"

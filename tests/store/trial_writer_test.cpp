@@ -1,6 +1,7 @@
 // The trial recorder (one transaction per finished trial), the writer thread, trial claims
 // (several processes on one database) and the file-system check.
 #include "store/trial_writer.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -18,7 +19,7 @@
 #include "store/trial_recorder.hpp"
 #include "store_test_util.hpp"
 
-namespace needlesteer {
+namespace needlesteer::store {
 namespace {
 
 using testing::ScratchDir;
@@ -317,4 +318,4 @@ TEST(FileSystem, NetworkFileSystemsAreNamedAndLocalOnesAreNot) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::store

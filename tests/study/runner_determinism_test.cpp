@@ -1,11 +1,12 @@
 // A trial's stored result depends only on (study, variant, trial index): the same study with 1
 // thread, 2 threads, and as 2 shards merged stores identical metrics.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "runner_test_util.hpp"
 #include "store/merge.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 using testing::double_programs;
@@ -44,4 +45,4 @@ TEST(RunnerDeterminism, ThreadsAndShardsStoreIdenticalMetrics) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::study

@@ -5,6 +5,7 @@
 // left to it while its claim is live and taken over once it is not (store/trial_claim.hpp).
 // Each case runs the runner in a forked child (one worker thread: no TBB scheduler in the child).
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 #include <sqlite3.h>
 #include <sys/wait.h>
 
@@ -18,7 +19,7 @@
 #include "study/progress.hpp"
 #include "study/signals.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 using testing::double_programs;
@@ -405,4 +406,4 @@ TEST(RunnerWorkers, AKilledWorkersTrialIsTakenOverByARunningWorkerOnceItsHeartbe
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::study

@@ -1,12 +1,13 @@
 // Trial expansion, shards, statuses, resume rules and refusals of the runner.
 #include "study/runner.hpp"
+#include "core/layers.hpp"
 
 #include <gtest/gtest.h>
 
 #include "runner_test_util.hpp"
 #include "store/results_summary.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 using testing::double_programs;
@@ -143,4 +144,4 @@ TEST(Runner, AStopFlagRaisedBeforehandStartsNothing) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::study

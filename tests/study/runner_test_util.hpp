@@ -1,4 +1,5 @@
 #pragma once
+#include "test_namespaces.hpp"
 // Test doubles for the runner tests: a deterministic trial program and a synthetic study.
 #include <signal.h>
 #include <unistd.h>

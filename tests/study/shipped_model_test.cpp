@@ -2,6 +2,7 @@
 // were made, and steer their study's learned variant through a short insertion on a fresh
 // checkout.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -11,7 +12,7 @@
 #include "nn/model_file.hpp"
 #include "study/study.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 const std::filesystem::path kSource = NEEDLESTEER_SOURCE_DIR;
@@ -82,4 +83,4 @@ TEST(ShippedModel, SteersTheLiverStudyThroughTheWallIntoTheBreathingLiver) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::study

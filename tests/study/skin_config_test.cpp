@@ -1,10 +1,11 @@
 // tissue.skin in a study file: defaults (no skin), values with units, errors naming the key.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "study/study.hpp"
 #include "study_test_util.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 using test::load_error;
@@ -42,4 +43,4 @@ TEST(SkinConfig, CrossChecksNameBothKeys) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::study

@@ -2,6 +2,7 @@
 // schema/study.md is the generated reference, byte for byte, and docs/cli.md links the SLURM
 // job script the cluster test runs.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -10,7 +11,7 @@
 #include "study/study.hpp"
 #include "study/study_reference.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 const std::filesystem::path kSource = NEEDLESTEER_SOURCE_DIR;
@@ -114,4 +115,4 @@ TEST(Schema, ReferenceDocumentsEveryKey) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::study

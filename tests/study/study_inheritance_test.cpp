@@ -1,6 +1,7 @@
 // `base:` (a study inherits from another file) and `sweep:` (variants generated over axes):
 // merging, cycles, where errors point, the expansion's order, names and values.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -8,7 +9,7 @@
 
 #include "study/study_test_util.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 using test::input_error;
 using test::load_error;
@@ -223,4 +224,4 @@ TEST(StudySweep, ErrorsNameTheSweepKey) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::study

@@ -1,12 +1,13 @@
 // Study-level behaviour: the study section, variants, --set / --trials, cross-field checks,
 // the resolved YAML round trip, the content hash and trial seeds.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <set>
 
 #include "study/study_test_util.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 using test::load_error;
 using test::load_text;
@@ -179,4 +180,4 @@ TEST(TrialSeed, DeterministicAndDistinct) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::study

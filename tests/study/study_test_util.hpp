@@ -1,4 +1,5 @@
 #pragma once
+#include "test_namespaces.hpp"
 // Helpers for the study tests: temporary study files and InputError expectations.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,6 @@
 // Number formatting round-trips exactly; suggestions pick plausible typos only.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -8,7 +9,7 @@
 #include "study/key_suggestion.hpp"
 #include "study/value_text.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 TEST(ValueText, NumbersRoundTripExactly) {
@@ -58,4 +59,4 @@ TEST(KeySuggestion, SuggestsOnlyCloseKeys) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::study

@@ -1,5 +1,6 @@
 // Input files must be UTF-8: a study's strings go into the database's TEXT columns.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <functional>
 #include <string>
@@ -8,7 +9,7 @@
 #include "study/overrides.hpp"
 #include "study/yaml_file.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 
 constexpr auto npos = std::string_view::npos;
@@ -72,4 +73,4 @@ TEST(YamlFile, ADeviceOrADirectoryIsNotAnInputFile) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::study

@@ -1,10 +1,11 @@
 // The YAML reader's checks: every bad-input case names the file position, the key and what was
 // expected.
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include "study/study_test_util.hpp"
 
-namespace needlesteer {
+namespace needlesteer::study {
 namespace {
 using test::load_error;
 using test::load_text;
@@ -118,4 +119,4 @@ TEST(YamlReader, EmptyOrNonMappingFileIsAnError) {
 }
 
 }  // namespace
-}  // namespace needlesteer
+}  // namespace needlesteer::study
