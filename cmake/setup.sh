@@ -3,6 +3,7 @@
 #   cmake/setup.sh deps   install the Debian packages the build needs (nothing else)
 #   cmake/setup.sh run    deps + Release build of the CLI + the default study into results/
 #   cmake/setup.sh test   deps + Release build (no benchmarks) + the whole test suite (ctest)
+#   cmake/setup.sh format rewrites the C++ sources as .clang-format says (the test command checks it)
 #   cmake/setup.sh odr    deps + the CLI linked with GCC's LTO and -Werror=odr: fails on a type
 #                         or inline function defined twice with different bodies (One Definition Rule)
 #   cmake/setup.sh sanitize   deps + ASan/UBSan build (no benchmarks) + the whole test suite under
@@ -18,6 +19,7 @@ packages=(
   libsqlite3-dev sqlite3 libcli11-dev nlohmann-json3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libgmsh-dev libgtest-dev libgmock-dev libbenchmark-dev
+  clang-format-14   # the format check of the test command (tests/format/check_format.sh)
   libtorch-dev
   slurm-wlm munge   # the cluster test (tests/cluster): a single-node SLURM cluster runs the job array
 )
@@ -50,6 +52,9 @@ case "$action" in
     cmake --preset ci >/dev/null
     cmake --build --preset ci -j "$jobs"
     ctest --preset ci ;;
+  format)
+    install_deps
+    tests/format/check_format.sh --fix ;;
   odr)
     install_deps
     cmake --preset odr >/dev/null
@@ -59,5 +64,5 @@ case "$action" in
     cmake --preset asan >/dev/null
     cmake --build --preset asan -j "$jobs"
     ctest --preset asan ;;
-  *) echo "usage: cmake/setup.sh deps|run|test|odr|sanitize" >&2; exit 64 ;;
+  *) echo "usage: cmake/setup.sh deps|run|test|format|odr|sanitize" >&2; exit 64 ;;
 esac

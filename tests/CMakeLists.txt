@@ -45,3 +45,7 @@ if(Python3_Interpreter_FOUND)
 else()
   message(WARNING "python3 not found: the docs link test (tests/docs/check_links.py) is not registered")
 endif()
+
+# The C++ sources are formatted as .clang-format says (ctest label "format"; clang-format 14).
+add_test(NAME format.check COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(format.check PROPERTIES LABELS "format")
