@@ -208,22 +208,28 @@ void BM_StepPaired(benchmark::State& st, const std::string& a, const std::string
   st.counters["a_faster"] = static_cast<double>(a_faster) / static_cast<double>(ratio.size());
 }
 BENCHMARK_CAPTURE(BM_StepPaired, fcn_vs_obj, std::string("fcn"), std::string("obj-constraint"))
-    ->UseManualTime()->Iterations(30)->Unit(benchmark::kMillisecond);
+    ->UseManualTime()
+    ->Iterations(30)
+    ->Unit(benchmark::kMillisecond);
 // a and b swapped: a bias of the pairing itself (which trial was built first, where its data
 // lies) multiplies both ratios alike, so sqrt(ratio(fcn, obj) / ratio(obj, fcn)) is free of it.
 BENCHMARK_CAPTURE(BM_StepPaired, obj_vs_fcn, std::string("obj-constraint"), std::string("fcn"))
-    ->UseManualTime()->Iterations(30)->Unit(benchmark::kMillisecond);
+    ->UseManualTime()
+    ->Iterations(30)
+    ->Unit(benchmark::kMillisecond);
 // Two identical trials: what the pairing resolves (the ratio of the same work).
 BENCHMARK_CAPTURE(BM_StepPaired, obj_vs_obj, std::string("obj-constraint"), std::string("obj-constraint"))
-    ->UseManualTime()->Iterations(30)->Unit(benchmark::kMillisecond);
+    ->UseManualTime()
+    ->Iterations(30)
+    ->Unit(benchmark::kMillisecond);
 
 // The 14.4k-tet gel (24 x 10 x 10 cells, issue 15): the controllers' work on top of the step,
 // gel_straight trial 0 from 5 cm (simulation.free_motion auto: factorized at this size).
 void BM_ControllerStep14k(benchmark::State& st, const std::string& variant) {
   controller_step(st, "gel_straight.yaml", variant, 0.05, 0, {24, 10, 10});
 }
-[[maybe_unused]] const bool kStep14kRegistered =
-    register_variants("BM_ControllerStep14k", BM_ControllerStep14k, 100, {"iso-constraint", "obj-constraint", "open-loop"});
+[[maybe_unused]] const bool kStep14kRegistered = register_variants("BM_ControllerStep14k", BM_ControllerStep14k, 100,
+                                                                   {"iso-constraint", "obj-constraint", "open-loop"});
 
 // The liver rows: liver_respiration's trial 0 from 5 cm, the same for every controller.
 void BM_LiverStep(benchmark::State& st, const std::string& variant) {

@@ -14,7 +14,7 @@
 namespace needlesteer::control {
 namespace {
 
-constexpr double kDt = 0.02;  // 50 Hz
+constexpr double kDt = 0.02;                                                // 50 Hz
 const Pose kStart{Vec3(0.0, 0.0, 0.0), so3_exp(Vec3(0.0, M_PI / 2, 0.0))};  // needle along +x
 
 Pose insertion(double t) {  // 2 mm/s along the needle axis

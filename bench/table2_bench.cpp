@@ -1,8 +1,8 @@
-// Table II setting (paper; docs/performance.md#targets): the 960-tet gel (MeshConfig defaults, 10 x 4 x 4 cells), the needle
-// inserted straight 10 cm (the largest constraint count, 10 mm spacing), then per-step timings:
-// MM (rotations, assembly, factorization or its reuse) and FE (free motion, W, PGS, correction),
-// medians over many steps, and the tissue factorization alone in the same run. Also the step
-// time against mesh size (1k .. 64k tets, shorter insertion at the big sizes), and with a skin.
+// Table II setting (paper; docs/performance.md#targets): the 960-tet gel (MeshConfig defaults, 10 x 4 x 4 cells), the
+// needle inserted straight 10 cm (the largest constraint count, 10 mm spacing), then per-step timings: MM (rotations,
+// assembly, factorization or its reuse) and FE (free motion, W, PGS, correction), medians over many steps, and the
+// tissue factorization alone in the same run. Also the step time against mesh size (1k .. 64k tets, shorter insertion
+// at the big sizes), and with a skin.
 //
 //   build/<dir>/bench/table2_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
@@ -174,9 +174,23 @@ void BM_StepVsMeshSize(benchmark::State& st) {
 }
 // Arg 3: simulation.free_motion 0 auto (today's default), 1 pcg (the scheme before issue 15 at
 // every size); before / after in one run.
-BENCHMARK(BM_StepVsMeshSize)->UseManualTime()->Args({0, 0, 0, 1})->Args({0, 0, 0, 0})->Args({1, 0, 0, 1})
-    ->Args({1, 0, 0, 0})->Args({1, 0, 0, 2})->Args({2, 0, 0, 1})->Args({2, 0, 0, 0})->Iterations(60)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_StepVsMeshSize)->UseManualTime()->Args({3, 0, 0, 1})->Args({3, 0, 0, 0})->Iterations(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepVsMeshSize)
+    ->UseManualTime()
+    ->Args({0, 0, 0, 1})
+    ->Args({0, 0, 0, 0})
+    ->Args({1, 0, 0, 1})
+    ->Args({1, 0, 0, 0})
+    ->Args({1, 0, 0, 2})
+    ->Args({2, 0, 0, 1})
+    ->Args({2, 0, 0, 0})
+    ->Iterations(60)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepVsMeshSize)
+    ->UseManualTime()
+    ->Args({3, 0, 0, 1})
+    ->Args({3, 0, 0, 0})
+    ->Iterations(10)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace needlesteer::study

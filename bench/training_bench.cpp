@@ -46,8 +46,8 @@ void BM_TrainEpoch(benchmark::State& st, const nn::Architecture& arch) {
     benchmark::DoNotOptimize(loss);
   }
   st.SetItemsProcessed(st.iterations() * kSamples);
-  st.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(st.iterations()) * kSamples,
-                                                    benchmark::Counter::kIsRate);
+  st.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(st.iterations()) * kSamples, benchmark::Counter::kIsRate);
   st.counters["parameters"] = static_cast<double>(net.parameter_count());
   st.counters["loss"] = loss;
 }
@@ -67,10 +67,20 @@ nn::Architecture rfcn256x3() {
   return a;
 }
 
-BENCHMARK_CAPTURE(BM_TrainEpoch, fcn_512x3, fcn512x3())->Arg(1)->Arg(2)->ArgName("threads")
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK_CAPTURE(BM_TrainEpoch, rfcn_256x3, rfcn256x3())->Arg(1)->Arg(2)->ArgName("threads")
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK_CAPTURE(BM_TrainEpoch, fcn_512x3, fcn512x3())
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
+BENCHMARK_CAPTURE(BM_TrainEpoch, rfcn_256x3, rfcn256x3())
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
 
 }  // namespace
 }  // namespace needlesteer::learn

@@ -39,22 +39,24 @@ nn::Json summary_json(const StudyRecord& s, const std::vector<VariantStats>& sta
     nn::Json status = nn::Json::object();
     for (int k = 0; k < 6; ++k)
       status[std::string(to_string(static_cast<TrialStatus>(k)))] = v.by_status[static_cast<size_t>(k)];
-    variants.push_back({{"name", v.name},
-                        {"controller", v.controller},
-                        {"trials", v.total},
-                        {"status", std::move(status)},
-                        {"end_tip_error_m",
-                         {{"mean", v.end_error_mean}, {"std", v.end_error_std}, {"median", v.end_error_median},
-                          {"max", v.end_error_max}}},
-                        {"end_theta1_mean_rad", v.end_theta1_mean},
-                        {"end_theta2_mean_rad", v.end_theta2_mean},
-                        {"timings_ms",
-                         {{"mm", v.end_mm_ms}, {"inv", v.end_inv_ms}, {"fe", v.end_fe_ms}, {"step", v.mean_step_ms}}},
-                        {"samples",
-                         {{"total", v.samples},
-                          {"relabelled", v.relabelled},
-                          {"off_label_share", v.off_label_share},
-                          {"mean_relative_difference", v.mean_relative_difference}}}});
+    variants.push_back(
+        {{"name", v.name},
+         {"controller", v.controller},
+         {"trials", v.total},
+         {"status", std::move(status)},
+         {"end_tip_error_m",
+          {{"mean", v.end_error_mean},
+           {"std", v.end_error_std},
+           {"median", v.end_error_median},
+           {"max", v.end_error_max}}},
+         {"end_theta1_mean_rad", v.end_theta1_mean},
+         {"end_theta2_mean_rad", v.end_theta2_mean},
+         {"timings_ms", {{"mm", v.end_mm_ms}, {"inv", v.end_inv_ms}, {"fe", v.end_fe_ms}, {"step", v.mean_step_ms}}},
+         {"samples",
+          {{"total", v.samples},
+           {"relabelled", v.relabelled},
+           {"off_label_share", v.off_label_share},
+           {"mean_relative_difference", v.mean_relative_difference}}}});
   }
   const nn::Json study = {{"name", s.name},
                           {"source_path", s.source_path},
@@ -74,10 +76,10 @@ nn::Json summary_json(const StudyRecord& s, const std::vector<VariantStats>& sta
 
 void print_text(std::ostream& out, const StudyRecord& s, const std::vector<VariantStats>& stats) {
   out << "study " << s.name << " (" << s.source_path << ")\n"
-      << "  content hash " << s.content_hash << ", " << stats.size() << " variant(s) x " << s.trials
-      << " trials, seed " << s.seed << (s.shard ? ", shard " + *s.shard : std::string()) << "\n"
-      << "  needlesteer " << s.program_version << " (git " << s.git_revision << ") on " << s.host << ", "
-      << s.threads << " thread(s)\n"
+      << "  content hash " << s.content_hash << ", " << stats.size() << " variant(s) x " << s.trials << " trials, seed "
+      << s.seed << (s.shard ? ", shard " + *s.shard : std::string()) << "\n"
+      << "  needlesteer " << s.program_version << " (git " << s.git_revision << ") on " << s.host << ", " << s.threads
+      << " thread(s)\n"
       << "  created " << s.created_at << ", last run " << s.started_at.value_or("-") << " .. "
       << s.finished_at.value_or("(not finished)") << "\n\n";
   print_variant_table(out, stats);
@@ -110,35 +112,34 @@ struct ResultsArgs {
   std::vector<std::string> compare;  // two variant names, or none
 };
 
-const cli::Registrar kRegister{"results", 40, [](CLI::App& app, int& result) {
-  auto args = std::make_shared<ResultsArgs>();
-  auto* cmd = app.add_subcommand("results", "Summarize a results database (studies, variants, errors, timings)");
-  cmd->add_option("db", args->db, "results database (.sqlite)")->required();
-  cmd->add_flag("--json", args->json, "print JSON instead of tables");
-  cmd->add_option("--compare", args->compare, "paired comparison of two variants (by name), A - B")
-      ->expected(2)
-      ->type_name("VARIANT");
-  cmd->callback([args, &result] {
-    if (!args->compare.empty() && args->compare[0] == args->compare[1])
-      throw CLI::ValidationError("--compare", "A and B must be two different variants");
-    ResultsDb db(args->db, ResultsDb::Open::kExisting);
-    const auto study = db.study();
-    if (!study) throw InputError(args->db, "holds no study yet");
-    if (!args->compare.empty()) {
-      const auto c = report::compare_variants(db.db(), args->compare[0], args->compare[1]);
-      std::cout << (args->json ? report::comparison_json(c) : report::comparison_text(c));
-      result = exit_code::kOk;
-      return;
-    }
-    const auto stats = variant_stats(db.db());
-    std::ostringstream out;
-    if (args->json)
-      out << nn::json_text(summary_json(*study, stats), nn::JsonLayout::kIndented) << "\n";
-    else
-      print_text(out, *study, stats);
-    std::cout << out.str();
-    result = exit_code::kOk;
-  });
-}};
+const cli::Registrar kRegister{
+    "results", 40, [](CLI::App& app, int& result) {
+      auto args = std::make_shared<ResultsArgs>();
+      auto* cmd = app.add_subcommand("results", "Summarize a results database (studies, variants, errors, timings)");
+      cmd->add_option("db", args->db, "results database (.sqlite)")->required();
+      cmd->add_flag("--json", args->json, "print JSON instead of tables");
+      cmd->add_option("--compare", args->compare, "paired comparison of two variants (by name), A - B")
+          ->expected(2)
+          ->type_name("VARIANT");
+      cmd->callback([args, &result] {
+        if (!args->compare.empty() && args->compare[0] == args->compare[1])
+          throw CLI::ValidationError("--compare", "A and B must be two different variants");
+        ResultsDb db(args->db, ResultsDb::Open::kExisting);
+        const auto study = db.study();
+        if (!study) throw InputError(args->db, "holds no study yet");
+        if (!args->compare.empty()) {
+          const auto c = report::compare_variants(db.db(), args->compare[0], args->compare[1]);
+          std::cout << (args->json ? report::comparison_json(c) : report::comparison_text(c));
+          result = exit_code::kOk;
+          return;
+        }
+        const auto stats = variant_stats(db.db());
+        std::ostringstream out;
+        if (args->json) out << nn::json_text(summary_json(*study, stats), nn::JsonLayout::kIndented) << "\n";
+        else print_text(out, *study, stats);
+        std::cout << out.str();
+        result = exit_code::kOk;
+      });
+    }};
 
 }  // namespace

@@ -8,12 +8,13 @@
 
 namespace {
 
-const needlesteer::cli::Registrar kRegister{"schema", 90, [](CLI::App& app, int& result) {
-  auto* cmd = app.add_subcommand("schema", "Print the study file reference (Markdown; schema/study.md)");
-  cmd->callback([&result] {
-    std::cout << needlesteer::study::study_reference_markdown();
-    result = needlesteer::exit_code::kOk;
-  });
-}};
+const needlesteer::cli::Registrar kRegister{
+    "schema", 90, [](CLI::App& app, int& result) {
+      auto* cmd = app.add_subcommand("schema", "Print the study file reference (Markdown; schema/study.md)");
+      cmd->callback([&result] {
+        std::cout << needlesteer::study::study_reference_markdown();
+        result = needlesteer::exit_code::kOk;
+      });
+    }};
 
 }  // namespace

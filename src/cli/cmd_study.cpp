@@ -16,8 +16,8 @@
 #include "core/error.hpp"
 #include "store/file_system.hpp"
 #include "store/results_db.hpp"
-#include "store/trial_claim.hpp"
 #include "store/results_summary.hpp"
+#include "store/trial_claim.hpp"
 #include "study/progress.hpp"
 #include "study/runner.hpp"
 #include "study/runner_math_threads.hpp"
@@ -70,8 +70,9 @@ void refuse_fresh_under_live_workers(const std::filesystem::path& db) {
       owner = state.owner.value_or("");
     }
   if (live > 0)
-    throw InputError(db.string(), std::to_string(live) + " trial(s) are being run by another live worker (" + owner +
-                                      "): --fresh would delete the database under it; stop it first or use another --db");
+    throw InputError(db.string(),
+                     std::to_string(live) + " trial(s) are being run by another live worker (" + owner +
+                         "): --fresh would delete the database under it; stop it first or use another --db");
 }
 
 // Removes a results database and its WAL files, after checking that it is ours.
@@ -124,10 +125,10 @@ int run(const StudyArgs& args, bool trials_given) {
     ResultsDb results(db, ResultsDb::Open::kExisting);
     std::cerr << "needlesteer: this run ran " << report.ran << " trial(s)";
     if (report.taken_over > 0) std::cerr << " (" << report.taken_over << " taken over from stopped workers)";
-    if (report.claimed_elsewhere > 0) std::cerr << "; other workers claimed " << report.claimed_elsewhere << " more first";
+    if (report.claimed_elsewhere > 0)
+      std::cerr << "; other workers claimed " << report.claimed_elsewhere << " more first";
     if (report.held_by_others > report.taken_over)
-      std::cerr << "; " << report.held_by_others - report.taken_over
-                << " held by other live workers were left to them";
+      std::cerr << "; " << report.held_by_others - report.taken_over << " held by other live workers were left to them";
     std::cerr << "\n\n";
     print_variant_table(std::cerr, variant_stats(results.db()));
     std::cerr << (report.interrupted ? "interrupted: finished trials are kept, rerun to resume: " : "results: ")
@@ -136,23 +137,24 @@ int run(const StudyArgs& args, bool trials_given) {
   return report.interrupted ? exit_code::kInterrupted : exit_code::kOk;
 }
 
-const cli::Registrar kRegister{"study", 10, [](CLI::App& app, int& result) {
-  auto args = std::make_shared<StudyArgs>();
-  auto* cmd = app.add_subcommand("study", "Run a study's trials into its results database (resumes)");
-  cmd->add_option("file", args->file, "study file (.yaml)")->required();
-  cmd->add_option("--db", args->db, "results database (default: results/<study name>.sqlite)");
-  cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
-  auto* trials = cmd->add_option("--trials", args->trials, "trials per variant (overrides study.trials)");
-  cmd->add_option("--shard", args->shard, "run only trials with index % N == I (I/N, e.g. 0/4)");
-  cmd->add_option("--variant", args->variants,
-                  "run only this variant (by name; repeatable); a later run without it resumes the others");
-  cmd->add_option("--set", args->set, "override a key: key.path=value (repeatable)");
-  cmd->add_flag("--fresh", args->fresh, "delete the database first and start over");
-  cmd->add_flag("--quiet", args->quiet, "no progress or summary on stderr");
-  cmd->add_flag("--allow-network-fs", args->allow_network_fs,
-                "run even though the database is on a network file system (not supported: one process on one "
-                "machine only)");
-  cmd->callback([args, trials, &result] { result = run(*args, trials->count() > 0); });
-}};
+const cli::Registrar kRegister{
+    "study", 10, [](CLI::App& app, int& result) {
+      auto args = std::make_shared<StudyArgs>();
+      auto* cmd = app.add_subcommand("study", "Run a study's trials into its results database (resumes)");
+      cmd->add_option("file", args->file, "study file (.yaml)")->required();
+      cmd->add_option("--db", args->db, "results database (default: results/<study name>.sqlite)");
+      cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+      auto* trials = cmd->add_option("--trials", args->trials, "trials per variant (overrides study.trials)");
+      cmd->add_option("--shard", args->shard, "run only trials with index % N == I (I/N, e.g. 0/4)");
+      cmd->add_option("--variant", args->variants,
+                      "run only this variant (by name; repeatable); a later run without it resumes the others");
+      cmd->add_option("--set", args->set, "override a key: key.path=value (repeatable)");
+      cmd->add_flag("--fresh", args->fresh, "delete the database first and start over");
+      cmd->add_flag("--quiet", args->quiet, "no progress or summary on stderr");
+      cmd->add_flag("--allow-network-fs", args->allow_network_fs,
+                    "run even though the database is on a network file system (not supported: one process on one "
+                    "machine only)");
+      cmd->callback([args, trials, &result] { result = run(*args, trials->count() > 0); });
+    }};
 
 }  // namespace

@@ -55,18 +55,20 @@ int run(const TrainArgs& args, bool threads_given) {
   return outcome.status == "interrupted" ? exit_code::kInterrupted : exit_code::kOk;
 }
 
-const cli::Registrar kRegister{"train", 15, [](CLI::App& app, int& result) {
-  auto args = std::make_shared<TrainArgs>();
-  auto* cmd = app.add_subcommand("train", "Train the learned inverse model on study samples (schema/train.md)");
-  cmd->add_option("file", args->file, "training file (.yaml)");
-  cmd->add_option("--set", args->set, "override a key: key.path=value (repeatable)");
-  auto* threads = cmd->add_option("--threads", args->threads, "libtorch threads (overrides train.threads; 0: all cores)")
-                      ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
-  cmd->add_option("--import", args->import_module,
-                  "evaluate and store a TorchScript module's weights instead of training (schema/model_format.md)");
-  cmd->add_flag("--reference", args->reference, "print the training-file reference (schema/train.md) and exit");
-  cmd->callback([args, threads, &result] { result = run(*args, threads->count() > 0); });
-}};
+const cli::Registrar kRegister{
+    "train", 15, [](CLI::App& app, int& result) {
+      auto args = std::make_shared<TrainArgs>();
+      auto* cmd = app.add_subcommand("train", "Train the learned inverse model on study samples (schema/train.md)");
+      cmd->add_option("file", args->file, "training file (.yaml)");
+      cmd->add_option("--set", args->set, "override a key: key.path=value (repeatable)");
+      auto* threads =
+          cmd->add_option("--threads", args->threads, "libtorch threads (overrides train.threads; 0: all cores)")
+              ->check(CLI::NonNegativeNumber);
+      cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
+      cmd->add_option("--import", args->import_module,
+                      "evaluate and store a TorchScript module's weights instead of training (schema/model_format.md)");
+      cmd->add_flag("--reference", args->reference, "print the training-file reference (schema/train.md) and exit");
+      cmd->callback([args, threads, &result] { result = run(*args, threads->count() > 0); });
+    }};
 
 }  // namespace

@@ -71,45 +71,48 @@ void print_table(const std::string& group, const needlesteer::VerificationTable&
   for (const auto& row : table) {
     const bool ok = row.pass();
     if (!ok) ++failed;
-    std::printf("%-9s | %-78s | %13.6g | %13.6g | %9.2e | %8.1e | %s\n", group.c_str(), row.name.c_str(),
-                row.reference, row.computed, row.relative_error(), row.tolerance, ok ? "pass" : "FAIL");
+    std::printf("%-9s | %-78s | %13.6g | %13.6g | %9.2e | %8.1e | %s\n", group.c_str(), row.name.c_str(), row.reference,
+                row.computed, row.relative_error(), row.tolerance, ok ? "pass" : "FAIL");
   }
 }
 
-const needlesteer::cli::Registrar kRegister{"verify", 60, [](CLI::App& app, int& result) {
-  auto args = std::make_shared<VerifyArgs>();
-  auto* cmd = app.add_subcommand("verify", "Run the physics verification cases against analytic references");
-  cmd->add_option("--only", args->only, "run one group only")->check(CLI::IsMember({"tissue", "beam", "coupling", "insertion", "robot"}));
-  cmd->add_option("--scale-reference", args->scale, "test seam: scale the matching cases' references")->group("");
-  cmd->callback([args, &result] {
-    std::optional<ReferenceScale> scale;
-    if (!args->scale.empty()) scale = parse_scale(args->scale);
-    using Group = std::pair<std::string, std::function<needlesteer::VerificationTable()>>;
-    const std::vector<Group> groups = {{"tissue", needlesteer::fem::verify_tissue},
-                                       {"beam", needlesteer::fem::verify_beam},
-                                       {"coupling", needlesteer::sim::verify_coupling},
-                                       {"insertion", [] { return needlesteer::sim::verify_insertion(); }},
-                                       {"robot", needlesteer::robot::verify_robot}};
-    std::printf("%-9s | %-78s | %13s | %13s | %9s | %8s | %s\n", "group", "case", "reference", "computed",
-                "rel. err", "tol.", "pass");
-    int failed = 0, total = 0;
-    for (const auto& [name, run] : groups) {
-      if (!args->only.empty() && args->only != name) continue;
-      auto table = run();
-      if (scale) apply_scale(table, *scale);
-      total += static_cast<int>(table.size());
-      print_table(name, table, failed);
-      std::fflush(stdout);
-    }
-    if (scale) {
-      std::cerr << "verify: --scale-reference scaled the reference of " << scale->scaled << " case(s) by "
-                << scale->factor << "\n";
-      if (scale->scaled == 0)
-        throw CLI::ValidationError("--scale-reference", "no case with a non-zero reference contains '" + scale->text + "'");
-    }
-    std::cerr << (failed == 0 ? "ok: " : "FAILED: ") << total - failed << " of " << total << " cases pass\n";
-    result = failed == 0 ? needlesteer::exit_code::kOk : needlesteer::exit_code::kRuntimeFailure;
-  });
-}};
+const needlesteer::cli::Registrar kRegister{
+    "verify", 60, [](CLI::App& app, int& result) {
+      auto args = std::make_shared<VerifyArgs>();
+      auto* cmd = app.add_subcommand("verify", "Run the physics verification cases against analytic references");
+      cmd->add_option("--only", args->only, "run one group only")
+          ->check(CLI::IsMember({"tissue", "beam", "coupling", "insertion", "robot"}));
+      cmd->add_option("--scale-reference", args->scale, "test seam: scale the matching cases' references")->group("");
+      cmd->callback([args, &result] {
+        std::optional<ReferenceScale> scale;
+        if (!args->scale.empty()) scale = parse_scale(args->scale);
+        using Group = std::pair<std::string, std::function<needlesteer::VerificationTable()>>;
+        const std::vector<Group> groups = {{"tissue", needlesteer::fem::verify_tissue},
+                                           {"beam", needlesteer::fem::verify_beam},
+                                           {"coupling", needlesteer::sim::verify_coupling},
+                                           {"insertion", [] { return needlesteer::sim::verify_insertion(); }},
+                                           {"robot", needlesteer::robot::verify_robot}};
+        std::printf("%-9s | %-78s | %13s | %13s | %9s | %8s | %s\n", "group", "case", "reference", "computed",
+                    "rel. err", "tol.", "pass");
+        int failed = 0, total = 0;
+        for (const auto& [name, run] : groups) {
+          if (!args->only.empty() && args->only != name) continue;
+          auto table = run();
+          if (scale) apply_scale(table, *scale);
+          total += static_cast<int>(table.size());
+          print_table(name, table, failed);
+          std::fflush(stdout);
+        }
+        if (scale) {
+          std::cerr << "verify: --scale-reference scaled the reference of " << scale->scaled << " case(s) by "
+                    << scale->factor << "\n";
+          if (scale->scaled == 0)
+            throw CLI::ValidationError("--scale-reference",
+                                       "no case with a non-zero reference contains '" + scale->text + "'");
+        }
+        std::cerr << (failed == 0 ? "ok: " : "FAILED: ") << total - failed << " of " << total << " cases pass\n";
+        result = failed == 0 ? needlesteer::exit_code::kOk : needlesteer::exit_code::kRuntimeFailure;
+      });
+    }};
 
 }  // namespace

@@ -1,8 +1,8 @@
 // needlesteer: the command-line front end. Data goes to stdout, messages and progress to stderr.
 #include <algorithm>
-#include "core/layers.hpp"
 #include <csignal>
 #include <iostream>
+#include "core/layers.hpp"
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
@@ -27,8 +27,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int result = exit_code::kOk;
   auto& commands = cli::registry();
-  std::stable_sort(commands.begin(), commands.end(),
-                   [](const auto& a, const auto& b) { return a.order < b.order; });
+  std::stable_sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
   for (const auto& c : commands) c.fn(app, result);
   try {
     app.parse(argc, argv);

@@ -20,14 +20,16 @@ Vec6 limit_increment(const Vec6& delta, const RobotConfig& robot, double dt) {
 
 std::unique_ptr<Controller> make_controller(const ControllerConfig& config, const ControllerSetup& setup) {
   if (config.kind == "open-loop") return std::make_unique<OpenLoopController>(setup);
-  if (config.kind == "iso-constraint") return std::make_unique<IsoConstraintController>(config.iso, config.weights, setup);
-  if (config.kind == "obj-constraint") return std::make_unique<ObjConstraintController>(config.obj, config.weights, setup);
+  if (config.kind == "iso-constraint")
+    return std::make_unique<IsoConstraintController>(config.iso, config.weights, setup);
+  if (config.kind == "obj-constraint")
+    return std::make_unique<ObjConstraintController>(config.obj, config.weights, setup);
   if (config.kind == "fcn" || config.kind == "rfcn") {
     if (!setup.model) throw InputError("controller.model", "controller " + config.kind + " needs a model file");
     return std::make_unique<LearnedController>(config.kind, *setup.model, setup);
   }
-  throw InputError("controller.kind",
-                   "unknown controller '" + config.kind + "' (known: open-loop, obj-constraint, iso-constraint, fcn, rfcn)");
+  throw InputError("controller.kind", "unknown controller '" + config.kind +
+                                          "' (known: open-loop, obj-constraint, iso-constraint, fcn, rfcn)");
 }
 
 }  // namespace needlesteer::control

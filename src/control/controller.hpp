@@ -40,33 +40,34 @@ struct ObjectiveReferences {
 /// What a controller sees at one control step (world frame, SI).
 struct ControlContext {
   int step = 0;
-  double t = 0.0;                // s, time at the start of the step
-  double dt = 0.02;              // s, control period
-  Pose eef;                      // actual (measured) EEF pose = needle base pose
-  Pose cmd;                      // the previous command
-  Objectives objectives;         // T at the start of the step
+  double t = 0.0;         // s, time at the start of the step
+  double dt = 0.02;       // s, control period
+  Pose eef;               // actual (measured) EEF pose = needle base pose
+  Pose cmd;               // the previous command
+  Objectives objectives;  // T at the start of the step
   // What T was computed from (with the controllers' aim): the tip direction t, the aim
   // direction o (theta_1's reference), the current entry point. Unit vectors; world, m.
   Vec3 tip_direction = Vec3::UnitX();
   Vec3 aim_direction = Vec3::UnitX();
   Vec3 entry_point = Vec3::Zero();
-  Vec3 target_step = Vec3::Zero();  // the virtual target's motion over the step: target(t + dt) - target(t), the tissue's prescribed motion in it
-  Vec8 weighted = Vec8::Zero();  // E = diag(w) T
+  Vec3 target_step = Vec3::Zero();        // the virtual target's motion over the step: target(t + dt) - target(t), the
+                                          // tissue's prescribed motion in it
+  Vec8 weighted = Vec8::Zero();           // E = diag(w) T
   const ObjectiveProbe* probe = nullptr;  // null where the program offers none
   // The prepared step, for controllers that solve in constraint space (obj-constraint): the
   // simulator after prepare(state, eef) and that state. Null where the program offers none.
   const Simulator* sim = nullptr;
   const SimState* state = nullptr;
-  ObjectiveReferences next;      // references at t + dt (meaningful where sim is set)
+  ObjectiveReferences next;  // references at t + dt (meaningful where sim is set)
 };
 
 /// Fixed facts about the trial a controller is built for.
 struct ControllerSetup {
-  Pose start;                    // initial EEF pose (needle base)
-  Vec3 insertion_axis = Vec3::UnitX();  // initial needle axis, base -> tip (unit)
-  double insertion_speed = 2e-3; // m/s, the virtual target's speed (trajectory.target_speed)
-  double dt = 0.02;              // s
-  RobotConfig robot;             // speed limits of the commands
+  Pose start;                                  // initial EEF pose (needle base)
+  Vec3 insertion_axis = Vec3::UnitX();         // initial needle axis, base -> tip (unit)
+  double insertion_speed = 2e-3;               // m/s, the virtual target's speed (trajectory.target_speed)
+  double dt = 0.02;                            // s
+  RobotConfig robot;                           // speed limits of the commands
   std::shared_ptr<const nn::ModelFile> model;  // fcn / rfcn: the variant's model file, read once
 };
 

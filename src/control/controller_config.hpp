@@ -10,10 +10,10 @@ namespace needlesteer::control {
 /// Weights of the objective vector T (eq. 12): E = diag(w) T. T mixes metres and radians, so the
 /// angle weights say how many metres one radian is worth.
 struct ObjectiveWeights {
-  double position = 1.0;  // on e_p (m)
-  double theta1 = 2e-2;   // on theta_1 (rad): 1 rad counts like 20 mm of tip error
-  double theta2 = 5e-3;   // on theta_2 (rad)
-  double rcm = 0.1;       // on e_rcm (m): a soft entry point (the steering pushes the tissue there)
+  double position = 1.0;     // on e_p (m)
+  double theta1 = 2e-2;      // on theta_1 (rad): 1 rad counts like 20 mm of tip error
+  double theta2 = 5e-3;      // on theta_2 (rad)
+  double rcm = 0.1;          // on e_rcm (m): a soft entry point (the steering pushes the tissue there)
   double rcm_radius = 1e-3;  // m: the RCM weight doubles at this entry push (0: a constant weight)
 
   void visit_fields(ConfigVisitor& v) {
@@ -23,8 +23,9 @@ struct ObjectiveWeights {
                {"weight of theta_1, metres per radian (tip direction vs trajectory tangent, eq. 7)",
                 "chosen: 1 rad ~ 20 mm (smaller weights leave the tip misaligned, larger ones steer the base off at "
                 "depth: docs/results/2026-12-15-controller-choices.md)"});
-    v.quantity("theta2", theta2, Dimension::kDimensionless, Bounds::non_negative(),
-               {"weight of theta_2, metres per radian (base direction vs entry-point vector, eq. 7)", "chosen: 1 rad ~ 5 mm"});
+    v.quantity(
+        "theta2", theta2, Dimension::kDimensionless, Bounds::non_negative(),
+        {"weight of theta_2, metres per radian (base direction vs entry-point vector, eq. 7)", "chosen: 1 rad ~ 5 mm"});
     v.quantity("rcm", rcm, Dimension::kDimensionless, Bounds::non_negative(),
                {"weight of the remote-centre-of-motion error e_rcm",
                 "chosen: 0.1 (base motion steers the tip mostly by pushing the tissue at the entry, which a stiff "
@@ -55,7 +56,8 @@ struct InverseSolveConfig {
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("damping", damping, Dimension::kDimensionless, Bounds::non_negative(),
-               {"Tikhonov damping of the least-squares step (J^T J + mu^2 S) dX = -J^T E; the least mu with limit: trust-region",
+               {"Tikhonov damping of the least-squares step (J^T J + mu^2 S) dX = -J^T E; the least mu with limit: "
+                "trust-region",
                 "chosen: 0.01 (the trust region does the limiting, so the value matters little: "
                 "docs/results/2026-12-15-controller-choices.md)"});
     v.quantity("rotation_length", rotation_length, Dimension::kLength, Bounds::positive(),
@@ -64,10 +66,10 @@ struct InverseSolveConfig {
     v.quantity("gain", gain, Dimension::kDimensionless, Bounds{0.0, 1.0, true, false},
                {"fraction of the least-squares step sent to the robot", "chosen: 1 (the full Gauss-Newton step)"});
     enum_choice(v, "limit", limit, {"trust-region", "scale"},
-             {"how the step meets the speed limits: trust-region raises the damping until the step fits "
-              "(the best step of the allowed size), scale shrinks the damped step",
-              "chosen: trust-region (scale with a small damping spends the step on the lateral tip error that one "
-              "period barely moves, and the insertion runs away)"});
+                {"how the step meets the speed limits: trust-region raises the damping until the step fits "
+                 "(the best step of the allowed size), scale shrinks the damped step",
+                 "chosen: trust-region (scale with a small damping spends the step on the lateral tip error that one "
+                 "period barely moves, and the insertion runs away)"});
   }
 };
 
@@ -90,11 +92,11 @@ struct IsoConstraintConfig {
                {"central-difference perturbation of the EEF orientation (eq. 10)",
                 "chosen: 1 mrad (0.1 mm at a 10 cm lever arm)"});
     enum_choice(v, "linearize_at", linearize_at, {"previous-step", "current-pose"},
-             {"operating point of the central differences: previous-step, the base moved by the last commanded "
-              "increment (the motion the robot is making); current-pose, the base held where it is (eq. 10 as "
-              "written)",
-              "chosen: previous-step (held, the needle stops in the tissue and the probes straddle the shaft "
-              "friction's stick-slip kink: docs/results/2026-12-15-controller-choices.md)"});
+                {"operating point of the central differences: previous-step, the base moved by the last commanded "
+                 "increment (the motion the robot is making); current-pose, the base held where it is (eq. 10 as "
+                 "written)",
+                 "chosen: previous-step (held, the needle stops in the tissue and the probes straddle the shaft "
+                 "friction's stick-slip kink: docs/results/2026-12-15-controller-choices.md)"});
     visit_section(v, "solve", solve, {"damped least squares of the step"});
   }
 };
@@ -104,9 +106,7 @@ struct IsoConstraintConfig {
 struct ObjConstraintConfig {
   InverseSolveConfig solve;
 
-  void visit_fields(ConfigVisitor& v) {
-    visit_section(v, "solve", solve, {"damped least squares of the step"});
-  }
+  void visit_fields(ConfigVisitor& v) { visit_section(v, "solve", solve, {"damped least squares of the step"}); }
 };
 
 /// The controller's own model of the world (the paper's inverse simulation, which is another
@@ -123,14 +123,15 @@ struct InternalModelConfig {
   double cutting_force_scale = 1.0;
 
   bool matches_world() const {
-    return young_modulus_scale == 1.0 && poisson_ratio_scale == 1.0 && density_scale == 1.0 &&
-           friction_scale == 1.0 && puncture_force_scale == 1.0 && cutting_force_scale == 1.0;
+    return young_modulus_scale == 1.0 && poisson_ratio_scale == 1.0 && density_scale == 1.0 && friction_scale == 1.0 &&
+           puncture_force_scale == 1.0 && cutting_force_scale == 1.0;
   }
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("young_modulus_scale", young_modulus_scale, Dimension::kDimensionless, Bounds::positive(),
                {"the controller's Young's modulus of every tissue body (tissue.material, tissue.skin.material) over "
-                "the world's", "1: the world's"});
+                "the world's",
+                "1: the world's"});
     v.quantity("poisson_ratio_scale", poisson_ratio_scale, Dimension::kDimensionless, Bounds::positive(),
                {"the controller's Poisson ratio of every body over the world's (the product must stay in (-1, 0.5))",
                 "1: the world's"});
@@ -138,7 +139,8 @@ struct InternalModelConfig {
                {"the controller's tissue density over the world's", "1: the world's"});
     v.quantity("friction_scale", friction_scale, Dimension::kDimensionless, Bounds::non_negative(),
                {"the controller's shaft friction over the world's: insertion.friction_coefficient, viscous_friction "
-                "and shaft_grip, all three", "1: the world's"});
+                "and shaft_grip, all three",
+                "1: the world's"});
     v.quantity("puncture_force_scale", puncture_force_scale, Dimension::kDimensionless, Bounds::non_negative(),
                {"the controller's insertion.puncture_force over the world's", "1: the world's"});
     v.quantity("cutting_force_scale", cutting_force_scale, Dimension::kDimensionless, Bounds::non_negative(),
@@ -149,10 +151,10 @@ struct InternalModelConfig {
 struct ControllerConfig {
   std::string kind = "open-loop";  // open-loop | obj-constraint | iso-constraint | fcn | rfcn
   ObjectiveWeights weights;
-  double look_ahead = 20e-3;       // m: theta_1 aims at the path this far beyond the tip (0: the tangent)
+  double look_ahead = 20e-3;  // m: theta_1 aims at the path this far beyond the tip (0: the tangent)
   IsoConstraintConfig iso;
   ObjConstraintConfig obj;
-  std::string model;  // fcn / rfcn: the .nsmodel file, relative to the study file's folder
+  std::string model;                   // fcn / rfcn: the .nsmodel file, relative to the study file's folder
   InternalModelConfig internal_model;  // iso / obj: the controller's model of the world
 
   void visit_fields(ConfigVisitor& v) {
@@ -208,8 +210,8 @@ struct DatasetConfig {
 
   void visit_fields(ConfigVisitor& v) {
     v.flag("record", record,
-              {"store a learning sample (EEF pose, T, the controller's Delta X; eq. 11-13) per control step in the "
-               "sample table, for `needlesteer train`"});
+           {"store a learning sample (EEF pose, T, the controller's Delta X; eq. 11-13) per control step in the "
+            "sample table, for `needlesteer train`"});
     v.integer("every", every, Bounds::at_least(1),
               {"store the sample of every N-th control step (N > 1 thins a dataset; consecutive steps are close)",
                "chosen: 1 (the training file can thin or subsample: data.every, data.max_samples)"});
@@ -229,7 +231,8 @@ struct RecordConfig {
   int shape_every = 50;  // needle shape every N-th step (0: never)
 
   void visit_fields(ConfigVisitor& v) {
-    v.integer("every", every, Bounds::at_least(1), {"store every N-th step of the time series (the last is always stored)"});
+    v.integer("every", every, Bounds::at_least(1),
+              {"store every N-th step of the time series (the last is always stored)"});
     v.integer("shape_every", shape_every, Bounds::at_least(0), {"store the needle shape every N-th step (0: never)"});
   }
 };

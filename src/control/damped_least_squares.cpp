@@ -23,7 +23,8 @@ Vec6 solve_damped(const Mat6& JtJ, const Vec6& rhs, double damping, double rotat
   }
   Eigen::LDLT<Mat6> ldlt(N);
   const Vec6 x = ldlt.solve(rhs);
-  if (ldlt.info() != Eigen::Success || !x.allFinite()) throw NumericalError("inverse step: damped least squares failed");
+  if (ldlt.info() != Eigen::Success || !x.allFinite())
+    throw NumericalError("inverse step: damped least squares failed");
   return x;
 }
 

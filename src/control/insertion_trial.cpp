@@ -6,8 +6,8 @@
 #include <limits>
 #include <string>
 
-#include "core/error.hpp"
 #include "control/internal_model.hpp"
+#include "core/error.hpp"
 #include "core/stopwatch.hpp"
 #include "scene/target_sampler.hpp"
 
@@ -25,8 +25,7 @@ InsertionModel::InsertionModel(const TrialConfig& config, const std::string& bas
     : config_(config) {
   scene_ = std::make_unique<TissueScene>(config.tissue, config.start, base_dir);
   needle_ = std::make_shared<const BeamModel>(config.needle);
-  sim_ = SimModel::create(scene_->tissue_ptr(), needle_, config.simulation, config.insertion,
-                          scene_->puncture_faces());
+  sim_ = SimModel::create(scene_->tissue_ptr(), needle_, config.simulation, config.insertion, scene_->puncture_faces());
   const InternalModelConfig& belief = config.controller.internal_model;
   if (!belief.matches_world() || options.separate_controller_model) {
     const std::string& expert = config.dataset.label_with;
@@ -38,8 +37,9 @@ InsertionModel::InsertionModel(const TrialConfig& config, const std::string& bas
                            "change the world's tissue instead)");
     // The same mesh (generated or read again from the same settings), the believed materials.
     controller_scene_ = std::make_unique<TissueScene>(believed_tissue(config.tissue, belief), config.start, base_dir);
-    controller_sim_ = SimModel::create(controller_scene_->tissue_ptr(), needle_, config.simulation,
-                                       believed_insertion(config.insertion, belief), controller_scene_->puncture_faces());
+    controller_sim_ =
+        SimModel::create(controller_scene_->tissue_ptr(), needle_, config.simulation,
+                         believed_insertion(config.insertion, belief), controller_scene_->puncture_faces());
   }
   if (config.controller.kind == "fcn" || config.controller.kind == "rfcn") {
     if (config.controller.model.empty())
@@ -48,21 +48,21 @@ InsertionModel::InsertionModel(const TrialConfig& config, const std::string& bas
     if (file.is_relative() && !base_dir.empty()) file = std::filesystem::path(base_dir) / file;
     learned_ = std::make_shared<const nn::ModelFile>(nn::read_model_file(file));
     if (learned_->arch.kind != config.controller.kind)
-      throw InputError(file.string(), "holds an " + learned_->arch.kind + " network; controller.kind is " +
-                                          config.controller.kind);
+      throw InputError(file.string(),
+                       "holds an " + learned_->arch.kind + " network; controller.kind is " + config.controller.kind);
   }
   const std::string& label_with = config.dataset.label_with;
   if (label_with != "self" && !config.dataset.record)
     throw InputError("dataset.label_with", "labels are for recorded samples: set dataset.record: true");
   const double longest = longest_path(config.trajectory, config.targets, *scene_);
   if (!(longest < config.needle.length))
-    throw InputError(region_targets(config.targets) ? "targets.radius" : "trajectory.length",
-                     "the longest path (" + std::to_string(longest) + " m) must be shorter than the needle (needle.length)");
+    throw InputError(
+        region_targets(config.targets) ? "targets.radius" : "trajectory.length",
+        "the longest path (" + std::to_string(longest) + " m) must be shorter than the needle (needle.length)");
   if (config.run.max_steps > 0) {
     max_steps_ = config.run.max_steps;
   } else {
-    const double t_end = (longest + config.start.tip_offset) / config.trajectory.target_speed +
-                         config.run.settle_time;
+    const double t_end = (longest + config.start.tip_offset) / config.trajectory.target_speed + config.run.settle_time;
     max_steps_ = static_cast<int>(std::ceil(2.0 * t_end / config.simulation.dt)) + 1;
   }
 }
@@ -251,7 +251,8 @@ StepSample InsertionRun::step() {
     // The expert answers for the state the driving controller reached; the probes finish the
     // prepared step into scratch, so the step below is the same as without the expert.
     const Vec6 label = labeller_->command(ctx);
-    if (!label.allFinite()) throw NumericalError("the labelling expert (dataset.label_with) returned a non-finite Delta X");
+    if (!label.allFinite())
+      throw NumericalError("the labelling expert (dataset.label_with) returned a non-finite Delta X");
     labeller_->executed(delta);
     sample_.output = label;
     sample_.relabelled = true;
@@ -267,8 +268,7 @@ StepSample InsertionRun::step() {
   const StepReport rep = sim_->finish(state_, actual, state_);
   ++step_;
   t_ = step_ * dt;
-  if (end_reached_at_ < 0.0 && c.trajectory.target_speed * t_ >= path_.length() - 1e-12)
-    end_reached_at_ = t_;
+  if (end_reached_at_ < 0.0 && c.trajectory.target_speed * t_ >= path_.length() - 1e-12) end_reached_at_ = t_;
 
   StepSample s;
   s.step = step_ - 1;

@@ -10,12 +10,11 @@
 //   3. the controller sees the EEF pose and T and returns Delta X (timed: Inv);
 //   4. command = previous command moved by Delta X -> robot -> the robot's ACTUAL pose;
 //   5. sim.finish() with the actual pose as the needle base's end pose (timed: MM, FE by the sim).
-// A controller that does not read the prepared step (open-loop, fcn, rfcn; Controller::reads_prepared_step) takes 3 and 4
-// first, on the state at t; 2 then prepares the step at the actual pose alone (no base-response
-// columns: Simulator::FinishAt::kBaseEndOnly), and 5 finishes it there.
-// The trial ends (kDone) when the tip has been inserted trajectory.length along the path, or when
-// the virtual target has been at the trajectory's end for run.settle_time (a lagging controller
-// still ends), or at the step cap. NumericalError -> kDiverged with the reason; the stop flag is
+// A controller that does not read the prepared step (open-loop, fcn, rfcn; Controller::reads_prepared_step) takes 3 and
+// 4 first, on the state at t; 2 then prepares the step at the actual pose alone (no base-response columns:
+// Simulator::FinishAt::kBaseEndOnly), and 5 finishes it there. The trial ends (kDone) when the tip has been inserted
+// trajectory.length along the path, or when the virtual target has been at the trajectory's end for run.settle_time (a
+// lagging controller still ends), or at the step cap. NumericalError -> kDiverged with the reason; the stop flag is
 // checked between steps -> kInterrupted.
 #include <filesystem>
 #include <memory>
@@ -62,8 +61,8 @@ class InsertionModel {
   std::unique_ptr<TissueScene> scene_;
   std::shared_ptr<const BeamModel> needle_;
   std::shared_ptr<const SimModel> sim_;
-  std::unique_ptr<TissueScene> controller_scene_;     // the believed tissue (same mesh, other materials)
-  std::shared_ptr<const SimModel> controller_sim_;    // null: the controller uses the world's model
+  std::unique_ptr<TissueScene> controller_scene_;   // the believed tissue (same mesh, other materials)
+  std::shared_ptr<const SimModel> controller_sim_;  // null: the controller uses the world's model
   std::shared_ptr<const nn::ModelFile> learned_;
   int max_steps_ = 0;
 };
@@ -129,9 +128,9 @@ class InsertionRun {
   std::unique_ptr<EmbeddedTrajectory> trajectory_;
   std::unique_ptr<Simulator> sim_;
   SimState state_;
-  SimState probe_scratch_;        // the iso-constraint probe's perturbed step (reused)
+  SimState probe_scratch_;                     // the iso-constraint probe's perturbed step (reused)
   std::unique_ptr<Simulator> controller_sim_;  // the controller's own model (controller.internal_model)
-  SimState controller_state_;     // its state: the world's at the start of each step
+  SimState controller_state_;                  // its state: the world's at the start of each step
   std::unique_ptr<Robot> robot_;
   std::unique_ptr<Controller> controller_;
   std::unique_ptr<Controller> labeller_;  // dataset.label_with: the expert asked at every step

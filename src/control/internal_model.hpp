@@ -3,10 +3,10 @@
 // The controller's own model of the world (controller.internal_model, control/controller_config.hpp):
 // the world's tissue and insertion settings with the model's factors applied. InsertionModel
 // builds a second scene and simulation model from them; the world's stay as they are.
+#include "control/controller_config.hpp"
 #include "fem/material.hpp"
 #include "scene/scene_config.hpp"
 #include "sim/insertion_config.hpp"
-#include "control/controller_config.hpp"
 
 namespace needlesteer::control {
 

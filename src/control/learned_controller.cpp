@@ -13,7 +13,8 @@ LearnedController::LearnedController(std::string kind, const nn::ModelFile& mode
       robot_(setup.robot),
       dt_(setup.dt) {
   if (model.arch.kind != kind_)
-    throw InputError("controller.model", "the model is an " + model.arch.kind + " network, controller.kind is " + kind_);
+    throw InputError("controller.model",
+                     "the model is an " + model.arch.kind + " network, controller.kind is " + kind_);
 }
 
 Vec6 LearnedController::command(const ControlContext& ctx) {

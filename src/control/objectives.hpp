@@ -21,12 +21,12 @@ using Vec8 = Eigen::Matrix<double, 8, 1>;
 
 /// What the objectives are computed from (all world frame).
 struct ObjectiveInputs {
-  Vec3 target = Vec3::Zero();          // q_target: the virtual target on the trajectory (m)
-  Vec3 target_tangent = Vec3::UnitX(); // o: trajectory tangent at the target (any length > 0)
-  std::span<const Vec3> needle;        // needle node positions, base first, tip last (m), >= 2 nodes
-  Vec3 tip_direction = Vec3::UnitX();  // t: tip axis, pointing forward (any length > 0)
-  Vec3 base_direction = Vec3::UnitX(); // n: needle axis at the base (EEF), base -> tip
-  Vec3 entry_point = Vec3::Zero();     // the (current, moving) entry point (m)
+  Vec3 target = Vec3::Zero();           // q_target: the virtual target on the trajectory (m)
+  Vec3 target_tangent = Vec3::UnitX();  // o: trajectory tangent at the target (any length > 0)
+  std::span<const Vec3> needle;         // needle node positions, base first, tip last (m), >= 2 nodes
+  Vec3 tip_direction = Vec3::UnitX();   // t: tip axis, pointing forward (any length > 0)
+  Vec3 base_direction = Vec3::UnitX();  // n: needle axis at the base (EEF), base -> tip
+  Vec3 entry_point = Vec3::Zero();      // the (current, moving) entry point (m)
 };
 
 struct Objectives {

@@ -59,8 +59,8 @@ class ConfigVisitor {
   virtual void flag(std::string_view key, bool& value, Doc doc) = 0;
   virtual void text(std::string_view key, std::string& value, Doc doc) = 0;
   /// A string that must be one of `options`.
-  virtual void choice(std::string_view key, std::string& value,
-                      std::initializer_list<std::string_view> options, Doc doc) = 0;
+  virtual void choice(std::string_view key, std::string& value, std::initializer_list<std::string_view> options,
+                      Doc doc) = 0;
   /// A nested mapping; `body` visits its fields.
   virtual void section(std::string_view key, Doc doc, const std::function<void(ConfigVisitor&)>& body) = 0;
 };

@@ -35,9 +35,8 @@ class InvariantError : public std::logic_error {
 
 }  // namespace needlesteer
 
-#define NS_CHECK(cond, msg)                                                              \
-  do {                                                                                   \
-    if (!(cond))                                                                         \
-      throw ::needlesteer::InvariantError(std::string(__FILE__) + ":" +                  \
-                                          std::to_string(__LINE__) + ": " + (msg));      \
+#define NS_CHECK(cond, msg)                                                                                       \
+  do {                                                                                                            \
+    if (!(cond))                                                                                                  \
+      throw ::needlesteer::InvariantError(std::string(__FILE__) + ":" + std::to_string(__LINE__) + ": " + (msg)); \
   } while (0)

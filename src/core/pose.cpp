@@ -16,8 +16,8 @@ Mat3 so3_exp(const Vec3& w) {
 Vec3 so3_log(const Mat3& R) {
   const double c = std::clamp(0.5 * (R.trace() - 1.0), -1.0, 1.0);
   const Vec3 v(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));  // 2 sin(th) axis
-  const double th = std::atan2(0.5 * v.norm(), c);  // acos(c) loses digits near 0 and pi
-  if (th < 1e-6) return 0.5 * (1.0 + th * th / 6.0) * v;  // sin(th)/th ~ 1 - th^2/6
+  const double th = std::atan2(0.5 * v.norm(), c);                        // acos(c) loses digits near 0 and pi
+  if (th < 1e-6) return 0.5 * (1.0 + th * th / 6.0) * v;                  // sin(th)/th ~ 1 - th^2/6
   if (th < M_PI - 1e-4) return (th / (2.0 * std::sin(th))) * v;
   // Near pi: axis from the symmetric part, sym(R) = c I + (1 - c) a a^T (the skew part only
   // gives the sign; left in, it tilts the axis by about pi - th).

@@ -6,8 +6,8 @@
 
 namespace needlesteer {
 namespace {
-constexpr std::array<std::string_view, 6> kStatusNames = {"pending", "running", "done",
-                                                          "failed", "diverged", "interrupted"};
+constexpr std::array<std::string_view, 6> kStatusNames = {"pending", "running",  "done",
+                                                          "failed",  "diverged", "interrupted"};
 
 double median_of(std::vector<double> v) {
   if (v.empty()) return kNaN;

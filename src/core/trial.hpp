@@ -24,27 +24,27 @@ inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// One recorded control step (decimated by record.every).
 struct StepSample {
-  int step = 0;                     // control step index (0-based)
-  double t = 0.0;                   // s
-  Vec3 tip = Vec3::Zero();          // needle tip, world frame (m)
-  Vec3 target = Vec3::Zero();       // current (virtual, sliding) target q_target (m)
-  double tip_error = kNaN;          // |q_target - q_tip| (m), eq. 6
-  double theta1 = kNaN;             // trajectory tangent vs tip direction (rad), eq. 7
-  double theta2 = kNaN;             // base direction vs entry-point vector (rad), eq. 7
-  double rcm_error = kNaN;          // |e_rcm| (m)
-  double depth = 0.0;               // inserted length along the path (m)
-  Vec6 cmd_pose = Vec6::Zero();     // commanded EEF pose (x, y, z, rx, ry, rz), sim frame
-  Vec6 eef_pose = Vec6::Zero();     // actual EEF pose (the needle base follows this)
-  Vec6 delta_x = Vec6::Zero();      // controller output Delta X
-  Vec3 base_force = Vec3::Zero();   // reaction force of the tissue on the needle at the base (N)
+  int step = 0;                        // control step index (0-based)
+  double t = 0.0;                      // s
+  Vec3 tip = Vec3::Zero();             // needle tip, world frame (m)
+  Vec3 target = Vec3::Zero();          // current (virtual, sliding) target q_target (m)
+  double tip_error = kNaN;             // |q_target - q_tip| (m), eq. 6
+  double theta1 = kNaN;                // trajectory tangent vs tip direction (rad), eq. 7
+  double theta2 = kNaN;                // base direction vs entry-point vector (rad), eq. 7
+  double rcm_error = kNaN;             // |e_rcm| (m)
+  double depth = 0.0;                  // inserted length along the path (m)
+  Vec6 cmd_pose = Vec6::Zero();        // commanded EEF pose (x, y, z, rx, ry, rz), sim frame
+  Vec6 eef_pose = Vec6::Zero();        // actual EEF pose (the needle base follows this)
+  Vec6 delta_x = Vec6::Zero();         // controller output Delta X
+  Vec3 base_force = Vec3::Zero();      // reaction force of the tissue on the needle at the base (N)
   Vec6 joints = Vec6::Constant(kNaN);  // robot joint angles (rad); NaN without an arm model
-  double mm_ms = 0.0;               // phase timings (ms): mechanical matrices
-  double inv_ms = 0.0;              //   controller (inverse) work
-  double fe_ms = 0.0;               //   free motion + constraints + solve + correction
-  int n_constraints = 0;            // constraint rows in the step's problem
-  int solver_iterations = 0;        // Gauss-Seidel iterations
-  double solver_residual = 0.0;     // final Gauss-Seidel residual
-  int pcg_iterations = 0;           // the tissue free motion's PCG iterations (0: a direct solve)
+  double mm_ms = 0.0;                  // phase timings (ms): mechanical matrices
+  double inv_ms = 0.0;                 //   controller (inverse) work
+  double fe_ms = 0.0;                  //   free motion + constraints + solve + correction
+  int n_constraints = 0;               // constraint rows in the step's problem
+  int solver_iterations = 0;           // Gauss-Seidel iterations
+  double solver_residual = 0.0;        // final Gauss-Seidel residual
+  int pcg_iterations = 0;              // the tissue free motion's PCG iterations (0: a direct solve)
 };
 
 using Vec14 = Eigen::Matrix<double, 14, 1>;
@@ -55,12 +55,13 @@ using Vec14 = Eigen::Matrix<double, 14, 1>;
 /// theta_1 rad, theta_2 rad, e_rcm m); output = the commanded Delta X (m, rad, world frame).
 struct LearningSample {
   int step = 0;
-  Vec14 input = Vec14::Zero();   // the paper's layout: EEF pose, T (eq. 11-12)
+  Vec14 input = Vec14::Zero();  // the paper's layout: EEF pose, T (eq. 11-12)
   // The geometry of the other input layouts (nn/input_layout.hpp): t, the aim o, the entry point.
   Vec3 tip_direction = Vec3::UnitX();
   Vec3 aim_direction = Vec3::UnitX();
   Vec3 entry_point = Vec3::Zero();
-  Vec3 target_step = Vec3::Zero();  // the virtual target's motion over the step, t -> t + dt, the tissue's prescribed motion in it (m)
+  Vec3 target_step =
+      Vec3::Zero();  // the virtual target's motion over the step, t -> t + dt, the tissue's prescribed motion in it (m)
   Vec6 output = Vec6::Zero();    // the label: the labelling controller's Delta X
   bool relabelled = false;       // dataset.label_with: another controller drove
   Vec6 executed = Vec6::Zero();  // relabelled: the Delta X the driving controller commanded
@@ -75,13 +76,13 @@ struct NeedleShape {
 
 struct TrialResult {
   TrialStatus status = TrialStatus::kPending;
-  std::string reason;            // why it failed / diverged / was interrupted; empty when done
-  Vec3 target = Vec3::Zero();    // the final target (end of the trajectory) at t = 0 (m)
-  int n_steps = 0;               // control steps simulated
-  std::vector<StepSample> steps; // recorded (decimated) steps; the last step is always kept
+  std::string reason;             // why it failed / diverged / was interrupted; empty when done
+  Vec3 target = Vec3::Zero();     // the final target (end of the trajectory) at t = 0 (m)
+  int n_steps = 0;                // control steps simulated
+  std::vector<StepSample> steps;  // recorded (decimated) steps; the last step is always kept
   std::vector<NeedleShape> shapes;
   std::vector<LearningSample> samples;  // dataset.record: every dataset.every-th control step
-  double wall_s = 0.0;           // wall time of the trial
+  double wall_s = 0.0;                  // wall time of the trial
 };
 
 /// Per-trial summary metrics derived from the recorded steps (stored with the trial row).

@@ -20,23 +20,38 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Accepted unit spellings. Kept explicit (no prefix algebra) so error messages stay exact.
 constexpr std::array kUnits = {
-    UnitDef{"m", Dimension::kLength, 1.0},        UnitDef{"cm", Dimension::kLength, 1e-2},
-    UnitDef{"mm", Dimension::kLength, 1e-3},      UnitDef{"um", Dimension::kLength, 1e-6},
-    UnitDef{"s", Dimension::kTime, 1.0},          UnitDef{"ms", Dimension::kTime, 1e-3},
-    UnitDef{"us", Dimension::kTime, 1e-6},        UnitDef{"min", Dimension::kTime, 60.0},
-    UnitDef{"kg", Dimension::kMass, 1.0},         UnitDef{"g", Dimension::kMass, 1e-3},
-    UnitDef{"Pa", Dimension::kPressure, 1.0},     UnitDef{"kPa", Dimension::kPressure, 1e3},
-    UnitDef{"MPa", Dimension::kPressure, 1e6},    UnitDef{"GPa", Dimension::kPressure, 1e9},
-    UnitDef{"m/s", Dimension::kVelocity, 1.0},    UnitDef{"cm/s", Dimension::kVelocity, 1e-2},
-    UnitDef{"mm/s", Dimension::kVelocity, 1e-3},  UnitDef{"rad", Dimension::kAngle, 1.0},
-    UnitDef{"deg", Dimension::kAngle, kDeg},      UnitDef{"mrad", Dimension::kAngle, 1e-3},
+    UnitDef{"m", Dimension::kLength, 1.0},
+    UnitDef{"cm", Dimension::kLength, 1e-2},
+    UnitDef{"mm", Dimension::kLength, 1e-3},
+    UnitDef{"um", Dimension::kLength, 1e-6},
+    UnitDef{"s", Dimension::kTime, 1.0},
+    UnitDef{"ms", Dimension::kTime, 1e-3},
+    UnitDef{"us", Dimension::kTime, 1e-6},
+    UnitDef{"min", Dimension::kTime, 60.0},
+    UnitDef{"kg", Dimension::kMass, 1.0},
+    UnitDef{"g", Dimension::kMass, 1e-3},
+    UnitDef{"Pa", Dimension::kPressure, 1.0},
+    UnitDef{"kPa", Dimension::kPressure, 1e3},
+    UnitDef{"MPa", Dimension::kPressure, 1e6},
+    UnitDef{"GPa", Dimension::kPressure, 1e9},
+    UnitDef{"m/s", Dimension::kVelocity, 1.0},
+    UnitDef{"cm/s", Dimension::kVelocity, 1e-2},
+    UnitDef{"mm/s", Dimension::kVelocity, 1e-3},
+    UnitDef{"rad", Dimension::kAngle, 1.0},
+    UnitDef{"deg", Dimension::kAngle, kDeg},
+    UnitDef{"mrad", Dimension::kAngle, 1e-3},
     UnitDef{"rad/s", Dimension::kAngularVelocity, 1.0},
     UnitDef{"deg/s", Dimension::kAngularVelocity, kDeg},
-    UnitDef{"Hz", Dimension::kFrequency, 1.0},    UnitDef{"kHz", Dimension::kFrequency, 1e3},
-    UnitDef{"N", Dimension::kForce, 1.0},         UnitDef{"mN", Dimension::kForce, 1e-3},
-    UnitDef{"kg/m^3", Dimension::kDensity, 1.0},  UnitDef{"g/cm^3", Dimension::kDensity, 1e3},
-    UnitDef{"N/m", Dimension::kStiffness, 1.0},   UnitDef{"N/mm", Dimension::kStiffness, 1e3},
-    UnitDef{"N s/m", Dimension::kDamping, 1.0},   UnitDef{"N s/m^2", Dimension::kViscosity, 1.0},
+    UnitDef{"Hz", Dimension::kFrequency, 1.0},
+    UnitDef{"kHz", Dimension::kFrequency, 1e3},
+    UnitDef{"N", Dimension::kForce, 1.0},
+    UnitDef{"mN", Dimension::kForce, 1e-3},
+    UnitDef{"kg/m^3", Dimension::kDensity, 1.0},
+    UnitDef{"g/cm^3", Dimension::kDensity, 1e3},
+    UnitDef{"N/m", Dimension::kStiffness, 1.0},
+    UnitDef{"N/mm", Dimension::kStiffness, 1e3},
+    UnitDef{"N s/m", Dimension::kDamping, 1.0},
+    UnitDef{"N s/m^2", Dimension::kViscosity, 1.0},
     UnitDef{"m/s^2", Dimension::kAcceleration, 1.0},
 };
 
@@ -107,22 +122,18 @@ double parse_quantity(std::string_view text, Dimension expected) {
   if (!s.empty() && *first == '+') ++first;
   auto [ptr, ec] = std::from_chars(first, last, value);
   if (ec != std::errc() || ptr == first)
-    throw std::invalid_argument("'" + std::string(text) + "' is not a number; expected " +
-                                expected_text(expected));
-  if (!std::isfinite(value))
-    throw std::invalid_argument("'" + std::string(text) + "' is not finite");
+    throw std::invalid_argument("'" + std::string(text) + "' is not a number; expected " + expected_text(expected));
+  if (!std::isfinite(value)) throw std::invalid_argument("'" + std::string(text) + "' is not finite");
   std::string_view unit = trim(std::string_view(ptr, static_cast<size_t>(last - ptr)));
   if (unit.empty()) return value;  // bare number: SI
   for (const auto& u : kUnits) {
     if (u.symbol != unit) continue;
     if (u.dim != expected)
-      throw std::invalid_argument("unit '" + std::string(unit) + "' is a " +
-                                  std::string(dimension_name(u.dim)) + "; expected " +
-                                  expected_text(expected));
+      throw std::invalid_argument("unit '" + std::string(unit) + "' is a " + std::string(dimension_name(u.dim)) +
+                                  "; expected " + expected_text(expected));
     return value * u.to_si;
   }
-  throw std::invalid_argument("unknown unit '" + std::string(unit) + "'; expected " +
-                              expected_text(expected));
+  throw std::invalid_argument("unknown unit '" + std::string(unit) + "'; expected " + expected_text(expected));
 }
 
 }  // namespace needlesteer

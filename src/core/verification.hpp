@@ -9,10 +9,10 @@
 namespace needlesteer {
 
 struct VerificationRow {
-  std::string name;       // "beam: cantilever tip deflection (PL^3/3EI)"
-  double reference = 0;   // analytic / independent value
+  std::string name;      // "beam: cantilever tip deflection (PL^3/3EI)"
+  double reference = 0;  // analytic / independent value
   double computed = 0;
-  double tolerance = 0;   // allowed relative error (or absolute when reference == 0)
+  double tolerance = 0;  // allowed relative error (or absolute when reference == 0)
   double relative_error() const {
     return reference != 0 ? std::abs(computed - reference) / std::abs(reference) : std::abs(computed);
   }

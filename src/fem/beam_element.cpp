@@ -24,7 +24,8 @@ ElementFrame element_frame(const Vec3& xa, const Mat3& Ra, const Vec3& xb, const
   ElementFrame f;
   const Vec3 d = xb - xa;
   f.chord = d.norm();
-  if (!(f.chord > 1e-9 * l0)) throw NumericalError("beam element collapsed (chord length " + std::to_string(f.chord) + " m)");
+  if (!(f.chord > 1e-9 * l0))
+    throw NumericalError("beam element collapsed (chord length " + std::to_string(f.chord) + " m)");
   const Vec3 e1 = d / f.chord;
   const Vec3 q = 0.5 * (Ra.col(1) + Rb.col(1));
   Vec3 e3 = e1.cross(q);

@@ -31,7 +31,8 @@ Shape shape(double xi) {
 // Centreline in the element frame relative to node a (m).
 Vec3 local_position(const ElementFrame& f, double xi, const Shape& h) {
   const double l = f.chord;
-  return {xi * l, l * (h.n2 * f.theta_a.z() + h.n4 * f.theta_b.z()), -l * (h.n2 * f.theta_a.y() + h.n4 * f.theta_b.y())};
+  return {xi * l, l * (h.n2 * f.theta_a.z() + h.n4 * f.theta_b.z()),
+          -l * (h.n2 * f.theta_a.y() + h.n4 * f.theta_b.y())};
 }
 
 double distance2(const BeamModel& model, const BeamState& state, double s, const Vec3& y) {
@@ -49,7 +50,8 @@ BeamPoint beam_point(const BeamModel& model, const BeamState& state, double s) {
   p.xi = loc.xi;
   p.position = state.x[loc.e] + f.R * local_position(f, loc.xi, h);
   const double l = f.chord;
-  const Vec3 dt(l, l * (h.dn2 * f.theta_a.z() + h.dn4 * f.theta_b.z()), -l * (h.dn2 * f.theta_a.y() + h.dn4 * f.theta_b.y()));
+  const Vec3 dt(l, l * (h.dn2 * f.theta_a.z() + h.dn4 * f.theta_b.z()),
+                -l * (h.dn2 * f.theta_a.y() + h.dn4 * f.theta_b.y()));
   p.tangent = (f.R * dt).normalized();
   return p;
 }
@@ -86,7 +88,8 @@ void BeamPointJacobian::add_to_free(Eigen::Ref<Eigen::MatrixXd> H) const {
 
 void BeamPointJacobian::add_to_full(Eigen::Ref<Eigen::MatrixXd> H) const { H.block(0, 6 * node_a, 3, 12) += J; }
 
-Eigen::Matrix<double, 3, Eigen::Dynamic> beam_point_jacobian_free(const BeamModel& model, const BeamState& state, double s) {
+Eigen::Matrix<double, 3, Eigen::Dynamic> beam_point_jacobian_free(const BeamModel& model, const BeamState& state,
+                                                                  double s) {
   Eigen::Matrix<double, 3, Eigen::Dynamic> H = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, model.free_dofs());
   beam_point_jacobian(model, state, s).add_to_free(H);
   return H;

@@ -37,7 +37,8 @@ struct BeamPointJacobian {
 };
 BeamPointJacobian beam_point_jacobian(const BeamModel& model, const BeamState& state, double s);
 /// Dense (3 x free DOFs) form of beam_point_jacobian.
-Eigen::Matrix<double, 3, Eigen::Dynamic> beam_point_jacobian_free(const BeamModel& model, const BeamState& state, double s);
+Eigen::Matrix<double, 3, Eigen::Dynamic> beam_point_jacobian_free(const BeamModel& model, const BeamState& state,
+                                                                  double s);
 
 /// Rest abscissa s in [0, L] of the centreline point closest to `y` (global over all elements,
 /// continuous across element ends; ties go to the smaller s). Accurate to about 1e-12 L.

@@ -28,9 +28,9 @@ void bending_stiffness_block(Block&& k, double EI, double l, double phi, double 
   const double c = EI / ((1.0 + phi) * l * l * l);
   const double s = sign;
   const double a = 12 * c, b = 6 * l * c * s, d = (4 + phi) * l * l * c, e = (2 - phi) * l * l * c;
-  k << a, b, -a, b,  //
-      b, d, -b, e,   //
-      -a, -b, a, -b, //
+  k << a, b, -a, b,   //
+      b, d, -b, e,    //
+      -a, -b, a, -b,  //
       b, e, -b, d;
 }
 
@@ -38,14 +38,14 @@ template <class Block>
 void bending_mass_block(Block&& m, double rhoA, double rhoI, double l, double sign) {
   const double t = rhoA * l / 420.0, s = sign;
   Eigen::Matrix4d mt;
-  mt << 156, 22 * l * s, 54, -13 * l * s,        //
+  mt << 156, 22 * l * s, 54, -13 * l * s,             //
       22 * l * s, 4 * l * l, 13 * l * s, -3 * l * l,  //
-      54, 13 * l * s, 156, -22 * l * s,          //
+      54, 13 * l * s, 156, -22 * l * s,               //
       -13 * l * s, -3 * l * l, -22 * l * s, 4 * l * l;
-  Eigen::Matrix4d mr;  // rotary inertia of the cross-sections
-  mr << 36, 3 * l * s, -36, 3 * l * s,            //
-      3 * l * s, 4 * l * l, -3 * l * s, -l * l,   //
-      -36, -3 * l * s, 36, -3 * l * s,            //
+  Eigen::Matrix4d mr;                            // rotary inertia of the cross-sections
+  mr << 36, 3 * l * s, -36, 3 * l * s,           //
+      3 * l * s, 4 * l * l, -3 * l * s, -l * l,  //
+      -36, -3 * l * s, 36, -3 * l * s,           //
       3 * l * s, -l * l, -3 * l * s, 4 * l * l;
   m = t * mt + (rhoI / (30.0 * l)) * mr;
 }
@@ -65,7 +65,8 @@ BeamModel::BeamModel(const NeedleConfig& c) {
   if (!(c.inner_radius >= 0 && c.inner_radius < c.outer_radius))
     throw InputError("needle.inner_radius", "must be in [0, outer_radius)");
   if (!(c.young_modulus > 0)) throw InputError("needle.young_modulus", "must be positive");
-  if (!(c.poisson_ratio > -1 && c.poisson_ratio < 0.5)) throw InputError("needle.poisson_ratio", "must be in (-1, 0.5)");
+  if (!(c.poisson_ratio > -1 && c.poisson_ratio < 0.5))
+    throw InputError("needle.poisson_ratio", "must be in (-1, 0.5)");
   if (!(c.density > 0)) throw InputError("needle.density", "must be positive");
   if (!(c.rayleigh_mass >= 0) || !(c.rayleigh_stiffness >= 0))
     throw InputError("needle.rayleigh_*", "Rayleigh coefficients must be non-negative");

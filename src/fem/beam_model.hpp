@@ -28,10 +28,10 @@ enum class BeamMassKind { kLumped, kConsistent };
 
 /// Cross-section of a solid (inner radius 0) or hollow circular tube.
 struct BeamSection {
-  double area = 0;          // A (m^2)
-  double inertia = 0;       // I = Iy = Iz, second moment of area (m^4)
-  double polar_inertia = 0; // J = 2 I, torsion constant of a circular tube (m^4)
-  double shear_area = 0;    // k A, Cowper's shear coefficient for a (hollow) circle (m^2)
+  double area = 0;           // A (m^2)
+  double inertia = 0;        // I = Iy = Iz, second moment of area (m^4)
+  double polar_inertia = 0;  // J = 2 I, torsion constant of a circular tube (m^4)
+  double shear_area = 0;     // k A, Cowper's shear coefficient for a (hollow) circle (m^2)
 };
 
 class BeamModel {
@@ -43,18 +43,18 @@ class BeamModel {
   int elements() const { return nodes_ - 1; }
   int dofs() const { return 6 * nodes_; }
   int free_dofs() const { return 6 * (nodes_ - 1); }
-  double length() const { return length_; }                // L (m)
-  double element_length() const { return l0_; }            // l0 (m)
-  double abscissa(int node) const { return node * l0_; }   // s_i (m)
+  double length() const { return length_; }               // L (m)
+  double element_length() const { return l0_; }           // l0 (m)
+  double abscissa(int node) const { return node * l0_; }  // s_i (m)
 
   const BeamSection& section() const { return section_; }
-  double young_modulus() const { return E_; }               // Pa
-  double shear_modulus() const { return G_; }               // Pa
-  double density() const { return rho_; }                  // kg/m^3
+  double young_modulus() const { return E_; }                         // Pa
+  double shear_modulus() const { return G_; }                         // Pa
+  double density() const { return rho_; }                             // kg/m^3
   double bending_stiffness() const { return E_ * section_.inertia; }  // EI (N m^2)
   double axial_stiffness() const { return E_ * section_.area; }       // EA (N)
-  double rayleigh_mass() const { return alpha_; }           // 1/s
-  double rayleigh_stiffness() const { return beta_; }       // s
+  double rayleigh_mass() const { return alpha_; }                     // 1/s
+  double rayleigh_stiffness() const { return beta_; }                 // s
   BeamTheory theory() const { return theory_; }
   BeamMassKind mass_kind() const { return mass_kind_; }
 

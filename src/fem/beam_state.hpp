@@ -14,17 +14,17 @@ namespace needlesteer::fem {
 
 /// Co-rotational frame of one element, a function of its two nodes (fem/beam_element.hpp).
 struct ElementFrame {
-  Mat3 R = Mat3::Identity();     // columns e1 (along the chord), e2, e3, world frame
-  double chord = 0;              // current chord length l (m)
-  Vec3 theta_a = Vec3::Zero();   // local rotation of node a relative to the frame (rad, frame axes)
-  Vec3 theta_b = Vec3::Zero();   // local rotation of node b (rad, frame axes)
+  Mat3 R = Mat3::Identity();    // columns e1 (along the chord), e2, e3, world frame
+  double chord = 0;             // current chord length l (m)
+  Vec3 theta_a = Vec3::Zero();  // local rotation of node a relative to the frame (rad, frame axes)
+  Vec3 theta_b = Vec3::Zero();  // local rotation of node b (rad, frame axes)
 };
 
 struct BeamState {
-  Pose base;                       // clamp pose: node 0 sits at base.p with R_0 = base.R
-  std::vector<Vec3> x;             // (n) node positions, world (m)
-  std::vector<Mat3> R;             // (n) node rotations, node frame -> world
-  Eigen::VectorXd v;               // (6n) node velocities [m/s, rad/s], world frame
+  Pose base;                         // clamp pose: node 0 sits at base.p with R_0 = base.R
+  std::vector<Vec3> x;               // (n) node positions, world (m)
+  std::vector<Mat3> R;               // (n) node rotations, node frame -> world
+  Eigen::VectorXd v;                 // (6n) node velocities [m/s, rad/s], world frame
   std::vector<ElementFrame> frames;  // (n - 1) cache of element frames; see update_frames
 
   const Vec3& tip() const { return x.back(); }

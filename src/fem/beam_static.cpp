@@ -11,7 +11,7 @@
 namespace needlesteer::fem {
 
 BeamStaticResult solve_static(const BeamModel& model, BeamState& state, const Eigen::VectorXd& load,
-                          const BeamStaticOptions& opt) {
+                              const BeamStaticOptions& opt) {
   NS_CHECK(load.size() == model.dofs(), "static load has the wrong size");
   NS_CHECK(opt.load_steps >= 1 && opt.max_iterations >= 1, "static solver options out of range");
   const int n = model.dofs(), nf = model.free_dofs();

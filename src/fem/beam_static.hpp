@@ -10,21 +10,21 @@
 namespace needlesteer::fem {
 
 struct BeamStaticOptions {
-  int load_steps = 10;        // the load is applied in equal fractions
-  int max_iterations = 50;    // Newton iterations per load step
-  double tolerance = 1e-10;   // on |residual| / (|load| + |f_int| + tiny) per load step
+  int load_steps = 10;       // the load is applied in equal fractions
+  int max_iterations = 50;   // Newton iterations per load step
+  double tolerance = 1e-10;  // on |residual| / (|load| + |f_int| + tiny) per load step
 };
 
 struct BeamStaticResult {
   bool converged = false;
-  int iterations = 0;         // Newton iterations over all load steps
-  double residual = 0;        // final relative residual
+  int iterations = 0;   // Newton iterations over all load steps
+  double residual = 0;  // final relative residual
 };
 
 /// Solves f_int(q) + load = 0 for the free nodes, starting from `state` (modified in place).
 /// `load` (6n): fixed-direction nodal forces (N) and moments (N m), world frame; the base
 /// entries are ignored. Throws NumericalError on a non-finite state or a singular tangent.
 BeamStaticResult solve_static(const BeamModel& model, BeamState& state, const Eigen::VectorXd& load,
-                          const BeamStaticOptions& options = {});
+                              const BeamStaticOptions& options = {});
 
 }  // namespace needlesteer::fem

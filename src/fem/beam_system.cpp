@@ -70,8 +70,8 @@ void BeamSystem::apply(BeamState& state, const Eigen::Ref<const Eigen::VectorXd>
   advance_beam(*model_, h_, state, dv_free, base_end_);
 }
 
-void advance_beam(const BeamModel& model, double h, BeamState& state,
-                  const Eigen::Ref<const Eigen::VectorXd>& dv_free, const Pose& base_end) {
+void advance_beam(const BeamModel& model, double h, BeamState& state, const Eigen::Ref<const Eigen::VectorXd>& dv_free,
+                  const Pose& base_end) {
   if (!dv_free.allFinite()) throw NumericalError("needle step: non-finite velocity increment");
   state.v.head<6>() = Pose::delta(state.base, base_end) / h;
   state.v.tail(model.free_dofs()) += dv_free;

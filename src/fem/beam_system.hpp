@@ -10,8 +10,8 @@
 // A force F (N) applied to the needle during the step adds h F to b (an impulse).
 // "Same matrices, different needle-base pose": for a base end pose moved by a world increment
 // d (6: m, rad), dv_f(base_end + d) = dv_f(base_end) + G d with G = -A_ff^-1 A_fb / h.
-#include <Eigen/Core>
 #include <Eigen/Cholesky>
+#include <Eigen/Core>
 
 #include "core/pose.hpp"
 #include "fem/beam_forces.hpp"
@@ -77,7 +77,7 @@ class BeamSystem {
 /// updated. BeamSystem::apply is this with the base pose the system was assembled for; the
 /// coupling also calls it with other base end poses (several finish() per prepared step).
 /// Throws NumericalError on a non-finite dv_free.
-void advance_beam(const BeamModel& model, double h, BeamState& state,
-                  const Eigen::Ref<const Eigen::VectorXd>& dv_free, const Pose& base_end);
+void advance_beam(const BeamModel& model, double h, BeamState& state, const Eigen::Ref<const Eigen::VectorXd>& dv_free,
+                  const Pose& base_end);
 
 }  // namespace needlesteer::fem

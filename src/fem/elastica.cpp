@@ -32,7 +32,8 @@ Y integrate(double alpha, double k0, int steps) {
 }  // namespace
 
 ElasticaTip elastica_cantilever_tip(double alpha, int steps) {
-  if (!(alpha > 0 && alpha <= 20)) throw InputError("elastica", "load parameter P L^2/EI must be in (0, 20], got " + std::to_string(alpha));
+  if (!(alpha > 0 && alpha <= 20))
+    throw InputError("elastica", "load parameter P L^2/EI must be in (0, 20], got " + std::to_string(alpha));
   if (steps < 10) throw InputError("elastica", "needs at least 10 integration steps");
   // theta'(1) < 0 at k0 = 0 and > 0 at k0 = alpha (|theta''| <= alpha). The first sign change
   // from below is the first-mode (stable) solution; bracket it by a scan, then bisect.

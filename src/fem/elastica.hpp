@@ -8,9 +8,9 @@
 namespace needlesteer::fem {
 
 struct ElasticaTip {
-  double axial = 0;       // tip coordinate along the undeformed axis, x(L) / L
-  double deflection = 0;  // tip displacement in the load direction, y(L) / L
-  double tip_angle = 0;   // theta(L) (rad)
+  double axial = 0;           // tip coordinate along the undeformed axis, x(L) / L
+  double deflection = 0;      // tip displacement in the load direction, y(L) / L
+  double tip_angle = 0;       // theta(L) (rad)
   double root_curvature = 0;  // theta'(0) L (the shooting unknown)
 };
 

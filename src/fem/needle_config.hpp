@@ -8,17 +8,17 @@
 namespace needlesteer::fem {
 
 struct NeedleConfig {
-  double length = 0.15;            // m
-  int nodes = 13;                  // beam nodes (elements = nodes - 1)
-  double young_modulus = 200e9;    // Pa
-  double poisson_ratio = 0.3;      // -
-  double outer_radius = 0.723e-3;  // m
-  double inner_radius = 0.0;       // m (0: solid; > 0: hollow)
-  double density = 7850.0;         // kg/m^3 (steel)
+  double length = 0.15;                  // m
+  int nodes = 13;                        // beam nodes (elements = nodes - 1)
+  double young_modulus = 200e9;          // Pa
+  double poisson_ratio = 0.3;            // -
+  double outer_radius = 0.723e-3;        // m
+  double inner_radius = 0.0;             // m (0: solid; > 0: hollow)
+  double density = 7850.0;               // kg/m^3 (steel)
   std::string beam = "euler-bernoulli";  // euler-bernoulli | timoshenko
-  std::string mass = "lumped";     // lumped | consistent
-  double rayleigh_mass = 0.0;      // alpha (1/s): damping = alpha M + beta K
-  double rayleigh_stiffness = 0.0; // beta (s)
+  std::string mass = "lumped";           // lumped | consistent
+  double rayleigh_mass = 0.0;            // alpha (1/s): damping = alpha M + beta K
+  double rayleigh_stiffness = 0.0;       // beta (s)
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("length", length, Dimension::kLength, Bounds::positive(),

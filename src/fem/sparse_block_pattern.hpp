@@ -49,8 +49,9 @@ class SparseBlockPattern {
  private:
   int num_blocks_ = 0;
   std::vector<int> adj_start_, adj_;  // CSR: sorted row blocks of each block column
-  std::vector<int> offset_;    // (16 * num_tets): offset of row 3*block(a) inside column 3*block(b)'s entries, -1 inactive
-  std::vector<int> block_of_;  // (16 * num_tets): block index of node b (column), for the pair (a, b)
+  std::vector<int>
+      offset_;  // (16 * num_tets): offset of row 3*block(a) inside column 3*block(b)'s entries, -1 inactive
+  std::vector<int> block_of_;     // (16 * num_tets): block index of node b (column), for the pair (a, b)
   std::vector<int> diag_offset_;  // (num_blocks): offset of the diagonal block's first row inside its column
 };
 

@@ -24,10 +24,10 @@ using Mat12 = Eigen::Matrix<double, 12, 12>;
 using Vec12 = Eigen::Matrix<double, 12, 1>;
 
 struct TetRest {
-  Mat3 Dm_inv;                    // inverse rest edge matrix (1/m)
-  std::array<Vec3, 4> grad;       // shape function gradients dN_i/dX (1/m), sum zero
-  double volume = 0;              // m^3
-  Mat12 K0;                       // rest stiffness (N/m), node-major dofs
+  Mat3 Dm_inv;               // inverse rest edge matrix (1/m)
+  std::array<Vec3, 4> grad;  // shape function gradients dN_i/dX (1/m), sum zero
+  double volume = 0;         // m^3
+  Mat12 K0;                  // rest stiffness (N/m), node-major dofs
 };
 
 /// Lame parameters (Pa) of E (Pa), nu.

@@ -77,8 +77,8 @@ void add_rotated_stiffness(const TissueModel& model, const SparseBlockPattern& p
 
 // mass_of(node): the factor of the node's lumped mass (skipped when `with_mass` is false).
 template <class ScaleOf, class MassOf>
-void fill_free_system(const TissueModel& model, const std::vector<Mat3>& R, const ScaleOf& scale_of,
-                      bool with_mass, const MassOf& mass_of, SparseMatrix& A) {
+void fill_free_system(const TissueModel& model, const std::vector<Mat3>& R, const ScaleOf& scale_of, bool with_mass,
+                      const MassOf& mass_of, SparseMatrix& A) {
   NS_CHECK(A.rows() == model.num_free_dofs(), "assemble_free_system: A not from free_pattern()");
   std::fill(A.valuePtr(), A.valuePtr() + A.nonZeros(), 0.0);
   add_rotated_stiffness(model, model.free_pattern(), R, scale_of, A);
@@ -95,12 +95,14 @@ void fill_free_system(const TissueModel& model, const std::vector<Mat3>& R, cons
 void assemble_stiffness(const TissueModel& model, const std::vector<Mat3>& R, SparseMatrix& K) {
   NS_CHECK(K.rows() == model.num_dofs() && K.nonZeros() > 0, "assemble_stiffness: K not from full_pattern()");
   std::fill(K.valuePtr(), K.valuePtr() + K.nonZeros(), 0.0);
-  add_rotated_stiffness(model, model.full_pattern(), R, [](int) { return 1.0; }, K);
+  add_rotated_stiffness(
+      model, model.full_pattern(), R, [](int) { return 1.0; }, K);
 }
 
 void assemble_free_system(const TissueModel& model, const std::vector<Mat3>& R, double mass_scale,
                           double stiffness_scale, SparseMatrix& A) {
-  fill_free_system(model, R, [&](int) { return stiffness_scale; }, mass_scale != 0, [&](int) { return mass_scale; }, A);
+  fill_free_system(
+      model, R, [&](int) { return stiffness_scale; }, mass_scale != 0, [&](int) { return mass_scale; }, A);
 }
 
 void assemble_free_system(const TissueModel& model, const std::vector<Mat3>& R, const std::vector<BodyScales>& scales,

@@ -15,8 +15,7 @@ namespace needlesteer::fem {
 void update_rotations(const TissueModel& model, const Eigen::VectorXd& x, std::vector<Mat3>& R);
 
 /// Internal elastic force f(x) ((3n) N) for rotations R (from update_rotations(x)).
-void internal_force(const TissueModel& model, const Eigen::VectorXd& x, const std::vector<Mat3>& R,
-                    Eigen::VectorXd& f);
+void internal_force(const TissueModel& model, const Eigen::VectorXd& x, const std::vector<Mat3>& R, Eigen::VectorXd& f);
 
 /// y = K(R) w ((3n) N for w (3n) m), element by element (no matrix).
 void stiffness_multiply(const TissueModel& model, const std::vector<Mat3>& R, const Eigen::VectorXd& w,

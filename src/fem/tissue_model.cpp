@@ -40,7 +40,8 @@ TissueModel::TissueModel(std::vector<TissueBody> bodies) {
     body.mesh.validate(bodies.size() > 1 ? "tissue mesh (body " + std::to_string(b) + ")" : "tissue mesh");
     const int offset = mesh_.num_nodes(), n = body.mesh.num_nodes();
     for (int id : body.fixed_nodes) {
-      if (id < 0 || id >= n) throw InputError("tissue", which + "fixed node id " + std::to_string(id) + " out of range");
+      if (id < 0 || id >= n)
+        throw InputError("tissue", which + "fixed node id " + std::to_string(id) + " out of range");
       fixed.push_back(id + offset);
     }
     node_start_.push_back(offset);

@@ -52,9 +52,9 @@ class TissueModel {
   int first_node(int body) const { return node_start_[body]; }
   int first_tet(int body) const { return tet_start_[body]; }
 
-  const Eigen::VectorXd& rest_positions() const { return X0_; }   // (3n) m
+  const Eigen::VectorXd& rest_positions() const { return X0_; }  // (3n) m
   const std::vector<TetRest>& elements() const { return elements_; }
-  const Eigen::VectorXd& lumped_mass() const { return mass_; }      // (n) kg per node
+  const Eigen::VectorXd& lumped_mass() const { return mass_; }  // (n) kg per node
   double total_mass() const { return mass_.sum(); }
 
   const std::vector<int>& fixed_nodes() const { return fixed_nodes_; }  // sorted

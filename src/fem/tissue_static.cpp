@@ -12,10 +12,11 @@
 namespace needlesteer::fem {
 
 TissueStaticResult solve_static(const TissueModel& model, TissueState& state, const Eigen::VectorXd& f_ext,
-                          const TissueStaticOptions& options) {
+                                const TissueStaticOptions& options) {
   NS_CHECK(f_ext.size() == model.num_dofs(), "solve_static: f_ext size != 3n");
   const auto& fixed = model.fixed_nodes();
-  for (std::size_t k = 0; k < fixed.size(); ++k) state.x.segment<3>(3 * fixed[k]) = state.fixed_target.segment<3>(3 * k);
+  for (std::size_t k = 0; k < fixed.size(); ++k)
+    state.x.segment<3>(3 * fixed[k]) = state.fixed_target.segment<3>(3 * k);
   TissueStaticResult result;
   const int nf = model.num_free_dofs();
   if (nf == 0) {

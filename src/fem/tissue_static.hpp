@@ -26,6 +26,6 @@ struct TissueStaticResult {
 /// Solves from state.x (fixed nodes first moved to state.fixed_target); updates x, rotations.
 /// f_ext: (3n) N. NumericalError on an inverted element or a failed factorization.
 TissueStaticResult solve_static(const TissueModel& model, TissueState& state, const Eigen::VectorXd& f_ext,
-                          const TissueStaticOptions& options = {});
+                                const TissueStaticOptions& options = {});
 
 }  // namespace needlesteer::fem

@@ -155,9 +155,11 @@ void TissueSystem::apply_inverse(const Eigen::Ref<const Eigen::MatrixXd>& rhs, E
     rhs_free_.resize(m.num_free_dofs(), k);
     out_free_.resize(m.num_free_dofs(), k);
   }
-  for (int j = 0; j < m.num_free_nodes(); ++j) rhs_free_.middleRows<3>(3 * j) = rhs.middleRows<3>(3 * m.free_nodes()[j]);
+  for (int j = 0; j < m.num_free_nodes(); ++j)
+    rhs_free_.middleRows<3>(3 * j) = rhs.middleRows<3>(3 * m.free_nodes()[j]);
   solver_.solve_many(rhs_free_, out_free_);
-  for (int j = 0; j < m.num_free_nodes(); ++j) out.middleRows<3>(3 * m.free_nodes()[j]) = out_free_.middleRows<3>(3 * j);
+  for (int j = 0; j < m.num_free_nodes(); ++j)
+    out.middleRows<3>(3 * m.free_nodes()[j]) = out_free_.middleRows<3>(3 * j);
 }
 
 Eigen::Matrix<double, Eigen::Dynamic, 3> TissueSystem::point_compliance(const TetLocation& at) const {
@@ -180,7 +182,8 @@ void TissueSystem::integrate(TissueState& state, const Eigen::VectorXd& dv) cons
     state.v.segment<3>(3 * i) = (state.fixed_target.segment<3>(3 * k) - state.x.segment<3>(3 * i)) / h_;
   }
   state.x += h_ * state.v;
-  for (std::size_t k = 0; k < fixed.size(); ++k) state.x.segment<3>(3 * fixed[k]) = state.fixed_target.segment<3>(3 * k);
+  for (std::size_t k = 0; k < fixed.size(); ++k)
+    state.x.segment<3>(3 * fixed[k]) = state.fixed_target.segment<3>(3 * k);
   if (!state.x.allFinite()) throw NumericalError("tissue: non-finite positions after the step");
 }
 

@@ -46,10 +46,10 @@ namespace needlesteer::fem {
 enum class FreeMotionSolve { kPcg, kFactorized };
 
 struct TissueSolverOptions {
-  std::string backend = "auto";             // see sparse_backend_from_name
-  int refactor_every = 50;                  // steps; 1 = exact (refactor every step)
+  std::string backend = "auto";               // see sparse_backend_from_name
+  int refactor_every = 50;                    // steps; 1 = exact (refactor every step)
   double refactor_rotation_threshold = 0.05;  // rad, largest element rotation change since A0
-  double pcg_tolerance = 1e-10;             // relative residual |b - A dv| / |b|
+  double pcg_tolerance = 1e-10;               // relative residual |b - A dv| / |b|
   int pcg_max_iterations = 100;
   FreeMotionSolve free_motion = FreeMotionSolve::kPcg;  // see above
 };
@@ -104,13 +104,13 @@ class TissueSystem {
   std::shared_ptr<const TissueModel> model_;
   TissueSolverOptions options_;
   double h_;
-  std::vector<BodyScales> scales_;                 // per body: 1 + h alpha_b, h (h + beta_b)
+  std::vector<BodyScales> scales_;  // per body: 1 + h alpha_b, h (h + beta_b)
   SparseMatrix A_;
   SparseSolver solver_;
   Eigen::VectorXd b_, dv_, dv_free_, f_, w_, kw_, gravity_full_;
-  Eigen::VectorXd r_, z_, p_, q_;                  // PCG scratch (3 n_free)
-  mutable Eigen::MatrixXd rhs_free_, out_free_;    // apply_inverse scratch
-  std::vector<Mat3> factor_rotations_;             // rotations at the last factorization
+  Eigen::VectorXd r_, z_, p_, q_;                // PCG scratch (3 n_free)
+  mutable Eigen::MatrixXd rhs_free_, out_free_;  // apply_inverse scratch
+  std::vector<Mat3> factor_rotations_;           // rotations at the last factorization
   long factorization_count_ = 0;
   int steps_since_factorization_ = 0;
   TissueSolveStats stats_;

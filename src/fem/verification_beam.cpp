@@ -67,9 +67,11 @@ void end_moment(const BeamModel& m, VerificationTable& t) {
     load.segment<3>(m.dofs() - 3) = M * z;
     BeamStaticOptions opt;
     opt.load_steps = static_cast<int>(std::ceil(frac * 16));
-    if (!solve_static(m, s, load, opt).converged) throw NumericalError("beam verification: end moment did not converge");
+    if (!solve_static(m, s, load, opt).converged)
+      throw NumericalError("beam verification: end moment did not converge");
     const std::string tag = " (M = " + fmt(frac) + " x 2 pi EI/L)";
-    t.push_back({"beam: end moment, tip rotation ML/EI" + tag, M * L / EI, accumulated_rotation(s, z), 1e-12});  // reached 6e-16
+    t.push_back({"beam: end moment, tip rotation ML/EI" + tag, M * L / EI, accumulated_rotation(s, z),
+                 1e-12});  // reached 6e-16
     // The tip lies on the circle of radius EI/M through the base, centre on the base y axis.
     const double R = EI / M;
     const Vec3 centre = base.p + R * base.R.col(1);
@@ -89,7 +91,8 @@ void elastica_cases(const BeamModel& m, VerificationTable& t) {
     const BeamState s = solve_tip_load(m, base, alpha * EI / (L * L) * base.R.col(1), static_cast<int>(2 + 2 * alpha));
     const Vec3 tip = base.R.transpose() * (s.tip() - base.p) / L;
     const std::string tag = " (PL^2/EI = " + fmt(alpha) + ")";
-    t.push_back({"beam: large tip load vs elastica, deflection / L" + tag, ref.deflection, tip.y(), tol_deflection[row]});
+    t.push_back(
+        {"beam: large tip load vs elastica, deflection / L" + tag, ref.deflection, tip.y(), tol_deflection[row]});
     t.push_back({"beam: large tip load vs elastica, axial tip position / L" + tag, ref.axial, tip.x(), tol_axial[row]});
     ++row;
   }
@@ -107,7 +110,8 @@ void invariance(const BeamModel& m, VerificationTable& t) {
   const Mat3 Q = moved.R * base.R.transpose();
   double err = 0;
   for (int i = 0; i < m.nodes(); ++i)
-    for (int k = 0; k < 2; ++k) err = std::max(err, (g.segment<3>(6 * i + 3 * k) - Q * f.segment<3>(6 * i + 3 * k)).norm());
+    for (int k = 0; k < 2; ++k)
+      err = std::max(err, (g.segment<3>(6 * i + 3 * k) - Q * f.segment<3>(6 * i + 3 * k)).norm());
   t.push_back({"beam: rigid motion of a deformed beam rotates f, max |f' - Q f| / max |f|", 0,
                err / f.lpNorm<Eigen::Infinity>(), 1e-8});
   BeamState r = make_rest_state(m, base);
@@ -135,13 +139,16 @@ void derivatives(const BeamModel& m, VerificationTable& t) {
   const Pose base = tilted_base();
   const double EI = m.bending_stiffness(), L = m.length();
   // f = -dE/dq at a large deformation (checks the co-rotational B matrix).
-  const BeamState big = solve_tip_load(m, base, 5.0 * EI / (L * L) * base.R.col(1) + 1.0 * EI / (L * L) * base.R.col(2), 6);
+  const BeamState big =
+      solve_tip_load(m, base, 5.0 * EI / (L * L) * base.R.col(1) + 1.0 * EI / (L * L) * base.R.col(2), 6);
   Eigen::VectorXd f;
   beam_internal_force(m, big, f);
   Eigen::VectorXd fd(m.dofs());
   for (int j = 0; j < m.dofs(); ++j)
-    fd(j) = -fd_column(m, big, j, step_of(m, j), [&](const BeamState& x) { return Eigen::Matrix<double, 1, 1>(beam_elastic_energy(m, x)); })(0);
-  t.push_back({"beam: internal force vs -dE/dq (finite differences), large deflection", 0, (f - fd).norm() / f.norm(), 1e-6});
+    fd(j) = -fd_column(m, big, j, step_of(m, j),
+                       [&](const BeamState& x) { return Eigen::Matrix<double, 1, 1>(beam_elastic_energy(m, x)); })(0);
+  t.push_back(
+      {"beam: internal force vs -dE/dq (finite differences), large deflection", 0, (f - fd).norm() / f.norm(), 1e-6});
 
   // Tangent stiffness vs -df/dq: material tangent at a small deformation, consistent at a large one.
   const BeamState small = solve_tip_load(m, base, 1e-3 * EI / (L * L) * base.R.col(1), 1);
@@ -157,7 +164,8 @@ void derivatives(const BeamModel& m, VerificationTable& t) {
         beam_internal_force(m, x, g);
         return g;
       });
-    t.push_back({std::string("beam: ") + name + " vs -df/dq (finite differences)", 0, (K - Kfd).norm() / Kfd.norm(), tol});
+    t.push_back(
+        {std::string("beam: ") + name + " vs -df/dq (finite differences)", 0, (K - Kfd).norm() / Kfd.norm(), tol});
   }
 
   // Interpolation Jacobian dp(s)/dq vs finite differences, inside elements and at a node.
@@ -166,7 +174,8 @@ void derivatives(const BeamModel& m, VerificationTable& t) {
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(3, m.dofs()), Jfd(3, m.dofs());
     beam_point_jacobian(m, big, s).add_to_full(J);
     for (int j = 0; j < m.dofs(); ++j)
-      Jfd.col(j) = fd_column(m, big, j, step_of(m, j), [&](const BeamState& x) { return beam_point(m, x, s).position; });
+      Jfd.col(j) =
+          fd_column(m, big, j, step_of(m, j), [&](const BeamState& x) { return beam_point(m, x, s).position; });
     err = std::max(err, (J - Jfd).norm());
     scale = std::max(scale, Jfd.norm());
   }

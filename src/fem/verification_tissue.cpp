@@ -76,7 +76,8 @@ void uniaxial_rows(VerificationTable& table) {
   Eigen::VectorXd f_ext = Eigen::VectorXd::Zero(model.num_dofs());
   for (const BoundaryFace& f : model.mesh().faces) {
     if (f.tag != tag) continue;
-    const Vec3 a = model.mesh().nodes[f.nodes[0]], b = model.mesh().nodes[f.nodes[1]], c = model.mesh().nodes[f.nodes[2]];
+    const Vec3 a = model.mesh().nodes[f.nodes[0]], b = model.mesh().nodes[f.nodes[1]],
+               c = model.mesh().nodes[f.nodes[2]];
     const double area = 0.5 * (b - a).cross(c - a).norm();
     for (int id : f.nodes) f_ext[3 * id] += sigma * area / 3.0;
   }
@@ -174,7 +175,8 @@ void gravity_column_rows(VerificationTable& table) {
     double tolerance;
     bool profile;
   };
-  for (const Case& c : {Case{{0.04, 0.04, 0.04}, 4, 4, 4, 5e-5, true}, Case{{0.03, 0.02, 0.04}, 3, 2, 5, 3e-4, false}}) {
+  for (const Case& c :
+       {Case{{0.04, 0.04, 0.04}, 4, 4, 4, 5e-5, true}, Case{{0.03, 0.02, 0.04}, 3, 2, 5, 3e-4, false}}) {
     TissueMaterial m = material(E, 0.0);
     m.density = rho;
     TetMesh column = make_box_mesh(box(c.size, c.nx, c.ny, c.nz));
@@ -206,8 +208,9 @@ void gravity_column_rows(VerificationTable& table) {
     if (!c.profile) continue;
     double err = 0;
     for (int j = 1; j <= c.nz; ++j) err = std::max(err, std::abs(integral[j] / area[j] - w(j * h)));
-    table.push_back({"tissue: column under its own weight (" + mesh + "), max |mean u_z - w(z)| / |u_top| over node planes",
-                     0.0, err / std::abs(w(L)), c.tolerance});
+    table.push_back(
+        {"tissue: column under its own weight (" + mesh + "), max |mean u_z - w(z)| / |u_top| over node planes", 0.0,
+         err / std::abs(w(L)), c.tolerance});
   }
 }
 
@@ -225,7 +228,8 @@ void stiffness_fd_rows(VerificationTable& table) {
   const Eigen::VectorXd Kw = K * w;
   const double eps = 1e-7;
   const Eigen::VectorXd fd = -(force_at(model, x + eps * w) - force_at(model, x - eps * w)) / (2 * eps);
-  table.push_back({"tissue: K w vs -(f(x + e w) - f(x - e w)) / 2e, relative", 0.0, (Kw - fd).norm() / fd.norm(), 1e-4});
+  table.push_back(
+      {"tissue: K w vs -(f(x + e w) - f(x - e w)) / 2e, relative", 0.0, (Kw - fd).norm() / fd.norm(), 1e-4});
 }
 
 }  // namespace

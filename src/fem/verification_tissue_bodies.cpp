@@ -21,7 +21,8 @@ TetMesh box(Vec3 origin, Vec3 size, int nx, int ny, int nz) {
 }
 
 TissueMaterial material(double E, double nu, double density, double alpha, double beta) {
-  return {.young_modulus = E, .poisson_ratio = nu, .density = density, .rayleigh_mass = alpha, .rayleigh_stiffness = beta};
+  return {
+      .young_modulus = E, .poisson_ratio = nu, .density = density, .rayleigh_mass = alpha, .rayleigh_stiffness = beta};
 }
 
 // Two different bodies: a soft block clamped at y- and a stiffer, lighter, more damped slab
@@ -111,20 +112,24 @@ void uniaxial_rows(VerificationTable& table) {
       return s / n;
     };
     const double eps = (plane_mean_ux(0.7 * L) - plane_mean_ux(0.3 * L)) / (0.4 * L);
-    table.push_back({b == 0 ? "tissue, two bodies: uniaxial E of body 0 (Pa)" : "tissue, two bodies: uniaxial E of body 1 (Pa)",
-                     E[b], sigma / eps, 1e-3});  // reached 6.2e-5
+    table.push_back(
+        {b == 0 ? "tissue, two bodies: uniaxial E of body 0 (Pa)" : "tissue, two bodies: uniaxial E of body 1 (Pa)",
+         E[b], sigma / eps, 1e-3});  // reached 6.2e-5
   }
 }
 
 }  // namespace
 
 void add_tissue_bodies_rows(VerificationTable& table) {
-  table.push_back({"tissue, two bodies (consistency, same code): 50 exact implicit steps vs each alone, max |dx| / max |u|", 0.0,
-                   merged_vs_alone([](const auto& m) { return steps_under_gravity(m, 50, true); }), 1e-10});
-  table.push_back({"tissue, two bodies (consistency, same code): 50 steps with PCG reuse vs each alone, max |dx| / max |u|", 0.0,
-                   merged_vs_alone([](const auto& m) { return steps_under_gravity(m, 50, false); }), 1e-10});
-  table.push_back({"tissue, two bodies (consistency, same code): static sag under gravity vs each alone, max |dx| / max |u|", 0.0,
-                   merged_vs_alone([](const auto& m) { return static_sag(m); }), 1e-10});
+  table.push_back(
+      {"tissue, two bodies (consistency, same code): 50 exact implicit steps vs each alone, max |dx| / max |u|", 0.0,
+       merged_vs_alone([](const auto& m) { return steps_under_gravity(m, 50, true); }), 1e-10});
+  table.push_back(
+      {"tissue, two bodies (consistency, same code): 50 steps with PCG reuse vs each alone, max |dx| / max |u|", 0.0,
+       merged_vs_alone([](const auto& m) { return steps_under_gravity(m, 50, false); }), 1e-10});
+  table.push_back(
+      {"tissue, two bodies (consistency, same code): static sag under gravity vs each alone, max |dx| / max |u|", 0.0,
+       merged_vs_alone([](const auto& m) { return static_sag(m); }), 1e-10});
   uniaxial_rows(table);
 }
 

@@ -32,8 +32,10 @@ std::string placeholders(std::size_t n) {
 
 // The trials of the selected statuses, in (variant name, trial index) order.
 std::vector<TrialRow> matching_trials(Database& db, const std::vector<std::string>& statuses) {
-  Statement st(db, "SELECT t.id, v.name, t.trial_index, t.end_tip_error FROM trial t JOIN variant v ON t.variant_id = v.id"
-                   " WHERE t.status IN (" + placeholders(statuses.size()) + ") ORDER BY v.name, t.trial_index");
+  Statement st(db,
+               "SELECT t.id, v.name, t.trial_index, t.end_tip_error FROM trial t JOIN variant v ON t.variant_id = v.id"
+               " WHERE t.status IN (" +
+                   placeholders(statuses.size()) + ") ORDER BY v.name, t.trial_index");
   for (std::size_t i = 0; i < statuses.size(); ++i) st.bind(static_cast<int>(i) + 1, statuses[i]);
   std::vector<TrialRow> out;
   while (st.step())
@@ -119,16 +121,16 @@ Dataset load_dataset(const DataConfig& data, const std::vector<std::filesystem::
         if (needs_geometry && std::isnan(samples.column_double(kSampleInputs + kSampleOutputs)))
           throw InputError(paths[k].string(),
                            "its samples have no needle-frame geometry (sample.tip_x is NULL: recorded before results "
-                           "schema 5); network.layout " + std::string(nn::layout_name(layout)) +
+                           "schema 5); network.layout " +
+                               std::string(nn::layout_name(layout)) +
                                " needs them: run the dataset study again, or train with network.layout: paper");
         if (needs_reference && std::isnan(samples.column_double(kSampleInputs + kSampleOutputs + 9)))
           throw InputError(paths[k].string(),
                            "its samples have no target motion (sample.ref_dx is NULL: recorded before results schema "
                            "6); network.layout needle-frame-ref needs it: run the dataset study again, or train with "
                            "network.layout: needle-frame");
-        for (int c = 0; c < kCols; ++c) rows.push_back(needs_geometry || c < kSampleInputs + kSampleOutputs
-                                                           ? samples.column_double(c)
-                                                           : 0.0);
+        for (int c = 0; c < kCols; ++c)
+          rows.push_back(needs_geometry || c < kSampleInputs + kSampleOutputs ? samples.column_double(c) : 0.0);
       }
       const auto count = static_cast<std::int64_t>(rows.size() / kCols);
       const bool any = count > 0;
@@ -184,8 +186,8 @@ Dataset load_dataset(const DataConfig& data, const std::vector<std::filesystem::
                                  "; the study must record them (dataset.record: true)");
   }
   // Row-major buffers -> column-major matrices (n x inputs, n x 6).
-  d.inputs = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(in_rows.data(), n,
-                                                                                                     n_in);
+  d.inputs =
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(in_rows.data(), n, n_in);
   d.outputs = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, kSampleOutputs, Eigen::RowMajor>>(
       out_rows.data(), n, kSampleOutputs);
 

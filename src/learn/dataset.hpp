@@ -20,7 +20,7 @@ inline constexpr int kSampleInputs = 14;
 inline constexpr int kSampleOutputs = 6;
 
 struct Insertion {
-  int database = 0;        // index into Dataset::databases
+  int database = 0;  // index into Dataset::databases
   std::string variant;
   int trial_index = 0;
   auto operator<=>(const Insertion&) const = default;
@@ -30,18 +30,18 @@ struct Insertion {
 struct DatabaseUse {
   std::filesystem::path path;
   std::string study_name, study_source_path, content_hash;
-  std::int64_t rows_read = 0;   // rows of the matching trials
-  std::int64_t rows_used = 0;   // after data.every and data.max_samples
-  int insertions = 0;           // insertions with at least one used row
+  std::int64_t rows_read = 0;  // rows of the matching trials
+  std::int64_t rows_used = 0;  // after data.every and data.max_samples
+  int insertions = 0;          // insertions with at least one used row
 };
 
 struct Dataset {
   nn::InputLayout layout = nn::InputLayout::kPaper;
-  Eigen::MatrixXd inputs;             // n x the layout's inputs (m, rad)
-  Eigen::MatrixXd outputs;            // n x 6 (m, rad; the layout's frame)
-  std::vector<int> insertion_of;      // n: index into `insertions`
-  std::vector<Insertion> insertions;  // sorted (database, variant, trial index)
-  std::vector<DatabaseUse> databases; // in data.databases order
+  Eigen::MatrixXd inputs;              // n x the layout's inputs (m, rad)
+  Eigen::MatrixXd outputs;             // n x 6 (m, rad; the layout's frame)
+  std::vector<int> insertion_of;       // n: index into `insertions`
+  std::vector<Insertion> insertions;   // sorted (database, variant, trial index)
+  std::vector<DatabaseUse> databases;  // in data.databases order
 
   std::int64_t rows() const { return inputs.rows(); }
 };

@@ -27,8 +27,8 @@ std::string format_loss(double loss) {
 std::string format_epoch_line(const EpochLine& e) {
   const int width = static_cast<int>(std::to_string(e.epochs).size());
   char buf[200];
-  std::snprintf(buf, sizeof buf, "epoch %*d/%d  train %.5f  val %.5f %s lr %.3g  %s samples/s  ETA %s", width,
-                e.epoch, e.epochs, e.train_loss, e.validation_loss, e.improved ? "*" : " ", e.learning_rate,
+  std::snprintf(buf, sizeof buf, "epoch %*d/%d  train %.5f  val %.5f %s lr %.3g  %s samples/s  ETA %s", width, e.epoch,
+                e.epochs, e.train_loss, e.validation_loss, e.improved ? "*" : " ", e.learning_rate,
                 format_count(e.samples_per_s).c_str(), format_duration(e.eta_s).c_str());
   return buf;
 }

@@ -44,7 +44,8 @@ std::string datasets_json(const std::vector<DatabaseUse>& databases) {
   return nn::json_text(datasets_value(databases), nn::JsonLayout::kSpaced);
 }
 
-nn::Json test_rmse_value(const Rmse& r, const nn::StandardScaler& output_scaler, const std::vector<std::string>& names) {
+nn::Json test_rmse_value(const Rmse& r, const nn::StandardScaler& output_scaler,
+                         const std::vector<std::string>& names) {
   nn::Json standardized = nn::Json::object(), physical = nn::Json::object();
   for (std::size_t j = 0; j < names.size(); ++j) {
     const auto i = static_cast<Eigen::Index>(j);

@@ -27,7 +27,8 @@ std::string test_rmse_json(const Rmse& standardized, const nn::StandardScaler& o
 
 /// The commands that made the data (`needlesteer study <source path>`, once per study) and the
 /// model (`command_line`), in that order.
-std::vector<std::string> provenance_commands(const std::vector<DatabaseUse>& databases, const std::string& command_line);
+std::vector<std::string> provenance_commands(const std::vector<DatabaseUse>& databases,
+                                             const std::string& command_line);
 
 /// The model file's provenance object as text: program_version, git_revision, created_at,
 /// commands, and `training` (the run: id, database, losses, split counts, datasets, config).

@@ -28,8 +28,9 @@ std::vector<Part> split_insertions(std::size_t n, const SplitConfig& f, std::uin
   };
   const std::size_t n_val = count(f.validation), n_test = count(f.test);
   if (n < n_val + n_test + 1)
-    throw InputError("data.split", std::to_string(n) + " insertion(s) are too few to split into train, validation "
-                                                       "and test (each needs at least one)");
+    throw InputError("data.split", std::to_string(n) +
+                                       " insertion(s) are too few to split into train, validation "
+                                       "and test (each needs at least one)");
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
   Rng rng = Rng::for_trial(seed, kSplitStream, 0);

@@ -33,8 +33,8 @@ struct PartData {
 
 struct PreparedData {
   nn::StandardScaler input_scaler, output_scaler;
-  std::array<PartData, kParts> parts;       // by Part
-  std::array<int, kParts> insertions{};     // per part
+  std::array<PartData, kParts> parts;    // by Part
+  std::array<int, kParts> insertions{};  // per part
   const PartData& part(Part p) const { return parts[static_cast<std::size_t>(p)]; }
   std::int64_t samples(Part p) const { return part(p).rows(); }
 };

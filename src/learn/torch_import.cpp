@@ -37,8 +37,9 @@ std::optional<Scalers> read_scalers(const torch::jit::Module& m, int inputs, con
       if (b.name == name) found[name] = b.value;
   if (found.empty()) return std::nullopt;
   if (found.size() != 4)
-    throw InputError(where, "the module has " + std::to_string(found.size()) + " of the 4 scaler buffers "
-                            "(input_mean, input_scale, output_mean, output_scale); give all four or none");
+    throw InputError(where, "the module has " + std::to_string(found.size()) +
+                                " of the 4 scaler buffers "
+                                "(input_mean, input_scale, output_mean, output_scale); give all four or none");
   Scalers s;
   const auto get = [&](const char* name, std::int64_t size) {
     const torch::Tensor& t = found[name];
@@ -118,7 +119,8 @@ ImportedModule import_torchscript(const std::filesystem::path& path, const nn::A
       y = module.forward({z}).toTensor();
     } catch (const std::exception& e) {
       throw InputError(where, "the module's forward() failed on a float32 batch [" +
-                                  std::to_string(probe_inputs.rows()) + ", " + std::to_string(probe_inputs.cols()) + "]: " + first_line(e.what()));
+                                  std::to_string(probe_inputs.rows()) + ", " + std::to_string(probe_inputs.cols()) +
+                                  "]: " + first_line(e.what()));
     }
     if (y.dim() != 2 || y.size(0) != probe_inputs.rows() || y.size(1) != nn::kModelOutputs)
       throw InputError(where, "the module's forward() returned shape " + shape_text(y.sizes().vec()) + "; expected [" +

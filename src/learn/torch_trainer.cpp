@@ -130,8 +130,7 @@ TorchTrainer::TorchTrainer(const nn::Architecture& arch, const TrainerOptions& o
 TorchTrainer::~TorchTrainer() = default;
 
 void TorchTrainer::set_learning_rate(double rate) {
-  for (auto& group : impl_->adam->param_groups())
-    static_cast<torch::optim::AdamOptions&>(group.options()).lr(rate);
+  for (auto& group : impl_->adam->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(rate);
 }
 
 std::optional<double> TorchTrainer::train_epoch(const TensorSet& data, const std::vector<std::int64_t>& order,
@@ -166,9 +165,9 @@ Rmse TorchTrainer::evaluate(const TensorSet& data) {
   torch::Tensor sse = torch::zeros({outputs}, torch::kFloat64);
   for (std::int64_t start = 0; start < n; start += kEvalChunk) {
     const std::int64_t len = std::min(kEvalChunk, n - start);
-    const torch::Tensor diff = (impl_->net->forward(data.impl_->inputs.narrow(0, start, len)) -
-                                data.impl_->outputs.narrow(0, start, len))
-                                   .to(torch::kFloat64);
+    const torch::Tensor diff =
+        (impl_->net->forward(data.impl_->inputs.narrow(0, start, len)) - data.impl_->outputs.narrow(0, start, len))
+            .to(torch::kFloat64);
     sse += diff.square().sum(0);
   }
   Rmse r;

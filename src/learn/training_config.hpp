@@ -14,16 +14,16 @@ namespace needlesteer::learn {
 
 /// `train:` run identity and reproducibility.
 struct TrainSettings {
-  std::string name;         // empty: the training file's name without .yaml
-  std::string scenario;     // Table I row label; empty: the name
+  std::string name;      // empty: the training file's name without .yaml
+  std::string scenario;  // Table I row label; empty: the name
   std::string description;
   unsigned long long seed = 1;
-  int threads = 0;          // 0: all cores
+  int threads = 0;  // 0: all cores
 
   void visit_fields(ConfigVisitor& v) {
     v.text("name", name, {"run name (training_run.name); empty: the training file's name without .yaml"});
-    v.text("scenario", scenario, {"the Table I row this model belongs to (e.g. \"Deformable gel\"); empty: the name",
-                                  "paper Table I"});
+    v.text("scenario", scenario,
+           {"the Table I row this model belongs to (e.g. \"Deformable gel\"); empty: the name", "paper Table I"});
     v.text("description", description, {"free text stored with the run"});
     v.seed("seed", seed, {"seeds the weight initialisation (torch::manual_seed), the split and the batch order"});
     v.integer("threads", threads, Bounds::non_negative(),
@@ -48,14 +48,14 @@ struct SplitConfig {
 
 /// `data:` which samples of which results databases.
 struct DataConfig {
-  std::vector<std::string> databases;        // relative to the training file
-  std::vector<std::string> variants;         // empty: all
+  std::vector<std::string> databases;  // relative to the training file
+  std::vector<std::string> variants;   // empty: all
   std::vector<std::string> statuses{"done"};
   int every = 1;
-  int label_window = 1;                      // outputs averaged over this many consecutive samples
-  std::string label_align = "ahead";         // ahead | centred | behind: where the window lies
-  double max_end_error = 0.0;                // m: only insertions the expert ended this close (0: all)
-  int max_samples = 0;                       // 0: all
+  int label_window = 1;               // outputs averaged over this many consecutive samples
+  std::string label_align = "ahead";  // ahead | centred | behind: where the window lies
+  double max_end_error = 0.0;         // m: only insertions the expert ended this close (0: all)
+  int max_samples = 0;                // 0: all
   SplitConfig split;
 
   void visit_fields(ConfigVisitor& v) {
@@ -119,7 +119,8 @@ struct ScheduleConfig {
               "without a better validation loss; cosine: half a cosine from learning_rate to min_learning_rate "
               "over the epochs"});
     v.integer("step_epochs", step_epochs, Bounds::at_least(1), {"step: epochs between two reductions"});
-    v.quantity("factor", factor, Dimension::kDimensionless, Bounds::open(0, 1), {"step, plateau: the reduction factor"});
+    v.quantity("factor", factor, Dimension::kDimensionless, Bounds::open(0, 1),
+               {"step, plateau: the reduction factor"});
     v.integer("plateau_patience", plateau_patience, Bounds::at_least(1),
               {"plateau: epochs without a better validation loss before a reduction"});
     v.quantity("min_learning_rate", min_learning_rate, Dimension::kDimensionless, Bounds::non_negative(),
@@ -155,10 +156,12 @@ struct OutputConfig {
   std::string database;  // empty: the first data database
 
   void visit_fields(ConfigVisitor& v) {
-    v.text("model", model, {"the .nsmodel file to write, relative to the training file; empty: <name>.nsmodel "
-                            "next to the first database"});
-    v.text("database", database, {"the results database that receives the training_run row, relative to the "
-                                  "training file; empty: the first of data.databases"});
+    v.text("model", model,
+           {"the .nsmodel file to write, relative to the training file; empty: <name>.nsmodel "
+            "next to the first database"});
+    v.text("database", database,
+           {"the results database that receives the training_run row, relative to the "
+            "training file; empty: the first of data.databases"});
   }
 };
 
@@ -197,18 +200,26 @@ class ListVisitor {
 };
 
 inline void visit_lists(TrainingConfig& c, ListVisitor& v) {
-  v.strings({"data", "databases", ListKind::kPaths, "",
+  v.strings({"data",
+             "databases",
+             ListKind::kPaths,
+             "",
              {"required: results databases made by `needlesteer study` (dataset.record: true), relative to the "
               "training file; their samples are pooled (an insertion is a database, variant and trial index)"}},
             c.data.databases);
-  v.strings({"data", "variants", ListKind::kNames, "",
+  v.strings({"data",
+             "variants",
+             ListKind::kNames,
+             "",
              {"variants whose trials are used; empty: all (a name no database has is an error)"}},
             c.data.variants);
-  v.strings({"data", "statuses", ListKind::kStatuses, "",
+  v.strings({"data",
+             "statuses",
+             ListKind::kStatuses,
+             "",
              {"trial statuses whose samples are used (done: only completed insertions)"}},
             c.data.statuses);
-  v.integers({"network", "hidden", ListKind::kWidths, "kind", {"fcn: widths of the ReLU layers"}},
-             c.network.hidden);
+  v.integers({"network", "hidden", ListKind::kWidths, "kind", {"fcn: widths of the ReLU layers"}}, c.network.hidden);
 }
 
 using SectionBody = std::function<void(ConfigVisitor&)>;

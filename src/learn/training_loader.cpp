@@ -62,9 +62,10 @@ class ListReader final : public ListVisitor {
       : section_(section), node_(node), src_(src) {}
 
   void strings(const ListKey& k, std::vector<std::string>& value) override {
-    const std::string expected = k.kind == ListKind::kPaths      ? "a list of database paths"
-                                 : k.kind == ListKind::kStatuses ? "a list of trial statuses (" + join(trial_status_names()) + ")"
-                                                                 : "a list of variant names";
+    const std::string expected = k.kind == ListKind::kPaths ? "a list of database paths"
+                                 : k.kind == ListKind::kStatuses
+                                     ? "a list of trial statuses (" + join(trial_status_names()) + ")"
+                                     : "a list of variant names";
     const YAML::Node list = find(k, expected);
     if (!list.IsDefined()) return;
     const std::string kp = path(k);
@@ -78,8 +79,9 @@ class ListReader final : public ListVisitor {
       if (k.kind == ListKind::kStatuses) {
         const auto& ok = trial_status_names();
         if (std::find(ok.begin(), ok.end(), text) == ok.end())
-          fail(item, ip, "'" + text + "' is not a trial status" + did_you_mean(text, ok) + " (expected one of: " +
-                             join(ok) + ")");
+          fail(
+              item, ip,
+              "'" + text + "' is not a trial status" + did_you_mean(text, ok) + " (expected one of: " + join(ok) + ")");
       }
       if (std::find(out.begin(), out.end(), text) != out.end()) fail(item, ip, "'" + text + "' is listed twice");
       out.push_back(text);
@@ -169,12 +171,13 @@ void finish(TrainingSpec& spec, const std::filesystem::path& file, const std::st
   const std::string where = spec.source_path;
   if (c.train.name.empty()) c.train.name = file.stem().string();
   if (!valid_name(c.train.name))
-    throw InputError(where, "train.name: '" + c.train.name +
-                                "' is not a valid name; expected letters, digits, '_', '-', '+', '.'");
+    throw InputError(
+        where, "train.name: '" + c.train.name + "' is not a valid name; expected letters, digits, '_', '-', '+', '.'");
   if (c.train.scenario.empty()) c.train.scenario = c.train.name;
   if (c.data.databases.empty())
-    throw InputError(where, "data.databases: no database given; expected a list of results databases made by "
-                            "`needlesteer study` (e.g. databases: [../results/dataset_gel.sqlite])");
+    throw InputError(where,
+                     "data.databases: no database given; expected a list of results databases made by "
+                     "`needlesteer study` (e.g. databases: [../results/dataset_gel.sqlite])");
   if (c.data.statuses.empty())
     throw InputError(where, "data.statuses: empty; expected the trial statuses whose samples are used (e.g. [done])");
   const SplitConfig& s = c.data.split;
@@ -182,8 +185,8 @@ void finish(TrainingSpec& spec, const std::filesystem::path& file, const std::st
   if (std::abs(sum - 1.0) > 1e-9)
     throw InputError(split_where.empty() ? where : split_where,
                      "data.split: train + validation + test = " + short_number(sum) + "; expected 1 (given " +
-                         format_number(s.train) + " + " + format_number(s.validation) + " + " +
-                         format_number(s.test) + ")");
+                         format_number(s.train) + " + " + format_number(s.validation) + " + " + format_number(s.test) +
+                         ")");
   if (c.network.kind == "fcn" && c.network.hidden.empty())
     throw InputError(where, "network.hidden: empty; an fcn needs at least one hidden layer (e.g. [512, 512, 512])");
 }
@@ -202,11 +205,14 @@ void apply_training_yaml(const YAML::Node& root, const YamlSource& src, Training
   for_each_section(c, [&](std::string_view key, Doc, const SectionBody&) {
     if (has_lists(c, key)) with_lists.emplace_back(key);
   });
-  apply_yaml(root, src, [&](ConfigVisitor& v) {
-    for_each_section(c, [&](std::string_view key, Doc doc, const SectionBody& body) {
-      if (std::find(with_lists.begin(), with_lists.end(), key) == with_lists.end()) v.section(key, doc, body);
-    });
-  }, "", with_lists);
+  apply_yaml(
+      root, src,
+      [&](ConfigVisitor& v) {
+        for_each_section(c, [&](std::string_view key, Doc doc, const SectionBody& body) {
+          if (std::find(with_lists.begin(), with_lists.end(), key) == with_lists.end()) v.section(key, doc, body);
+        });
+      },
+      "", with_lists);
   for_each_section(c, [&](std::string_view key, Doc, const SectionBody& body) {
     const std::string k(key);
     if (std::find(with_lists.begin(), with_lists.end(), k) == with_lists.end()) return;
@@ -266,8 +272,9 @@ TrainingSpec load_training(const std::filesystem::path& file, const TrainingOver
   const YamlSource src{file.string(), true};
   const YAML::Node root = parse_yaml(spec.yaml_text, src.name);
   if (root.IsNull())
-    throw InputError(src.name, "the training file is empty; expected a mapping with train, data, network, "
-                               "optimizer, output sections (schema/train.md)");
+    throw InputError(src.name,
+                     "the training file is empty; expected a mapping with train, data, network, "
+                     "optimizer, output sections (schema/train.md)");
   apply_training_yaml(root, src, spec.config);
   std::string split_where;
   // (A missing key gives an invalid node whose Type() throws: test IsDefined() first.)
@@ -276,8 +283,9 @@ TrainingSpec load_training(const std::filesystem::path& file, const TrainingOver
   for (const auto& text : overrides.set) {
     const SetItem item = parse_set_item(text);
     if (!item.variant.empty())
-      throw InputError(item.source().name, "variants: unknown key; a training file has the sections train, data, "
-                                           "network, optimizer, output");
+      throw InputError(item.source().name,
+                       "variants: unknown key; a training file has the sections train, data, "
+                       "network, optimizer, output");
     apply_training_yaml(item.tree, item.source(), spec.config);
     if (item.path.rfind("data.split", 0) == 0) split_where = item.source().name;
     spec.overrides.push_back(text);

@@ -24,10 +24,10 @@ struct TrainingOverrides {
 /// A loaded, checked, resolved training file.
 struct TrainingSpec {
   TrainingConfig config;
-  std::string source_path;          // as given
-  std::filesystem::path base_dir;   // the training file's folder: relative paths resolve here
-  std::string yaml_text;            // the file, verbatim
-  std::string resolved_yaml;        // every default filled in, overrides applied
+  std::string source_path;             // as given
+  std::filesystem::path base_dir;      // the training file's folder: relative paths resolve here
+  std::string yaml_text;               // the file, verbatim
+  std::string resolved_yaml;           // every default filled in, overrides applied
   std::vector<std::string> overrides;  // the --set items applied, in order
 
   /// `p` relative to the training file (absolute paths stay as they are).

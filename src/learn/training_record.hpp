@@ -17,8 +17,8 @@ struct RunStart {
   std::string program_version, git_revision, host;
   int threads = 0;
   std::uint64_t seed = 0;
-  std::int64_t n_train = 0, n_validation = 0, n_test = 0;          // samples
-  int trials_train = 0, trials_validation = 0, trials_test = 0;    // insertions
+  std::int64_t n_train = 0, n_validation = 0, n_test = 0;        // samples
+  int trials_train = 0, trials_validation = 0, trials_test = 0;  // insertions
   std::optional<double> initial_loss;
   std::string status = "running";
 };
@@ -28,12 +28,12 @@ struct RunEnd {
   std::optional<int> best_epoch;  // 1-based
   int epochs_run = 0;
   std::string test_rmse_json, model_path, model_hash;
-  std::string status;             // done | interrupted | imported
+  std::string status;  // done | interrupted | imported
   double wall_s = 0.0;
 };
 
 struct EpochRow {
-  int epoch = 0;                  // 1-based
+  int epoch = 0;  // 1-based
   double train_loss = 0.0, validation_loss = 0.0, learning_rate = 0.0, samples_per_s = 0.0, wall_s = 0.0;
 };
 

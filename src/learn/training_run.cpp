@@ -67,7 +67,8 @@ RunStart run_start(const Context& c, const RunOutcome& o, std::optional<double> 
 nn::Json training_value(const Context& c, const RunOutcome& o, nn::Json test_rmse) {
   nn::Json split = nn::Json::object();
   const char* names[] = {"train", "validation", "test"};
-  for (std::size_t p = 0; p < kParts; ++p) split[names[p]] = {{"samples", o.samples[p]}, {"insertions", o.insertions[p]}};
+  for (std::size_t p = 0; p < kParts; ++p)
+    split[names[p]] = {{"samples", o.samples[p]}, {"insertions", o.insertions[p]}};
   return {{"run_id", o.run_id},
           {"database", o.database.string()},
           {"name", c.spec.config.train.name},
@@ -99,8 +100,8 @@ void finish(Context& c, TrainingRecorder& rec, RunOutcome& o, const nn::Weights&
   m.input_scaler = c.data.input_scaler;
   m.output_scaler = c.data.output_scaler;
   m.weights = weights;
-  m.provenance_json = provenance_json(provenance_commands(c.dataset.databases, c.options.command_line),
-                                      training_value(c, o, rmse));
+  m.provenance_json =
+      provenance_json(provenance_commands(c.dataset.databases, c.options.command_line), training_value(c, o, rmse));
   if (o.model_path.has_parent_path()) std::filesystem::create_directories(o.model_path.parent_path());
   nn::write_model_file(o.model_path, m);
   RunEnd end;
@@ -150,8 +151,8 @@ void import_module(Context& c, TrainingRecorder& rec, RunOutcome& o, const Stopw
     o.insertions[p] = c.data.insertions[p];
   }
   o.run_id = rec.begin(run_start(c, o, std::nullopt));
-  say(c.options, "imported " + c.options.import_module.string() + ": test RMSE " + format_loss(test.overall) +
-                     " (standardized)");
+  say(c.options,
+      "imported " + c.options.import_module.string() + ": test RMSE " + format_loss(test.overall) + " (standardized)");
   finish(c, rec, o, mod.weights, test, wall);
 }
 

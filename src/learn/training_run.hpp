@@ -25,16 +25,16 @@ struct RunOptions {
 
 struct RunOutcome {
   std::int64_t run_id = 0;
-  std::string status;                    // done | interrupted | imported
+  std::string status;  // done | interrupted | imported
   std::filesystem::path database, model_path;
-  double initial_loss = 0.0;             // test RMSE (standardized) before training (NaN: imported)
-  double final_loss = 0.0;               // test RMSE (standardized) of the kept model
-  int best_epoch = 0;                    // 1-based; 0: no epoch finished (or imported)
+  double initial_loss = 0.0;  // test RMSE (standardized) before training (NaN: imported)
+  double final_loss = 0.0;    // test RMSE (standardized) of the kept model
+  int best_epoch = 0;         // 1-based; 0: no epoch finished (or imported)
   int epochs_run = 0;
   std::array<std::int64_t, kParts> samples{};
   std::array<int, kParts> insertions{};
-  Eigen::VectorXd test_rmse;             // per output, physical units (m, rad)
-  nn::ModelFile model;                   // as written
+  Eigen::VectorXd test_rmse;  // per output, physical units (m, rad)
+  nn::ModelFile model;        // as written
 };
 
 /// Runs the training `spec` describes. InputError for bad input (no samples, a database that

@@ -21,8 +21,8 @@ TetMesh make_box_mesh(const MeshConfig& config) {
   for (int k = 0; k <= nz; ++k)
     for (int j = 0; j <= ny; ++j)
       for (int i = 0; i <= nx; ++i)
-        mesh.nodes.push_back(config.origin + Vec3(config.size.x() * i / nx, config.size.y() * j / ny,
-                                                  config.size.z() * k / nz));
+        mesh.nodes.push_back(config.origin +
+                             Vec3(config.size.x() * i / nx, config.size.y() * j / ny, config.size.z() * k / nz));
 
   // Kuhn (Freudenthal) split: each tet walks from one corner of its cell to the opposite one
   // along the three axes in one of the 6 orders. Plain: always from the min corner (translation

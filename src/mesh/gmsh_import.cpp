@@ -77,7 +77,8 @@ struct SimplexType {
 /// whose type is one of `accepted`: N corners each, which lead an element's node list in Gmsh's
 /// ordering. Other element types are passed over.
 template <std::size_t N>
-std::vector<std::array<std::size_t, N>> simplex_corners(int dim, int entity, std::initializer_list<SimplexType> accepted) {
+std::vector<std::array<std::size_t, N>> simplex_corners(int dim, int entity,
+                                                        std::initializer_list<SimplexType> accepted) {
   std::vector<int> types;
   std::vector<std::vector<std::size_t>> elem_tags, elem_nodes;
   gmsh::model::mesh::getElements(types, elem_tags, elem_nodes, dim, entity);

@@ -11,27 +11,31 @@ namespace needlesteer::mesh {
 // Every member has an initializer, so a designated initializer names only the fields it sets
 // (make_box_mesh({.size = ..., .cells_x = ...})) without -Wmissing-field-initializers.
 struct MeshConfig {
-  std::string source = "box";      // box | gmsh | liver_phantom
-  Vec3 size{0.12, 0.08, 0.08};     // box edge lengths along x, y, z (m)
-  Vec3 origin{0.0, -0.04, -0.04};  // box corner with the smallest coordinates (m)
+  std::string source = "box";                  // box | gmsh | liver_phantom
+  Vec3 size{0.12, 0.08, 0.08};                 // box edge lengths along x, y, z (m)
+  Vec3 origin{0.0, -0.04, -0.04};              // box corner with the smallest coordinates (m)
   int cells_x = 10, cells_y = 4, cells_z = 4;  // hexahedral cells, 6 tetrahedra each
-  std::string split = "mirrored";  // kuhn | mirrored (symmetric about the mid-planes)
-  std::string file{};              // .msh path (source: gmsh), relative to the study file
-  double scale = 1.0;              // multiplies file coordinates into metres
-  std::string volume{};            // 3D physical group taken as this body ("": every tet)
-  double mesh_size = 0.024;        // liver_phantom: liver element size (m)
-  double skin_mesh_size = 0.010;   // liver_phantom: abdominal-wall element size (m)
+  std::string split = "mirrored";              // kuhn | mirrored (symmetric about the mid-planes)
+  std::string file{};                          // .msh path (source: gmsh), relative to the study file
+  double scale = 1.0;                          // multiplies file coordinates into metres
+  std::string volume{};                        // 3D physical group taken as this body ("": every tet)
+  double mesh_size = 0.024;                    // liver_phantom: liver element size (m)
+  double skin_mesh_size = 0.010;               // liver_phantom: abdominal-wall element size (m)
 
   void visit_fields(ConfigVisitor& v) {
     v.choice("source", source, {"box", "gmsh", "liver_phantom"},
              {"mesh origin: the structured box generator, a Gmsh .msh file, or the liver phantom made with the Gmsh "
               "API (volumes liver and skin; surfaces diaphragm, liver_surface, skin_outer, skin_inner, skin_rim; "
               "schema/study.md, Liver phantom)"});
-    v.vector3("size", size, Dimension::kLength,
-              {"box edge lengths (x: insertion axis, y: up, z)", "chosen: 12 x 8 x 8 cm gel, targets 10 cm deep fit inside"});
-    v.vector3("origin", origin, Dimension::kLength, {"box corner with the smallest coordinates; the default puts the entry face x = 0 centred on the axis"});
-    v.integer("cells_x", cells_x, Bounds::at_least(1), {"box cells along x (6 tetrahedra per cell)", "10x4x4 = 960 tets, Table II's ~1000-element gel"});
-    v.integer("cells_y", cells_y, Bounds::at_least(1), {"box cells along y (even: the entry face's centre is a node on a mirror plane)"});
+    v.vector3(
+        "size", size, Dimension::kLength,
+        {"box edge lengths (x: insertion axis, y: up, z)", "chosen: 12 x 8 x 8 cm gel, targets 10 cm deep fit inside"});
+    v.vector3("origin", origin, Dimension::kLength,
+              {"box corner with the smallest coordinates; the default puts the entry face x = 0 centred on the axis"});
+    v.integer("cells_x", cells_x, Bounds::at_least(1),
+              {"box cells along x (6 tetrahedra per cell)", "10x4x4 = 960 tets, Table II's ~1000-element gel"});
+    v.integer("cells_y", cells_y, Bounds::at_least(1),
+              {"box cells along y (even: the entry face's centre is a node on a mirror plane)"});
     v.integer("cells_z", cells_z, Bounds::at_least(1), {"box cells along z (even: as cells_y)"});
     v.choice("split", split, {"kuhn", "mirrored"},
              {"how each cell is cut into 6 tetrahedra: kuhn (the same diagonal everywhere) or mirrored "

@@ -13,7 +13,7 @@
 namespace needlesteer::mesh {
 
 struct TetLocation {
-  int tet = -1;                     // element index
+  int tet = -1;                                    // element index
   Eigen::Vector4d bary = Eigen::Vector4d::Zero();  // weights of the tet's 4 nodes, sum 1
   /// World point of this location for node positions `x` ((3n) m, node-major).
   Vec3 point(const std::vector<Tet>& tets, const Eigen::VectorXd& x) const;

@@ -28,8 +28,8 @@ int TetMesh::tag_id(std::string_view name) const {
     if (tag_names[i] == name) return i;
   std::ostringstream known;
   for (std::size_t i = 0; i < tag_names.size(); ++i) known << (i ? ", " : "") << '"' << tag_names[i] << '"';
-  throw InputError("", "unknown mesh face tag \"" + std::string(name) + "\" (known tags: " +
-                           (tag_names.empty() ? std::string("none") : known.str()) + ")");
+  throw InputError("", "unknown mesh face tag \"" + std::string(name) +
+                           "\" (known tags: " + (tag_names.empty() ? std::string("none") : known.str()) + ")");
 }
 
 std::vector<int> TetMesh::nodes_with_tag(std::string_view name) const {

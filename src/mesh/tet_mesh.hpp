@@ -10,8 +10,8 @@
 
 namespace needlesteer::mesh {
 
-using Tet = std::array<int, 4>;   // node ids; orientation: signed volume > 0
-using Tri = std::array<int, 3>;   // node ids of a boundary triangle (outward normal, right hand)
+using Tet = std::array<int, 4>;  // node ids; orientation: signed volume > 0
+using Tri = std::array<int, 3>;  // node ids of a boundary triangle (outward normal, right hand)
 
 struct BoundaryFace {
   Tri nodes;
@@ -19,10 +19,10 @@ struct BoundaryFace {
 };
 
 struct TetMesh {
-  std::vector<Vec3> nodes;                 // rest positions (m)
-  std::vector<Tet> tets;                   // positively oriented
-  std::vector<BoundaryFace> faces;         // tagged boundary triangles
-  std::vector<std::string> tag_names;      // face tag id -> name ("x-", "clamp", ...)
+  std::vector<Vec3> nodes;             // rest positions (m)
+  std::vector<Tet> tets;               // positively oriented
+  std::vector<BoundaryFace> faces;     // tagged boundary triangles
+  std::vector<std::string> tag_names;  // face tag id -> name ("x-", "clamp", ...)
 
   int num_nodes() const { return static_cast<int>(nodes.size()); }
   int num_tets() const { return static_cast<int>(tets.size()); }

@@ -55,8 +55,7 @@ void VtuGrid::add_cell_data(const std::string& name, int components, const Eigen
   cell_data_.push_back({name, components, std::vector<double>(values.data(), values.data() + values.size())});
 }
 
-void VtuGrid::merge_arrays(std::vector<Array>& mine, int my_count, const std::vector<Array>& theirs,
-                           int their_count) {
+void VtuGrid::merge_arrays(std::vector<Array>& mine, int my_count, const std::vector<Array>& theirs, int their_count) {
   for (Array& a : mine) {
     const Array* match = nullptr;
     for (const Array& b : theirs)

@@ -51,8 +51,7 @@ class VtuGrid {
     int components = 1;
     std::vector<double> values;
   };
-  static void merge_arrays(std::vector<Array>& mine, int my_count, const std::vector<Array>& theirs,
-                           int their_count);
+  static void merge_arrays(std::vector<Array>& mine, int my_count, const std::vector<Array>& theirs, int their_count);
 
   std::vector<double> points_;
   std::vector<int> connectivity_, offsets_, types_;

@@ -10,8 +10,8 @@
 
 namespace needlesteer::nn::detail {
 
-void dense_generic(const float* w, int rows, int ld, const float* x, const float* b, const float* r,
-                   float* y, bool relu, bool /*reverse*/) {
+void dense_generic(const float* w, int rows, int ld, const float* x, const float* b, const float* r, float* y,
+                   bool relu, bool /*reverse*/) {
   using RowMajorXf = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   Eigen::Map<Eigen::VectorXf> ym(y, rows);
   const auto product = Eigen::Map<const RowMajorXf>(w, rows, ld) * Eigen::Map<const Eigen::VectorXf>(x, ld);
@@ -29,8 +29,8 @@ void dense_generic(const float* w, int rows, int ld, const float* x, const float
 namespace {
 
 // Eight rows at once: eight independent FMA chains share each load of x.
-__attribute__((target("avx2,fma"))) void block8(const float* w, int ld, const float* x, const float* b,
-                                                const float* r, float* y, bool relu) {
+__attribute__((target("avx2,fma"))) void block8(const float* w, int ld, const float* x, const float* b, const float* r,
+                                                float* y, bool relu) {
   __m256 a[kRowBlock];
   for (int i = 0; i < kRowBlock; ++i) a[i] = _mm256_setzero_ps();
   for (int c = 0; c < ld; c += kColBlock) {
@@ -48,8 +48,8 @@ __attribute__((target("avx2,fma"))) void block8(const float* w, int ld, const fl
   }
 }
 
-void dense_avx2_impl(const float* w, int rows, int ld, const float* x, const float* b, const float* r,
-                     float* y, bool relu, bool reverse) {
+void dense_avx2_impl(const float* w, int rows, int ld, const float* x, const float* b, const float* r, float* y,
+                     bool relu, bool reverse) {
   const int blocks = rows / kRowBlock;
   for (int k = 0; k < blocks; ++k) {
     const long row = static_cast<long>(reverse ? blocks - 1 - k : k) * kRowBlock;

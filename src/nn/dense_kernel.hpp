@@ -15,12 +15,12 @@ inline constexpr int kColBlock = 8;  // so are columns (one AVX2 register of flo
 /// rows % kRowBlock == 0, ld % kColBlock == 0. r may be y itself; x may not alias y.
 /// `reverse` walks the row blocks last to first: the same numbers bit for bit, but alternating
 /// it between calls reuses the rows still in cache (the 512-wide FCN is just over a 2 MB L2).
-using DenseKernel = void (*)(const float* w, int rows, int ld, const float* x, const float* b,
-                             const float* r, float* y, bool relu, bool reverse);
+using DenseKernel = void (*)(const float* w, int rows, int ld, const float* x, const float* b, const float* r, float* y,
+                             bool relu, bool reverse);
 
 /// Eigen's product; works everywhere (ignores `reverse`).
-void dense_generic(const float* w, int rows, int ld, const float* x, const float* b, const float* r,
-                   float* y, bool relu, bool reverse);
+void dense_generic(const float* w, int rows, int ld, const float* x, const float* b, const float* r, float* y,
+                   bool relu, bool reverse);
 /// The AVX2 + FMA kernel, or nullptr where this CPU (or compiler) has none.
 DenseKernel dense_avx2();
 /// The fastest kernel this CPU runs.

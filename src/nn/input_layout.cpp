@@ -10,9 +10,9 @@ const std::vector<std::string> kPaperIn{"x",   "y",   "z",      "rx",     "ry", 
                                         "e_y", "e_z", "theta1", "theta2", "rcm_x", "rcm_y", "rcm_z"};
 const std::vector<std::string> kPaperOut{"dx", "dy", "dz", "drx", "dry", "drz"};
 // a: the needle axis at the base (EEF x), b and c: EEF y and z.
-const std::vector<std::string> kNeedleIn{"x",       "y",       "z",       "rx",      "ry",      "rz",     "e_p_a",
-                                         "e_p_b",   "e_p_c",   "tip_a",   "tip_b",   "tip_c",   "aim_a",  "aim_b",
-                                         "aim_c",   "rcm_a",   "rcm_b",   "rcm_c",   "entry_a", "entry_b", "entry_c"};
+const std::vector<std::string> kNeedleIn{"x",     "y",     "z",     "rx",    "ry",      "rz",      "e_p_a",
+                                         "e_p_b", "e_p_c", "tip_a", "tip_b", "tip_c",   "aim_a",   "aim_b",
+                                         "aim_c", "rcm_a", "rcm_b", "rcm_c", "entry_a", "entry_b", "entry_c"};
 const std::vector<std::string> kNeedleRefIn = [] {
   std::vector<std::string> v = kNeedleIn;
   for (const char* n : {"ref_a", "ref_b", "ref_c"}) v.emplace_back(n);

@@ -34,12 +34,12 @@ inline constexpr int kLayoutOutputs = 6;
 /// One control step as the controllers see it (world frame, m and rad).
 struct SampleGeometry {
   Eigen::Matrix<double, 14, 1> paper = Eigen::Matrix<double, 14, 1>::Zero();  // EEF pose (6), T (8)
-  Eigen::Vector3d e_p = Eigen::Vector3d::Zero();             // target - tip
-  Eigen::Vector3d e_rcm = Eigen::Vector3d::Zero();           // entry - closest shaft point
-  Eigen::Vector3d tip_direction = Eigen::Vector3d::UnitX();  // t (unit)
-  Eigen::Vector3d aim_direction = Eigen::Vector3d::UnitX();  // o (unit)
-  Eigen::Vector3d entry_point = Eigen::Vector3d::Zero();     // the current entry point
-  Eigen::Vector3d target_step = Eigen::Vector3d::Zero();     // target(t + dt) - target(t)
+  Eigen::Vector3d e_p = Eigen::Vector3d::Zero();                              // target - tip
+  Eigen::Vector3d e_rcm = Eigen::Vector3d::Zero();                            // entry - closest shaft point
+  Eigen::Vector3d tip_direction = Eigen::Vector3d::UnitX();                   // t (unit)
+  Eigen::Vector3d aim_direction = Eigen::Vector3d::UnitX();                   // o (unit)
+  Eigen::Vector3d entry_point = Eigen::Vector3d::Zero();                      // the current entry point
+  Eigen::Vector3d target_step = Eigen::Vector3d::Zero();                      // target(t + dt) - target(t)
 };
 
 /// Every layout, in the order of the enum.

@@ -141,8 +141,8 @@ class Scanner {
     if (depth_ == 1 && top_is_object()) {  // a top-level member: its value starts after the ':'
       member_ = name;
       std::size_t i = at();
-      while (i < text_.size() && (text_[i] == ' ' || text_[i] == '\t' || text_[i] == '\n' || text_[i] == '\r' ||
-                                  text_[i] == ':'))
+      while (i < text_.size() &&
+             (text_[i] == ' ' || text_[i] == '\t' || text_[i] == '\n' || text_[i] == '\r' || text_[i] == ':'))
         ++i;
       value_start_ = i;
     }

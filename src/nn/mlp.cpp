@@ -75,8 +75,8 @@ InverseModel::InverseModel(const ModelFile& model) : arch_(model.arch), kernel_(
   }
 }
 
-void InverseModel::apply(const Dense& d, const Eigen::VectorXf& x, const Eigen::VectorXf* residual,
-                         Eigen::VectorXf& y, bool relu) {
+void InverseModel::apply(const Dense& d, const Eigen::VectorXf& x, const Eigen::VectorXf* residual, Eigen::VectorXf& y,
+                         bool relu) {
   kernel_(d.w.data(), static_cast<int>(d.w.rows()), static_cast<int>(d.w.cols()), x.data(), d.b.data(),
           residual ? residual->data() : nullptr, y.data(), relu, reverse_);
 }

@@ -22,17 +22,17 @@ class InverseModel {
   /// The network alone on a standardized input (for tests against libtorch).
   const Eigen::VectorXf& forward_scaled(const Eigen::VectorXf& z);
   const Architecture& architecture() const;
+
  private:
   // One linear layer, zero-padded to the kernel's blocks (nn/dense_kernel.hpp). Padded rows have
   // zero weights and bias, so padded activations are 0 after every layer (relu(0) = 0 and the
   // residual adds 0): the next layer's padded columns multiply zeros.
   struct Dense {
     Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> w;  // rows_p x cols_p
-    Eigen::VectorXf b;                                                         // rows_p
+    Eigen::VectorXf b;                                                        // rows_p
   };
   // y = relu?(d.w x + d.b [+ residual]); residual may be &y.
-  void apply(const Dense& d, const Eigen::VectorXf& x, const Eigen::VectorXf* residual, Eigen::VectorXf& y,
-             bool relu);
+  void apply(const Dense& d, const Eigen::VectorXf& x, const Eigen::VectorXf* residual, Eigen::VectorXf& y, bool relu);
   void run();  // z_ -> y_
 
   Architecture arch_;
@@ -43,7 +43,7 @@ class InverseModel {
   Eigen::VectorXf z_, y_;             // padded network input and output
   Eigen::VectorXf out_;               // the first output_size of y_ (forward_scaled's result)
   detail::DenseKernel kernel_;
-  bool reverse_ = false;              // the row order flips every call (dense_kernel.hpp)
+  bool reverse_ = false;  // the row order flips every call (dense_kernel.hpp)
 };
 
 }  // namespace needlesteer::nn

@@ -8,8 +8,8 @@
 #include <atomic>
 #include <bit>
 #include <cctype>
-#include <charconv>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -32,9 +32,9 @@ namespace fs = std::filesystem;
 constexpr char kMagic[8] = {'N', 'S', 'M', 'O', 'D', 'E', 'L', '\0'};
 constexpr std::size_t kPreambleBytes = 16;  // magic, format_version, header_bytes
 constexpr char kFormatName[] = "needlesteer-model";
-constexpr int kMaxWidth = 1 << 16;          // keeps every size and byte count far from overflow
+constexpr int kMaxWidth = 1 << 16;  // keeps every size and byte count far from overflow
 constexpr int kMaxLayers = 1024;
-constexpr std::size_t kTensorAlign = 8;     // payload offsets: a float64 never straddles 8 bytes
+constexpr std::size_t kTensorAlign = 8;  // payload offsets: a float64 never straddles 8 bytes
 
 using Shape = std::vector<std::int64_t>;
 
@@ -79,11 +79,13 @@ void check_architecture(const Architecture& a, const std::string& where) {
   if (a.kind != "fcn" && a.kind != "rfcn")
     throw InputError(where, "architecture kind " + json_quote(a.kind) + " is not fcn or rfcn");
   if (a.input_size != kPaperInputs && a.input_size != kNeedleFrameInputs && a.input_size != kNeedleFrameRefInputs)
-    throw InputError(where, "input size " + std::to_string(a.input_size) + ", expected " + std::to_string(kPaperInputs) +
-                                " (layout paper), " + std::to_string(kNeedleFrameInputs) + " (layout needle-frame) or " +
+    throw InputError(where, "input size " + std::to_string(a.input_size) + ", expected " +
+                                std::to_string(kPaperInputs) + " (layout paper), " +
+                                std::to_string(kNeedleFrameInputs) + " (layout needle-frame) or " +
                                 std::to_string(kNeedleFrameRefInputs) + " (layout needle-frame-ref)");
   if (a.output_size != kModelOutputs)
-    throw InputError(where, "output size " + std::to_string(a.output_size) + ", expected " + std::to_string(kModelOutputs));
+    throw InputError(where,
+                     "output size " + std::to_string(a.output_size) + ", expected " + std::to_string(kModelOutputs));
   auto check_width = [&](int w, const std::string& what) {
     if (w < 1 || w > kMaxWidth)
       throw InputError(where, what + " " + std::to_string(w) + " is not in [1, " + std::to_string(kMaxWidth) + "]");
@@ -96,7 +98,8 @@ void check_architecture(const Architecture& a, const std::string& where) {
   } else {
     check_width(a.width, "rfcn width");
     if (a.blocks < 0 || a.blocks > kMaxLayers)
-      throw InputError(where, "rfcn blocks " + std::to_string(a.blocks) + " is not in [0, " + std::to_string(kMaxLayers) + "]");
+      throw InputError(
+          where, "rfcn blocks " + std::to_string(a.blocks) + " is not in [0, " + std::to_string(kMaxLayers) + "]");
   }
 }
 
@@ -130,8 +133,7 @@ void check_scaler(const StandardScaler& s, int n, const std::string& name, const
     throw InputError(where, name + " has " + std::to_string(s.mean.size()) + " means and " +
                                 std::to_string(s.scale.size()) + " scales, expected " + std::to_string(n));
   for (int i = 0; i < n; ++i) {
-    if (!std::isfinite(s.mean[i]))
-      throw InputError(where, name + " mean[" + std::to_string(i) + "] is not finite");
+    if (!std::isfinite(s.mean[i])) throw InputError(where, name + " mean[" + std::to_string(i) + "] is not finite");
     if (!(std::isfinite(s.scale[i]) && s.scale[i] > 0.0))
       throw InputError(where, name + " scale[" + std::to_string(i) + "] is " + number_text(s.scale[i]) +
                                   ", a scale must be positive and finite");
@@ -186,7 +188,8 @@ class Header {
     try {
       doc_ = parse_json(text);
     } catch (const JsonSyntaxError& e) {
-      throw InputError(where_, "the header is not a JSON object: at byte " + std::to_string(e.offset()) + ": " + e.what());
+      throw InputError(where_,
+                       "the header is not a JSON object: at byte " + std::to_string(e.offset()) + ": " + e.what());
     }
     if (!doc_.value.is_object()) throw InputError(where_, "the header is not a JSON object");
   }
@@ -211,7 +214,8 @@ class Header {
 // Typed access to a header value; `field` names it in messages (architecture.hidden).
 class Field {
  public:
-  Field(const Json& node, std::string field, const std::string& where) : n_(node), field_(std::move(field)), where_(where) {}
+  Field(const Json& node, std::string field, const std::string& where)
+      : n_(node), field_(std::move(field)), where_(where) {}
 
   Field operator[](const char* key) const {
     if (!n_.is_object()) fail("is not an object");
@@ -245,7 +249,8 @@ class Field {
     std::vector<Int> v;
     for (std::size_t i = 0; i < size(); ++i) {
       const std::int64_t x = at(i).integer();
-      if (x < lo || x > hi) at(i).fail("is " + std::to_string(x) + ", not in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      if (x < lo || x > hi)
+        at(i).fail("is " + std::to_string(x) + ", not in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
       v.push_back(static_cast<Int>(x));
     }
     return v;
@@ -268,7 +273,8 @@ class Field {
 
 int int_in(const Field& f, std::int64_t lo, std::int64_t hi) {
   const std::int64_t v = f.integer();
-  if (v < lo || v > hi) f.fail("is " + std::to_string(v) + ", not in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  if (v < lo || v > hi)
+    f.fail("is " + std::to_string(v) + ", not in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return static_cast<int>(v);
 }
 
@@ -307,7 +313,8 @@ std::map<std::string, TensorEntry> read_tensor_table(const Field& list, std::siz
     TensorEntry e;
     e.dtype = t["dtype"].string();
     const std::size_t elem = dtype_bytes(e.dtype);
-    if (!elem) throw InputError(where, "tensor " + name + " has dtype " + json_quote(e.dtype) + ", expected float32 or float64");
+    if (!elem)
+      throw InputError(where, "tensor " + name + " has dtype " + json_quote(e.dtype) + ", expected float32 or float64");
     // Every extent is bounded by the payload, so the products below cannot overflow.
     const auto limit = static_cast<std::int64_t>(payload_bytes);
     e.shape = t["shape"].integers<std::int64_t>(0, limit);
@@ -490,8 +497,8 @@ ModelFile read_model_file(const fs::path& path) {
   // Compared as views: an empty file has no data pointer to hand memcmp (UB even for 0 bytes).
   const std::size_t magic_n = std::min<std::size_t>(size, sizeof kMagic);
   if (std::string_view(reinterpret_cast<const char*>(bytes.data()), magic_n) != std::string_view(kMagic, magic_n))
-    throw InputError(where, "not a needlesteer model file (magic " + hex_bytes(bytes.data(), magic_n) +
-                                ", expected " + hex_bytes(reinterpret_cast<const unsigned char*>(kMagic), 8) + ")");
+    throw InputError(where, "not a needlesteer model file (magic " + hex_bytes(bytes.data(), magic_n) + ", expected " +
+                                hex_bytes(reinterpret_cast<const unsigned char*>(kMagic), 8) + ")");
   if (size < kPreambleBytes)
     throw InputError(where, "truncated: " + std::to_string(size) + " bytes, shorter than the " +
                                 std::to_string(kPreambleBytes) + "-byte preamble");
@@ -505,7 +512,8 @@ ModelFile read_model_file(const fs::path& path) {
     throw InputError(where, "truncated: " + std::to_string(size) + " bytes, the " + std::to_string(header_bytes) +
                                 "-byte header alone needs " + std::to_string(kPreambleBytes + header_bytes));
 
-  const Header header(std::string_view(reinterpret_cast<const char*>(bytes.data()) + kPreambleBytes, header_bytes), where);
+  const Header header(std::string_view(reinterpret_cast<const char*>(bytes.data()) + kPreambleBytes, header_bytes),
+                      where);
   const Field format(header.node("format"), "format", where);
   if (format.string() != kFormatName)
     throw InputError(where, "header format " + json_quote(format.string()) + " is not " + kFormatName);
@@ -521,16 +529,19 @@ ModelFile read_model_file(const fs::path& path) {
   const auto payload_bytes = static_cast<std::size_t>(payload_declared);
   const std::size_t expected_size = kPreambleBytes + header_bytes + payload_bytes;
   if (size < expected_size)
-    throw InputError(where, "truncated: " + std::to_string(size) + " bytes, the header says " + std::to_string(expected_size));
+    throw InputError(where,
+                     "truncated: " + std::to_string(size) + " bytes, the header says " + std::to_string(expected_size));
   if (size > expected_size)
-    throw InputError(where, "trailing bytes: " + std::to_string(size) + " bytes, the header says " + std::to_string(expected_size));
+    throw InputError(
+        where, "trailing bytes: " + std::to_string(size) + " bytes, the header says " + std::to_string(expected_size));
   const unsigned char* payload = bytes.data() + kPreambleBytes + header_bytes;
   std::string declared_hash = Field(header.node("payload_fnv1a64"), "payload_fnv1a64", where).string();
   std::transform(declared_hash.begin(), declared_hash.end(), declared_hash.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   const std::string actual_hash = hex16(fnv1a64(payload, payload_bytes));
   if (declared_hash != actual_hash)
-    throw InputError(where, "payload hash mismatch: the header says " + declared_hash + ", the payload hashes to " + actual_hash);
+    throw InputError(
+        where, "payload hash mismatch: the header says " + declared_hash + ", the payload hashes to " + actual_hash);
 
   ModelFile m;
   m.arch = read_architecture(Field(header.node("architecture"), "architecture", where));
@@ -538,9 +549,11 @@ ModelFile read_model_file(const fs::path& path) {
   m.inputs = Field(header.node("inputs"), "inputs", where).strings();
   m.outputs = Field(header.node("outputs"), "outputs", where).strings();
   if (static_cast<int>(m.inputs.size()) != m.arch.input_size)
-    throw InputError(where, "inputs has " + std::to_string(m.inputs.size()) + " names, expected " + std::to_string(m.arch.input_size));
+    throw InputError(where, "inputs has " + std::to_string(m.inputs.size()) + " names, expected " +
+                                std::to_string(m.arch.input_size));
   if (static_cast<int>(m.outputs.size()) != m.arch.output_size)
-    throw InputError(where, "outputs has " + std::to_string(m.outputs.size()) + " names, expected " + std::to_string(m.arch.output_size));
+    throw InputError(where, "outputs has " + std::to_string(m.outputs.size()) + " names, expected " +
+                                std::to_string(m.arch.output_size));
   check_layout(m, where);
 
   const auto table = read_tensor_table(Field(header.node("tensors"), "tensors", where), payload_bytes, where);
@@ -582,9 +595,11 @@ void write_model_file(const fs::path& path, ModelFile& model) {
   const Architecture& a = model.arch;
   check_architecture(a, where);
   if (static_cast<int>(model.inputs.size()) != a.input_size)
-    throw InputError(where, "inputs has " + std::to_string(model.inputs.size()) + " names, expected " + std::to_string(a.input_size));
+    throw InputError(where, "inputs has " + std::to_string(model.inputs.size()) + " names, expected " +
+                                std::to_string(a.input_size));
   if (static_cast<int>(model.outputs.size()) != a.output_size)
-    throw InputError(where, "outputs has " + std::to_string(model.outputs.size()) + " names, expected " + std::to_string(a.output_size));
+    throw InputError(where, "outputs has " + std::to_string(model.outputs.size()) + " names, expected " +
+                                std::to_string(a.output_size));
   check_layout(model, where);
   check_scaler(model.input_scaler, a.input_size, "input_scaler", where);
   check_scaler(model.output_scaler, a.output_size, "output_scaler", where);
@@ -593,7 +608,8 @@ void write_model_file(const fs::path& path, ModelFile& model) {
     const auto it = model.weights.find(name);
     if (it == model.weights.end()) throw InputError(where, "missing tensor " + name);
     if (!shape_matches(it->second, shape))
-      throw InputError(where, "tensor " + name + " has shape " + matrix_shape_text(it->second, shape) + ", expected " + shape_text(shape));
+      throw InputError(where, "tensor " + name + " has shape " + matrix_shape_text(it->second, shape) + ", expected " +
+                                  shape_text(shape));
     if (!it->second.allFinite()) throw InputError(where, "tensor " + name + " holds a value that is not finite");
   }
   for (const auto& entry : model.weights)
@@ -619,8 +635,8 @@ void write_model_file(const fs::path& path, ModelFile& model) {
     const auto& w = model.weights.at(name);
     add(name, "float32", shape, w.data(), sizeof(float) * static_cast<std::size_t>(w.size()));
   }
-  const Eigen::VectorXd* scaler_src[] = {&model.input_scaler.mean, &model.input_scaler.scale,
-                                         &model.output_scaler.mean, &model.output_scaler.scale};
+  const Eigen::VectorXd* scaler_src[] = {&model.input_scaler.mean, &model.input_scaler.scale, &model.output_scaler.mean,
+                                         &model.output_scaler.scale};
   const auto scalers = scaler_tensors(a);
   for (std::size_t i = 0; i < scalers.size(); ++i)
     add(scalers[i].first, "float64", scalers[i].second, scaler_src[i]->data(),
@@ -634,14 +650,10 @@ void write_model_file(const fs::path& path, ModelFile& model) {
     arch["width"] = a.width;
     arch["blocks"] = a.blocks;
   }
-  const Json h = {{"format", kFormatName},
-                  {"format_version", kModelFormatVersion},
-                  {"architecture", std::move(arch)},
-                  {"inputs", model.inputs},
-                  {"outputs", model.outputs},
-                  {"tensors", std::move(tensors)},
-                  {"payload_bytes", payload.size()},
-                  {"payload_fnv1a64", hash}};
+  const Json h = {{"format", kFormatName},           {"format_version", kModelFormatVersion},
+                  {"architecture", std::move(arch)}, {"inputs", model.inputs},
+                  {"outputs", model.outputs},        {"tensors", std::move(tensors)},
+                  {"payload_bytes", payload.size()}, {"payload_fnv1a64", hash}};
   // The provenance goes in as the last member, verbatim: it round-trips byte for byte.
   std::string header = json_text(h, JsonLayout::kCompact);
   header.pop_back();

@@ -17,17 +17,17 @@ namespace needlesteer::nn {
 
 inline constexpr std::uint32_t kModelFormatVersion = 1;
 inline constexpr int kModelInputs = kPaperInputs;  // the paper's layout: EEF pose (6) + T (8), eq. 11-12
-inline constexpr int kModelOutputs = 6;   // Delta X, eq. 13
+inline constexpr int kModelOutputs = 6;            // Delta X, eq. 13
 
 /// fcn: ReLU layers of `hidden` widths then a linear output; rfcn: an input layer of `width` +
 /// ReLU, `blocks` residual blocks x = relu(x + fc2(relu(fc1(x)))), a linear output.
 struct Architecture {
-  std::string kind = "fcn";            // fcn | rfcn
+  std::string kind = "fcn";  // fcn | rfcn
   int input_size = kModelInputs;
   int output_size = kModelOutputs;
   std::vector<int> hidden{512, 512, 512};  // fcn
-  int width = 256;                     // rfcn
-  int blocks = 3;                      // rfcn
+  int width = 256;                         // rfcn
+  int blocks = 3;                          // rfcn
 };
 
 /// z = (x - mean) / scale (scikit-learn's StandardScaler; a zero scale is stored as 1).
@@ -45,15 +45,15 @@ using Weights = std::map<std::string, Eigen::Matrix<float, Eigen::Dynamic, Eigen
 
 struct ModelFile {
   Architecture arch;
-  std::vector<std::string> inputs;     // names: one layout's (nn/input_layout.hpp; default: paper)
-  std::vector<std::string> outputs;    // names: the same layout's
+  std::vector<std::string> inputs;   // names: one layout's (nn/input_layout.hpp; default: paper)
+  std::vector<std::string> outputs;  // names: the same layout's
   StandardScaler input_scaler, output_scaler;
   Weights weights;                     // biases are (n x 1) matrices
   std::string provenance_json = "{}";  // a JSON object (commands, training run, datasets, revision)
   std::string payload_hash;            // FNV-1a 64 of the payload as 16 hex digits (set by read/write)
 };
 
-const std::vector<std::string>& default_input_names();   // the paper layout's
+const std::vector<std::string>& default_input_names();  // the paper layout's
 const std::vector<std::string>& default_output_names();
 /// The layout the model's input and output names are (InputError when they are none).
 InputLayout model_layout(const ModelFile& model);

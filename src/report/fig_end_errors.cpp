@@ -23,16 +23,15 @@ std::vector<EndErrorBoxes> end_error_boxes(const std::vector<const SeriesGroup*>
 
 TextTable end_error_table(const std::vector<EndErrorBoxes>& boxes) {
   TextTable t;
-  t.header = {"scenario", "controller", "metric", "unit", "n", "mean", "sd", "min", "q1", "median",
-              "q3", "max", "whisker_lo", "whisker_hi", "outliers"};
+  t.header = {"scenario", "controller", "metric", "unit", "n",          "mean",       "sd",      "min",
+              "q1",       "median",     "q3",     "max",  "whisker_lo", "whisker_hi", "outliers"};
   for (const auto& b : boxes)
     for (int m = 0; m < 2; ++m) {
       const BoxStats& s = m == 0 ? b.distance : b.angle;
       t.rows.push_back({std::string(scenario_label(b.scenario)), b.controller, m == 0 ? "distance" : "angle",
                         m == 0 ? "mm" : "rad", std::to_string(s.n), csv_number(s.mean), csv_number(s.sd),
-                        csv_number(s.min), csv_number(s.q1), csv_number(s.median), csv_number(s.q3),
-                        csv_number(s.max), csv_number(s.whisker_lo), csv_number(s.whisker_hi),
-                        std::to_string(s.outliers.size())});
+                        csv_number(s.min), csv_number(s.q1), csv_number(s.median), csv_number(s.q3), csv_number(s.max),
+                        csv_number(s.whisker_lo), csv_number(s.whisker_hi), std::to_string(s.outliers.size())});
     }
   return t;
 }
@@ -54,7 +53,8 @@ void draw_end_error_figure(const FigureInputs& inputs, const std::vector<EndErro
   Figure fig(1600, 900, title,
              "box: quartiles; bar: median; diamond: mean; whiskers: data within 1.5 IQR; circles: outliers");
   std::vector<LegendEntry> legend;
-  for (const auto& c : controllers) legend.push_back({controller_label(c), series_color(inputs.controller_index(c)), true});
+  for (const auto& c : controllers)
+    legend.push_back({controller_label(c), series_color(inputs.controller_index(c)), true});
   fig.legend(legend);
   const double slot = 0.8 / static_cast<double>(controllers.size());
   for (int metric = 0; metric < 2; ++metric) {
@@ -72,7 +72,8 @@ void draw_end_error_figure(const FigureInputs& inputs, const std::vector<EndErro
       const auto si = std::find(scenarios.begin(), scenarios.end(), b.scenario) - scenarios.begin();
       const auto ci = std::find(controllers.begin(), controllers.end(), b.controller) - controllers.begin();
       const double center = static_cast<double>(si) - 0.4 + slot * (static_cast<double>(ci) + 0.5);
-      ax.box(center, slot * 0.7, metric == 0 ? b.distance : b.angle, series_color(inputs.controller_index(b.controller)));
+      ax.box(center, slot * 0.7, metric == 0 ? b.distance : b.angle,
+             series_color(inputs.controller_index(b.controller)));
     }
     ax.spine();
   }

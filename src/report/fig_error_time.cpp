@@ -93,7 +93,8 @@ std::vector<ErrorTimeCurve> error_time_curves(const std::vector<const SeriesGrou
 
 TextTable error_time_table(const std::vector<ErrorTimeCurve>& curves) {
   TextTable t;
-  t.header = {"scenario", "controller", "t_s", "n", "distance_mean_mm", "distance_sd_mm", "angle_mean_rad", "angle_sd_rad"};
+  t.header = {"scenario",       "controller",     "t_s",         "n", "distance_mean_mm",
+              "distance_sd_mm", "angle_mean_rad", "angle_sd_rad"};
   for (const auto& c : curves)
     for (size_t i = 0; i < c.t.size(); ++i) {
       if (c.distance[i].n == 0) continue;  // nothing plotted there
@@ -170,10 +171,8 @@ void draw_error_time_figure(const FigureInputs& inputs, const std::vector<ErrorT
             hi[i] = ms[i].mean + ms[i].sd;
           }
           const cv::Scalar color = series_color(inputs.controller_index(c.controller));
-          if (pass == 0)
-            ax.band(c.t, lo, hi, color);
-          else
-            ax.line(c.t, mean, color);
+          if (pass == 0) ax.band(c.t, lo, hi, color);
+          else ax.line(c.t, mean, color);
         }
       ax.spine();
     }

@@ -19,9 +19,9 @@ namespace needlesteer::report {
 struct ErrorTimeCurve {
   ScenarioKind scenario = ScenarioKind::kStaticStraight;
   std::string controller;
-  std::vector<double> t;            // s, the scenario's common axis
-  std::vector<MeanSpread> distance; // mm, per t
-  std::vector<MeanSpread> angle;    // rad (theta_1), per t
+  std::vector<double> t;             // s, the scenario's common axis
+  std::vector<MeanSpread> distance;  // mm, per t
+  std::vector<MeanSpread> angle;     // rad (theta_1), per t
 };
 
 /// Curves of `groups`; trials without stored steps are reported in `messages` and left out.

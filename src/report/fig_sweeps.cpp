@@ -27,16 +27,15 @@ class BoxPool {
     auto& e = entries_[{panel, x, series}];
     if (e.studies.find(study) == std::string::npos) e.studies += (e.studies.empty() ? "" : ", ") + study;
     for (const auto& t : v.trials) {
-      if (t.status == "done")
-        e.distance.push_back(t.end_tip_error * 1e3);
-      else
-        ++e.not_done;
+      if (t.status == "done") e.distance.push_back(t.end_tip_error * 1e3);
+      else ++e.not_done;
     }
   }
   std::vector<SweepBox> boxes(const FigureInputs& inputs) const {
     std::vector<SweepBox> out;
     for (const auto& [key, e] : entries_)
-      out.push_back({std::get<0>(key), std::get<1>(key), std::get<2>(key), e.studies, e.not_done, box_stats(e.distance)});
+      out.push_back(
+          {std::get<0>(key), std::get<1>(key), std::get<2>(key), e.studies, e.not_done, box_stats(e.distance)});
     std::stable_sort(out.begin(), out.end(), [&](const SweepBox& a, const SweepBox& b) {
       return std::tuple(a.panel, a.x, inputs.controller_index(a.controller)) <
              std::tuple(b.panel, b.x, inputs.controller_index(b.controller));
@@ -91,7 +90,8 @@ SweepFigure sweep_figure(const FigureInputs& inputs, SweepKind kind) {
           continue;
         }
         const double E = v.scenario.young_modulus;
-        auto it = std::find_if(fig.panel_values.begin(), fig.panel_values.end(), [&](double p) { return nearly_equal(p, E); });
+        auto it = std::find_if(fig.panel_values.begin(), fig.panel_values.end(),
+                               [&](double p) { return nearly_equal(p, E); });
         if (it == fig.panel_values.end()) {
           fig.panel_values.push_back(E);
           it = fig.panel_values.end() - 1;
@@ -124,11 +124,12 @@ SweepFigure sweep_figure(const FigureInputs& inputs, SweepKind kind) {
 
 TextTable sweep_table(const SweepFigure& fig) {
   TextTable t;
-  t.header = {"figure", fig.panel_quantity, "x", "controller", "studies", "n", "not_done", "mean_mm", "sd_mm",
-              "min_mm", "q1_mm", "median_mm", "q3_mm", "max_mm"};
+  t.header = {"figure", fig.panel_quantity, "x",     "controller", "studies", "n",     "not_done", "mean_mm",
+              "sd_mm",  "min_mm",           "q1_mm", "median_mm",  "q3_mm",   "max_mm"};
   for (const auto& b : fig.boxes) {
     const double panel = fig.panel_values[static_cast<size_t>(b.panel)];
-    const std::string panel_text = fig.name == "mismatch" ? (b.panel == 0 ? "young_modulus" : "friction") : csv_number(panel);
+    const std::string panel_text =
+        fig.name == "mismatch" ? (b.panel == 0 ? "young_modulus" : "friction") : csv_number(panel);
     const BoxStats& s = b.distance;
     t.rows.push_back({fig.name, panel_text, csv_number(b.x), b.controller, b.study, std::to_string(s.n),
                       std::to_string(b.not_done), csv_number(s.mean), csv_number(s.sd), csv_number(s.min),
@@ -154,7 +155,8 @@ void draw_sweep_figure(const FigureInputs& inputs, const SweepFigure& fig, const
                 "end distance error, finished trials; box: quartiles, bar: median, diamond: mean, whiskers 1.5 IQR" +
                     std::string(rows == 2 ? "; row 2: inverse-FE only" : ""));
   std::vector<LegendEntry> legend;
-  for (const auto& c : controllers) legend.push_back({controller_label(c), series_color(inputs.controller_index(c)), true});
+  for (const auto& c : controllers)
+    legend.push_back({controller_label(c), series_color(inputs.controller_index(c)), true});
   figure.legend(legend);
   for (int row = 0; row < rows; ++row) {
     std::vector<std::string> shown;

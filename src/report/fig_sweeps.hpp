@@ -24,20 +24,20 @@ namespace needlesteer::report {
 
 struct SweepBox {
   int panel = 0;
-  double x = 0.0;             // the category's value (ratio, 1/m)
-  std::string controller;     // kind, or matched_series(kind) for a matched reference
+  double x = 0.0;          // the category's value (ratio, 1/m)
+  std::string controller;  // kind, or matched_series(kind) for a matched reference
   std::string study;
-  int not_done = 0;           // trials of these variants that did not finish (diverged, failed, ...)
-  BoxStats distance;          // mm, finished trials
+  int not_done = 0;   // trials of these variants that did not finish (diverged, failed, ...)
+  BoxStats distance;  // mm, finished trials
 };
 
 struct SweepFigure {
-  std::string name;                       // "mismatch" | "steerability"
+  std::string name;  // "mismatch" | "steerability"
   std::vector<std::string> panel_titles;
-  std::string x_label, panel_quantity;    // the category axis; what differs between panels
-  std::vector<double> panel_values;       // per panel: ratio kind (0 E, 1 friction) or E (Pa)
-  std::vector<SweepBox> boxes;            // sorted by panel, x, controller order
-  std::vector<std::string> skipped;       // variants left out, and why
+  std::string x_label, panel_quantity;  // the category axis; what differs between panels
+  std::vector<double> panel_values;     // per panel: ratio kind (0 E, 1 friction) or E (Pa)
+  std::vector<SweepBox> boxes;          // sorted by panel, x, controller order
+  std::vector<std::string> skipped;     // variants left out, and why
 };
 
 /// The figure of every database of `kind` in `inputs` (empty boxes: none).

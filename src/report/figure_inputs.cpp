@@ -5,8 +5,8 @@
 #include <cmath>
 #include <map>
 #include <set>
-#include <string_view>
 #include <stdexcept>
+#include <string_view>
 
 namespace needlesteer::report {
 namespace {

@@ -42,8 +42,8 @@ FigureReport make_figures(const std::vector<std::filesystem::path>& databases, c
   all.insert(all.end(), liver.begin(), liver.end());
 
   // Fig. 8 and 11: the error-vs-time figure of `runs` and its CSV, or why it is absent.
-  auto error_time_figure = [&](const std::string& key, const auto& runs, const char* title,
-                               const std::string& stem, const std::string& absent) {
+  auto error_time_figure = [&](const std::string& key, const auto& runs, const char* title, const std::string& stem,
+                               const std::string& absent) {
     const auto curves = error_time_curves(runs, rep.messages);
     if (curves.empty()) {
       rep.messages.push_back(key + ": absent: " + absent);
@@ -124,7 +124,8 @@ FigureReport make_figures(const std::vector<std::filesystem::path>& databases, c
     std::string names;
     for (const auto& n : studies) names += (names.empty() ? "" : ", ") + n;
     const std::string file = std::string(sw.name);
-    draw_sweep_figure(in, fig, std::string(sw.title) + " - " + names + " (" + std::to_string(finished) + " finished trials)",
+    draw_sweep_figure(in, fig,
+                      std::string(sw.title) + " - " + names + " (" + std::to_string(finished) + " finished trials)",
                       out((file + ".png").c_str()));
     write_text_file(out((file + ".csv").c_str()), to_csv(sweep_table(fig)));
     ++rep.drawn;

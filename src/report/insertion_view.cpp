@@ -22,7 +22,7 @@ namespace {
 
 /// World (m) -> image (px) for one projection, equal scale on both axes, vertical axis up.
 struct Projection {
-  int h = 0, v = 2;          // world axes shown horizontally and vertically
+  int h = 0, v = 2;  // world axes shown horizontally and vertically
   double px_per_m = 1.0;
   cv::Point2d world_center, image_center;
 
@@ -64,13 +64,15 @@ std::vector<cv::Point2d> project(const Projection& P, const std::vector<Vec3>& p
 }
 
 void draw_target(cv::Mat& img, const cv::Point2d& c, const cv::Scalar& color) {
-  cv::circle(img, cv::Point(static_cast<int>(std::lround(c.x)), static_cast<int>(std::lround(c.y))), 11, color, 3, cv::LINE_AA);
+  cv::circle(img, cv::Point(static_cast<int>(std::lround(c.x)), static_cast<int>(std::lround(c.y))), 11, color, 3,
+             cv::LINE_AA);
   draw_polyline(img, {c + cv::Point2d(-17, 0), c + cv::Point2d(17, 0)}, color, 2);
   draw_polyline(img, {c + cv::Point2d(0, -17), c + cv::Point2d(0, 17)}, color, 2);
 }
 
 // Everything but the needle: tissue, trajectory, tip path up to `until` (s), target, scale bar.
-Figure draw_background(const Scene& s, const Projection& P, const RenderOptions& o, double until, const std::string& caption) {
+Figure draw_background(const Scene& s, const Projection& P, const RenderOptions& o, double until,
+                       const std::string& caption) {
   const PlotStyle& st = default_style();
   Figure fig(o.width, o.height, s.title, caption);
   std::vector<LegendEntry> legend;
@@ -98,8 +100,10 @@ Figure draw_background(const Scene& s, const Projection& P, const RenderOptions&
   if (s.scenario->has_box) {
     const Vec3 lo = s.scenario->box_origin, hi = s.scenario->box_origin + s.scenario->box_size;
     const cv::Point2d pa = P(lo), pb = P(hi);
-    const cv::Rect r(cv::Point(static_cast<int>(std::lround(std::min(pa.x, pb.x))), static_cast<int>(std::lround(std::min(pa.y, pb.y)))),
-                     cv::Point(static_cast<int>(std::lround(std::max(pa.x, pb.x))), static_cast<int>(std::lround(std::max(pa.y, pb.y)))));
+    const cv::Rect r(cv::Point(static_cast<int>(std::lround(std::min(pa.x, pb.x))),
+                               static_cast<int>(std::lround(std::min(pa.y, pb.y)))),
+                     cv::Point(static_cast<int>(std::lround(std::max(pa.x, pb.x))),
+                               static_cast<int>(std::lround(std::max(pa.y, pb.y)))));
     cv::Mat overlay = img.clone();
     cv::rectangle(overlay, r, cv::Scalar(205, 225, 240), cv::FILLED);
     cv::addWeighted(overlay, 0.6, img, 0.4, 0.0, img);
@@ -149,8 +153,8 @@ Figure draw_background(const Scene& s, const Projection& P, const RenderOptions&
 void draw_needle(cv::Mat& img, const Projection& P, const ShapeRow& shape, const cv::Scalar& color, bool label) {
   const auto pts = project(P, shape.nodes);
   draw_polyline(img, pts, color, 4);
-  cv::circle(img, cv::Point(static_cast<int>(std::lround(pts.back().x)), static_cast<int>(std::lround(pts.back().y))), 5,
-             color, cv::FILLED, cv::LINE_AA);
+  cv::circle(img, cv::Point(static_cast<int>(std::lround(pts.back().x)), static_cast<int>(std::lround(pts.back().y))),
+             5, color, cv::FILLED, cv::LINE_AA);
   if (!label) return;
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f s", shape.t);
@@ -172,7 +176,8 @@ RenderReport render_insertion(const std::filesystem::path& database, const Rende
   if (!variant) {
     std::string names;
     for (const auto& v : db.variants()) names += (names.empty() ? "" : ", ") + v.name;
-    throw InputError("--variant", "no variant '" + o.variant + "' in " + database.string() + " (it has: " + names + ")");
+    throw InputError("--variant",
+                     "no variant '" + o.variant + "' in " + database.string() + " (it has: " + names + ")");
   }
   const TrialRow* trial = nullptr;
   for (const auto& t : variant->trials)
@@ -189,7 +194,8 @@ RenderReport render_insertion(const std::filesystem::path& database, const Rende
   if (s.steps.empty() && s.shapes.empty())
     throw InputError(database.string(), "trial " + std::to_string(o.trial) + " of '" + variant->name +
                                             "' has no stored steps or shapes (status " + trial->status + ")");
-  if (trial->status != "done") rep.messages.push_back("trial status is '" + trial->status + "': drawing what is stored");
+  if (trial->status != "done")
+    rep.messages.push_back("trial status is '" + trial->status + "': drawing what is stored");
   if (s.shapes.empty()) rep.messages.push_back("no needle shapes stored (record.shape_every: 0): needle not drawn");
   if (!s.scenario->has_box) {
     // Rebuild the mesh the study used: the phantom from its settings, a Gmsh file relative to

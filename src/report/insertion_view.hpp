@@ -13,18 +13,18 @@
 namespace needlesteer::report {
 
 struct RenderOptions {
-  int trial = 0;                        // trial.trial_index
-  std::string variant;                  // variant name; empty: the study's first variant
-  std::string view = "xz";              // xy | xz | yz: horizontal and vertical world axes
-  std::filesystem::path out;            // PNG; empty: "<study>_<variant>_trial<N>_<view>.png"
-  std::filesystem::path frames_dir;     // empty: no frames
-  int instants = 6;                     // needle shapes drawn in the still image
-  int width = 1600, height = 1000;      // px
+  int trial = 0;                     // trial.trial_index
+  std::string variant;               // variant name; empty: the study's first variant
+  std::string view = "xz";           // xy | xz | yz: horizontal and vertical world axes
+  std::filesystem::path out;         // PNG; empty: "<study>_<variant>_trial<N>_<view>.png"
+  std::filesystem::path frames_dir;  // empty: no frames
+  int instants = 6;                  // needle shapes drawn in the still image
+  int width = 1600, height = 1000;   // px
 };
 
 struct RenderReport {
   std::vector<std::filesystem::path> written;
-  std::vector<std::string> messages;    // what could not be drawn, and why
+  std::vector<std::string> messages;  // what could not be drawn, and why
 };
 
 /// Throws InputError for a database, variant, trial or view that does not exist, or a trial

@@ -7,7 +7,7 @@
 namespace needlesteer::report {
 
 struct Ticks {
-  double lo = 0.0, hi = 1.0;   // the axis range, widened to whole ticks
+  double lo = 0.0, hi = 1.0;  // the axis range, widened to whole ticks
   double step = 0.2;
   std::vector<double> values;  // lo, lo + step, ..., hi
   int decimals = 1;            // digits after the point that show every tick distinctly

@@ -70,8 +70,8 @@ std::int64_t variant_id(Database& db, const std::string& name) {
   std::string names;
   Statement all(db, "SELECT name FROM variant ORDER BY idx");
   while (all.step()) names += (names.empty() ? "" : ", ") + all.column_text(0);
-  throw InputError("--compare", "no variant '" + name + "' in " + db.path().string() + " (it has: " +
-                                    (names.empty() ? "none" : names) + ")");
+  throw InputError("--compare", "no variant '" + name + "' in " + db.path().string() +
+                                    " (it has: " + (names.empty() ? "none" : names) + ")");
 }
 
 int done_count(Database& db, std::int64_t variant) {
@@ -91,12 +91,9 @@ MetricComparison compare_metric(std::span<const double> a, std::span<const doubl
     sum_a += a[i];
     sum_b += b[i];
     d.push_back(a[i] - b[i]);
-    if (a[i] < b[i])
-      ++m.a_better;
-    else if (b[i] < a[i])
-      ++m.b_better;
-    else
-      ++m.ties;
+    if (a[i] < b[i]) ++m.a_better;
+    else if (b[i] < a[i]) ++m.b_better;
+    else ++m.ties;
   }
   m.n = static_cast<int>(d.size());
   m.mean_a = m.n ? sum_a / m.n : std::nan("");
@@ -145,13 +142,11 @@ std::string comparison_text(const PairedComparison& c) {
       << " (d = A - B; smaller is better)\n"
       << "done trials: " << c.a << " " << c.done_a << ", " << c.b << " " << c.done_b << "; " << c.pairs
       << " pair(s) done in both\n\n";
-  std::vector<std::vector<std::string>> rows{{"metric", "n", "mean " + c.a, "mean " + c.b, "mean d",
-                                              "95% CI of d", "Wilcoxon p", "test", c.a + " better",
-                                              c.b + " better", "ties"}};
+  std::vector<std::vector<std::string>> rows{{"metric", "n", "mean " + c.a, "mean " + c.b, "mean d", "95% CI of d",
+                                              "Wilcoxon p", "test", c.a + " better", c.b + " better", "ties"}};
   for (const auto& m : c.metrics) {
-    const std::string ci = std::isfinite(m.diff.lo)
-                               ? "[" + fmt("%.4f", m.diff.lo) + ", " + fmt("%.4f", m.diff.hi) + "]"
-                               : "-";
+    const std::string ci =
+        std::isfinite(m.diff.lo) ? "[" + fmt("%.4f", m.diff.lo) + ", " + fmt("%.4f", m.diff.hi) + "]" : "-";
     rows.push_back({m.label + " (" + m.unit + ")", std::to_string(m.n), fmt("%.4f", m.mean_a), fmt("%.4f", m.mean_b),
                     fmt("%.4f", m.diff.mean), ci, fmt("%.4g", m.wilcoxon.p), to_string(m.wilcoxon.method),
                     std::to_string(m.a_better), std::to_string(m.b_better), std::to_string(m.ties)});

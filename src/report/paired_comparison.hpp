@@ -19,16 +19,16 @@ struct MetricComparison {
   std::string unit;   // "mm" or "rad"
   int n = 0;          // pairs where both values are stored
   double mean_a = 0.0, mean_b = 0.0;
-  MeanCi diff;        // of d = A - B
+  MeanCi diff;  // of d = A - B
   WilcoxonResult wilcoxon;
   int a_better = 0, b_better = 0, ties = 0;  // smaller is better for every metric
 };
 
 struct PairedComparison {
   std::string study;
-  std::string a, b;            // variant names
-  int done_a = 0, done_b = 0;  // done trials of each
-  int pairs = 0;               // trial indices done in both
+  std::string a, b;                       // variant names
+  int done_a = 0, done_b = 0;             // done trials of each
+  int pairs = 0;                          // trial indices done in both
   std::vector<MetricComparison> metrics;  // end error, end angle, mean error, RCM push
 };
 

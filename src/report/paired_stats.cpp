@@ -104,10 +104,8 @@ WilcoxonResult wilcoxon_signed_rank(std::span<const double> d) {
   WilcoxonResult r;
   std::vector<double> nz;
   for (double x : d) {
-    if (x == 0.0)
-      ++r.zeros;
-    else
-      nz.push_back(x);
+    if (x == 0.0) ++r.zeros;
+    else nz.push_back(x);
   }
   r.n = static_cast<int>(nz.size());
   if (r.n == 0) {

@@ -19,7 +19,7 @@ double student_t_quantile(double p, double dof);
 struct MeanCi {
   int n = 0;
   double mean = 0.0;
-  double sd = 0.0;        // sample standard deviation (n - 1)
+  double sd = 0.0;            // sample standard deviation (n - 1)
   double lo = 0.0, hi = 0.0;  // mean -+ t_{(1+level)/2, n-1} sd / sqrt(n); NaN for n < 2
 };
 
@@ -33,12 +33,12 @@ enum class WilcoxonMethod {
 };
 
 struct WilcoxonResult {
-  int n = 0;           // nonzero differences (the ones ranked)
-  int zeros = 0;       // zero differences, dropped
-  bool ties = false;   // some |d| share a rank (average ranks used)
+  int n = 0;                           // nonzero differences (the ones ranked)
+  int zeros = 0;                       // zero differences, dropped
+  bool ties = false;                   // some |d| share a rank (average ranks used)
   double w_plus = 0.0, w_minus = 0.0;  // rank sums of the positive and negative differences
-  double z = 0.0;      // normal approximation's statistic (NaN for the exact method)
-  double p = 0.0;      // two-sided p-value
+  double z = 0.0;                      // normal approximation's statistic (NaN for the exact method)
+  double p = 0.0;                      // two-sided p-value
   WilcoxonMethod method = WilcoxonMethod::kNone;
 };
 

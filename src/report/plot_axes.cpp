@@ -43,15 +43,16 @@ void draw_polyline(cv::Mat& img, const std::vector<cv::Point2d>& pts, const cv::
     while (s < len) {
       const bool on = phase < dash;
       const double run = std::min(len - s, on ? dash - phase : dash + gap - phase);
-      if (on) cv::line(img, fixed(a + d * (s / len)), fixed(a + d * ((s + run) / len)), color, thickness, cv::LINE_AA, kShift);
+      if (on)
+        cv::line(img, fixed(a + d * (s / len)), fixed(a + d * ((s + run) / len)), color, thickness, cv::LINE_AA,
+                 kShift);
       s += run;
       phase = std::fmod(phase + run, dash + gap);
     }
   }
 }
 
-Axes::Axes(cv::Mat& canvas, cv::Rect panel, const PlotStyle& style)
-    : canvas_(canvas), panel_(panel), style_(style) {
+Axes::Axes(cv::Mat& canvas, cv::Rect panel, const PlotStyle& style) : canvas_(canvas), panel_(panel), style_(style) {
   // Room left for tick numbers + the vertical label, below for numbers + label, above for the title.
   const int left = 120, bottom = 78, top = 46, right = 22;
   plot_ = cv::Rect(panel.x + left, panel.y + top, panel.width - left - right, panel.height - top - bottom);
@@ -66,14 +67,13 @@ void Axes::set_x_categories(std::vector<std::string> names) {
 
 cv::Point2d Axes::to_local(double x, double y) const {
   const double u = (x - x_.lo) / (x_.hi - x_.lo);
-  const double v = log_y_ ? (std::log10(std::max(y, y_.lo)) - std::log10(y_.lo)) / (std::log10(y_.hi) - std::log10(y_.lo))
-                          : (y - y_.lo) / (y_.hi - y_.lo);
+  const double v = log_y_
+                       ? (std::log10(std::max(y, y_.lo)) - std::log10(y_.lo)) / (std::log10(y_.hi) - std::log10(y_.lo))
+                       : (y - y_.lo) / (y_.hi - y_.lo);
   return {u * (plot_.width - 1), (1.0 - v) * (plot_.height - 1)};
 }
 
-cv::Point2d Axes::to_px(double x, double y) const {
-  return to_local(x, y) + cv::Point2d(plot_.x, plot_.y);
-}
+cv::Point2d Axes::to_px(double x, double y) const { return to_local(x, y) + cv::Point2d(plot_.x, plot_.y); }
 
 void Axes::frame(const std::string& title, const std::string& xlabel, const std::string& ylabel) {
   const TextStyle ticks = text_style(style_, style_.tick_scale);
@@ -101,17 +101,14 @@ void Axes::frame(const std::string& title, const std::string& xlabel, const std:
   }
   if (!xlabel.empty())
     draw_text(canvas_, xlabel, {plot_.x + plot_.width / 2, panel_.y + panel_.height - 10}, labels, HAlign::kCenter);
-  if (!ylabel.empty())
-    draw_vertical_text(canvas_, ylabel, {panel_.x + 20, plot_.y + plot_.height / 2}, labels);
+  if (!ylabel.empty()) draw_vertical_text(canvas_, ylabel, {panel_.x + 20, plot_.y + plot_.height / 2}, labels);
   if (!title.empty())
     draw_text(canvas_, title, {plot_.x + plot_.width / 2, panel_.y + 30},
               text_style(style_, style_.panel_scale, style_.title_thickness - 0), HAlign::kCenter);
   spine();
 }
 
-void Axes::spine() {
-  cv::rectangle(canvas_, plot_, style_.ink, style_.axis_thickness, cv::LINE_AA);
-}
+void Axes::spine() { cv::rectangle(canvas_, plot_, style_.ink, style_.axis_thickness, cv::LINE_AA); }
 
 void Axes::line(std::span<const double> x, std::span<const double> y, const cv::Scalar& color, int thickness,
                 bool dashed) {

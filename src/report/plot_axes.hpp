@@ -39,11 +39,11 @@ class Axes {
   void spine();
 
   /// A polyline through finite points (NaN breaks the line). thickness <= 0: style default.
-  void line(std::span<const double> x, std::span<const double> y, const cv::Scalar& color,
-            int thickness = 0, bool dashed = false);
+  void line(std::span<const double> x, std::span<const double> y, const cv::Scalar& color, int thickness = 0,
+            bool dashed = false);
   /// A translucent band between lo(x) and hi(x) (NaN breaks the band).
-  void band(std::span<const double> x, std::span<const double> lo, std::span<const double> hi,
-            const cv::Scalar& color, double alpha = -1.0);
+  void band(std::span<const double> x, std::span<const double> lo, std::span<const double> hi, const cv::Scalar& color,
+            double alpha = -1.0);
   /// A Tukey box plot centred at data x = `center`, `width` in data units.
   void box(double center, double width, const BoxStats& b, const cv::Scalar& color);
 
@@ -62,7 +62,7 @@ class Axes {
 };
 
 /// Sub-pixel (shift 4) anti-aliased polyline; dashed with 14 px dashes and 9 px gaps if asked.
-void draw_polyline(cv::Mat& img, const std::vector<cv::Point2d>& pts, const cv::Scalar& color,
-                   int thickness, bool dashed = false);
+void draw_polyline(cv::Mat& img, const std::vector<cv::Point2d>& pts, const cv::Scalar& color, int thickness,
+                   bool dashed = false);
 
 }  // namespace needlesteer::report

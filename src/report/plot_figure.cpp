@@ -61,7 +61,8 @@ cv::Rect Figure::panel(int row, int col, int rows, int cols) const {
 
 void Figure::save(const std::filesystem::path& file) const {
   // Fixed compression settings: same image, same bytes.
-  const std::vector<int> params{cv::IMWRITE_PNG_COMPRESSION, 6, cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_DEFAULT};
+  const std::vector<int> params{cv::IMWRITE_PNG_COMPRESSION, 6, cv::IMWRITE_PNG_STRATEGY,
+                                cv::IMWRITE_PNG_STRATEGY_DEFAULT};
   if (!cv::imwrite(file.string(), canvas_, params)) throw std::runtime_error("cannot write " + file.string());
 }
 

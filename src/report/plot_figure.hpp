@@ -2,8 +2,8 @@
 #include "core/layers.hpp"
 // A whole figure: white canvas, title (study and trial count), a one-line caption, a shared
 // legend, and a grid of panels. Saved as PNG (deterministic bytes: no timestamps, fixed params).
-#include <opencv2/core.hpp>
 #include <filesystem>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 

@@ -21,7 +21,7 @@ inline const cv::Scalar kReddishPurple{167, 121, 204};
 
 /// The i-th series colour: strong hues first, yellow (weak on white) and black last.
 inline cv::Scalar series_color(int i) {
-  static const cv::Scalar kOrder[] = {okabe_ito::kBlue,   okabe_ito::kVermillion, okabe_ito::kBluishGreen,
+  static const cv::Scalar kOrder[] = {okabe_ito::kBlue,   okabe_ito::kVermillion,    okabe_ito::kBluishGreen,
                                       okabe_ito::kOrange, okabe_ito::kReddishPurple, okabe_ito::kSkyBlue,
                                       okabe_ito::kBlack,  okabe_ito::kYellow};
   return kOrder[static_cast<unsigned>(i) % 8u];
@@ -29,15 +29,15 @@ inline cv::Scalar series_color(int i) {
 
 struct PlotStyle {
   int font = cv::FONT_HERSHEY_DUPLEX;
-  double title_scale = 1.25;   // figure title
-  double panel_scale = 0.95;   // panel titles
-  double label_scale = 0.85;   // axis labels, legend
-  double tick_scale = 0.72;    // tick numbers
+  double title_scale = 1.25;  // figure title
+  double panel_scale = 0.95;  // panel titles
+  double label_scale = 0.85;  // axis labels, legend
+  double tick_scale = 0.72;   // tick numbers
   int text_thickness = 1;
   int title_thickness = 2;
-  int line_thickness = 3;      // data lines (px)
+  int line_thickness = 3;  // data lines (px)
   int axis_thickness = 2;
-  double band_alpha = 0.22;    // opacity of the spread bands
+  double band_alpha = 0.22;  // opacity of the spread bands
   cv::Scalar ink{40, 40, 40};
   cv::Scalar grid{228, 228, 228};
   cv::Scalar white{255, 255, 255};

@@ -18,8 +18,8 @@ struct TextStyle {
 
 cv::Size text_size(const std::string& text, const TextStyle& s);
 /// Draws `text` with its anchor point at `at` (px).
-void draw_text(cv::Mat& img, const std::string& text, cv::Point at, const TextStyle& s,
-               HAlign h = HAlign::kLeft, VAlign v = VAlign::kBaseline);
+void draw_text(cv::Mat& img, const std::string& text, cv::Point at, const TextStyle& s, HAlign h = HAlign::kLeft,
+               VAlign v = VAlign::kBaseline);
 /// Draws `text` rotated 90 degrees counter-clockwise (reading bottom to top), centred on `at`.
 /// Assumes a light background (dark text is combined with a per-pixel minimum).
 void draw_vertical_text(cv::Mat& img, const std::string& text, cv::Point at, const TextStyle& s);

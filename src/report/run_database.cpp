@@ -31,7 +31,8 @@ RunDatabase::RunDatabase(const std::filesystem::path& file) : db_(std::make_uniq
     throw InputError(file.string(), "not a needlesteer results database (application_id " + std::to_string(app) + ")");
   if (version > kResultsSchemaVersion)
     throw InputError(file.string(), "results schema version " + std::to_string(version) +
-                                        " is newer than this program reads (" + std::to_string(kResultsSchemaVersion) + ")");
+                                        " is newer than this program reads (" + std::to_string(kResultsSchemaVersion) +
+                                        ")");
   if (!has_study) return;
   {
     auto st = db_->prepare("SELECT name, source_path, resolved_yaml FROM study ORDER BY id LIMIT 1");

@@ -17,10 +17,10 @@ namespace needlesteer::report {
 struct TrialRow {
   long long id = 0;
   int trial_index = 0;
-  std::string status;              // pending | running | done | failed | diverged | interrupted
-  Vec3 target = Vec3::Zero();      // final target at t = 0 (m)
-  double end_tip_error = 0.0;      // m (NaN when NULL)
-  double end_theta1 = 0.0;         // rad
+  std::string status;          // pending | running | done | failed | diverged | interrupted
+  Vec3 target = Vec3::Zero();  // final target at t = 0 (m)
+  double end_tip_error = 0.0;  // m (NaN when NULL)
+  double end_theta1 = 0.0;     // rad
   double end_mm_ms = 0.0, end_inv_ms = 0.0, end_fe_ms = 0.0;  // ms (NaN when NULL)
 };
 
@@ -30,24 +30,24 @@ struct VariantRow {
   std::string name;
   std::string controller;
   ScenarioInfo scenario;
-  std::vector<TrialRow> trials;    // ordered by trial_index
+  std::vector<TrialRow> trials;  // ordered by trial_index
   int done_count() const;
 };
 
 /// One stored step, the columns the figures use (SI).
 struct StepRow {
   int step = 0;
-  double t = 0.0;                  // s
-  double tip_error = 0.0;          // m
-  double theta1 = 0.0;             // rad
-  Vec3 tip = Vec3::Zero();         // m
-  Vec3 target = Vec3::Zero();      // m
+  double t = 0.0;              // s
+  double tip_error = 0.0;      // m
+  double theta1 = 0.0;         // rad
+  Vec3 tip = Vec3::Zero();     // m
+  Vec3 target = Vec3::Zero();  // m
 };
 
 struct ShapeRow {
   int step = 0;
-  double t = 0.0;                  // s
-  std::vector<Vec3> nodes;         // base first (m)
+  double t = 0.0;           // s
+  std::vector<Vec3> nodes;  // base first (m)
 };
 
 class RunDatabase {

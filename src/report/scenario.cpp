@@ -17,7 +17,8 @@ namespace {
 
 std::string lower(std::string_view s) {
   std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return out;
 }
 
@@ -116,13 +117,15 @@ ScenarioInfo classify_scenario(std::string_view variant_yaml, std::string_view s
       number_or({"insertion", "friction_coefficient"}, Dimension::kDimensionless, info.friction_coefficient);
   info.model_young_modulus_scale =
       number_or({"controller", "internal_model", "young_modulus_scale"}, Dimension::kDimensionless, 1.0);
-  info.model_friction_scale = number_or({"controller", "internal_model", "friction_scale"}, Dimension::kDimensionless, 1.0);
+  info.model_friction_scale =
+      number_or({"controller", "internal_model", "friction_scale"}, Dimension::kDimensionless, 1.0);
   const std::string waveform = text_or(child(root, {"tissue", "motion", "waveform"}), scene::MotionConfig{}.waveform);
   const std::string shape = text_or(child(root, {"trajectory", "shape"}), scene::TrajectoryConfig{}.shape);
-  const bool moving = waveform != "none" || (!child(root, {"tissue", "motion", "waveform"}) &&
-                                             name.find("moving") != std::string::npos);
-  const bool curved = shape == "arc" || (!child(root, {"trajectory", "shape"}) &&
-                                         (name.find("curve") != std::string::npos || name.find("arc") != std::string::npos));
+  const bool moving = waveform != "none" ||
+                      (!child(root, {"tissue", "motion", "waveform"}) && name.find("moving") != std::string::npos);
+  const bool curved =
+      shape == "arc" || (!child(root, {"trajectory", "shape"}) &&
+                         (name.find("curve") != std::string::npos || name.find("arc") != std::string::npos));
   if (shape == "arc") {
     const scene::TrajectoryConfig defaults;  // header-only: the defaults of scene's config
     info.min_curvature = number_or({"trajectory", "min_curvature"}, Dimension::kDimensionless, defaults.min_curvature);
@@ -130,10 +133,8 @@ ScenarioInfo classify_scenario(std::string_view variant_yaml, std::string_view s
   }
   if (info.mesh.source == "gmsh" || info.mesh.source == "liver_phantom" || name.find("liver") != std::string::npos)
     info.kind = ScenarioKind::kLiver;
-  else if (moving)
-    info.kind = curved ? ScenarioKind::kMovingCurved : ScenarioKind::kMovingStraight;
-  else
-    info.kind = curved ? ScenarioKind::kStaticCurved : ScenarioKind::kStaticStraight;
+  else if (moving) info.kind = curved ? ScenarioKind::kMovingCurved : ScenarioKind::kMovingStraight;
+  else info.kind = curved ? ScenarioKind::kStaticCurved : ScenarioKind::kStaticStraight;
   return info;
 }
 

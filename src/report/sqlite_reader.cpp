@@ -12,8 +12,7 @@ namespace needlesteer::report {
 
 SqliteReader::SqliteReader(const std::filesystem::path& file) : path_(file) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    throw InputError(file.string(), "no such database file");
+  if (!std::filesystem::is_regular_file(file, ec)) throw InputError(file.string(), "no such database file");
   const int rc = sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr);
   if (rc != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);

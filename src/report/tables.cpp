@@ -14,7 +14,8 @@ std::vector<PhaseTimings> phase_timings(const FigureInputs& inputs) {
       if (g.controller != c) continue;
       for (const auto& ref : g.trials) {
         std::array<double, 3> ms{ref.trial->end_mm_ms, ref.trial->end_inv_ms, ref.trial->end_fe_ms};
-        if (!std::isfinite(ms[0]) || !std::isfinite(ms[1]) || !std::isfinite(ms[2])) ms = ref.db->end_phase_ms(ref.trial->id);
+        if (!std::isfinite(ms[0]) || !std::isfinite(ms[1]) || !std::isfinite(ms[2]))
+          ms = ref.db->end_phase_ms(ref.trial->id);
         if (!std::isfinite(ms[0]) || !std::isfinite(ms[1]) || !std::isfinite(ms[2])) continue;
         p.mm_ms += ms[0];
         p.inv_ms += ms[1];
@@ -33,10 +34,8 @@ std::vector<PhaseTimings> phase_timings(const FigureInputs& inputs) {
 
 TextTable phase_timing_table(const std::vector<PhaseTimings>& timings, bool for_markdown) {
   TextTable t;
-  if (for_markdown)
-    t.header = {"Step \\ Metric", "Computation (%)", "Time (ms)", "Trials"};
-  else
-    t.header = {"controller", "phase", "share_pct", "time_ms", "trials"};
+  if (for_markdown) t.header = {"Step \\ Metric", "Computation (%)", "Time (ms)", "Trials"};
+  else t.header = {"controller", "phase", "share_pct", "time_ms", "trials"};
   for (const auto& p : timings) {
     const double total = p.total_ms();
     const std::pair<const char*, double> phases[] = {{"MM", p.mm_ms}, {"Inv", p.inv_ms}, {"FE", p.fe_ms}};
@@ -45,8 +44,7 @@ TextTable phase_timing_table(const std::vector<PhaseTimings>& timings, bool for_
       if (for_markdown)
         t.rows.push_back({controller_label(p.controller) + ": " + name, fixed_number(pct, 2), fixed_number(ms, 3),
                           std::to_string(p.trials)});
-      else
-        t.rows.push_back({p.controller, name, csv_number(pct), csv_number(ms), std::to_string(p.trials)});
+      else t.rows.push_back({p.controller, name, csv_number(pct), csv_number(ms), std::to_string(p.trials)});
     }
   }
   return t;

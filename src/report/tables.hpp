@@ -13,8 +13,8 @@ namespace needlesteer::report {
 
 struct PhaseTimings {
   std::string controller;
-  int trials = 0;        // finished trials with timings
-  double mm_ms = 0.0;    // mean over trials of the end-of-insertion median (ms)
+  int trials = 0;      // finished trials with timings
+  double mm_ms = 0.0;  // mean over trials of the end-of-insertion median (ms)
   double inv_ms = 0.0;
   double fe_ms = 0.0;
   double total_ms() const { return mm_ms + inv_ms + fe_ms; }

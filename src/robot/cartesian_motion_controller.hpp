@@ -39,10 +39,10 @@ class CartesianMotionController {
 
  private:
   Ur3eKinematics kin_;
-  double T_;        // internal period (s)
+  double T_;  // internal period (s)
   int iterations_;
   double damping_;
-  Vec6 kp_, kd_;    // error_scale included; (N/m x3, N m/rad x3) and (N s/m x3, N m s/rad x3)
+  Vec6 kp_, kd_;  // error_scale included; (N/m x3, N m/rad x3) and (N s/m x3, N m s/rad x3)
   Eigen::Matrix<double, 6, 1> mass_, rot_inertia_;  // per link
   Vec6 q_ = Vec6::Zero(), v_ = Vec6::Zero(), e_prev_ = Vec6::Zero();
   bool have_prev_ = false;

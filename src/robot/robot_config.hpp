@@ -24,12 +24,12 @@ struct Ur3eConfig {
   double eef_mass = 1.0;           // kg: virtual mass of the last link
   double eef_inertia = 1.0;        // kg m^2: virtual inertia (diagonal) of the last link
   // Arm and communication.
-  double latency = 0.02;           // s: command delay (ROS 2 + controller)
-  double repeatability = 3e-5;     // m: pose noise bound (UR3e +-0.03 mm); 0 disables
-  double joint_speed_scale = 1.0;  // fraction of the UR3e joint speed limits the arm may use
+  double latency = 0.02;             // s: command delay (ROS 2 + controller)
+  double repeatability = 3e-5;       // m: pose noise bound (UR3e +-0.03 mm); 0 disables
+  double joint_speed_scale = 1.0;    // fraction of the UR3e joint speed limits the arm may use
   double min_singular_value = 1e-3;  // smallest singular value of the EEF Jacobian (m) allowed
   // Registration: robot base pose in the simulation frame, and the tool (flange -> EEF).
-  std::string mounting = "auto";   // auto | fixed
+  std::string mounting = "auto";      // auto | fixed
   Vec3 base_position{0.0, 0.0, 0.0};  // m, sim frame (mounting: fixed)
   Vec3 base_rotation{0.0, 0.0, 0.0};  // rad, rotation vector sim <- base (mounting: fixed)
   Vec3 tool_position{0.0, 0.0, 0.0};  // m, EEF origin in the flange frame
@@ -65,34 +65,40 @@ struct Ur3eConfig {
     v.quantity("repeatability", repeatability, Dimension::kLength, Bounds::non_negative(),
                {"bound of the EEF position noise (normal, sigma = bound / 3, clipped to the bound, per control step)",
                 "docs/references.md: UR3e +-0.03 mm"});
-    v.quantity("joint_speed_scale", joint_speed_scale, Dimension::kDimensionless, Bounds{0.0, 1.0, true, false},
-               {"fraction of the UR3e joint speed limits (180 deg/s joints 1-3, 360 deg/s joints 4-6)", "docs/references.md"});
+    v.quantity(
+        "joint_speed_scale", joint_speed_scale, Dimension::kDimensionless, Bounds{0.0, 1.0, true, false},
+        {"fraction of the UR3e joint speed limits (180 deg/s joints 1-3, 360 deg/s joints 4-6)", "docs/references.md"});
     v.quantity("min_singular_value", min_singular_value, Dimension::kLength, Bounds::non_negative(),
                {"a configuration whose EEF Jacobian has a smaller singular value is singular (the trial diverges)"});
     v.choice("mounting", mounting, {"auto", "fixed"},
              {"auto: the base is placed so that the initial EEF pose is reached at the home joints "
               "(0, -90, 90, -90, -90, 0) deg; fixed: base_position / base_rotation"});
-    v.vector3("base_position", base_position, Dimension::kLength, {"robot base origin in the simulation frame (mounting: fixed)"});
+    v.vector3("base_position", base_position, Dimension::kLength,
+              {"robot base origin in the simulation frame (mounting: fixed)"});
     v.vector3("base_rotation", base_rotation, Dimension::kAngle,
               {"robot base orientation in the simulation frame, rotation vector (mounting: fixed)"});
     v.vector3("tool_position", tool_position, Dimension::kLength, {"EEF (needle base) origin in the flange frame"});
-    v.vector3("tool_rotation", tool_rotation, Dimension::kAngle, {"EEF orientation in the flange frame, rotation vector"});
+    v.vector3("tool_rotation", tool_rotation, Dimension::kAngle,
+              {"EEF orientation in the flange frame, rotation vector"});
   }
 };
 
 struct RobotConfig {
-  std::string kind = "ideal";           // ideal | ur3e
-  double max_linear_speed = 5e-3;       // m/s (docs/references.md: the paper's 0.05 cm/s cannot follow 2 mm/s)
-  double max_angular_speed = 0.2;       // rad/s (paper IV.B)
+  std::string kind = "ideal";      // ideal | ur3e
+  double max_linear_speed = 5e-3;  // m/s (docs/references.md: the paper's 0.05 cm/s cannot follow 2 mm/s)
+  double max_angular_speed = 0.2;  // rad/s (paper IV.B)
   Ur3eConfig ur3e;
 
   void visit_fields(ConfigVisitor& v) {
-    v.choice("kind", kind, {"ideal", "ur3e"}, {"robot model: ideal (reaches the command within speed limits) or UR3e dynamics"});
+    v.choice("kind", kind, {"ideal", "ur3e"},
+             {"robot model: ideal (reaches the command within speed limits) or UR3e dynamics"});
     v.quantity("max_linear_speed", max_linear_speed, Dimension::kVelocity, Bounds::positive(),
-               {"EEF translation speed limit towards the command (both kinds)", "docs/references.md: 5 mm/s so a 2 mm/s target can be followed"});
+               {"EEF translation speed limit towards the command (both kinds)",
+                "docs/references.md: 5 mm/s so a 2 mm/s target can be followed"});
     v.quantity("max_angular_speed", max_angular_speed, Dimension::kAngularVelocity, Bounds::positive(),
                {"EEF rotation speed limit towards the command (both kinds)", "paper IV.B: 0.2 rad/s"});
-    visit_section(v, "ur3e", ur3e, {"UR3e arm, Cartesian motion controller, latency, noise, registration (kind: ur3e)"});
+    visit_section(v, "ur3e", ur3e,
+                  {"UR3e arm, Cartesian motion controller, latency, noise, registration (kind: ur3e)"});
   }
 };
 

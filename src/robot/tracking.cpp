@@ -9,8 +9,8 @@
 
 namespace needlesteer::robot {
 
-TrackingStats track_reference(Robot& robot, const PoseReference& reference, double duration, double dt,
-                              double settle, std::uint64_t seed, double max_lag, double lag_step) {
+TrackingStats track_reference(Robot& robot, const PoseReference& reference, double duration, double dt, double settle,
+                              std::uint64_t seed, double max_lag, double lag_step) {
   NS_CHECK(dt > 0 && duration > settle && lag_step > 0, "tracking window");
   robot.reset(reference(0.0), seed);
   const int n = static_cast<int>(std::lround(duration / dt));

@@ -13,10 +13,10 @@ namespace needlesteer::robot {
 using PoseReference = std::function<Pose(double t)>;
 
 struct TrackingStats {
-  double lag = 0.0;          // s: time shift tau minimising the rms of |p(t) - p_ref(t - tau)|
-  double rms_error = 0.0;    // m: rms of |p(t) - p_ref(t)| over the evaluated window
-  double max_error = 0.0;    // m: largest |p(t) - p_ref(t)| over the window
-  double final_error = 0.0;  // m: |p - p_ref| at the end
+  double lag = 0.0;            // s: time shift tau minimising the rms of |p(t) - p_ref(t - tau)|
+  double rms_error = 0.0;      // m: rms of |p(t) - p_ref(t)| over the evaluated window
+  double max_error = 0.0;      // m: largest |p(t) - p_ref(t)| over the window
+  double final_error = 0.0;    // m: |p - p_ref| at the end
   double rms_after_lag = 0.0;  // m: rms of |p(t) - p_ref(t - lag)| (what remains once the lag is removed)
 };
 
@@ -24,7 +24,7 @@ struct TrackingStats {
 /// reference(t_k) and advances to t_{k+1}; errors compare the actual position at t_{k+1} with
 /// reference(t_{k+1}). Statistics use t >= settle (s) only. The lag is searched on a grid of
 /// lag_step (s) up to max_lag (s).
-TrackingStats track_reference(Robot& robot, const PoseReference& reference, double duration, double dt,
-                              double settle, std::uint64_t seed = 1, double max_lag = 1.0, double lag_step = 1e-3);
+TrackingStats track_reference(Robot& robot, const PoseReference& reference, double duration, double dt, double settle,
+                              std::uint64_t seed = 1, double max_lag = 1.0, double lag_step = 1e-3);
 
 }  // namespace needlesteer::robot

@@ -29,9 +29,7 @@ Pose ur3e_dh_transform(int joint, double q) {
   const double ca = std::cos(ur3e::kAlpha[joint]), sa = std::sin(ur3e::kAlpha[joint]);
   const double a = ur3e::kA[joint], d = ur3e::kD[joint];
   Pose T;
-  T.R << ct, -st * ca, st * sa,
-         st, ct * ca, -ct * sa,
-         0.0, sa, ca;
+  T.R << ct, -st * ca, st * sa, st, ct * ca, -ct * sa, 0.0, sa, ca;
   T.p << a * ct, a * st, d;
   return T;
 }

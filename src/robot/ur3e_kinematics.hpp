@@ -24,9 +24,9 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 
 namespace ur3e {
 inline constexpr double kPi = std::numbers::pi;
-inline constexpr std::array<double, 6> kA = {0.0, -0.24355, -0.2132, 0.0, 0.0, 0.0};           // m
-inline constexpr std::array<double, 6> kD = {0.15185, 0.0, 0.0, 0.13105, 0.08535, 0.0921};      // m
-inline constexpr std::array<double, 6> kAlpha = {kPi / 2, 0.0, 0.0, kPi / 2, -kPi / 2, 0.0};    // rad
+inline constexpr std::array<double, 6> kA = {0.0, -0.24355, -0.2132, 0.0, 0.0, 0.0};          // m
+inline constexpr std::array<double, 6> kD = {0.15185, 0.0, 0.0, 0.13105, 0.08535, 0.0921};    // m
+inline constexpr std::array<double, 6> kAlpha = {kPi / 2, 0.0, 0.0, kPi / 2, -kPi / 2, 0.0};  // rad
 /// Joint speed limits (rad/s): 180 deg/s for joints 1-3, 360 deg/s for joints 4-6.
 inline constexpr std::array<double, 6> kMaxJointSpeed = {kPi, kPi, kPi, 2 * kPi, 2 * kPi, 2 * kPi};
 /// Joint position limits (rad, symmetric): +-360 deg, elbow +-180 deg.

@@ -54,11 +54,11 @@ class Ur3eRobot final : public Robot {
   double max_linear_speed_, max_angular_speed_;  // m/s, rad/s
   Ur3eKinematics kin_;
   CartesianMotionController controller_;
-  DelayLine delay_;          // base-frame targets
-  double period_;            // s, controller period
-  Vec6 max_joint_step_;      // rad per controller period
-  Pose base_, base_inv_;     // sim <- base and its inverse
-  Pose setpoint_;            // speed-limited controller target, base frame
+  DelayLine delay_;       // base-frame targets
+  double period_;         // s, controller period
+  Vec6 max_joint_step_;   // rad per controller period
+  Pose base_, base_inv_;  // sim <- base and its inverse
+  Pose setpoint_;         // speed-limited controller target, base frame
   Pose command_sim_, actual_sim_;
   Vec6 q_ = Vec6::Zero(), qdot_ = Vec6::Zero();
   Vec3 noise_ = Vec3::Zero();

@@ -28,7 +28,8 @@ EmbeddedTrajectory::EmbeddedTrajectory(const PathShape& shape, const TetMesh& me
   std::vector<char> is_free(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i)
     is_free[static_cast<size_t>(i)] =
-        (samples_[static_cast<size_t>(i)].point(*tets_, X0) - shape.point(abscissae_[static_cast<size_t>(i)])).norm() > kFree;
+        (samples_[static_cast<size_t>(i)].point(*tets_, X0) - shape.point(abscissae_[static_cast<size_t>(i)])).norm() >
+        kFree;
   free_.assign(static_cast<size_t>(n), FreeSample{});
   for (int i = 0; i < n; ++i) {
     if (!is_free[static_cast<size_t>(i)]) continue;

@@ -21,7 +21,8 @@ namespace needlesteer::scene {
 class EmbeddedTrajectory {
  public:
   /// `spacing` (m) between embedded samples; the last interval may be shorter.
-  EmbeddedTrajectory(const PathShape& shape, const TetMesh& mesh, const TetLocator& rest_locator, double spacing = 1e-3);
+  EmbeddedTrajectory(const PathShape& shape, const TetMesh& mesh, const TetLocator& rest_locator,
+                     double spacing = 1e-3);
 
   double length() const { return shape_.length(); }
   const PathShape& rest_shape() const { return shape_; }

@@ -11,7 +11,8 @@ PathShape PathShape::straight(const Vec3& entry, const Vec3& direction, double l
   return arc(entry, direction, Vec3::Zero(), 0.0, length);
 }
 
-PathShape PathShape::arc(const Vec3& entry, const Vec3& direction, const Vec3& normal, double curvature, double length) {
+PathShape PathShape::arc(const Vec3& entry, const Vec3& direction, const Vec3& normal, double curvature,
+                         double length) {
   if (!(direction.norm() > 0.0)) throw InputError("trajectory", "the entry direction is zero");
   if (!(length > 0.0)) throw InputError("trajectory.length", "must be positive");
   if (!(curvature >= 0.0)) throw InputError("trajectory", "curvature must be non-negative");

@@ -14,19 +14,20 @@ namespace needlesteer::scene {
 /// Prescribed periodic motion of the clamped nodes (the moving gel; respiration on the liver's
 /// diaphragm-side surface).
 struct MotionConfig {
-  std::string waveform = "none";   // none | sine | lujan
-  double amplitude = 0.0;          // m (peak-to-peak for lujan, peak for sine)
-  double period = 4.0;             // s
-  Vec3 direction{0.0, 0.0, 1.0};   // unit axis of the motion
+  std::string waveform = "none";        // none | sine | lujan
+  double amplitude = 0.0;               // m (peak-to-peak for lujan, peak for sine)
+  double period = 4.0;                  // s
+  Vec3 direction{0.0, 0.0, 1.0};        // unit axis of the motion
   Vec3 axis_amplitudes{0.0, 0.0, 0.0};  // m per axis; non-zero: replaces amplitude * direction
-  double phase = 0.0;              // rad: Lujan's phi (sine: added to the argument)
-  int lujan_exponent = 2;          // n of cos^{2n}
+  double phase = 0.0;                   // rad: Lujan's phi (sine: added to the argument)
+  int lujan_exponent = 2;               // n of cos^{2n}
 
   void visit_fields(ConfigVisitor& v) {
     v.choice("waveform", waveform, {"none", "sine", "lujan"},
              {"motion of the clamped face: none, a sine, or Lujan's cos^2n breathing"});
     v.quantity("amplitude", amplitude, Dimension::kLength, Bounds::non_negative(), {"motion amplitude"});
-    v.quantity("period", period, Dimension::kTime, Bounds::positive(), {"motion period", "docs/references.md: about 4 s"});
+    v.quantity("period", period, Dimension::kTime, Bounds::positive(),
+               {"motion period", "docs/references.md: about 4 s"});
     v.vector3("direction", direction, Dimension::kDimensionless, {"motion direction (normalized)"});
     v.vector3("axis_amplitudes", axis_amplitudes, Dimension::kLength,
               {"amplitude per axis (peak-to-peak for lujan), all in phase; non-zero: used instead of amplitude and "
@@ -36,7 +37,8 @@ struct MotionConfig {
                {"Lujan's phi: where in the cycle the trial starts (pi/2: mid-cycle); the displacement is taken "
                 "relative to t = 0, so the tissue starts at rest in its mesh configuration",
                 "chosen: 0 (end of exhale)"});
-    v.integer("lujan_exponent", lujan_exponent, Bounds::closed(1, 3), {"n of Lujan's cos^2n model", "docs/references.md"});
+    v.integer("lujan_exponent", lujan_exponent, Bounds::closed(1, 3),
+              {"n of Lujan's cos^2n model", "docs/references.md"});
   }
 };
 
@@ -47,12 +49,12 @@ struct MotionConfig {
 /// Or (skin.volume) the skin is a volume group of the tissue's own Gmsh mesh or phantom, held on
 /// the face group skin.clamp. Its held nodes move by motion_gain (per axis) times tissue.motion.
 struct SkinConfig {
-  double thickness = 0.0;          // m; 0: no skin
-  double gap = 5e-3;               // m between the skin's inner face and the tissue's entry face
-  int cells = 2;                   // cells through the thickness
-  std::string volume;              // 3D physical group of the tissue mesh that is the skin ("": none)
-  std::string clamp = "rim";       // box skin: rim | tissue; mesh skin: a face group
-  Vec3 motion_gain{1.0, 1.0, 1.0}; // per axis, times the tissue's clamp motion
+  double thickness = 0.0;           // m; 0: no skin
+  double gap = 5e-3;                // m between the skin's inner face and the tissue's entry face
+  int cells = 2;                    // cells through the thickness
+  std::string volume;               // 3D physical group of the tissue mesh that is the skin ("": none)
+  std::string clamp = "rim";        // box skin: rim | tissue; mesh skin: a face group
+  Vec3 motion_gain{1.0, 1.0, 1.0};  // per axis, times the tissue's clamp motion
   TissueMaterial material{20e3, 0.3};
 
   void visit_fields(ConfigVisitor& v) {
@@ -89,34 +91,42 @@ struct SkinConfig {
 struct TissueConfig {
   MeshConfig mesh;
   TissueMaterial material;
-  std::string clamp = "y-";        // tagged boundary face held by Dirichlet conditions, moving
-  std::string held;                // tagged boundary face held still ("": none)
+  std::string clamp = "y-";  // tagged boundary face held by Dirichlet conditions, moving
+  std::string held;          // tagged boundary face held still ("": none)
   MotionConfig motion;
   SkinConfig skin;
 
   void visit_fields(ConfigVisitor& v) {
     visit_section(v, "mesh", mesh, {"tissue mesh"});
     visit_section(v, "material", material, {"tissue material"});
-    v.text("clamp", clamp, {"clamped boundary face, moved by tissue.motion: box faces are x-, x+, y-, y+, z-, z+; Gmsh "
-                            "meshes use their physical group names (the liver: diaphragm, driven by respiration)"});
-    v.text("held", held, {"a boundary face group held still at its rest position (ligaments); empty: none. A node "
-                          "on both clamp and held moves with the clamp", "chosen: none"});
+    v.text("clamp", clamp,
+           {"clamped boundary face, moved by tissue.motion: box faces are x-, x+, y-, y+, z-, z+; Gmsh "
+            "meshes use their physical group names (the liver: diaphragm, driven by respiration)"});
+    v.text("held", held,
+           {"a boundary face group held still at its rest position (ligaments); empty: none. A node "
+            "on both clamp and held moves with the clamp",
+            "chosen: none"});
     visit_section(v, "motion", motion, {"prescribed motion of the clamped face"});
-    visit_section(v, "skin", skin, {"optional skin layer in front of the entry face: a second body with its own material"});
+    visit_section(v, "skin", skin,
+                  {"optional skin layer in front of the entry face: a second body with its own material"});
   }
 };
 
 struct NeedleStartConfig {
-  std::string entry_face = "x-";     // the entry point is this face's centre ("": use entry_point)
-  Vec3 entry_point{0.0, 0.0, 0.0};   // m, on the tissue surface
-  Vec3 direction{1.0, 0.0, 0.0};     // initial needle axis (base -> tip), used by `normal`
-  std::string orientation = "normal"; // normal | trajectory (aligned with the trajectory)
-  double tip_offset = 0.0;           // m: tip starts this far before the entry point
+  std::string entry_face = "x-";       // the entry point is this face's centre ("": use entry_point)
+  Vec3 entry_point{0.0, 0.0, 0.0};     // m, on the tissue surface
+  Vec3 direction{1.0, 0.0, 0.0};       // initial needle axis (base -> tip), used by `normal`
+  std::string orientation = "normal";  // normal | trajectory (aligned with the trajectory)
+  double tip_offset = 0.0;             // m: tip starts this far before the entry point
 
   void visit_fields(ConfigVisitor& v) {
-    v.text("entry_face", entry_face, {"tagged boundary face whose centre (area-weighted) is the entry point; empty: use entry_point", "paper IV.B: the face opposite the clamp or a side face"});
-    v.vector3("entry_point", entry_point, Dimension::kLength, {"entry point on the tissue surface (used when entry_face is empty)"});
-    v.vector3("direction", direction, Dimension::kDimensionless, {"needle axis (base to tip) when orientation is normal"});
+    v.text("entry_face", entry_face,
+           {"tagged boundary face whose centre (area-weighted) is the entry point; empty: use entry_point",
+            "paper IV.B: the face opposite the clamp or a side face"});
+    v.vector3("entry_point", entry_point, Dimension::kLength,
+              {"entry point on the tissue surface (used when entry_face is empty)"});
+    v.vector3("direction", direction, Dimension::kDimensionless,
+              {"needle axis (base to tip) when orientation is normal"});
     v.choice("orientation", orientation, {"normal", "trajectory"},
              {"start pose: normal to the entry face (bending needed) or aligned with the trajectory", "paper III.A.1"});
     v.quantity("tip_offset", tip_offset, Dimension::kLength, Bounds::non_negative(),
@@ -145,33 +155,37 @@ struct TrajectoryConfig {
 };
 
 struct TargetConfig {
-  std::string sampling = "random"; // random | grid | region | region_grid
-  int grid_u = 25;                 // grid: directions across the first axis normal to the entry direction
-  int grid_v = 20;                 //       and across the second
-  double max_angle = 0.35;         // rad: half-angle of the cone around the entry direction
-  double boundary_margin = 5e-3;   // m: targets keep at least this far from the mesh boundary
-  Vec3 centre{0.0, 0.0, 0.0};      // m: region sampling: centre of the ball of targets (tumours)
-  double radius = 0.015;           // m: region sampling: its radius
-  int max_attempts = 1000;         // rejection-sampling draws before giving up
+  std::string sampling = "random";  // random | grid | region | region_grid
+  int grid_u = 25;                  // grid: directions across the first axis normal to the entry direction
+  int grid_v = 20;                  //       and across the second
+  double max_angle = 0.35;          // rad: half-angle of the cone around the entry direction
+  double boundary_margin = 5e-3;    // m: targets keep at least this far from the mesh boundary
+  Vec3 centre{0.0, 0.0, 0.0};       // m: region sampling: centre of the ball of targets (tumours)
+  double radius = 0.015;            // m: region sampling: its radius
+  int max_attempts = 1000;          // rejection-sampling draws before giving up
 
   void visit_fields(ConfigVisitor& v) {
-    v.choice("sampling", sampling, {"random", "grid", "region", "region_grid"},
-             {"random: each trial draws its target (uniform on the cone's cap; evaluation studies); grid: trial i "
-              "takes cell c = (i s) mod n of a grid_u x grid_v = n grid of directions, s ~ n / golden ratio coprime with n, "
-              "so that any first trials spread over the grid (straight trajectories; dataset studies, paper III.A.1: "
-              "targets equally distributed in the far part of the gel); region: a tumour drawn uniformly in the ball "
-              "(centre, radius), the path the straight line from the entry point to it, trajectory.length unused "
-              "(the liver, paper IV.D); region_grid: the cell centres of a grid_u^3 lattice over the ball's cube that "
-              "lie in the ball, trial i taking point (i s) mod m as grid does (the liver dataset's pseudo-tumours, "
-              "paper III.A.2)"});
+    v.choice(
+        "sampling", sampling, {"random", "grid", "region", "region_grid"},
+        {"random: each trial draws its target (uniform on the cone's cap; evaluation studies); grid: trial i "
+         "takes cell c = (i s) mod n of a grid_u x grid_v = n grid of directions, s ~ n / golden ratio coprime with n, "
+         "so that any first trials spread over the grid (straight trajectories; dataset studies, paper III.A.1: "
+         "targets equally distributed in the far part of the gel); region: a tumour drawn uniformly in the ball "
+         "(centre, radius), the path the straight line from the entry point to it, trajectory.length unused "
+         "(the liver, paper IV.D); region_grid: the cell centres of a grid_u^3 lattice over the ball's cube that "
+         "lie in the ball, trial i taking point (i s) mod m as grid does (the liver dataset's pseudo-tumours, "
+         "paper III.A.2)"});
     v.integer("grid_u", grid_u, Bounds::at_least(1),
               {"grid: number of directions across the angle range [-max_angle, max_angle] about the first axis "
-               "normal to the entry direction", "chosen: 25 x 20 = 500 targets (paper III.A.1)"});
+               "normal to the entry direction",
+               "chosen: 25 x 20 = 500 targets (paper III.A.1)"});
     v.integer("grid_v", grid_v, Bounds::at_least(1),
               {"grid: number of directions across [-max_angle, max_angle] about the second axis (cell c: u = c mod "
-               "grid_u, v = c / grid_u; study.trials <= grid_u x grid_v)", "chosen: 20"});
+               "grid_u, v = c / grid_u; study.trials <= grid_u x grid_v)",
+               "chosen: 20"});
     v.quantity("max_angle", max_angle, Dimension::kAngle, Bounds::closed(0.0, 1.2),
-               {"targets (the chord entry -> target for arcs) lie within this angle of the entry direction", "paper Fig. 4: far part of the gel"});
+               {"targets (the chord entry -> target for arcs) lie within this angle of the entry direction",
+                "paper Fig. 4: far part of the gel"});
     v.quantity("boundary_margin", boundary_margin, Dimension::kLength, Bounds::non_negative(),
                {"smallest distance from a target to the tissue boundary", "chosen: 5 mm"});
     v.vector3("centre", centre, Dimension::kLength,

@@ -13,8 +13,10 @@ namespace {
 int box_face(const std::string& name) {
   const int f = box_face_index(name);
   if (f >= 0) return f;
-  throw InputError("start.entry_face", "a skin layer (tissue.skin.thickness > 0) lies in front of the entry face: "
-                                       "it must be a box face (x-, x+, y-, y+, z-, z+), not '" + name + "'");
+  throw InputError("start.entry_face",
+                   "a skin layer (tissue.skin.thickness > 0) lies in front of the entry face: "
+                   "it must be a box face (x-, x+, y-, y+, z-, z+), not '" +
+                       name + "'");
 }
 
 }  // namespace
@@ -29,8 +31,8 @@ MeshConfig skin_box(const MeshConfig& tissue, const SkinConfig& skin, const std:
   const bool low_side = face % 2 == 0;
   MeshConfig box = tissue;
   box.size[axis] = skin.thickness;
-  box.origin[axis] = low_side ? tissue.origin[axis] - skin.gap - skin.thickness
-                              : tissue.origin[axis] + tissue.size[axis] + skin.gap;
+  box.origin[axis] =
+      low_side ? tissue.origin[axis] - skin.gap - skin.thickness : tissue.origin[axis] + tissue.size[axis] + skin.gap;
   (axis == 0 ? box.cells_x : axis == 1 ? box.cells_y : box.cells_z) = skin.cells;
   return box;
 }
@@ -38,7 +40,8 @@ MeshConfig skin_box(const MeshConfig& tissue, const SkinConfig& skin, const std:
 std::vector<int> skin_clamped_nodes(const TetMesh& skin_mesh, const SkinConfig& skin, const std::string& entry_face,
                                     const std::string& tissue_clamp) {
   if (skin.clamp == "tissue") return skin_mesh.nodes_with_tag(tissue_clamp);
-  if (skin.clamp != "rim") throw InputError("tissue.skin.clamp", "unknown '" + skin.clamp + "' (expected rim or tissue)");
+  if (skin.clamp != "rim")
+    throw InputError("tissue.skin.clamp", "unknown '" + skin.clamp + "' (expected rim or tissue)");
   const int axis = box_face(entry_face) / 2;
   std::vector<int> ids;
   for (int f = 0; f < 6; ++f) {

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <numbers>
+#include <numeric>
 #include <string>
 
 #include "core/error.hpp"
@@ -39,8 +39,8 @@ bool acceptable(const PathShape& p, const TargetConfig& targets, const TetLocato
 }  // namespace
 
 PathShape sample_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets,
-                            const TetLocator& rest_locator, const BoundaryClearance& clearance,
-                            const Vec3& entry, const Vec3& direction, Rng& rng, const TetLocator* target_body) {
+                            const TetLocator& rest_locator, const BoundaryClearance& clearance, const Vec3& entry,
+                            const Vec3& direction, Rng& rng, const TetLocator* target_body) {
   using std::numbers::pi;
   const Vec3 d = direction.normalized();
   const Vec3 u = d.unitOrthogonal(), w = d.cross(u);
@@ -61,8 +61,9 @@ PathShape sample_trajectory(const TrajectoryConfig& trajectory, const TargetConf
     }();
     if (acceptable(p, targets, rest_locator, clearance, d, target_body)) return p;
   }
-  throw InputError("targets", "no acceptable target in " + std::to_string(targets.max_attempts) +
-                                  " draws: the trajectory length, cone angle and boundary margin leave no room inside the mesh");
+  throw InputError("targets",
+                   "no acceptable target in " + std::to_string(targets.max_attempts) +
+                       " draws: the trajectory length, cone angle and boundary margin leave no room inside the mesh");
 }
 
 PathShape sample_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets, const TissueScene& scene,
@@ -99,7 +100,8 @@ PathShape grid_trajectory(const TrajectoryConfig& trajectory, const TargetConfig
   no_cone.max_angle = std::numbers::pi;
   if (!acceptable(p, no_cone, scene.rest_locator(), scene.clearance(), d, scene.target_body_locator()))
     throw InputError("targets", "grid target " + std::to_string(trial_index) + " (angles " + std::to_string(au) + ", " +
-                                    std::to_string(av) + " rad) lies outside the tissue or within boundary_margin of "
+                                    std::to_string(av) +
+                                    " rad) lies outside the tissue or within boundary_margin of "
                                     "its boundary: reduce targets.max_angle or trajectory.length");
   return p;
 }
@@ -149,8 +151,8 @@ PathShape region_grid_trajectory(const TargetConfig& targets, const TissueScene&
   if (trial_index < 0 || trial_index >= m)
     throw InputError("targets.sampling", "trial " + std::to_string(trial_index) + " is beyond the " +
                                              std::to_string(m) + " lattice points of the region (grid_u " +
-                                             std::to_string(targets.grid_u) + "; study.trials must be <= " +
-                                             std::to_string(m) + ")");
+                                             std::to_string(targets.grid_u) +
+                                             "; study.trials must be <= " + std::to_string(m) + ")");
   const Vec3& q = lattice[static_cast<size_t>(grid_cell(trial_index, m))];
   PathShape p = path_to(scene, q);
   if (!region_path_ok(p, targets, scene))
@@ -170,8 +172,7 @@ PathShape trial_trajectory(const TrajectoryConfig& trajectory, const TargetConfi
 }
 
 double longest_path(const TrajectoryConfig& trajectory, const TargetConfig& targets, const TissueScene& scene) {
-  if (region_targets(targets))
-    return (targets.centre - scene.entry_point()).norm() + targets.radius;
+  if (region_targets(targets)) return (targets.centre - scene.entry_point()).norm() + targets.radius;
   return trajectory.length;
 }
 

@@ -17,9 +17,9 @@
 #include "core/rng.hpp"
 #include "mesh/tet_locator.hpp"
 #include "scene/boundary_clearance.hpp"
-#include "scene/tissue_scene.hpp"
 #include "scene/path_shape.hpp"
 #include "scene/scene_config.hpp"
+#include "scene/tissue_scene.hpp"
 
 namespace needlesteer::scene {
 
@@ -28,9 +28,8 @@ namespace needlesteer::scene {
 /// the path may pass outside the mesh (the space between bodies) until it enters that body, and
 /// from there on must stay inside it; without it the whole path must lie inside the mesh.
 PathShape sample_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets,
-                            const TetLocator& rest_locator, const BoundaryClearance& clearance,
-                            const Vec3& entry, const Vec3& direction, Rng& rng,
-                            const TetLocator* target_body = nullptr);
+                            const TetLocator& rest_locator, const BoundaryClearance& clearance, const Vec3& entry,
+                            const Vec3& direction, Rng& rng, const TetLocator* target_body = nullptr);
 /// The same for a scene: its locators, clearance, entry point and direction.
 PathShape sample_trajectory(const TrajectoryConfig& trajectory, const TargetConfig& targets, const TissueScene& scene,
                             Rng& rng);

@@ -74,13 +74,15 @@ TissueScene::TissueScene(const TissueConfig& tissue, const NeedleStartConfig& st
                                                "') and a generated slab (thickness > 0) exclude each other");
   if (box_skin) skin_box(tissue.mesh, tissue.skin, start.entry_face);  // its input errors before loading a mesh
   std::vector<TetMesh> meshes =
-      load_mesh_volumes(tissue.mesh, mesh_skin ? std::vector<std::string>{tissue.mesh.volume, tissue.skin.volume}
-                                               : std::vector<std::string>{tissue.mesh.volume},
+      load_mesh_volumes(tissue.mesh,
+                        mesh_skin ? std::vector<std::string>{tissue.mesh.volume, tissue.skin.volume}
+                                  : std::vector<std::string>{tissue.mesh.volume},
                         base_dir);
   TetMesh mesh = std::move(meshes[0]);
   const std::vector<int> clamped = group_nodes(mesh, tissue.clamp, "tissue.clamp");
   if (clamped.empty()) throw InputError("tissue.clamp", "face '" + tissue.clamp + "' has no nodes");
-  const std::vector<int> held = tissue.held.empty() ? std::vector<int>{} : group_nodes(mesh, tissue.held, "tissue.held");
+  const std::vector<int> held =
+      tissue.held.empty() ? std::vector<int>{} : group_nodes(mesh, tissue.held, "tissue.held");
   if (!tissue.held.empty() && held.empty()) throw InputError("tissue.held", "face '" + tissue.held + "' has no nodes");
   std::vector<int> fixed = merged(clamped, held);
   if (!(start.direction.norm() > 0.0)) throw InputError("start.direction", "must be a non-zero vector");
@@ -93,15 +95,18 @@ TissueScene::TissueScene(const TissueConfig& tissue, const NeedleStartConfig& st
     tissue_ = std::make_shared<const TissueModel>(std::move(mesh), tissue.material, fixed);
   } else {
     // Body 0 the tissue, body 1 the skin; the needle enters at the skin's outer face centre.
-    TetMesh skin = box_skin ? make_box_mesh(skin_box(tissue.mesh, tissue.skin, start.entry_face)) : std::move(meshes[1]);
+    TetMesh skin =
+        box_skin ? make_box_mesh(skin_box(tissue.mesh, tissue.skin, start.entry_face)) : std::move(meshes[1]);
     if (start.entry_face.empty())
-      throw InputError("start.entry_face", "with a skin the entry point is the centre of the skin's entry face: name it");
+      throw InputError("start.entry_face",
+                       "with a skin the entry point is the centre of the skin's entry face: name it");
     entry_ = face_centre(skin, start.entry_face);
     std::vector<int> skin_clamped = box_skin ? skin_clamped_nodes(skin, tissue.skin, start.entry_face, tissue.clamp)
                                              : group_nodes(skin, tissue.skin.clamp, "tissue.skin.clamp");
     if (skin_clamped.empty())
-      throw InputError("tissue.skin.clamp", "the skin has no nodes on face '" +
-                                                (box_skin && tissue.skin.clamp == "tissue" ? tissue.clamp : tissue.skin.clamp) + "'");
+      throw InputError("tissue.skin.clamp",
+                       "the skin has no nodes on face '" +
+                           (box_skin && tissue.skin.clamp == "tissue" ? tissue.clamp : tissue.skin.clamp) + "'");
     if (mesh_skin)
       for (const std::string& name : mesh.tag_names)
         if (name != start.entry_face) puncture_faces_.push_back(name);

@@ -63,7 +63,7 @@ class TissueScene {
  private:
   std::shared_ptr<const TissueModel> tissue_;
   std::unique_ptr<TetLocator> locator_;
-  std::unique_ptr<TetMesh> target_mesh_;        // with a skin: body 0's own mesh, for target_locator_
+  std::unique_ptr<TetMesh> target_mesh_;  // with a skin: body 0's own mesh, for target_locator_
   std::unique_ptr<TetLocator> target_locator_;
   BoundaryClearance clearance_;
   BoundaryMotion motion_;

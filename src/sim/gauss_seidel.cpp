@@ -88,7 +88,9 @@ bool GaussSeidelSolver::direct_stage(const ConstraintProblem& problem, Eigen::Ve
     return blk.bound_constant + blk.friction_coefficient * trial_.segment<2>(blk.first_row).norm();
   };
   auto law_row = [](const ConstraintBlock& blk) {
-    return blk.kind == BlockKind::kLateralFriction ? blk.first_row + 2 : blk.kind == BlockKind::kBilateral ? -1 : blk.first_row;
+    return blk.kind == BlockKind::kLateralFriction ? blk.first_row + 2
+           : blk.kind == BlockKind::kBilateral     ? -1
+                                                   : blk.first_row;
   };
   // Initial guess from the warm start: rows on (or beyond) their bound stay there.
   std::fill(at_bound_.begin(), at_bound_.begin() + m, 0);
@@ -190,7 +192,8 @@ GaussSeidelReport GaussSeidelSolver::solve(const ConstraintProblem& problem, Eig
     NS_CHECK(blk.size >= 1 && blk.size <= 3 && blk.first_row + blk.size <= m, "constraint solver: bad block");
     NS_CHECK((blk.kind != BlockKind::kContact && blk.kind != BlockKind::kBounded) || blk.size == 1,
              "constraint solver: contact and bounded blocks have 1 row");
-    NS_CHECK(blk.kind != BlockKind::kLateralFriction || blk.size == 3, "constraint solver: friction blocks have 3 rows");
+    NS_CHECK(blk.kind != BlockKind::kLateralFriction || blk.size == 3,
+             "constraint solver: friction blocks have 3 rows");
     block_inverse_[b] = invert_block(W, blk.first_row, blk.size, static_cast<int>(b));
     if (blk.kind == BlockKind::kLateralFriction)
       lateral_inverse_[b] = invert_block(W, blk.first_row, 2, static_cast<int>(b)).topLeftCorner<2, 2>();
@@ -211,14 +214,9 @@ GaussSeidelReport GaussSeidelSolver::solve(const ConstraintProblem& problem, Eig
       }
       Eigen::Vector3d next = old - block_inverse_[b] * g;  // unconstrained block solution
       switch (blk.kind) {
-        case BlockKind::kBilateral:
-          break;
-        case BlockKind::kContact:
-          next[0] = std::max(0.0, next[0]);
-          break;
-        case BlockKind::kBounded:
-          next[0] = std::clamp(next[0], -blk.bound_constant, blk.bound_constant);
-          break;
+        case BlockKind::kBilateral: break;
+        case BlockKind::kContact: next[0] = std::max(0.0, next[0]); break;
+        case BlockKind::kBounded: next[0] = std::clamp(next[0], -blk.bound_constant, blk.bound_constant); break;
         case BlockKind::kLateralFriction: {
           const double bound = blk.bound_constant + blk.friction_coefficient * next.head<2>().norm();
           if (std::abs(next[2]) > bound) {

@@ -16,9 +16,9 @@ struct InsertionConfig {
   double puncture_force = 0.5;       // N: tip contact force that punctures the surface
   double cutting_force = 0.3;        // N: axial resistance at the tip once inside
   ShaftFriction friction = ShaftFriction::kCoulomb;
-  double friction_coefficient = 0.3; // Coulomb mu
-  double viscous_friction = 0.0;     // N s/m^2 (force per unit length per unit sliding speed)
-  double shaft_grip = 1.0;           // N/m: Coulomb bound part from the tissue's radial pressure
+  double friction_coefficient = 0.3;     // Coulomb mu
+  double viscous_friction = 0.0;         // N s/m^2 (force per unit length per unit sliding speed)
+  double shaft_grip = 1.0;               // N/m: Coulomb bound part from the tissue's radial pressure
   double shaft_lateral_stiffness = 0.0;  // N/m: lateral spring at each shaft point (0: rigid)
 
   void visit_fields(ConfigVisitor& v) {

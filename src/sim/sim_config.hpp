@@ -12,12 +12,12 @@ namespace needlesteer::sim {
 enum class FreeMotion { kAuto, kPcg, kFactorized };
 
 struct SimConfig {
-  double dt = 0.02;                 // s (50 Hz, paper IV.B; "0.02 ms" in the paper is a typo)
-  int newton_iterations = 1;        // linearized implicit Euler = 1
-  Vec3 gravity{0.0, 0.0, 0.0};      // m/s^2
+  double dt = 0.02;                    // s (50 Hz, paper IV.B; "0.02 ms" in the paper is a typo)
+  int newton_iterations = 1;           // linearized implicit Euler = 1
+  Vec3 gravity{0.0, 0.0, 0.0};         // m/s^2
   std::string linear_solver = "auto";  // auto | eigen-ldlt | cholmod-simplicial | cholmod-supernodal
-  int gs_max_iterations = 1000;     // projected Gauss-Seidel cap (SOFA default)
-  double gs_tolerance = 1e-8;       // PGS convergence on the largest force change (N)
+  int gs_max_iterations = 1000;        // projected Gauss-Seidel cap (SOFA default)
+  double gs_tolerance = 1e-8;          // PGS convergence on the largest force change (N)
   // Tissue factorization reuse (fem/tissue_system.hpp, TissueSolverOptions).
   int refactor_every = 50;                    // steps between tissue refactorizations (1: exact)
   double refactor_rotation_threshold = 0.05;  // rad: refactor when an element rotated more since
@@ -29,7 +29,8 @@ struct SimConfig {
     v.quantity("dt", dt, Dimension::kTime, Bounds::positive(), {"time step = control period", "paper IV.B: 50 Hz"});
     v.integer("newton_iterations", newton_iterations, Bounds::at_least(1),
               {"Newton iterations per step (1: SOFA's linearized implicit Euler)", "SOFA EulerImplicitSolver"});
-    v.vector3("gravity", gravity, Dimension::kAcceleration, {"gravity (off by default: the tissue starts at rest, undeformed)"});
+    v.vector3("gravity", gravity, Dimension::kAcceleration,
+              {"gravity (off by default: the tissue starts at rest, undeformed)"});
     v.choice("linear_solver", linear_solver, {"auto", "eigen-ldlt", "cholmod-simplicial", "cholmod-supernodal"},
              {"sparse direct solver of the tissue systems (auto: chosen by size, see bench/)"});
     v.integer("gs_max_iterations", gs_max_iterations, Bounds::at_least(1),
@@ -41,20 +42,21 @@ struct SimConfig {
                "free motion is solved by PCG preconditioned with the last factorization",
                "chosen: 50, factorization reuse as in Zeng 2022 (docs/references.md#sofa); timings: "
                "docs/results/2026-12-15-benchmarks.md"});
-    v.quantity("refactor_rotation_threshold", refactor_rotation_threshold, Dimension::kAngle, Bounds::positive(),
-               {"tissue system: also refactor when an element has rotated by more than this since the last factorization"});
+    v.quantity(
+        "refactor_rotation_threshold", refactor_rotation_threshold, Dimension::kAngle, Bounds::positive(),
+        {"tissue system: also refactor when an element has rotated by more than this since the last factorization"});
     v.quantity("pcg_tolerance", pcg_tolerance, Dimension::kDimensionless, Bounds::positive(),
                {"tissue free motion: PCG relative residual tolerance"});
     v.integer("pcg_max_iterations", pcg_max_iterations, Bounds::at_least(1),
               {"tissue free motion: PCG iteration cap (not converging: the trial diverges)"});
     enum_choice(v, "free_motion", free_motion, {"auto", "pcg", "factorized"},
-             {"tissue free motion between refactorizations: pcg solves the current system to pcg_tolerance "
-              "(preconditioned by the last factorization); factorized takes the last factorization's solve (one "
-              "solve a step, the system assembled only to refactorize: a frozen-tangent implicit Euler step, exact "
-              "forces, so the same equilibria); auto: pcg below 2000 free tissue nodes, factorized from there",
-              "chosen: auto (the factorized solve keeps large meshes inside the period: "
-              "docs/results/2026-12-18-mesh-size.md; the shipped studies' meshes are below 2000 free nodes, so "
-              "their results are the pcg ones)"});
+                {"tissue free motion between refactorizations: pcg solves the current system to pcg_tolerance "
+                 "(preconditioned by the last factorization); factorized takes the last factorization's solve (one "
+                 "solve a step, the system assembled only to refactorize: a frozen-tangent implicit Euler step, exact "
+                 "forces, so the same equilibria); auto: pcg below 2000 free tissue nodes, factorized from there",
+                 "chosen: auto (the factorized solve keeps large meshes inside the period: "
+                 "docs/results/2026-12-18-mesh-size.md; the shipped studies' meshes are below 2000 free nodes, so "
+                 "their results are the pcg ones)"});
   }
 };
 

@@ -23,13 +23,12 @@ class SimModel {
   /// body that has them. InputError when the first tag is unknown or has no triangles (the
   /// others may be absent).
   static std::shared_ptr<const SimModel> create(std::shared_ptr<const TissueModel> tissue,
-                                                std::shared_ptr<const BeamModel> needle,
-                                                const SimConfig& sim, const InsertionConfig& insertion,
+                                                std::shared_ptr<const BeamModel> needle, const SimConfig& sim,
+                                                const InsertionConfig& insertion,
                                                 const std::vector<std::string>& entry_faces);
   static std::shared_ptr<const SimModel> create(std::shared_ptr<const TissueModel> tissue,
-                                                std::shared_ptr<const BeamModel> needle,
-                                                const SimConfig& sim, const InsertionConfig& insertion,
-                                                const std::string& entry_face) {
+                                                std::shared_ptr<const BeamModel> needle, const SimConfig& sim,
+                                                const InsertionConfig& insertion, const std::string& entry_face) {
     return create(std::move(tissue), std::move(needle), sim, insertion, std::vector<std::string>{entry_face});
   }
 

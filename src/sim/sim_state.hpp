@@ -13,8 +13,8 @@ namespace needlesteer::sim {
 
 /// A shaft constraint point: a material point of the tissue held on the needle shaft.
 struct ShaftPoint {
-  TetLocation at;                          // material point (tet + barycentric weights)
-  double created_at_depth = 0.0;           // m: inserted depth when it was created
+  TetLocation at;                 // material point (tet + barycentric weights)
+  double created_at_depth = 0.0;  // m: inserted depth when it was created
   // k of the spacing grid (depth k * constraint_spacing) this point was made for; a body's entry
   // point (puncture) takes the last grid depth already passed, so the next point is k + 1.
   int grid_index = 0;
@@ -28,12 +28,12 @@ struct SimState {
   // the tip is inside a body, and each later body's entry (puncture) point. A body the needle
   // passes through is one that holds a shaft point.
   std::vector<ShaftPoint> shaft_points;
-  bool punctured = false;                // the first body's surface has been punctured
-  int tip_body = -1;                     // body containing the tip (tip constraint), -1: free space
-  double depth = 0.0;                    // m: inserted needle length from the first entry point
+  bool punctured = false;                               // the first body's surface has been punctured
+  int tip_body = -1;                                    // body containing the tip (tip constraint), -1: free space
+  double depth = 0.0;                                   // m: inserted needle length from the first entry point
   Eigen::Vector3d tip_force = Eigen::Vector3d::Zero();  // warm start of the tip block (N)
-  double contact_force = 0.0;            // N: last surface contact force (before puncture)
-  double t = 0.0;                        // s
+  double contact_force = 0.0;                           // N: last surface contact force (before puncture)
+  double t = 0.0;                                       // s
   int step = 0;
 };
 

@@ -78,7 +78,8 @@ EntryContact entry_contact(const SimModel& M, int body, const Eigen::VectorXd& x
     best.distance = dist;
     w = w.cwiseMax(0.0);
     w /= w.sum();
-    best.rest_point = w[0] * X0.segment<3>(3 * tri[0]) + w[1] * X0.segment<3>(3 * tri[1]) + w[2] * X0.segment<3>(3 * tri[2]);
+    best.rest_point =
+        w[0] * X0.segment<3>(3 * tri[0]) + w[1] * X0.segment<3>(3 * tri[1]) + w[2] * X0.segment<3>(3 * tri[2]);
   }
   return best;
 }
@@ -125,8 +126,8 @@ TetLocation Simulator::locate_material(const SimState& state, const Vec3& y) con
   }
   // Exact weights of y in the current tet when it contains y.
   const Tet& t = tets[at.tet];
-  const Eigen::Vector4d b = barycentric(y, x.segment<3>(3 * t[0]), x.segment<3>(3 * t[1]),
-                                        x.segment<3>(3 * t[2]), x.segment<3>(3 * t[3]));
+  const Eigen::Vector4d b =
+      barycentric(y, x.segment<3>(3 * t[0]), x.segment<3>(3 * t[1]), x.segment<3>(3 * t[2]), x.segment<3>(3 * t[3]));
   if (b.allFinite() && b.minCoeff() >= -1e-9) at.bary = b;
   return at;
 }
@@ -193,7 +194,8 @@ void Simulator::build_constraint_set(const SimState& state) {
     p.tissue_free = Vec3::Zero();
     const Tet& tet = tets[at.tet];
     for (int k = 0; k < 4; ++k)
-      p.tissue_free += at.bary[k] * h * (state.tissue.v.segment<3>(3 * tet[k]) + tissue_dv_free_.segment<3>(3 * tet[k]));
+      p.tissue_free +=
+          at.bary[k] * h * (state.tissue.v.segment<3>(3 * tet[k]) + tissue_dv_free_.segment<3>(3 * tet[k]));
     p.jac = beam_point_jacobian(beam, state.needle, s);
     p.needle_j = beam_point_jacobian_free(beam, state.needle, s);
     p.needle_c = p.needle_j.transpose();
@@ -418,7 +420,7 @@ StepReport Simulator::finish(const SimState& state, const Pose& base_end, SimSta
     // The projection stops at the tip: an entry point ahead of it has a negative depth.
     if (s_entry >= L) out.depth = -out.needle.tip_direction().dot(entry - out.needle.tip());
     if (first_entry) out.depth = std::max(out.depth, 0.0);  // the entry point is at the tip
-    if (out.depth < -kPulledOut) {  // pulled out completely
+    if (out.depth < -kPulledOut) {                          // pulled out completely
       out.punctured = false;
       out.shaft_points.clear();
       out.depth = 0.0;

@@ -48,16 +48,16 @@ namespace needlesteer::sim {
 
 /// Diagnostics and outputs of one step.
 struct StepReport {
-  double mm_ms = 0.0;              // mechanical matrices: rotations, assembly, factorization
-  double fe_ms = 0.0;              // free motion, constraints and W, PGS, correction
+  double mm_ms = 0.0;  // mechanical matrices: rotations, assembly, factorization
+  double fe_ms = 0.0;  // free motion, constraints and W, PGS, correction
   // Tissue solver work of the step (fem/tissue_system.hpp): a refactorization, the free motion's
   // PCG iterations (each one triangular solve pair), the compliance columns computed (3 solves per
   // material point whose cached columns belong to an older factorization).
   bool refactorized = false;
   int pcg_iterations = 0;
   int compliance_points = 0;
-  int n_constraints = 0;           // constraint rows
-  int n_points = 0;                // constraint points (contact or tip + shaft points)
+  int n_constraints = 0;  // constraint rows
+  int n_points = 0;       // constraint points (contact or tip + shaft points)
   int solver_iterations = 0;
   double solver_residual = 0.0;
   bool solver_converged = true;
@@ -72,8 +72,8 @@ enum class ConstraintPointKind { kContact, kTip, kShaft };
 /// A constraint point of the current step, world positions (for VTU export and tests).
 struct ConstraintPointView {
   ConstraintPointKind kind;
-  Vec3 tissue_point;   // m, material point on the tissue
-  Vec3 needle_point;   // m, its partner on the needle
+  Vec3 tissue_point;  // m, material point on the tissue
+  Vec3 needle_point;  // m, its partner on the needle
   int rows = 0;
 };
 
@@ -128,16 +128,16 @@ class Simulator {
   /// One constraint point of the prepared step.
   struct Point {
     ConstraintPointKind kind = ConstraintPointKind::kShaft;
-    int shaft_index = -1;          // index into SimState::shaft_points (kShaft)
-    TetLocation at;                // tissue material point
+    int shaft_index = -1;  // index into SimState::shaft_points (kShaft)
+    TetLocation at;        // tissue material point
     int rows = 0, first_row = 0;
-    Mat3 dirs = Mat3::Identity();  // world row directions (columns 0..rows-1)
-    Vec3 gap0 = Vec3::Zero();      // p_needle - p_tissue at the start of the step (m)
-    Vec3 tissue_free = Vec3::Zero();  // free displacement of the tissue point over the step (m)
-    BeamPointJacobian jac;         // needle point Jacobian on its element's two nodes
+    Mat3 dirs = Mat3::Identity();                       // world row directions (columns 0..rows-1)
+    Vec3 gap0 = Vec3::Zero();                           // p_needle - p_tissue at the start of the step (m)
+    Vec3 tissue_free = Vec3::Zero();                    // free displacement of the tissue point over the step (m)
+    BeamPointJacobian jac;                              // needle point Jacobian on its element's two nodes
     Eigen::Matrix<double, 3, Eigen::Dynamic> needle_j;  // J_free (3 x free DOFs)
     Eigen::Matrix<double, Eigen::Dynamic, 3> needle_c;  // A_n^-1 J_free^T (free DOFs x 3)
-    int cache = -1;                // tissue compliance entry
+    int cache = -1;                                     // tissue compliance entry
   };
   void build_constraint_set(const SimState& state);
   int tissue_compliance(const TetLocation& at);
@@ -164,7 +164,7 @@ class Simulator {
   std::vector<Point> points_;
   std::vector<ConstraintPointView> views_;
   ConstraintProblem problem_;
-  Eigen::VectorXd g_static_;     // (m) gap part independent of the base pose (m)
+  Eigen::VectorXd g_static_;  // (m) gap part independent of the base pose (m)
   Eigen::VectorXd tissue_dv_free_;
   Eigen::VectorXd lambda_, lambda_warm_;
 

@@ -16,10 +16,10 @@
 namespace needlesteer::sim {
 
 struct StepLinearization {
-  Eigen::VectorXd dq0;                      // (6 n) m, rad
+  Eigen::VectorXd dq0;                          // (6 n) m, rad
   Eigen::Matrix<double, Eigen::Dynamic, 6> Qd;  // (6 n x 6)
-  Eigen::MatrixXd Ql;                       // (6 n x m) m/N, rad/N
-  Eigen::VectorXd g0;                       // (m) m
+  Eigen::MatrixXd Ql;                           // (6 n x m) m/N, rad/N
+  Eigen::VectorXd g0;                           // (m) m
   Eigen::Matrix<double, Eigen::Dynamic, 6> B;   // (m x 6)
 };
 

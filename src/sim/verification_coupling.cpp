@@ -39,8 +39,8 @@ TwoBodies make_two_bodies(std::uint64_t seed, int n1, int n2, int m) {
 }
 
 /// The constraint-space problem of eq. 2-3 (A_i x_i = b_i + H_i^T lambda, gap g = H x - delta).
-ConstraintProblem condense(const TwoBodies& s, Eigen::VectorXd& x1_free, Eigen::VectorXd& x2_free,
-                           Eigen::MatrixXd& C1, Eigen::MatrixXd& C2) {
+ConstraintProblem condense(const TwoBodies& s, Eigen::VectorXd& x1_free, Eigen::VectorXd& x2_free, Eigen::MatrixXd& C1,
+                           Eigen::MatrixXd& C2) {
   const Eigen::LDLT<Eigen::MatrixXd> f1(s.A1), f2(s.A2);
   x1_free = f1.solve(s.b1);
   x2_free = f2.solve(s.b2);
@@ -127,7 +127,8 @@ VerificationTable verify_coupling() {
       if (std::abs(a) < bound * (1 - 1e-9)) law = std::max(law, std::abs(g[r + 2]));
       else law = std::max(law, std::max(0.0, a * g[r + 2]));
     }
-    table.push_back({"coupling: friction bound |l_a| <= c + mu |l_lat|, max excess (N)", 0.0, std::max(0.0, excess), 1e-12});
+    table.push_back(
+        {"coupling: friction bound |l_a| <= c + mu |l_lat|, max excess (N)", 0.0, std::max(0.0, excess), 1e-12});
     table.push_back({"coupling: friction stick/slip law, max violation (m or N m)", 0.0, law, 1e-9});
     table.push_back({"coupling: friction blocks, lateral gaps closed (m)", 0.0, lateral_gap, 1e-9});
     // The sweeps alone (no active-set direct stage) reach the same forces.

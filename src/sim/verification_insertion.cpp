@@ -94,11 +94,13 @@ VerificationTable verify_insertion(FreeMotion free_motion) {
     Eigen::VectorXd f_ext = Eigen::VectorXd::Zero(t.num_dofs());
     for (const ShaftPoint& p : state.shaft_points) add_point_force(t, p.at, grip * Vec3::UnitX(), f_ext);
     const TetLocation tip_at = locator.locate_nearest(tip_material);
-    add_point_force(t, locator.locate_nearest(tip_material - lag * Vec3::UnitX()), insertion.cutting_force * Vec3::UnitX(), f_ext);
+    add_point_force(t, locator.locate_nearest(tip_material - lag * Vec3::UnitX()),
+                    insertion.cutting_force * Vec3::UnitX(), f_ext);
     st = TissueState::at_rest(t);
     TissueStaticOptions opt;
     opt.tolerance = 1e-12;
-    if (!solve_static(t, st, f_ext, opt).converged) throw NumericalError("insertion verification: static solve did not converge");
+    if (!solve_static(t, st, f_ext, opt).converged)
+      throw NumericalError("insertion verification: static solve did not converge");
     tip_material = tip_end - (tip_at.point(tets, st.x) - tip_at.point(tets, t.rest_positions()));
   }
   const TetLocation entry = state.shaft_points.empty() ? TetLocation{} : state.shaft_points.front().at;
@@ -114,11 +116,12 @@ VerificationTable verify_insertion(FreeMotion free_motion) {
   table.push_back({"insertion: shaft points = 1 + floor(depth / spacing)", 1.0 + std::floor(state.depth / spacing),
                    static_cast<double>(state.shaft_points.size()), 0.0});
   // 418 steps with the tip inside; none (the tip never got in) fails the row.
-  table.push_back({"insertion: force = cutting + shaft points x grip x spacing, max rel. err. over the steps inside", 0.0,
-                   force_samples >= 400 ? force_err : 1.0, 1e-12});
+  table.push_back({"insertion: force = cutting + shaft points x grip x spacing, max rel. err. over the steps inside",
+                   0.0, force_samples >= 400 ? force_err : 1.0, 1e-12});
   table.push_back({"insertion: entry point drag (m) vs static tissue under those forces, lagged beta + dt", drag_static,
                    drag_sim, 5e-3});
-  table.push_back({"insertion: depth (m) = kinematic tip - F L / EA - (entry + static drag)", depth_static, state.depth, 3e-5});
+  table.push_back(
+      {"insertion: depth (m) = kinematic tip - F L / EA - (entry + static drag)", depth_static, state.depth, 3e-5});
   add_skin_insertion_rows(table, sim);
   return table;
 }

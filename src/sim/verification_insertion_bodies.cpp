@@ -17,8 +17,12 @@ constexpr double kSkinOuter = -0.013, kSkinInner = -0.005;  // m: x of the skin'
 
 // 4 x 4 cells across, even and split mirrored: the axis lies on both mirror planes.
 TetMesh box(double x0, double length, int cells_x) {
-  return make_box_mesh({.size = Vec3(length, 0.04, 0.04), .origin = Vec3(x0, -0.02, -0.02), .cells_x = cells_x,
-                        .cells_y = 4, .cells_z = 4, .split = "mirrored"});
+  return make_box_mesh({.size = Vec3(length, 0.04, 0.04),
+                        .origin = Vec3(x0, -0.02, -0.02),
+                        .cells_x = cells_x,
+                        .cells_y = 4,
+                        .cells_z = 4,
+                        .split = "mirrored"});
 }
 
 std::vector<int> rim(const TetMesh& m) {
@@ -63,7 +67,8 @@ SkinInsertionStats run_skin_insertion(const InsertionConfig& insertion, const Si
   double gap_depth_lo = 1e300, gap_depth_hi = -1e300;
   const int steps = 500;
   // Axial Coulomb bound of one shaft point without lateral force (0 without friction).
-  const double grip = insertion.friction == ShaftFriction::kCoulomb ? insertion.shaft_grip * insertion.constraint_spacing : 0.0;
+  const double grip =
+      insertion.friction == ShaftFriction::kCoulomb ? insertion.shaft_grip * insertion.constraint_spacing : 0.0;
   for (int k = 1; k <= steps; ++k) {
     const int tip_body_before = state.tip_body;
     const double points_before = static_cast<double>(state.shaft_points.size());
@@ -77,7 +82,8 @@ SkinInsertionStats run_skin_insertion(const InsertionConfig& insertion, const Si
       st.skin_points = static_cast<int>(state.shaft_points.size());
       st.gap_force = std::max(st.gap_force, std::abs(r.insertion_force));
       // Sliding: every shaft point (the skin's entry point) at its bound, nothing else acts.
-      if (grip > 0) st.gap_ratio_err = std::max(st.gap_ratio_err, std::abs(r.insertion_force / (grip * points_before) - 1.0));
+      if (grip > 0)
+        st.gap_ratio_err = std::max(st.gap_ratio_err, std::abs(r.insertion_force / (grip * points_before) - 1.0));
       gap_depth_lo = std::min(gap_depth_lo, state.depth);
       gap_depth_hi = std::max(gap_depth_hi, state.depth);
       st.gap_x_lo = std::min(st.gap_x_lo, tip.x());
@@ -119,8 +125,10 @@ void add_skin_insertion_rows(VerificationTable& table, const SimConfig& sim) {
                    static_cast<double>(std::max(0, 10 - st.gap_steps)), 0.0});
   table.push_back({"insertion, skin + gap + gel: free tip outside the gap x in [-5, 0] mm (m)", 0.0,
                    std::max({0.0, kSkinInner - st.gap_x_lo, st.gap_x_hi}), 1e-6});
-  table.push_back({"insertion, skin + gap + gel: shaft points made in the gap", 0.0, static_cast<double>(st.in_gap), 0.0});
-  table.push_back({"insertion, skin + gap + gel: shaft points outside their body", 0.0, static_cast<double>(st.wrong_body), 0.0});
+  table.push_back(
+      {"insertion, skin + gap + gel: shaft points made in the gap", 0.0, static_cast<double>(st.in_gap), 0.0});
+  table.push_back(
+      {"insertion, skin + gap + gel: shaft points outside their body", 0.0, static_cast<double>(st.wrong_body), 0.0});
   table.push_back({"insertion, skin + gap + gel: skin shaft points (its entry; 8 mm < spacing)", 1.0,
                    static_cast<double>(st.skin_points), 0.0});
   table.push_back({"insertion, skin + gap + gel: gel shaft points = floor(depth / spacing)",
@@ -129,8 +137,9 @@ void add_skin_insertion_rows(VerificationTable& table, const SimConfig& sim) {
   // Tip inside either body: the axial force is the cutting force plus each shaft point's
   // Coulomb bound (lateral forces ~0 by symmetry). 404 steps sample it; fewer than 300 (the
   // tip never got in) fails the row.
-  table.push_back({"insertion, skin + gap + gel: force = cutting + shaft points x grip x spacing, tip inside, max rel. err.",
-                   0.0, st.tissue_steps >= 300 ? st.tissue_force_err : 1.0, 1e-12});
+  table.push_back(
+      {"insertion, skin + gap + gel: force = cutting + shaft points x grip x spacing, tip inside, max rel. err.", 0.0,
+       st.tissue_steps >= 300 ? st.tissue_force_err : 1.0, 1e-12});
   // No tip constraint in the gap: what holds the needle back is the skin points' friction, and
   // while the needle slides through the skin it is exactly at the Coulomb bound shaft_grip x spacing each.
   table.push_back({"insertion, skin + gap + gel: |force| in the gap / skin friction bound (sliding: 1)", 1.0,

@@ -19,17 +19,18 @@ namespace needlesteer::sim {
 
 /// What the skin + gap + gel insertion measured.
 struct SkinInsertionStats {
-  int punctures = 0;            // puncture events
-  int gap_steps = 0;            // steps with the tip free between the bodies (not touching the gel)
-  double gap_x_lo = std::numeric_limits<double>::infinity(), gap_x_hi = -std::numeric_limits<double>::infinity();  // m: tip x then
-  double gap_force = 0.0;       // N: largest |insertion force| then
-  double friction_bound = 0.0;  // N: the skin points' Coulomb bound without lateral force
+  int punctures = 0;  // puncture events
+  int gap_steps = 0;  // steps with the tip free between the bodies (not touching the gel)
+  double gap_x_lo = std::numeric_limits<double>::infinity(),
+         gap_x_hi = -std::numeric_limits<double>::infinity();  // m: tip x then
+  double gap_force = 0.0;                                      // N: largest |insertion force| then
+  double friction_bound = 0.0;          // N: the skin points' Coulomb bound without lateral force
   int skin_points = 0, gel_points = 0;  // shaft points in each body at the end
-  int wrong_body = 0;           // shaft points whose rest position is not in their tet's body
-  int in_gap = 0;               // shaft points created at a depth the tip spent in the gap
-  double lateral = 0.0;         // m: largest lateral tip deviation
+  int wrong_body = 0;                   // shaft points whose rest position is not in their tet's body
+  int in_gap = 0;                       // shaft points created at a depth the tip spent in the gap
+  double lateral = 0.0;                 // m: largest lateral tip deviation
   double min_tissue_force = std::numeric_limits<double>::infinity();  // N: smallest insertion force, tip inside
-  double depth = 0.0;           // m at the end
+  double depth = 0.0;                                                 // m at the end
   // Against the insertion model's forces while sliding (grip = shaft_grip * spacing per shaft
   // point with Coulomb friction, 0 without):
   double gap_ratio_err = 0.0;     // max | |force| / (grip x shaft points) - 1 | in the gap

@@ -16,11 +16,11 @@ std::optional<FileSystemKind> remote_file_system_kind(unsigned long long f_type)
     bool network;
   };
   static constexpr Known kKnown[] = {
-      {0x6969, "nfs", true},           {0x517B, "smb", true},          {0xFF534D42, "cifs", true},
-      {0xFE534D42, "smb2", true},      {0x5346414F, "afs", true},      {0x6B414653, "kafs", true},
-      {0x00C36400, "ceph", true},      {0x0BD00BD0, "lustre", true},   {0x47504653, "gpfs", true},
-      {0x01021997, "9p", true},        {0x73757245, "coda", true},     {0x564C, "ncp", true},
-      {0x20030528, "orangefs", true},  {0x19830326, "beegfs", true},   {0x65735546, "fuse", false},
+      {0x6969, "nfs", true},          {0x517B, "smb", true},        {0xFF534D42, "cifs", true},
+      {0xFE534D42, "smb2", true},     {0x5346414F, "afs", true},    {0x6B414653, "kafs", true},
+      {0x00C36400, "ceph", true},     {0x0BD00BD0, "lustre", true}, {0x47504653, "gpfs", true},
+      {0x01021997, "9p", true},       {0x73757245, "coda", true},   {0x564C, "ncp", true},
+      {0x20030528, "orangefs", true}, {0x19830326, "beegfs", true}, {0x65735546, "fuse", false},
   };
   for (const Known& k : kKnown)
     if (k.magic == f_type) return FileSystemKind{k.name, k.network};

@@ -36,8 +36,7 @@ MergeReport merge_databases(const std::filesystem::path& out, const std::vector<
     throw InputError(out.string(), "already exists; merge writes a new database (remove it or choose another name)");
   for (size_t i = 0; i < shards.size(); ++i)
     for (size_t j = 0; j < i; ++j)
-      if (std::filesystem::equivalent(shards[i], shards[j]))
-        throw InputError(shards[i].string(), "given twice");
+      if (std::filesystem::equivalent(shards[i], shards[j])) throw InputError(shards[i].string(), "given twice");
 
   // Check every shard first: ours, one study, same content hash.
   StudyRecord first;
@@ -51,7 +50,8 @@ MergeReport merge_databases(const std::filesystem::path& out, const std::vector<
       variants = db.variants();
     } else if (s->content_hash != first.content_hash) {
       throw InputError(shards[i].string(), "holds another study than " + shards[0].string() + " (content hash " +
-                                               s->content_hash + " vs " + first.content_hash + "): not shards of one study");
+                                               s->content_hash + " vs " + first.content_hash +
+                                               "): not shards of one study");
     }
   }
 
@@ -87,8 +87,9 @@ MergeReport merge_databases(const std::filesystem::path& out, const std::vector<
               " JOIN main.variant mv ON mv.idx = sv.idx"
               " JOIN main.trial mt ON mt.variant_id = mv.id AND mt.trial_index = t.trial_index");
           if (overlap > 0)
-            throw InputError(shard.string(), std::to_string(overlap) +
-                                                 " trial(s) also in an earlier shard: overlapping shards cannot be merged");
+            throw InputError(
+                shard.string(),
+                std::to_string(overlap) + " trial(s) also in an earlier shard: overlapping shards cannot be merged");
           Transaction tx(db);
           db.exec("INSERT INTO main.trial (variant_id, " + trial_cols + ") SELECT mv.id, " + trial_src +
                   " FROM s.trial t JOIN s.variant sv ON t.variant_id = sv.id JOIN main.variant mv ON mv.idx = sv.idx");

@@ -118,10 +118,12 @@ ResultsDb::ResultsDb(const std::filesystem::path& path, Open mode) : db_(path, d
       db_.exec("ALTER TABLE trial ADD COLUMN heartbeat REAL");
     } else if (version == 4) {
       // 4 -> 5: the needle-frame geometry of samples (NULL in older rows: not recorded).
-      for (const char* c : kSampleGeometryColumns) db_.exec(std::string("ALTER TABLE sample ADD COLUMN ") + c + " REAL");
+      for (const char* c : kSampleGeometryColumns)
+        db_.exec(std::string("ALTER TABLE sample ADD COLUMN ") + c + " REAL");
     } else {
       // 5 -> 6: the virtual target's motion over the step (NULL in older rows: not recorded).
-      for (const char* c : kSampleReferenceColumns) db_.exec(std::string("ALTER TABLE sample ADD COLUMN ") + c + " REAL");
+      for (const char* c : kSampleReferenceColumns)
+        db_.exec(std::string("ALTER TABLE sample ADD COLUMN ") + c + " REAL");
     }
     db_.exec("PRAGMA user_version = " + std::to_string(version + 1));
     tx.commit();

@@ -21,7 +21,7 @@ namespace needlesteer::store {
 inline constexpr std::int64_t kResultsApplicationId = 0x4E52544B;
 inline constexpr int kResultsSchemaVersion = 6;
 /// The sample columns schema 5 added (the needle-frame layout's geometry), in table order.
-inline constexpr const char* kSampleGeometryColumns[] = {"tip_x", "tip_y", "tip_z", "aim_x", "aim_y",
+inline constexpr const char* kSampleGeometryColumns[] = {"tip_x", "tip_y",   "tip_z",   "aim_x",  "aim_y",
                                                          "aim_z", "entry_x", "entry_y", "entry_z"};
 /// The sample columns schema 6 added (the virtual target's motion over the step), in table order.
 inline constexpr const char* kSampleReferenceColumns[] = {"ref_dx", "ref_dy", "ref_dz"};
@@ -29,7 +29,7 @@ inline constexpr const char* kSampleReferenceColumns[] = {"ref_dx", "ref_dy", "r
 /// The `study` row. Seeds are stored as the signed 64-bit reinterpretation of the uint64.
 struct StudyRecord {
   std::string name, source_path, yaml, resolved_yaml, content_hash;
-  int trials = 0;                    // trials per variant
+  int trials = 0;  // trials per variant
   std::uint64_t seed = 0;
   std::string program_version, git_revision, host;
   int threads = 0;

@@ -78,15 +78,16 @@ std::vector<VariantStats> variant_stats(Database& db) {
     v.end_fe_ms = mean_finite(fe);
     v.mean_step_ms = mean_finite(step);
   }
-  Statement labels(db,
-                   "WITH d AS (SELECT s.exec_dx IS NOT NULL AS re,"
-                   " (s.exec_dx-s.dx)*(s.exec_dx-s.dx) + (s.exec_dy-s.dy)*(s.exec_dy-s.dy) + (s.exec_dz-s.dz)*(s.exec_dz-s.dz)"
-                   " + (s.exec_drx-s.drx)*(s.exec_drx-s.drx) + (s.exec_dry-s.dry)*(s.exec_dry-s.dry)"
-                   " + (s.exec_drz-s.drz)*(s.exec_drz-s.drz) AS diff2,"
-                   " s.dx*s.dx + s.dy*s.dy + s.dz*s.dz + s.drx*s.drx + s.dry*s.dry + s.drz*s.drz AS label2"
-                   " FROM sample s JOIN trial t ON s.trial_id = t.id WHERE t.variant_id = ?1)"
-                   " SELECT COUNT(*), TOTAL(re), TOTAL(re AND diff2 > 0.01 * label2),"
-                   " AVG(CASE WHEN re AND label2 > 0 THEN sqrt(diff2 / label2) END) FROM d");
+  Statement labels(
+      db,
+      "WITH d AS (SELECT s.exec_dx IS NOT NULL AS re,"
+      " (s.exec_dx-s.dx)*(s.exec_dx-s.dx) + (s.exec_dy-s.dy)*(s.exec_dy-s.dy) + (s.exec_dz-s.dz)*(s.exec_dz-s.dz)"
+      " + (s.exec_drx-s.drx)*(s.exec_drx-s.drx) + (s.exec_dry-s.dry)*(s.exec_dry-s.dry)"
+      " + (s.exec_drz-s.drz)*(s.exec_drz-s.drz) AS diff2,"
+      " s.dx*s.dx + s.dy*s.dy + s.dz*s.dz + s.drx*s.drx + s.dry*s.dry + s.drz*s.drz AS label2"
+      " FROM sample s JOIN trial t ON s.trial_id = t.id WHERE t.variant_id = ?1)"
+      " SELECT COUNT(*), TOTAL(re), TOTAL(re AND diff2 > 0.01 * label2),"
+      " AVG(CASE WHEN re AND label2 > 0 THEN sqrt(diff2 / label2) END) FROM d");
   for (size_t i = 0; i < out.size(); ++i) {
     VariantStats& v = out[i];
     labels.bind(1, ids[i]);

@@ -18,8 +18,7 @@ namespace needlesteer::store {
 /// A database or file-system failure (not bad user input).
 class StoreError : public std::runtime_error {
  public:
-  StoreError(const std::string& what, int sqlite_code)
-      : std::runtime_error(what), code_(sqlite_code) {}
+  StoreError(const std::string& what, int sqlite_code) : std::runtime_error(what), code_(sqlite_code) {}
   /// The primary SQLite result code (SQLITE_NOTADB, SQLITE_CONSTRAINT, ...).
   int code() const { return code_; }
 

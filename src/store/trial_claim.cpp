@@ -93,9 +93,7 @@ ClaimRun::~ClaimRun() {
   live_nonces().erase(owner_.nonce);
 }
 
-double unix_now() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
+double unix_now() { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); }
 
 std::string this_host_name() {
   char buf[256] = {};
@@ -104,10 +102,10 @@ std::string this_host_name() {
 }
 
 bool claim_is_live(const std::optional<std::string>& owner, double heartbeat, double now, const ClaimTiming& timing) {
-  if (!owner || owner->empty()) return false;              // before schema 4: nobody to wait for
+  if (!owner || owner->empty()) return false;                    // before schema 4: nobody to wait for
   if (!(now - heartbeat <= timing.stale_after_s)) return false;  // stale (or no heartbeat: NaN)
   const std::optional<ClaimOwner> o = ClaimOwner::parse(*owner);
-  if (!o || o->host != this_host_name()) return true;      // elsewhere: only the heartbeat tells
+  if (!o || o->host != this_host_name()) return true;  // elsewhere: only the heartbeat tells
   if (o->pid == static_cast<long>(getpid())) {
     std::lock_guard lock(registry_mutex());
     return live_nonces().count(o->nonce) > 0;

@@ -48,7 +48,8 @@ struct TrialRecorder::Statements {
                "INSERT INTO sample VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16,"
                " ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34, ?35,"
                " ?36, ?37, ?38, ?39, ?40)") {}
-  Statement running, claim_read, claim_write, beat, trial, clear_steps, clear_shapes, step, shape, clear_samples, sample;
+  Statement running, claim_read, claim_write, beat, trial, clear_steps, clear_shapes, step, shape, clear_samples,
+      sample;
 };
 
 TrialRecorder::TrialRecorder(Database& db, std::string owner, ClaimTiming timing)
@@ -78,7 +79,8 @@ bool TrialRecorder::claim(const TrialKey& key, std::uint64_t seed) {
   }
   Statement& w = st_->claim_write;
   w.bind(1, key.variant_id).bind(2, key.trial_index).bind(3, seed_to_db(seed));
-  if (owner_.empty()) w.bind_null(4).bind_null(5); else w.bind(4, owner_).bind(5, unix_now());
+  if (owner_.empty()) w.bind_null(4).bind_null(5);
+  else w.bind(4, owner_).bind(5, unix_now());
   w.run();
   tx.commit();
   return true;
@@ -96,13 +98,15 @@ bool TrialRecorder::record(const TrialKey& key, std::uint64_t seed, const TrialR
   Statement& t = st_->trial;
   t.bind(1, key.variant_id).bind(2, key.trial_index).bind(3, seed_to_db(seed));
   t.bind(4, to_string(r.status));
-  if (r.reason.empty()) t.bind_null(5); else t.bind(5, r.reason);
+  if (r.reason.empty()) t.bind_null(5);
+  else t.bind(5, r.reason);
   t.bind(6, r.target.x()).bind(7, r.target.y()).bind(8, r.target.z()).bind(9, r.n_steps);
   t.bind(10, s.end_tip_error).bind(11, s.end_theta1).bind(12, s.end_theta2).bind(13, s.end_rcm_error);
   t.bind(14, s.mean_tip_error).bind(15, s.max_tip_error).bind(16, s.mean_theta1).bind(17, s.mean_theta2);
   t.bind(18, s.mean_rcm_error).bind(19, s.end_depth).bind(20, s.end_mm_ms).bind(21, s.end_inv_ms);
   t.bind(22, s.end_fe_ms).bind(23, s.mean_step_ms).bind(24, r.wall_s).bind(25, utc_now_iso8601());
-  if (owner_.empty()) t.bind_null(26); else t.bind(26, owner_);
+  if (owner_.empty()) t.bind_null(26);
+  else t.bind(26, owner_);
   if (!t.step()) {  // the row holds a result, or another run's claim: leave it
     t.reset();
     return false;

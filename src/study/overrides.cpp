@@ -55,12 +55,13 @@ SetItem parse_set_item(const std::string& item) {
       shown += '?';
       rest.remove_prefix(k + 1);
     }
-    throw InputError("--set '" + shown + "'", "not UTF-8 text (byte " + std::string(hex) + " at column " +
-                                                std::to_string(bad + 1) + ")");
+    throw InputError("--set '" + shown + "'",
+                     "not UTF-8 text (byte " + std::string(hex) + " at column " + std::to_string(bad + 1) + ")");
   }
   const std::string where = "--set '" + item + "'";
   const std::size_t eq = item.find('=');
-  if (eq == std::string::npos) throw InputError(where, "expected key.path=value (e.g. tissue.material.young_modulus=8 kPa)");
+  if (eq == std::string::npos)
+    throw InputError(where, "expected key.path=value (e.g. tissue.material.young_modulus=8 kPa)");
   SetItem s;
   s.text = item;
   const std::string path = trim(item.substr(0, eq));

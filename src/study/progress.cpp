@@ -28,10 +28,8 @@ std::string format_duration(double seconds) {
   const long s = std::lround(seconds);
   if (s < 60) return std::to_string(s) + " s";
   char buf[32];
-  if (s < 3600)
-    std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
-  else
-    std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  if (s < 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
+  else std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
   return buf;
 }
 
@@ -115,12 +113,13 @@ void Progress::render(bool) {
 void print_variant_table(std::ostream& out, const std::vector<VariantStats>& stats) {
   size_t name_w = 7, ctrl_w = 10;
   for (const auto& v : stats) name_w = std::max(name_w, v.name.size()), ctrl_w = std::max(ctrl_w, v.controller.size());
-  out << pad("variant", name_w, true) << "  " << pad("controller", ctrl_w, true) << "  trials  done  failed  diverged  interrupted  pending"
+  out << pad("variant", name_w, true) << "  " << pad("controller", ctrl_w, true)
+      << "  trials  done  failed  diverged  interrupted  pending"
       << "  err_mean_mm  err_std_mm  err_median_mm  err_max_mm\n";
   for (const auto& v : stats) {
     const int pending = v.count(TrialStatus::kPending) + v.count(TrialStatus::kRunning);
-    out << pad(v.name, name_w, true) << "  " << pad(v.controller, ctrl_w, true) << pad(std::to_string(v.total), 8) << pad(std::to_string(v.n_done), 6)
-        << pad(std::to_string(v.count(TrialStatus::kFailed)), 8)
+    out << pad(v.name, name_w, true) << "  " << pad(v.controller, ctrl_w, true) << pad(std::to_string(v.total), 8)
+        << pad(std::to_string(v.n_done), 6) << pad(std::to_string(v.count(TrialStatus::kFailed)), 8)
         << pad(std::to_string(v.count(TrialStatus::kDiverged)), 10)
         << pad(std::to_string(v.count(TrialStatus::kInterrupted)), 13) << pad(std::to_string(pending), 9)
         << pad(fixed(v.end_error_mean * 1e3, 3), 13) << pad(fixed(v.end_error_std * 1e3, 3), 12)

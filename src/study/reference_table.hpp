@@ -35,8 +35,7 @@ class ReferenceWriter final : public ConfigVisitor {
   void seed(std::string_view k, unsigned long long& value, Doc d) override;
   void flag(std::string_view k, bool& value, Doc d) override;
   void text(std::string_view k, std::string& value, Doc d) override;
-  void choice(std::string_view k, std::string& value, std::initializer_list<std::string_view> options,
-              Doc d) override;
+  void choice(std::string_view k, std::string& value, std::initializer_list<std::string_view> options, Doc d) override;
   void section(std::string_view k, Doc d, const std::function<void(ConfigVisitor&)>& body) override;
 
  private:

@@ -59,8 +59,7 @@ Shard Shard::parse(const std::string& text) {
   const auto slash = text.find('/');
   Shard s;
   if (slash == std::string::npos || !parse_int(std::string_view(text).substr(0, slash), s.index) ||
-      !parse_int(std::string_view(text).substr(slash + 1), s.count) || s.count < 1 || s.index < 0 ||
-      s.index >= s.count)
+      !parse_int(std::string_view(text).substr(slash + 1), s.count) || s.count < 1 || s.index < 0 || s.index >= s.count)
     throw InputError("--shard", "expected I/N with 0 <= I < N (e.g. 0/4), got '" + text + "'");
   return s;
 }
@@ -87,11 +86,12 @@ std::vector<TrialTask> expand_trials(const Study& study, const std::optional<Sha
 std::vector<int> select_variants(const Study& study, const std::vector<std::string>& names) {
   std::vector<int> out;
   for (int v = 0; v < static_cast<int>(study.variants.size()); ++v)
-    if (names.empty() || std::find(names.begin(), names.end(), study.variants[static_cast<size_t>(v)].name) != names.end())
+    if (names.empty() ||
+        std::find(names.begin(), names.end(), study.variants[static_cast<size_t>(v)].name) != names.end())
       out.push_back(v);
   for (const std::string& n : names) {
-    const bool known = std::any_of(study.variants.begin(), study.variants.end(),
-                                   [&](const VariantSpec& v) { return v.name == n; });
+    const bool known =
+        std::any_of(study.variants.begin(), study.variants.end(), [&](const VariantSpec& v) { return v.name == n; });
     if (known) continue;
     std::vector<std::string> list;
     for (const VariantSpec& v : study.variants) list.push_back(v.name);
@@ -106,11 +106,10 @@ void prepare_database(const std::filesystem::path& db_path, const Study& study, 
   const std::optional<std::string> shard_text = shard ? std::optional(shard->to_string()) : std::nullopt;
   const auto check_stored = [&](const StudyRecord* stored) {
     if (stored->content_hash != study.content_hash)
-      throw InputError(db_path.string(),
-                       "holds a different version of study '" + stored->name + "' (content hash " +
-                           stored->content_hash + ", this study " + study.content_hash +
-                           "): the study file or its overrides changed. Use --fresh to start over "
-                           "(deletes this database) or --db to write elsewhere");
+      throw InputError(db_path.string(), "holds a different version of study '" + stored->name + "' (content hash " +
+                                             stored->content_hash + ", this study " + study.content_hash +
+                                             "): the study file or its overrides changed. Use --fresh to start over "
+                                             "(deletes this database) or --db to write elsewhere");
     if (stored->shard != shard_text)
       throw InputError(db_path.string(), "holds " + (stored->shard ? "shard " + *stored->shard : "the whole study") +
                                              ", this run asks for " +
@@ -167,7 +166,8 @@ RunReport run_study(const Study& study, const std::vector<std::unique_ptr<TrialP
   std::vector<TrialTask> all = expand_trials(study, options.shard);
   if (!options.variants.empty()) {
     const std::vector<int> keep = select_variants(study, options.variants);
-    std::erase_if(all, [&](const TrialTask& t) { return std::find(keep.begin(), keep.end(), t.variant_idx) == keep.end(); });
+    std::erase_if(all,
+                  [&](const TrialTask& t) { return std::find(keep.begin(), keep.end(), t.variant_idx) == keep.end(); });
   }
   // Trials to run: not final, those held by another live run last (claim_is_live).
   const std::map<TrialKey, TrialState> stored = db.trial_states();

@@ -63,22 +63,22 @@ class RunObserver {
 };
 
 struct RunOptions {
-  int threads = 0;                    // worker threads; 0: all cores
+  int threads = 0;  // worker threads; 0: all cores
   std::optional<Shard> shard;
   std::vector<std::string> variants;  // run only these variants (by name; empty: all)
   const StopFlag* stop = nullptr;     // set by the signal handler: start no more trials
   RunObserver* observer = nullptr;
-  ClaimTiming claims;                 // heartbeat period and stale limit (tests shorten them)
+  ClaimTiming claims;  // heartbeat period and stale limit (tests shorten them)
 };
 
 struct RunReport {
-  int threads = 0;           // workers used
-  int ran = 0;               // trials run by this call
-  int skipped = 0;           // trials already final in the database
-  int held_by_others = 0;    // at the start: trials `running` under a live claim of another run
-  int claimed_elsewhere = 0; // trials another run claimed or stored before this one could
-  int taken_over = 0;        // trials this run took over from a claim that was not live
-  bool interrupted = false;  // the stop flag was raised: some trials did not run
+  int threads = 0;            // workers used
+  int ran = 0;                // trials run by this call
+  int skipped = 0;            // trials already final in the database
+  int held_by_others = 0;     // at the start: trials `running` under a live claim of another run
+  int claimed_elsewhere = 0;  // trials another run claimed or stored before this one could
+  int taken_over = 0;         // trials this run took over from a claim that was not live
+  bool interrupted = false;   // the stop flag was raised: some trials did not run
 };
 
 /// The trials a run of `study` holds (trial-major: all variants of trial 0, then trial 1, ...).

@@ -22,15 +22,15 @@ struct VariantSpec {
 };
 
 struct Study {
-  std::string name;            // study.name (default: the file's stem)
+  std::string name;  // study.name (default: the file's stem)
   std::string description;
-  std::string source_path;     // as given
-  std::string yaml_text;       // the file, verbatim (its bases are in resolved_yaml, not here)
+  std::string source_path;         // as given
+  std::string yaml_text;           // the file, verbatim (its bases are in resolved_yaml, not here)
   std::vector<std::string> bases;  // `base:` as each file of the chain writes it, the file's own first
-  std::string resolved_yaml;   // the whole resolved study (study settings + base + variants), with --set applied
-  std::string content_hash;    // stable hash of resolved_yaml: equal for equal studies
+  std::string resolved_yaml;       // the whole resolved study (study settings + base + variants), with --set applied
+  std::string content_hash;        // stable hash of resolved_yaml: equal for equal studies
   std::uint64_t seed = 1;
-  int trials = 1;              // trials per variant
+  int trials = 1;                      // trials per variant
   std::vector<std::string> overrides;  // the --set items applied, in order (their effect is in resolved_yaml)
   std::vector<VariantSpec> variants;
 
@@ -42,7 +42,7 @@ struct Study {
 
 /// Overrides from the command line: "--set key.path=value" items and "--trials N".
 struct StudyOverrides {
-  std::vector<std::string> set;    // "tissue.material.young_modulus=8 kPa", ...
+  std::vector<std::string> set;  // "tissue.material.young_modulus=8 kPa", ...
   std::optional<int> trials;
 };
 

@@ -34,8 +34,9 @@ void read_into(const std::filesystem::path& file, std::vector<StudyLayer>& out, 
   const YAML::Node base = layer.root["base"];
   const std::string where = yaml_where(base, layer.source);
   if (!base.IsScalar() || base.Scalar().empty())
-    throw InputError(where, "base: expected the path of the study file this one inherits from (relative to "
-                            "this file's folder, e.g. base: gel_straight.yaml)");
+    throw InputError(where,
+                     "base: expected the path of the study file this one inherits from (relative to "
+                     "this file's folder, e.g. base: gel_straight.yaml)");
   layer.base = base.Scalar();
   std::filesystem::path next(layer.base);
   if (next.is_relative()) next = file.parent_path() / next;
@@ -50,8 +51,9 @@ void read_into(const std::filesystem::path& file, std::vector<StudyLayer>& out, 
   }
   std::error_code ec;
   if (!std::filesystem::exists(next, ec))
-    throw InputError(where, "base: no file " + next.string() + " (a base path is relative to the folder of the "
-                                                               "file that names it)");
+    throw InputError(where, "base: no file " + next.string() +
+                                " (a base path is relative to the folder of the "
+                                "file that names it)");
   try {
     read_into(next, out, stack);
   } catch (const InputError& e) {

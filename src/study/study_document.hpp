@@ -11,15 +11,16 @@ namespace needlesteer::study {
 
 /// Study-level settings (the `study:` section).
 struct StudySettings {
-  std::string name;                // empty: the file name without its extension
+  std::string name;  // empty: the file name without its extension
   std::string description;
   unsigned long long seed = 1;
-  int trials = 200;                // per variant
+  int trials = 200;  // per variant
 
   void visit_fields(ConfigVisitor& v) {
     v.text("name", name, {"study name (results/<name>.sqlite); empty: the file name without .yaml"});
     v.text("description", description, {"free text stored with the results"});
-    v.seed("seed", seed, {"study seed: trial i of every variant uses trial_seed(seed, i), so all variants see the same targets"});
+    v.seed("seed", seed,
+           {"study seed: trial i of every variant uses trial_seed(seed, i), so all variants see the same targets"});
     v.integer("trials", trials, Bounds::at_least(1),
               {"trials per variant (--trials overrides it)", "paper IV.B: 200 insertions per scenario"});
   }

@@ -3,8 +3,8 @@
 #include "core/error.hpp"
 #include "core/layers.hpp"
 #include "core/rng.hpp"
-#include "study/cross_checks.hpp"
 #include "nn/model_file.hpp"
+#include "study/cross_checks.hpp"
 #include "study/hash.hpp"
 #include "study/key_suggestion.hpp"
 #include "study/overrides.hpp"
@@ -43,13 +43,15 @@ std::vector<ParsedVariant> read_variants(const YAML::Node& list, const YamlSourc
     return out;
   }
   if (!list.IsSequence() || list.size() == 0)
-    throw InputError(yaml_where(list, src), "variants: expected a non-empty list of mappings, each with a name "
-                                            "and the keys it overrides (e.g. - {name: iso, controller: {kind: "
-                                            "iso-constraint}}), or a sweep");
+    throw InputError(yaml_where(list, src),
+                     "variants: expected a non-empty list of mappings, each with a name "
+                     "and the keys it overrides (e.g. - {name: iso, controller: {kind: "
+                     "iso-constraint}}), or a sweep");
   const auto add = [&](ParsedVariant v, const YAML::Node& item, const std::string& path) {
     if (!valid_name(v.name, false))
-      throw InputError(yaml_where(item, src), path + "name: '" + v.name +
-                                                  "' is not a valid variant name; expected letters, digits, '_', '-', '+'");
+      throw InputError(
+          yaml_where(item, src),
+          path + "name: '" + v.name + "' is not a valid variant name; expected letters, digits, '_', '-', '+'");
     for (const auto& other : out)
       if (other.name == v.name)
         throw InputError(yaml_where(item, src), path + "name: duplicate variant name '" + v.name + "' (also at " +
@@ -60,19 +62,21 @@ std::vector<ParsedVariant> read_variants(const YAML::Node& list, const YamlSourc
     const YAML::Node item = list[i];
     const std::string path = "variants[" + std::to_string(i) + "].";
     if (!item.IsMap())
-      throw InputError(yaml_where(item, src), path.substr(0, path.size() - 1) +
-                                                  ": expected a mapping with a name and the keys it overrides");
+      throw InputError(yaml_where(item, src),
+                       path.substr(0, path.size() - 1) + ": expected a mapping with a name and the keys it overrides");
     if (item["sweep"].IsDefined()) {
       if (item.size() != 1)
-        throw InputError(yaml_where(item, src), path + "sweep: a sweep entry has no other keys (put the keys "
-                                                       "its variants share under sweep.variant)");
+        throw InputError(yaml_where(item, src), path +
+                                                    "sweep: a sweep entry has no other keys (put the keys "
+                                                    "its variants share under sweep.variant)");
       const YAML::Node sweep = item["sweep"];
       for (auto& sv : expand_sweep(sweep, src, base, path + "sweep."))
         add({sv.name, std::move(sv.config), yaml_where(sweep, src) + " (sweep)"}, sweep, path + "sweep.");
       continue;
     }
     ParsedVariant v{"", base, yaml_where(item, src)};
-    apply_yaml(item, src, [&](ConfigVisitor& vis) { visit_variant(vis, v.name, v.config); }, path);
+    apply_yaml(
+        item, src, [&](ConfigVisitor& vis) { visit_variant(vis, v.name, v.config); }, path);
     if (v.name.empty()) v.name = v.config.controller.kind;
     add(std::move(v), item, path);
   }
@@ -111,7 +115,7 @@ Study load_study(const std::filesystem::path& file, const StudyOverrides& overri
   if (settings.name.empty()) settings.name = file.stem().string();
   if (!valid_name(settings.name, true))
     throw InputError(file.string(), "study.name: '" + settings.name +
-                                   "' is not a valid study name; expected letters, digits, '_', '-', '+', '.'");
+                                        "' is not a valid study name; expected letters, digits, '_', '-', '+', '.'");
 
   // Variants: base <- the variant's keys <- its --set items.
   const YamlSource& variants_src = (variants_from ? *variants_from : chain.back()).source;
@@ -127,8 +131,9 @@ Study load_study(const std::filesystem::path& file, const StudyOverrides& overri
     if (!target)
       throw InputError(item.source().name, "unknown variant '" + item.variant + "'" +
                                                did_you_mean(item.variant, names) + " (variants: " + join(names) + ")");
-    apply_yaml(item.tree, item.source(), [&](ConfigVisitor& v) { target->config.visit_fields(v); },
-               "variants." + item.variant + ".");
+    apply_yaml(
+        item.tree, item.source(), [&](ConfigVisitor& v) { target->config.visit_fields(v); },
+        "variants." + item.variant + ".");
   }
   for (const auto& v : variants) check_cross_fields(v.config, v.where, "variant '" + v.name + "'");
 
@@ -174,9 +179,7 @@ Study load_study(const std::filesystem::path& file, const StudyOverrides& overri
   return study;
 }
 
-std::string Study::inheritance_comment() const {
-  return bases.empty() ? "" : "# base: " + join(bases, " -> ") + "\n";
-}
+std::string Study::inheritance_comment() const { return bases.empty() ? "" : "# base: " + join(bases, " -> ") + "\n"; }
 
 std::uint64_t trial_seed(std::uint64_t study_seed, int trial_index) {
   NS_CHECK(trial_index >= 0, "trial_seed: negative trial index");

@@ -125,8 +125,10 @@ std::string study_reference_markdown() {
   // variants[]: the name key; the rest of a variant is the trial sections above.
   std::string name;
   std::vector<ReferenceTable> variant_tables;
-  variant_tables.push_back({"variants[]", "one entry of `variants`: its name, and any trial section above "
-                                          "(tissue, needle, ...) with the keys it overrides; or a `sweep` (above)", {}});
+  variant_tables.push_back({"variants[]",
+                            "one entry of `variants`: its name, and any trial section above "
+                            "(tissue, needle, ...) with the keys it overrides; or a `sweep` (above)",
+                            {}});
   ReferenceWriter vw(variant_tables, 0, "variants[].");
   vw.text("name", name, kVariantNameDoc);
   return std::string(kIntro) + render_reference_tables(tables) + render_reference_tables(variant_tables);

@@ -93,23 +93,27 @@ class SweepParser {
     }
     for (const char* required : {"name", "over"})
       if (!sweep_[required].IsDefined())
-        throw InputError(yaml_where(sweep_, src_), path_ + required + ": missing; a sweep needs name (the variant "
-                                                                      "name pattern) and over (its axes)");
+        throw InputError(yaml_where(sweep_, src_), path_ + required +
+                                                       ": missing; a sweep needs name (the variant "
+                                                       "name pattern) and over (its axes)");
   }
 
   std::vector<Axis> axes() const {
     const YAML::Node over = sweep_["over"];
     if (!over.IsMap() || over.size() == 0)
-      fail(over, "over", "expected a mapping of axes, each a list of values or a mapping label: value "
-                         "(e.g. over: {r: [0.5, 2]})");
+      fail(over, "over",
+           "expected a mapping of axes, each a list of values or a mapping label: value "
+           "(e.g. over: {r: [0.5, 2]})");
     std::vector<Axis> out;
     for (auto it = over.begin(); it != over.end(); ++it) {
       Axis a;
       a.name = it->first.IsScalar() ? it->first.Scalar() : "";
       const std::string key = "over." + a.name;
       if (!is_identifier(a.name) || a.name == "base")
-        fail(it->first, "over", "'" + a.name + "' is not an axis name; expected letters, digits and '_' "
-                                                "(not 'base', which set uses for the base value)");
+        fail(it->first, "over",
+             "'" + a.name +
+                 "' is not an axis name; expected letters, digits and '_' "
+                 "(not 'base', which set uses for the base value)");
       for (const Axis& b : out)
         if (b.name == a.name) fail(it->first, key, "duplicate axis");
       const YAML::Node values = it->second;
@@ -166,15 +170,17 @@ class SweepParser {
         names.push_back(axes[k].name);
         if (axes[k].name == axis) found = static_cast<int>(k);
       }
-      if (found < 0) fail(n, "name", "{" + axis + "} names no axis" + did_you_mean(axis, names) + " (axes: " + join(names) + ")");
+      if (found < 0)
+        fail(n, "name", "{" + axis + "} names no axis" + did_you_mean(axis, names) + " (axes: " + join(names) + ")");
       used[static_cast<std::size_t>(found)] = true;
       out.push_back({"", found});
       i = close + 1;
     }
     for (std::size_t k = 0; k < axes.size(); ++k)
       if (!used[k] && axes[k].values.size() > 1)
-        fail(n, "name", "the pattern '" + s + "' lacks {" + axes[k].name + "}: the variants along axis '" +
-                            axes[k].name + "' would share one name");
+        fail(n, "name",
+             "the pattern '" + s + "' lacks {" + axes[k].name + "}: the variants along axis '" + axes[k].name +
+                 "' would share one name");
     return out;
   }
 
@@ -193,8 +199,9 @@ class SweepParser {
       e.expr = it->second;
       const std::string key = "set." + e.path;
       if (!keys.count(e.path))
-        fail(it->first, key, "not a key of a variant" + did_you_mean(e.path, known) +
-                                 " (a key path below the variant, e.g. tissue.material.young_modulus)");
+        fail(it->first, key,
+             "not a key of a variant" + did_you_mean(e.path, known) +
+                 " (a key path below the variant, e.g. tissue.material.young_modulus)");
       for (const SetEntry& o : out)
         if (o.path == e.path) fail(it->first, key, "set twice");
       for (std::size_t start = 0;;) {
@@ -217,23 +224,25 @@ class SweepParser {
       }
       const auto found = std::find(names.begin(), names.end(), axis);
       if (found == names.end())
-        fail(e.expr, key, "'" + (e.expr.IsScalar() ? e.expr.Scalar() : std::string("?")) +
-                              "' is not an expression" + did_you_mean(axis, names) +
-                              "; expected an axis (" + join(names) +
-                              "), base * axis or base / axis (base: the key's value before the sweep sets it)");
+        fail(e.expr, key,
+             "'" + (e.expr.IsScalar() ? e.expr.Scalar() : std::string("?")) + "' is not an expression" +
+                 did_you_mean(axis, names) + "; expected an axis (" + join(names) +
+                 "), base * axis or base / axis (base: the key's value before the sweep sets it)");
       e.axis = static_cast<std::size_t>(found - names.begin());
       const Axis& a = axes[e.axis];
       if (!a.all_scalar)
-        fail(e.expr, key, "axis '" + a.name + "' has mappings of variant keys as values; set takes an axis of "
-                                              "numbers or strings");
+        fail(e.expr, key,
+             "axis '" + a.name +
+                 "' has mappings of variant keys as values; set takes an axis of "
+                 "numbers or strings");
       if (e.op != Op::kValue) {
         const auto base = plain_number(keys.at(e.path));
-        if (!base)
-          fail(e.expr, key, "base * / base / needs a number key; " + e.path + " is " + keys.at(e.path));
+        if (!base) fail(e.expr, key, "base * / base / needs a number key; " + e.path + " is " + keys.at(e.path));
         for (const AxisValue& v : a.values) {
           const auto x = plain_number(v.value.Scalar());
-          if (!x) fail(v.value, "over." + a.name, "'" + v.value.Scalar() + "' is not a plain number, which " +
-                                                      key + " (" + e.expr.Scalar() + ") needs");
+          if (!x)
+            fail(v.value, "over." + a.name,
+                 "'" + v.value.Scalar() + "' is not a plain number, which " + key + " (" + e.expr.Scalar() + ") needs");
           if (e.op == Op::kOver && *x == 0.0) fail(v.value, "over." + a.name, "0: " + key + " divides by it");
         }
       }
@@ -276,7 +285,8 @@ std::vector<SweptVariant> expand_sweep(const YAML::Node& sweep, const YamlSource
   for (std::size_t n = 0; n < total; ++n) {
     SweptVariant sv;
     for (const auto& [text, axis] : pattern)
-      sv.name += axis < 0 ? text : axes[static_cast<std::size_t>(axis)].values[at[static_cast<std::size_t>(axis)]].label;
+      sv.name +=
+          axis < 0 ? text : axes[static_cast<std::size_t>(axis)].values[at[static_cast<std::size_t>(axis)]].label;
     sv.config = base;
     const VisitBody visit = [&](ConfigVisitor& v) { sv.config.visit_fields(v); };
     // Messages name the generated variant as --set does: variants.<name>.key.path.

@@ -19,7 +19,8 @@ std::string read_input_file(const std::filesystem::path& file, std::string_view 
   if (!ec && std::filesystem::is_directory(st))
     throw InputError(file.string(), "cannot read the " + std::string(what) + ": is a directory");
   if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st) && !std::filesystem::is_fifo(st))
-    throw InputError(file.string(), "cannot read the " + std::string(what) + ": not a regular file (a device or socket)");
+    throw InputError(file.string(),
+                     "cannot read the " + std::string(what) + ": not a regular file (a device or socket)");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), "cannot read the " + std::string(what));
   std::string text;
@@ -27,8 +28,8 @@ std::string read_input_file(const std::filesystem::path& file, std::string_view 
   while (in.read(buf, sizeof buf) || in.gcount() > 0) {
     text.append(buf, static_cast<std::size_t>(in.gcount()));
     if (text.size() > kMaxBytes)
-      throw InputError(file.string(), "the " + std::string(what) + " is larger than " + std::to_string(kMaxBytes >> 20) +
-                                          " MiB: not a " + std::string(what));
+      throw InputError(file.string(), "the " + std::string(what) + " is larger than " +
+                                          std::to_string(kMaxBytes >> 20) + " MiB: not a " + std::string(what));
   }
   if (in.bad()) throw InputError(file.string(), "cannot read the " + std::string(what));
   return text;
@@ -39,9 +40,12 @@ std::size_t first_invalid_utf8(std::string_view text) {
   std::size_t i = 0;
   while (i < text.size()) {
     const unsigned c = byte(i);
-    int n = 0;            // continuation bytes
+    int n = 0;                      // continuation bytes
     unsigned lo = 0x80, hi = 0xBF;  // allowed range of the first continuation byte
-    if (c < 0x80) { ++i; continue; }
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
     if (c >= 0xC2 && c <= 0xDF) n = 1;
     else if (c == 0xE0) n = 2, lo = 0xA0;
     else if (c == 0xED) n = 2, hi = 0x9F;  // no UTF-16 surrogates
@@ -49,7 +53,7 @@ std::size_t first_invalid_utf8(std::string_view text) {
     else if (c == 0xF0) n = 3, lo = 0x90;
     else if (c == 0xF4) n = 3, hi = 0x8F;  // nothing above U+10FFFF
     else if (c >= 0xF1 && c <= 0xF3) n = 3;
-    else return i;        // a continuation byte alone, an overlong lead, or 0xF5..0xFF
+    else return i;  // a continuation byte alone, an overlong lead, or 0xF5..0xFF
     if (i + static_cast<std::size_t>(n) >= text.size()) return i;  // cut short by the end
     for (int k = 1; k <= n; ++k) {
       const unsigned b = byte(i + static_cast<std::size_t>(k));
@@ -63,7 +67,8 @@ std::size_t first_invalid_utf8(std::string_view text) {
 YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   if (const std::size_t bad = first_invalid_utf8(text); bad != std::string_view::npos) {
     const std::size_t line_start = text.rfind('\n', bad == 0 ? 0 : bad - 1);
-    const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n'));
+    const std::size_t line =
+        1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n'));
     const std::size_t column = bad - (line_start == std::string::npos || bad == 0 ? 0 : line_start + 1) + 1;
     char hex[8];
     std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(text[bad]));

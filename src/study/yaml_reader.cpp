@@ -74,8 +74,8 @@ class Reader final : public ConfigVisitor {
     if (!e) return;
     const std::string kp = path_ + e->key;
     if (!e->value.IsSequence() || e->value.size() != 3)
-      fail(e->value, kp, "got " + kind_name(e->value) + "; expected a list of 3 values [x, y, z], each " +
-                             quantity_expected(dim));
+      fail(e->value, kp,
+           "got " + kind_name(e->value) + "; expected a list of 3 values [x, y, z], each " + quantity_expected(dim));
     for (std::size_t i = 0; i < 3; ++i)
       value[static_cast<Eigen::Index>(i)] =
           read_quantity(e->value[i], dim, Bounds::any(), kp + "[" + std::to_string(i) + "]");
@@ -135,8 +135,7 @@ class Reader final : public ConfigVisitor {
     value = scalar(e->value, path_ + e->key, "a string");
   }
 
-  void choice(std::string_view key, std::string& value, std::initializer_list<std::string_view> options,
-              Doc) override {
+  void choice(std::string_view key, std::string& value, std::initializer_list<std::string_view> options, Doc) override {
     const Entry* e = find(key);
     if (!e) return;
     const std::string kp = path_ + e->key;
@@ -182,8 +181,9 @@ class Reader final : public ConfigVisitor {
     }
     if (!bounds.contains(x)) {
       const std::string unit(si_unit(dim));
-      fail(n, kp, format_number(x) + (unit.empty() ? "" : " " + unit) + " is out of range; expected " +
-                      format_bounds(bounds, unit));
+      fail(n, kp,
+           format_number(x) + (unit.empty() ? "" : " " + unit) + " is out of range; expected " +
+               format_bounds(bounds, unit));
     }
     return x;
   }
@@ -212,9 +212,8 @@ void apply_yaml(const YAML::Node& node, const YamlSource& source, const VisitBod
   const std::string where_path = path.empty() ? "the study" : path.substr(0, path.size() - 1);
   if (node.IsNull()) return;
   if (!node.IsMap())
-    throw InputError(yaml_where(node, source),
-                     where_path + ": got " + kind_name(node) + "; expected a mapping of keys (" +
-                         join(config_keys(body)) + ")");
+    throw InputError(yaml_where(node, source), where_path + ": got " + kind_name(node) +
+                                                   "; expected a mapping of keys (" + join(config_keys(body)) + ")");
   const std::vector<std::string> known = config_keys(body);
   std::vector<std::string> accepted = known;
   accepted.insert(accepted.end(), skipped.begin(), skipped.end());
@@ -227,8 +226,7 @@ void apply_yaml(const YAML::Node& node, const YamlSource& source, const VisitBod
     const std::string key = k.Scalar();
     bool ok = false;
     for (const auto& a : accepted) ok = ok || a == key;
-    if (!ok)
-      throw InputError(yaml_where(k, source), path + key + ": " + with_options("unknown key", key, accepted));
+    if (!ok) throw InputError(yaml_where(k, source), path + key + ": " + with_options("unknown key", key, accepted));
     for (const auto& e : seen)
       if (e.key == key)
         throw InputError(yaml_where(k, source),

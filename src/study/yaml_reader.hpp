@@ -16,8 +16,8 @@ namespace needlesteer::study {
 
 /// Where nodes come from, for messages.
 struct YamlSource {
-  std::string name;            // the file path, or "--set 'k=v'"
-  bool has_positions = true;   // false for nodes built in code (their marks mean nothing)
+  std::string name;           // the file path, or "--set 'k=v'"
+  bool has_positions = true;  // false for nodes built in code (their marks mean nothing)
 };
 
 using VisitBody = std::function<void(ConfigVisitor&)>;
@@ -25,8 +25,8 @@ using VisitBody = std::function<void(ConfigVisitor&)>;
 /// Reads mapping `node` into the fields visited by `body`. `path` prefixes the key paths in
 /// messages ("variants[2]."); `skipped` keys are accepted but not read (the caller reads them).
 /// A null node (an empty section) changes nothing.
-void apply_yaml(const YAML::Node& node, const YamlSource& source, const VisitBody& body,
-                const std::string& path = "", const std::vector<std::string>& skipped = {});
+void apply_yaml(const YAML::Node& node, const YamlSource& source, const VisitBody& body, const std::string& path = "",
+                const std::vector<std::string>& skipped = {});
 
 /// "file:line:column" of a node (1-based), or the source name when there is no position.
 std::string yaml_where(const YAML::Node& node, const YamlSource& source);

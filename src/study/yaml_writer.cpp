@@ -9,8 +9,12 @@ namespace {
 class Writer final : public ConfigVisitor {
  public:
   Writer(std::string& out, int indent, std::string prefix, const FlatValues* baseline, FlatValues* flat)
-      : out_(out), pad_(static_cast<std::size_t>(indent), ' '), indent_(indent), prefix_(std::move(prefix)),
-        baseline_(baseline), flat_(flat) {}
+      : out_(out),
+        pad_(static_cast<std::size_t>(indent), ' '),
+        indent_(indent),
+        prefix_(std::move(prefix)),
+        baseline_(baseline),
+        flat_(flat) {}
 
   void quantity(std::string_view key, double& value, Dimension dim, Bounds, Doc) override {
     leaf(key, format_number(value), si_unit(dim));

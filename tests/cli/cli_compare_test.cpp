@@ -31,9 +31,19 @@ std::string quoted(const std::filesystem::path& p) {
 // two-sided p = 10/64 = 0.15625; iso better in 2 trials.
 void make_db(const std::filesystem::path& path) {
   ResultsDb db(path, ResultsDb::Open::kCreate);
-  const StudyRecord s{.name = "cmp", .source_path = "studies/cmp.yaml", .yaml = "", .resolved_yaml = "",
-                      .content_hash = "h", .trials = 7, .program_version = "0.1.0", .git_revision = "abc",
-                      .host = "h", .threads = 1, .shard = {}, .created_at = utc_now_iso8601(), .started_at = {},
+  const StudyRecord s{.name = "cmp",
+                      .source_path = "studies/cmp.yaml",
+                      .yaml = "",
+                      .resolved_yaml = "",
+                      .content_hash = "h",
+                      .trials = 7,
+                      .program_version = "0.1.0",
+                      .git_revision = "abc",
+                      .host = "h",
+                      .threads = 1,
+                      .shard = {},
+                      .created_at = utc_now_iso8601(),
+                      .started_at = {},
                       .finished_at = {}};
   std::vector<VariantRecord> v = {{0, 0, "iso", "iso-constraint", "", ""}, {0, 1, "obj", "obj-constraint", "", ""}};
   db.insert_study(s, v);
@@ -59,8 +69,8 @@ TEST(CliCompare, PrintsPairedTableAndJson) {
   ASSERT_EQ(text.code, exit_code::kOk) << text.err;
   EXPECT_NE(text.out.find("A = iso, B = obj"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("6 pair(s)"), std::string::npos) << text.out;
-  EXPECT_NE(text.out.find("1.2500"), std::string::npos) << text.out;   // mean d of the end error
-  EXPECT_NE(text.out.find("0.1562"), std::string::npos) << text.out;   // its exact p (10/64)
+  EXPECT_NE(text.out.find("1.2500"), std::string::npos) << text.out;    // mean d of the end error
+  EXPECT_NE(text.out.find("0.1562"), std::string::npos) << text.out;    // its exact p (10/64)
   EXPECT_EQ(text.out.find("variant "), std::string::npos) << text.out;  // not the summary tables
 
   const auto json = run_cli("results " + db + " --compare iso obj --json", dir.path());

@@ -17,9 +17,9 @@ using testing::run_cli;
 
 // The smoke gel with obj-constraint as the expert, a 2 x 2 target grid, 1 cm insertions.
 const std::string kStudy = cat({"study '", NEEDLESTEER_SOURCE_DIR, "/studies/smoke.yaml' --quiet",
-                               " --set controller.kind=obj-constraint --set trajectory.length=1cm",
-                               " --set targets.sampling=grid --set targets.grid_u=2 --set targets.grid_v=2",
-                               " --set targets.max_angle=0.2 --set dataset.record=true --set dataset.every=2"});
+                                " --set controller.kind=obj-constraint --set trajectory.length=1cm",
+                                " --set targets.sampling=grid --set targets.grid_u=2 --set targets.grid_v=2",
+                                " --set targets.max_angle=0.2 --set dataset.record=true --set dataset.every=2"});
 const std::string kArgs = kStudy + " --trials 4";
 
 // Every sample row with its trial index, as text (the comparison is exact).
@@ -47,8 +47,8 @@ TEST(CliDataset, SamplesAreStoredPerStepAndEqualAcrossThreadsAndShards) {
   ASSERT_EQ(run_cli(cat({kArgs, " --threads 2 --db '", db("two.sqlite"), "'"}), dir.path()).code, exit_code::kOk);
   ASSERT_EQ(run_cli(cat({kArgs, " --shard 0/2 --db '", db("s0.sqlite"), "'"}), dir.path()).code, exit_code::kOk);
   ASSERT_EQ(run_cli(cat({kArgs, " --shard 1/2 --db '", db("s1.sqlite"), "'"}), dir.path()).code, exit_code::kOk);
-  const auto merged = run_cli(cat({"merge '", db("m.sqlite"), "' '", db("s0.sqlite"), "' '", db("s1.sqlite"), "'"}),
-                              dir.path());
+  const auto merged =
+      run_cli(cat({"merge '", db("m.sqlite"), "' '", db("s0.sqlite"), "' '", db("s1.sqlite"), "'"}), dir.path());
   ASSERT_EQ(merged.code, exit_code::kOk) << merged.err;
 
   const std::string one = dump_samples(db("one.sqlite"));

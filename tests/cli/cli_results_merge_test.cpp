@@ -67,16 +67,15 @@ TEST(CliResults, PrintsTablesAndJson) {
     return k;
   };
   EXPECT_EQ(keys(j), (std::vector<std::string>{"study", "variants"}));
-  EXPECT_EQ(keys(j["study"]),
-            (std::vector<std::string>{"name", "source_path", "content_hash", "trials", "seed", "program_version",
-                                      "git_revision", "host", "threads", "shard", "created_at", "started_at",
-                                      "finished_at"}));
+  EXPECT_EQ(keys(j["study"]), (std::vector<std::string>{"name", "source_path", "content_hash", "trials", "seed",
+                                                        "program_version", "git_revision", "host", "threads", "shard",
+                                                        "created_at", "started_at", "finished_at"}));
   EXPECT_EQ(j["study"]["name"], "cli \"quoted\"");
   ASSERT_EQ(j["variants"].size(), 2u);
   const nn::Json& open = j["variants"][0];
-  EXPECT_EQ(keys(open), (std::vector<std::string>{"name", "controller", "trials", "status", "end_tip_error_m",
-                                                  "end_theta1_mean_rad", "end_theta2_mean_rad", "timings_ms",
-                                                  "samples"}));
+  EXPECT_EQ(keys(open),
+            (std::vector<std::string>{"name", "controller", "trials", "status", "end_tip_error_m",
+                                      "end_theta1_mean_rad", "end_theta2_mean_rad", "timings_ms", "samples"}));
   EXPECT_EQ(keys(open["status"]),
             (std::vector<std::string>{"pending", "running", "done", "failed", "diverged", "interrupted"}));
   EXPECT_EQ(keys(open["end_tip_error_m"]), (std::vector<std::string>{"mean", "std", "median", "max"}));
@@ -114,8 +113,8 @@ TEST(CliMerge, MergesShardsAndRefusesOtherStudies) {
   EXPECT_NE(ok.err.find("8 of 8 trials"), std::string::npos) << ok.err;
   const auto shown = run_cli("results --json '" + (dir / "m.sqlite").string() + "'", dir.path());
   EXPECT_NE(shown.out.find("\"done\": 4"), std::string::npos) << shown.out;
-  const auto other =
-      run_cli("merge '" + (dir / "m2.sqlite").string() + "' " + s0 + " '" + (dir / "x.sqlite").string() + "'", dir.path());
+  const auto other = run_cli(
+      "merge '" + (dir / "m2.sqlite").string() + "' " + s0 + " '" + (dir / "x.sqlite").string() + "'", dir.path());
   EXPECT_EQ(other.code, exit_code::kBadInput);
   EXPECT_NE(other.err.find("another study"), std::string::npos) << other.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "m2.sqlite"));

@@ -24,17 +24,17 @@ inline std::string cat(std::initializer_list<std::string_view> parts) {
 }
 
 struct CliResult {
-  int code = -1;       // exit status (-1: killed by a signal)
-  std::string out;     // stdout
-  std::string err;     // stderr
+  int code = -1;    // exit status (-1: killed by a signal)
+  std::string out;  // stdout
+  std::string err;  // stderr
 };
 
 /// Runs `NEEDLESTEER_EXE <args>` through the shell (args are shell words, quote as needed).
 inline CliResult run_cli(const std::string& args, const std::filesystem::path& scratch, bool in_scratch = false) {
   const auto out_file = scratch / "cli.stdout";
   const auto err_file = scratch / "cli.stderr";
-  const std::string cmd = (in_scratch ? "cd '" + scratch.string() + "' && " : std::string()) + "'" + NEEDLESTEER_EXE + "' " + args + " >'" + out_file.string() + "' 2>'" +
-                          err_file.string() + "'";
+  const std::string cmd = (in_scratch ? "cd '" + scratch.string() + "' && " : std::string()) + "'" + NEEDLESTEER_EXE +
+                          "' " + args + " >'" + out_file.string() + "' 2>'" + err_file.string() + "'";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -82,9 +82,8 @@ TEST(CliStudy, ExitCodesForUsageErrorsAndBadStudies) {
   // An empty file (what `sqlite3 file.sqlite` leaves after a look at a missing database) holds
   // nothing: --fresh replaces it.
   { std::ofstream empty(dir / "empty.sqlite"); }
-  const auto empty =
-      run_cli(cat({"study ", kSmoke, " --trials 1 --fresh --quiet --db '", (dir / "empty.sqlite").string(), "'"}),
-              dir.path());
+  const auto empty = run_cli(
+      cat({"study ", kSmoke, " --trials 1 --fresh --quiet --db '", (dir / "empty.sqlite").string(), "'"}), dir.path());
   EXPECT_EQ(empty.code, exit_code::kOk) << empty.err;
 }
 
@@ -92,9 +91,10 @@ TEST(CliStudy, ExitCodesForUsageErrorsAndBadStudies) {
 TEST(CliStudy, ValidateRefusesAMeshFileThatDoesNotLoad) {
   CliScratch dir("validate_mesh");
   { std::ofstream(dir / "garbage.msh") << "this is not a mesh\n$MeshFormat\nnonsense\n"; }
-  const auto v = run_cli(cat({"validate ", kSmoke, " --set tissue.mesh.source=gmsh --set 'tissue.mesh.file=",
-                              (dir / "garbage.msh").string(), "'"}),
-                         dir.path());
+  const auto v =
+      run_cli(cat({"validate ", kSmoke,
+                   " --set tissue.mesh.source=gmsh --set 'tissue.mesh.file=", (dir / "garbage.msh").string(), "'"}),
+              dir.path());
   EXPECT_EQ(v.code, exit_code::kBadInput) << v.err;
   EXPECT_NE(v.err.find("garbage.msh"), std::string::npos) << v.err;
   EXPECT_NE(v.err.find("Gmsh cannot read"), std::string::npos) << v.err;
@@ -134,7 +134,8 @@ TEST(CliStudy, VariantRunsOnlyTheNamedVariantsAndALaterRunTheRest) {
         << "  - name: slow\n    trajectory: {target_speed: 1 mm/s}\n";
   }
   const std::string db = (dir / "v.sqlite").string();
-  const std::string study = cat({"study '", (dir / "two.yaml").string(), "' --quiet --trials 2 --set trajectory.length=1cm --db '", db, "'"});
+  const std::string study =
+      cat({"study '", (dir / "two.yaml").string(), "' --quiet --trials 2 --set trajectory.length=1cm --db '", db, "'"});
   const auto first = run_cli(cat({study, " --variant slow"}), dir.path());
   ASSERT_EQ(first.code, exit_code::kOk) << first.err;
   {
@@ -142,7 +143,8 @@ TEST(CliStudy, VariantRunsOnlyTheNamedVariantsAndALaterRunTheRest) {
     EXPECT_EQ(d.query_int("SELECT COUNT(*) FROM trial t JOIN variant v ON t.variant_id = v.id WHERE v.name = 'slow'"
                           " AND t.status = 'done'"),
               2);
-    EXPECT_EQ(d.query_int("SELECT COUNT(*) FROM trial t JOIN variant v ON t.variant_id = v.id WHERE v.name = 'push'"), 0);
+    EXPECT_EQ(d.query_int("SELECT COUNT(*) FROM trial t JOIN variant v ON t.variant_id = v.id WHERE v.name = 'push'"),
+              0);
   }
   const auto unknown = run_cli(cat({study, " --variant fast"}), dir.path());
   EXPECT_EQ(unknown.code, exit_code::kBadInput);
@@ -180,8 +182,9 @@ TEST(CliStudy, TwoProcessesOnOneDatabaseRunEachTrialOnce) {
   EXPECT_EQ(trials_ran(a) + trials_ran(b), 4) << a << "\n" << b;
   EXPECT_GE(trials_ran(a), 0) << a;
   EXPECT_GE(trials_ran(b), 0) << b;
-  const auto single = run_cli(cat({"study ", kSmoke, " --trials 4 --threads 2 --quiet --db '",
-                                   (dir / "single.sqlite").string(), "'"}), dir.path());
+  const auto single =
+      run_cli(cat({"study ", kSmoke, " --trials 4 --threads 2 --quiet --db '", (dir / "single.sqlite").string(), "'"}),
+              dir.path());
   ASSERT_EQ(single.code, exit_code::kOk) << single.err;
   const std::string shared = testing::dump_metrics(db);
   EXPECT_NE(shared.find("0 open-loop 3|"), std::string::npos) << "guard: trial 3 is stored\n" << shared;
@@ -230,7 +233,8 @@ TEST(CliStudy, ADatabaseOnANetworkFileSystemIsRefused) {
   EXPECT_NE(nfs.err.find("--shard I/N"), std::string::npos) << nfs.err;
   EXPECT_TRUE(refused_left_nothing);
   EXPECT_EQ(allowed.code, exit_code::kOk) << allowed.err;
-  EXPECT_NE(allowed.err.find("warning: " + db + " is on a network file system (nfs)"), std::string::npos) << allowed.err;
+  EXPECT_NE(allowed.err.find("warning: " + db + " is on a network file system (nfs)"), std::string::npos)
+      << allowed.err;
   EXPECT_EQ(fuse.code, exit_code::kOk) << fuse.err;
   EXPECT_NE(fuse.err.find("is on a FUSE file system"), std::string::npos) << fuse.err;
   const auto local = run_cli(study, dir.path());

@@ -127,7 +127,7 @@ TEST(InsertionTrial, ControlAimsAtThePathAheadRecordKeepsTheTangent) {
   ASSERT_LT((t - Vec3::UnitX()).norm(), 1e-9);  // guard: the path runs along x (max_angle 0)
   const double before = -s.needle.tip().x();    // the tip starts tip_offset before the entry
   const Vec3 offset(0.0, 1e-3, 0.0);
-  for (Vec3& x : s.needle.x) x += offset;       // 1 mm off the path, still before the entry
+  for (Vec3& x : s.needle.x) x += offset;  // 1 mm off the path, still before the entry
   const Vec3 record = run.references(s, 0.0, InsertionRun::Aim::kRecord).target_tangent.normalized();
   const Vec3 control = run.references(s, 0.0, InsertionRun::Aim::kControl).target_tangent.normalized();
   EXPECT_LT((record - t).norm(), 1e-9);
@@ -259,7 +259,8 @@ TEST(InsertionTrial, StraightOpenLoopThroughTheSkinEndsDoneInTheGel) {
     (model.sim_model()->tissue().body_of_tet(p.at.tet) == 1 ? in_skin : in_gel)++;
   EXPECT_EQ(in_skin, 1);
   EXPECT_GE(in_gel, 2);  // its entry point and the 20 mm one
-  EXPECT_LT(max_lateral, 1e-5);  // measured 1.4e-17 m; the Kuhn split gives 0.11 mm  // skin and gel mirror symmetric about the axis
+  EXPECT_LT(max_lateral,
+            1e-5);  // measured 1.4e-17 m; the Kuhn split gives 0.11 mm  // skin and gel mirror symmetric about the axis
 }
 
 TEST(StateVtu, WritesTheFourFiles) {

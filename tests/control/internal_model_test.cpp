@@ -24,7 +24,7 @@ TrialConfig tilted_config(const std::string& controller) {
 
 struct Steps {
   std::vector<StepSample> steps;
-  std::vector<SimState> world_before;     // the world's state before each step
+  std::vector<SimState> world_before;      // the world's state before each step
   std::vector<SimState> controller_after;  // the controller's model state of each step
 };
 
@@ -84,8 +84,7 @@ TEST_P(InternalModel, AnotherModelCommandsOtherStepsInTheSameWorld) {
   // puncture the contact's response depends on the stiffness it believes).
   const size_t n = std::min(plain.steps.size(), other.steps.size());
   double largest = 0.0;
-  for (size_t k = 0; k < n; ++k)
-    largest = std::max(largest, (other.steps[k].delta_x - plain.steps[k].delta_x).norm());
+  for (size_t k = 0; k < n; ++k) largest = std::max(largest, (other.steps[k].delta_x - plain.steps[k].delta_x).norm());
   EXPECT_GT(largest, 1e-6);  // m (per 20 ms step): the commands differ, not only by round-off
   // The world is the world: its model is untouched, the controller's has the believed values.
   const InsertionModel model(c);

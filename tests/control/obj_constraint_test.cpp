@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-
 #include "control/jacobian_fd.hpp"
 #include "control/jacobian_test_probes.hpp"
 #include "core/error.hpp"
@@ -35,7 +34,8 @@ TEST(ObjConstraint, LinearizedRowsMatchTheRealStep) {
   const FdJacobian fd = central_difference_jacobian(gel, gel.base, 1e-5, 1e-4, w);
   const Eigen::MatrixXd Jp = c.rows_jacobian().topRows<3>();
   ASSERT_GT(fd.J.topRows<3>().norm(), 0.1);
-  EXPECT_LT((Jp - fd.J.topRows<3>()).norm(), 1e-10 * fd.J.topRows<3>().norm()) << "obj\n" << Jp << "\nfd\n"
+  EXPECT_LT((Jp - fd.J.topRows<3>()).norm(), 1e-10 * fd.J.topRows<3>().norm()) << "obj\n"
+                                                                               << Jp << "\nfd\n"
                                                                                << fd.J.topRows<3>();
 }
 
@@ -49,7 +49,8 @@ TEST(ObjConstraint, RcmRowsFollowTheGrowingWeight) {
   ObjConstraintController c(ObjConstraintConfig{}, w, setup_with(1.0, 10.0));
   c.command(gel.context(w));
   // 1.9e-15 measured; 1e-12 allowed.
-  EXPECT_LT((c.rows_value().tail<3>() - weighted_rcm(held.e_rcm, w)).norm(), 1e-12 * weighted_rcm(held.e_rcm, w).norm());
+  EXPECT_LT((c.rows_value().tail<3>() - weighted_rcm(held.e_rcm, w)).norm(),
+            1e-12 * weighted_rcm(held.e_rcm, w).norm());
   // The floor here is the controller's linearization, not the differences (the same from 0.1x
   // to 4x the steps): the rows take the closest shaft point, the shaft tangent and the weight's
   // derivative at the step's start, while the finished step has advanced the needle, and keep
@@ -62,8 +63,9 @@ TEST(ObjConstraint, RcmRowsFollowTheGrowingWeight) {
   const FdJacobian fd = central_difference_jacobian(gel, gel.base, 1e-5, 1e-4, w);
   const Eigen::MatrixXd Jr = c.rows_jacobian().bottomRows<3>();
   ASSERT_GT(fd.J.bottomRows<3>().norm(), 1e-3);
-  EXPECT_LT((Jr - fd.J.bottomRows<3>()).norm(), 1e-2 * fd.J.bottomRows<3>().norm()) << "obj\n" << Jr << "\nfd\n"
-                                                                                   << fd.J.bottomRows<3>();
+  EXPECT_LT((Jr - fd.J.bottomRows<3>()).norm(), 1e-2 * fd.J.bottomRows<3>().norm()) << "obj\n"
+                                                                                    << Jr << "\nfd\n"
+                                                                                    << fd.J.bottomRows<3>();
 }
 
 TEST(ObjConstraint, AStepReducesTheObjectiveOnTheGel) {

@@ -38,9 +38,9 @@ TEST(Objectives, KnownValuesForConstructedMisalignments) {
   const auto needle = straight_needle();
   ObjectiveInputs in = aligned(needle);
   in.target = needle.back() + Vec3(0.001, -0.002, 0.003);
-  in.tip_direction = so3_exp(Vec3(0, 0, 0.3)) * Vec3::UnitX();        // theta_1 = 0.3
-  in.base_direction = so3_exp(Vec3(0, 0.2, 0)) * Vec3::UnitX();       // theta_2 = 0.2
-  in.entry_point = Vec3(0.0, 0.001, -0.0005);                         // off the shaft
+  in.tip_direction = so3_exp(Vec3(0, 0, 0.3)) * Vec3::UnitX();   // theta_1 = 0.3
+  in.base_direction = so3_exp(Vec3(0, 0.2, 0)) * Vec3::UnitX();  // theta_2 = 0.2
+  in.entry_point = Vec3(0.0, 0.001, -0.0005);                    // off the shaft
   const Objectives o = compute_objectives(in);
   EXPECT_NEAR((o.e_p - Vec3(0.001, -0.002, 0.003)).norm(), 0.0, 1e-15);
   EXPECT_NEAR(o.theta1, 0.3, 1e-14);
@@ -93,7 +93,7 @@ TEST(Objectives, RcmWeightDoublesAtItsRadiusAndGrowsPastIt) {
   w.rcm = 0.1;
   w.rcm_radius = 1e-3;
   const Vec3 dir = Vec3(1, -2, 2) / 3.0;
-  EXPECT_NEAR(weighted_rcm(1e-6 * dir, w).norm() / 1e-6, 0.1, 1e-6 * 0.1);  // small push: rcm (1 + 1e-6)
+  EXPECT_NEAR(weighted_rcm(1e-6 * dir, w).norm() / 1e-6, 0.1, 1e-6 * 0.1);           // small push: rcm (1 + 1e-6)
   EXPECT_NEAR((weighted_rcm(1e-3 * dir, w) - 0.2 * 1e-3 * dir).norm(), 0.0, 1e-16);  // at the radius: 2 rcm
   EXPECT_NEAR((weighted_rcm(3e-3 * dir, w) - 1.0 * 3e-3 * dir).norm(), 0.0, 1e-15);  // 3 radii: 10 rcm
   w.rcm_radius = 0.0;

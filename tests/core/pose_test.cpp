@@ -34,8 +34,8 @@ TEST(Pose, ExpMatchesAngleAxis) {
 
 TEST(Pose, LogInvertsExpForAllAngles) {
   Rng r(2);
-  const double angles[] = {0.0, 1e-12, 1e-9, 1e-7, 1e-6, 1e-5, 1e-3, 0.1, 1.0, 2.0, 3.0,
-                           kPi - 1e-3, kPi - 1e-4, kPi - 1e-5, kPi - 1e-7, kPi - 1e-9};
+  const double angles[] = {0.0, 1e-12, 1e-9, 1e-7,       1e-6,       1e-5,       1e-3,       0.1,
+                           1.0, 2.0,   3.0,  kPi - 1e-3, kPi - 1e-4, kPi - 1e-5, kPi - 1e-7, kPi - 1e-9};
   for (const double angle : angles) {
     for (int i = 0; i < 20; ++i) {
       const Vec3 w = angle * random_unit(r);

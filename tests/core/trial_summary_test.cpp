@@ -13,7 +13,8 @@ namespace {
 // Step i of n: tip_error i mm, theta1 0.01 (even i) / 0.03 (odd i), theta2 0.5 except 1.5 at
 // the last step, rcm_error 0 for i < n / 2 and 2 mm after, depth i mm; timings 100, 2 and 50 ms
 // before the tail, the given values in it.
-TrialResult made_up(int n, const std::vector<double>& mm, const std::vector<double>& inv, const std::vector<double>& fe) {
+TrialResult made_up(int n, const std::vector<double>& mm, const std::vector<double>& inv,
+                    const std::vector<double>& fe) {
   TrialResult r;
   const int tail = static_cast<int>(mm.size());
   for (int i = 0; i < n; ++i) {
@@ -42,12 +43,12 @@ TEST(Summarize, FortyStepsByHand) {
   EXPECT_DOUBLE_EQ(s.end_theta2, 1.5);
   EXPECT_DOUBLE_EQ(s.end_rcm_error, 2e-3);
   EXPECT_DOUBLE_EQ(s.end_depth, 39e-3);
-  EXPECT_DOUBLE_EQ(s.mean_tip_error, 19.5e-3);    // (0 + ... + 39) / 40 mm
+  EXPECT_DOUBLE_EQ(s.mean_tip_error, 19.5e-3);  // (0 + ... + 39) / 40 mm
   EXPECT_DOUBLE_EQ(s.max_tip_error, 39e-3);
-  EXPECT_DOUBLE_EQ(s.mean_theta1, 0.02);          // 20 x 0.01 + 20 x 0.03 over 40
-  EXPECT_DOUBLE_EQ(s.mean_theta2, 0.525);         // (39 x 0.5 + 1.5) / 40
-  EXPECT_DOUBLE_EQ(s.mean_rcm_error, 1e-3);       // 20 x 2 mm over 40
-  EXPECT_DOUBLE_EQ(s.mean_step_ms, 138.05);       // (36 x 152 + 20 + 20 + 10) / 40
+  EXPECT_DOUBLE_EQ(s.mean_theta1, 0.02);     // 20 x 0.01 + 20 x 0.03 over 40
+  EXPECT_DOUBLE_EQ(s.mean_theta2, 0.525);    // (39 x 0.5 + 1.5) / 40
+  EXPECT_DOUBLE_EQ(s.mean_rcm_error, 1e-3);  // 20 x 2 mm over 40
+  EXPECT_DOUBLE_EQ(s.mean_step_ms, 138.05);  // (36 x 152 + 20 + 20 + 10) / 40
   EXPECT_DOUBLE_EQ(s.end_mm_ms, 4.5);
   EXPECT_DOUBLE_EQ(s.end_inv_ms, 6.0);
   EXPECT_DOUBLE_EQ(s.end_fe_ms, 2.5);
@@ -59,7 +60,7 @@ TEST(Summarize, OddTailAndTheOneStepFloor) {
   EXPECT_DOUBLE_EQ(a.end_mm_ms, 5.0);
   EXPECT_DOUBLE_EQ(a.end_inv_ms, 0.5);
   EXPECT_DOUBLE_EQ(a.end_fe_ms, 9.0);
-  EXPECT_DOUBLE_EQ(a.mean_tip_error, 17e-3);  // (0 + ... + 34) / 35 mm
+  EXPECT_DOUBLE_EQ(a.mean_tip_error, 17e-3);           // (0 + ... + 34) / 35 mm
   EXPECT_DOUBLE_EQ(a.mean_rcm_error, 2e-3 * 18 / 35);  // steps 17..34 at 2 mm
   // 5 steps: 5 / 10 = 0, at least one: the last step's timings.
   const TrialSummary b = summarize(made_up(5, {3}, {4}, {6}));

@@ -38,7 +38,8 @@ TEST(BeamInterpolation, PassesThroughNodesAndIsContinuous) {
   const Bent b;
   const BeamModel& m = b.model;
   ASSERT_GT((b.state.tip() - b.base.apply(Vec3(m.length(), 0, 0))).norm(), 0.02);  // really bent
-  for (int i = 0; i < m.nodes(); ++i) EXPECT_LT((beam_point(m, b.state, m.abscissa(i)).position - b.state.x[i]).norm(), 1e-14);
+  for (int i = 0; i < m.nodes(); ++i)
+    EXPECT_LT((beam_point(m, b.state, m.abscissa(i)).position - b.state.x[i]).norm(), 1e-14);
   for (int i = 1; i + 1 < m.nodes(); ++i) {
     const double s = m.abscissa(i), eps = 1e-9;
     const BeamPoint lo = beam_point(m, b.state, s - eps), hi = beam_point(m, b.state, s + eps);

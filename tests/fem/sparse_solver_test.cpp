@@ -17,7 +17,8 @@ TEST(SparseSolver, BackendsAgreeOnTissueSystem) {
   assemble_free_system(m, R, 1.0, 0.02 * 0.12, A);
   Eigen::MatrixXd B = Eigen::MatrixXd::Random(m.num_free_dofs(), 3);
   Eigen::MatrixXd ref;
-  for (auto backend : {SparseBackend::kEigenLdlt, SparseBackend::kCholmodSimplicial, SparseBackend::kCholmodSupernodal}) {
+  for (auto backend :
+       {SparseBackend::kEigenLdlt, SparseBackend::kCholmodSimplicial, SparseBackend::kCholmodSupernodal}) {
     SparseSolver s(backend);
     s.analyze(A);
     s.factorize(A);

@@ -18,7 +18,8 @@ namespace {
 
 // nx 1 cm cells along x from x0, 2 x 2 cells of 2 x 2 cm across.
 TetMesh box(double x0, int nx) {
-  return make_box_mesh({.size = Vec3(0.01 * nx, 0.02, 0.02), .origin = Vec3(x0, 0, 0), .cells_x = nx, .cells_y = 2, .cells_z = 2});
+  return make_box_mesh(
+      {.size = Vec3(0.01 * nx, 0.02, 0.02), .origin = Vec3(x0, 0, 0), .cells_x = nx, .cells_y = 2, .cells_z = 2});
 }
 
 TissueMaterial material(double E, double density, double alpha, double beta) {
@@ -89,7 +90,8 @@ TEST(TissueBodies, SystemMatrixUsesEachBodysRayleighTerms) {
   sys.assemble(s, Vec3(0, -9.81, 0));
   SparseMatrix K = m->full_pattern().make_matrix();
   assemble_stiffness(*m, s.rotations, K);
-  Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(m->num_dofs(), -1.0, 2.0), Aw_free(m->num_free_dofs()), w_free(m->num_free_dofs());
+  Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(m->num_dofs(), -1.0, 2.0), Aw_free(m->num_free_dofs()),
+                  w_free(m->num_free_dofs());
   for (int i : m->fixed_nodes()) w.segment<3>(3 * i).setZero();
   m->gather_free(w, w_free);
   Aw_free = sys.system_matrix() * w_free;

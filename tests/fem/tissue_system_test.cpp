@@ -136,7 +136,8 @@ TEST(TissueSystem, FixedNodesFollowPrescribedMotion) {
     sys.assemble(s, Vec3::Zero());
     sys.integrate(s, sys.solve_free_motion());
   }
-  for (int i : m->fixed_nodes()) EXPECT_LT((s.x.segment<3>(3 * i) - motion.apply(m->rest_positions().segment<3>(3 * i))).norm(), 1e-15);
+  for (int i : m->fixed_nodes())
+    EXPECT_LT((s.x.segment<3>(3 * i) - motion.apply(m->rest_positions().segment<3>(3 * i))).norm(), 1e-15);
   // After 4 s with damping the whole gel has followed the rigid motion (no elastic load).
   double worst = 0;
   for (int i = 0; i < m->num_nodes(); ++i)

@@ -60,7 +60,10 @@ TEST_F(CliTrain, BadInputExitsWith3AndUsageWith2) {
   EXPECT_EQ(bad.code, exit_code::kBadInput);
   EXPECT_NE(bad.err.find("bad.yaml:3:3: data.evry: unknown key; did you mean 'every'?"), std::string::npos) << bad.err;
 
-  { Database foreign(dir_ / "foreign.sqlite", Database::Mode::kReadWriteCreate); foreign.exec("CREATE TABLE t (x);"); }
+  {
+    Database foreign(dir_ / "foreign.sqlite", Database::Mode::kReadWriteCreate);
+    foreign.exec("CREATE TABLE t (x);");
+  }
   const auto foreign = run_cli("train " + q("small.yaml") + " --set data.databases=[foreign.sqlite]", dir_.path());
   EXPECT_EQ(foreign.code, exit_code::kBadInput);
   EXPECT_NE(foreign.err.find("not a needlesteer results database"), std::string::npos) << foreign.err;
@@ -82,11 +85,13 @@ TEST_F(CliTrain, BadInputExitsWith3AndUsageWith2) {
 
 TEST_F(CliTrain, SigtermKeepsTheBestModelStoresInterruptedAndExits130) {
   const std::string err = (dir_ / "train.err").string();
-  const std::string script =
-      "'" + std::string(NEEDLESTEER_EXE) + "' train " + q("small.yaml") +
-      " --set optimizer.epochs=100000 2>'" + err + "' & pid=$!; "
-      "i=0; while [ $i -lt 600 ] && ! grep -q 'epoch  *2/' '" + err + "' 2>/dev/null; do sleep 0.05; i=$((i+1)); done; "
-      "kill -TERM $pid; wait $pid; exit $?";
+  const std::string script = "'" + std::string(NEEDLESTEER_EXE) + "' train " + q("small.yaml") +
+                             " --set optimizer.epochs=100000 2>'" + err +
+                             "' & pid=$!; "
+                             "i=0; while [ $i -lt 600 ] && ! grep -q 'epoch  *2/' '" +
+                             err +
+                             "' 2>/dev/null; do sleep 0.05; i=$((i+1)); done; "
+                             "kill -TERM $pid; wait $pid; exit $?";
   write_file(dir_ / "sigterm.sh", script);
   const int status = std::system(("sh '" + (dir_ / "sigterm.sh").string() + "'").c_str());
   ASSERT_TRUE(WIFEXITED(status));

@@ -11,16 +11,16 @@
 #include "core/pose.hpp"
 #include "learn/dataset.hpp"
 #include "learn/split.hpp"
-#include "store/sqlite.hpp"
 #include "learn_test_util.hpp"
+#include "store/sqlite.hpp"
 
 namespace needlesteer::learn {
 namespace {
 
 using testing::make_dataset_db;
+using testing::ScratchDir;
 using testing::synthetic_geometry;
 using testing::synthetic_target_step;
-using testing::ScratchDir;
 using testing::SyntheticStudy;
 
 std::string error_of(const DataConfig& d, const std::vector<std::filesystem::path>& paths) {
@@ -227,7 +227,7 @@ TEST(Dataset, MaxEndErrorKeepsTheSuccessfulDemonstrations) {
   make_dataset_db(dir / "a.sqlite", s);
   {
     Database db(dir / "a.sqlite", Database::Mode::kReadWrite);
-    db.exec("UPDATE trial SET end_tip_error = 1e-3 * trial_index");  // 0, 1, 2, 3, 4 mm
+    db.exec("UPDATE trial SET end_tip_error = 1e-3 * trial_index");          // 0, 1, 2, 3, 4 mm
     db.exec("UPDATE trial SET end_tip_error = NULL WHERE trial_index = 1");  // not stored: left out
   }
   DataConfig data;
@@ -327,8 +327,9 @@ TEST(Split, PreparedPartsHoldWholeInsertionsAndTheScalerIsFittedOnTrainOnly) {
   // The first training row, standardized by hand.
   const PartData& t = p.part(Part::kTrain);
   for (int c = 0; c < 14; ++c)
-    EXPECT_FLOAT_EQ(t.inputs(0, c), static_cast<float>((rows[train[0]][static_cast<std::size_t>(c)] -
-                                                        p.input_scaler.mean[c]) / p.input_scaler.scale[c]));
+    EXPECT_FLOAT_EQ(t.inputs(0, c),
+                    static_cast<float>((rows[train[0]][static_cast<std::size_t>(c)] - p.input_scaler.mean[c]) /
+                                       p.input_scaler.scale[c]));
   // Given scalers are used as they are (identity: standardized = raw).
   Scalers identity;
   identity.input = {Eigen::VectorXd::Zero(14), Eigen::VectorXd::Ones(14)};

@@ -21,7 +21,7 @@ namespace needlesteer::testing {
 struct SyntheticStudy {
   std::string name = "synthetic";
   std::vector<std::string> variants{"expert"};
-  int trials = 10;                 // per variant
+  int trials = 10;  // per variant
   int samples_per_trial = 50;
   std::uint64_t seed = 7;
   std::vector<std::string> statuses;  // per trial index (cycled); empty: all done
@@ -141,10 +141,13 @@ inline std::filesystem::path write_file(const std::filesystem::path& path, const
 /// A small, fast training file over `db` (relative to the file's folder).
 inline std::string small_training_yaml(const std::string& db = "data.sqlite", const std::string& extra = "") {
   return "train:\n  name: small\n  scenario: Synthetic\n  seed: 3\n  threads: 1\n"
-         "data:\n  databases: [" + db + "]\n"
+         "data:\n  databases: [" +
+         db +
+         "]\n"
          "network:\n  kind: fcn\n  hidden: [16, 16]\n"
          "optimizer:\n  learning_rate: 0.01\n  batch_size: 64\n  epochs: 3\n  patience: 0\n"
-         "output:\n  model: small.nsmodel\n" + extra;
+         "output:\n  model: small.nsmodel\n" +
+         extra;
 }
 
 }  // namespace needlesteer::testing

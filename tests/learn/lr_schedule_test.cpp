@@ -38,9 +38,9 @@ TEST(LrSchedule, PlateauReducesAfterPatienceEpochsWithoutImprovementDownToTheFlo
   c.factor = 0.5;
   c.min_learning_rate = 0.3;
   LrSchedule s(c, 1.0, 20);
-  EXPECT_EQ(s.after_epoch(1, 1.0), 1.0);  // first: the best
-  EXPECT_EQ(s.after_epoch(2, 0.9), 1.0);  // better
-  EXPECT_EQ(s.after_epoch(3, 0.9), 1.0);  // 1 bad (equal is not better)
+  EXPECT_EQ(s.after_epoch(1, 1.0), 1.0);   // first: the best
+  EXPECT_EQ(s.after_epoch(2, 0.9), 1.0);   // better
+  EXPECT_EQ(s.after_epoch(3, 0.9), 1.0);   // 1 bad (equal is not better)
   EXPECT_EQ(s.after_epoch(4, 0.95), 0.5);  // 2 bad: reduce
   EXPECT_EQ(s.after_epoch(5, 0.95), 0.5);
   EXPECT_EQ(s.after_epoch(6, 0.95), 0.3);  // floor

@@ -2,8 +2,8 @@
 // define(), since C++ cannot script a class) with the parameter names of schema/model_format.md,
 // as torch.jit.script(FCN(...)).save() writes them from Python. The only test file with libtorch.
 #include <gtest/gtest.h>
-#include "core/layers.hpp"
 #include <torch/script.h>
+#include "core/layers.hpp"
 
 #include "core/error.hpp"
 #include "learn/torch_import.hpp"
@@ -27,12 +27,12 @@ struct ModuleSpec {
   std::string activation = "torch.relu";  // the forward's; anything else differs from the architecture
   bool forward = true;
   std::optional<Scalers> scalers;
-  int scaler_buffers = 4;                 // how many of the four to write
+  int scaler_buffers = 4;  // how many of the four to write
 };
 
 torch::Tensor tensor_of(const nn::Weights::mapped_type& m, bool bias) {
-  const std::vector<std::int64_t> shape = bias ? std::vector<std::int64_t>{m.rows()}
-                                               : std::vector<std::int64_t>{m.rows(), m.cols()};
+  const std::vector<std::int64_t> shape =
+      bias ? std::vector<std::int64_t>{m.rows()} : std::vector<std::int64_t>{m.rows(), m.cols()};
   return torch::from_blob(const_cast<float*>(m.data()), shape, torch::kFloat32).clone();
 }
 
@@ -40,8 +40,10 @@ int g_class = 0;  // unique class names: each jit::Module is its own TorchScript
 
 torch::jit::Module linear(const ModuleSpec& s, const std::string& name) {
   torch::jit::Module l("Linear" + std::to_string(g_class++));
-  if (s.weights.count(name + ".weight")) l.register_parameter("weight", tensor_of(s.weights.at(name + ".weight"), false), false);
-  if (s.weights.count(name + ".bias")) l.register_parameter("bias", tensor_of(s.weights.at(name + ".bias"), true), false);
+  if (s.weights.count(name + ".weight"))
+    l.register_parameter("weight", tensor_of(s.weights.at(name + ".weight"), false), false);
+  if (s.weights.count(name + ".bias"))
+    l.register_parameter("bias", tensor_of(s.weights.at(name + ".bias"), true), false);
   if (s.forward) l.define("def forward(self, x):\n  return torch.linear(x, self.weight, self.bias)\n");
   return l;
 }
@@ -66,8 +68,9 @@ void save_module(const std::filesystem::path& path, const ModuleSpec& s) {
       const std::string p = "blocks." + std::to_string(k) + ".";
       b.register_module("fc1", linear(s, p + "fc1"));
       b.register_module("fc2", linear(s, p + "fc2"));
-      if (s.forward) b.define("def forward(self, x):\n  return " + act + "(x + self.fc2.forward(" + act +
-                              "(self.fc1.forward(x))))\n");
+      if (s.forward)
+        b.define("def forward(self, x):\n  return " + act + "(x + self.fc2.forward(" + act +
+                 "(self.fc1.forward(x))))\n");
       blocks.register_module(std::to_string(k), b);
       body += "  x = getattr(self.blocks, '" + std::to_string(k) + "').forward(x)\n";
     }
@@ -81,8 +84,8 @@ void save_module(const std::filesystem::path& path, const ModuleSpec& s) {
                                   &s.scalers->output.scale};
     const char* names[] = {"input_mean", "input_scale", "output_mean", "output_scale"};
     for (int i = 0; i < s.scaler_buffers; ++i)
-      m.register_buffer(names[i], torch::from_blob(const_cast<double*>(v[i]->data()), {v[i]->size()},
-                                                   torch::kFloat64).clone());
+      m.register_buffer(names[i],
+                        torch::from_blob(const_cast<double*>(v[i]->data()), {v[i]->size()}, torch::kFloat64).clone());
   }
   body += "  return self.out.forward(x)\n";
   if (s.forward) m.define(body);
@@ -146,8 +149,8 @@ TEST_F(Import, AnFcnModuleIsEvaluatedAndStoredAsImported) {
   to.seed = 21;
   TorchTrainer check(s.arch, to);
   const TrainingSpec spec = load_training(file_);
-  const PreparedData data = prepare_data(load_dataset(spec.config.data, spec.database_paths(), 3),
-                                         spec.config.data.split, 3);
+  const PreparedData data =
+      prepare_data(load_dataset(spec.config.data, spec.database_paths(), 3), spec.config.data.split, 3);
   EXPECT_EQ(m.input_scaler.mean, data.input_scaler.mean);
   EXPECT_EQ(check.evaluate(TensorSet(data.part(Part::kTest))).overall, o.final_loss);
 
@@ -168,8 +171,7 @@ TEST_F(Import, AnRfcnModuleBringsItsOwnScalers) {
   sc.output = {Eigen::VectorXd::LinSpaced(6, 1, 2), Eigen::VectorXd::LinSpaced(6, 0.1, 0.2)};
   s.scalers = sc;
   save_module(dir_ / "rfcn.pt", s);
-  const RunOutcome o =
-      run(dir_ / "rfcn.pt", {"network.kind=rfcn", "network.width=12", "network.blocks=2"});
+  const RunOutcome o = run(dir_ / "rfcn.pt", {"network.kind=rfcn", "network.width=12", "network.blocks=2"});
   EXPECT_EQ(o.model.input_scaler.mean, sc.input.mean);
   EXPECT_EQ(o.model.output_scaler.scale, sc.output.scale);
   EXPECT_EQ(o.model.weights.at("blocks.1.fc1.weight"), s.weights.at("blocks.1.fc1.weight"));
@@ -179,8 +181,9 @@ TEST_F(Import, AMismatchingModuleIsAnInputErrorNamingTheTensor) {
   ModuleSpec wrong_shape = fcn16();
   wrong_shape.weights["hidden.1.weight"] = nn::Weights::mapped_type::Ones(8, 16);
   wrong_shape.forward = false;
-  EXPECT_NE(error_of(wrong_shape).find("tensor 'hidden.1.weight' has shape [8, 16]; network: fcn [16, 16] needs "
-                                       "[16, 16]"),
+  EXPECT_NE(error_of(wrong_shape)
+                .find("tensor 'hidden.1.weight' has shape [8, 16]; network: fcn [16, 16] needs "
+                      "[16, 16]"),
             std::string::npos)
       << error_of(wrong_shape);
 

@@ -69,12 +69,13 @@ TEST(TrainingLoader, DefaultsFillEveryKeyAndPathsResolveNextToTheFile) {
 
 TEST(TrainingLoader, ResolvedYamlReadsBackToTheSameConfig) {
   ScratchDir dir("learn");
-  const auto file = write_file(dir / "t.yaml",
-                               "train: {name: run1, seed: 18446744073709551615}\n"
-                               "data:\n  databases: [a.sqlite, 'b c.sqlite']\n  variants: [x, y]\n"
-                               "  statuses: [done, failed]\n  every: 3\n  split: {train: 0.5, validation: 0.25, test: 0.25}\n"
-                               "network: {kind: rfcn, width: 32, blocks: 2, hidden: [8]}\n"
-                               "optimizer: {schedule: {kind: cosine, min_learning_rate: 1e-5}}\n");
+  const auto file =
+      write_file(dir / "t.yaml",
+                 "train: {name: run1, seed: 18446744073709551615}\n"
+                 "data:\n  databases: [a.sqlite, 'b c.sqlite']\n  variants: [x, y]\n"
+                 "  statuses: [done, failed]\n  every: 3\n  split: {train: 0.5, validation: 0.25, test: 0.25}\n"
+                 "network: {kind: rfcn, width: 32, blocks: 2, hidden: [8]}\n"
+                 "optimizer: {schedule: {kind: cosine, min_learning_rate: 1e-5}}\n");
   const TrainingSpec s = load_training(file);
   const auto again = write_file(dir / "again.yaml", s.resolved_yaml);
   const TrainingSpec r = load_training(again);
@@ -123,8 +124,9 @@ TEST(TrainingLoader, UnknownKeyNamesFileLineColumnAndSuggests) {
 TEST(TrainingLoader, BadValuesAreInputErrorsWithTheKey) {
   ScratchDir dir("learn");
   const auto cases = std::vector<std::pair<std::string, std::string>>{
-      {"data: {databases: [a.sqlite], statuses: [don]}\n", "data.statuses[0]: 'don' is not a trial status; did you "
-                                                          "mean 'done'?"},
+      {"data: {databases: [a.sqlite], statuses: [don]}\n",
+       "data.statuses[0]: 'don' is not a trial status; did you "
+       "mean 'done'?"},
       {"data: {databases: a.sqlite}\n", "data.databases: got 'a.sqlite'; expected a list of database paths"},
       {"data: {databases: [a.sqlite]}\nnetwork: {hidden: [512, 0]}\n", "network.hidden[1]: got '0'"},
       {"data: {databases: [a.sqlite]}\nnetwork: {kind: cnn}\n", "network.kind: 'cnn' is not a valid choice"},

@@ -155,9 +155,9 @@ TEST(TrainingRun, RfcnTrainsAndEarlyStoppingKeepsTheBestEpoch) {
   s.samples_per_trial = 40;
   make_dataset_db(dir / "data.sqlite", s);
   const auto file = write_file(dir / "small.yaml", small_training_yaml());
-  const RunOutcome o = train(file, {"network.kind=rfcn", "network.width=16", "network.blocks=2",
-                                    "optimizer.epochs=40", "optimizer.patience=2", "optimizer.learning_rate=0.05",
-                                    "optimizer.schedule.kind=step", "optimizer.schedule.step_epochs=5"});
+  const RunOutcome o = train(
+      file, {"network.kind=rfcn", "network.width=16", "network.blocks=2", "optimizer.epochs=40", "optimizer.patience=2",
+             "optimizer.learning_rate=0.05", "optimizer.schedule.kind=step", "optimizer.schedule.step_epochs=5"});
   EXPECT_EQ(o.status, "done");
   EXPECT_EQ(o.model.arch.kind, "rfcn");
   EXPECT_EQ(o.model.weights.count("blocks.1.fc2.weight"), 1u);
@@ -192,7 +192,10 @@ TEST(TrainingRun, RefusesAForeignOutputDatabaseAndTooFewInsertions) {
   SyntheticStudy s;
   s.trials = 2;
   make_dataset_db(dir / "data.sqlite", s);
-  { Database foreign(dir / "foreign.sqlite", Database::Mode::kReadWriteCreate); foreign.exec("CREATE TABLE t (x);"); }
+  {
+    Database foreign(dir / "foreign.sqlite", Database::Mode::kReadWriteCreate);
+    foreign.exec("CREATE TABLE t (x);");
+  }
   const auto file = write_file(dir / "small.yaml", small_training_yaml());
   EXPECT_THROW(train(file, {"output.database=foreign.sqlite"}), InputError);
   try {

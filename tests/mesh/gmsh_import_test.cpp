@@ -1,6 +1,6 @@
+#include <gmsh.h>
 #include <gtest/gtest.h>
 #include "core/layers.hpp"
-#include <gmsh.h>
 
 #include <filesystem>
 #include <fstream>

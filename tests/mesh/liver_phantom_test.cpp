@@ -113,8 +113,7 @@ TEST(LiverPhantom, SurfaceResolutionIsNearThePapersAndMeshSizeRefinesIt) {
   const TetMesh fine = load_mesh(phantom(0.012), "");  // every tet (both bodies)
   const TetMesh fine_liver = load_mesh_volumes(phantom(0.012), {"liver"}).front();
   EXPECT_GT(surface_triangles(fine_liver), 3 * surface_triangles(coarse[0]));
-  EXPECT_EQ(fine.num_tets(), fine_liver.num_tets() +
-                                 load_mesh_volumes(phantom(0.012), {"skin"}).front().num_tets());
+  EXPECT_EQ(fine.num_tets(), fine_liver.num_tets() + load_mesh_volumes(phantom(0.012), {"skin"}).front().num_tets());
 }
 
 TEST(LiverPhantom, TheSameMeshOnEveryBuild) {

@@ -11,9 +11,7 @@
 namespace needlesteer::nn {
 namespace {
 
-Vec3 random_unit(Rng& r) {
-  return Vec3(r.normal(), r.normal(), r.normal()).normalized();
-}
+Vec3 random_unit(Rng& r) { return Vec3(r.normal(), r.normal(), r.normal()).normalized(); }
 
 SampleGeometry random_geometry(std::uint64_t seed) {
   Rng r(seed);

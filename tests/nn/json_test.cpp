@@ -28,8 +28,9 @@ TEST(NnJson, CompactLayout) {
 }
 
 TEST(NnJson, SpacedLayout) {  // the separators of Python's json.dumps
-  EXPECT_EQ(json_text(sample(), JsonLayout::kSpaced),
-            R"({"a": -3, "b": ["x", true, 0.5, null], "c": {}, "d": {"k": [1, 2]}, "e": [], "u": 18446744073709551615})");
+  EXPECT_EQ(
+      json_text(sample(), JsonLayout::kSpaced),
+      R"({"a": -3, "b": ["x", true, 0.5, null], "c": {}, "d": {"k": [1, 2]}, "e": [], "u": 18446744073709551615})");
 }
 
 TEST(NnJson, IndentedLayoutBreaksOnlyContainersOfContainers) {
@@ -94,7 +95,8 @@ TEST(NnJson, EscapesStrings) {
 
 TEST(NnJson, ParsesAndGivesTheTopLevelMembersVerbatim) {
   const JsonDocument d = parse_json(
-      " {\"a\" : [1, {\"b\": null}] ,\"p\":{\"x\":\"}\"},\"e\\\"q\":-0.5e+3, \"s\" : \"t\\\"\" ,\"n\":12,\"t\":true}\n");
+      " {\"a\" : [1, {\"b\": null}] ,\"p\":{\"x\":\"}\"},\"e\\\"q\":-0.5e+3, \"s\" : \"t\\\"\" "
+      ",\"n\":12,\"t\":true}\n");
   ASSERT_EQ(d.members.size(), 6u);
   EXPECT_EQ(d.members[0].first, "a");
   EXPECT_EQ(d.members[0].second, "[1, {\"b\": null}]");
@@ -108,15 +110,33 @@ TEST(NnJson, ParsesAndGivesTheTopLevelMembersVerbatim) {
   EXPECT_EQ(d.value["a"][1]["b"], nullptr);
   EXPECT_EQ(d.value["e\"q"].get<double>(), -500.0);
   EXPECT_TRUE(parse_json("{}").members.empty());
-  EXPECT_TRUE(parse_json("[{\"a\": 1}]").members.empty());  // not an object at the top
+  EXPECT_TRUE(parse_json("[{\"a\": 1}]").members.empty());       // not an object at the top
   EXPECT_EQ(parse_json("{\"n\":5}").members.at(0).second, "5");  // a number at the very end
 }
 
 TEST(NnJson, RefusesWhatIsNotJson) {
-  for (const char* bad : {"", " ", "{", "{\"a\":1,}", "{'a':1}", "{a:1}", "{\"a\":01}", "{\"a\":1.}",
-                          "{\"a\":.5}", "{\"a\":NaN}", "{\"a\":True}", "{\"a\":\"x}", "{\"a\":\"\\x\"}",
-                          "{\"a\":\"\\u12g4\"}", "{\"a\":\"tab\there\"}", "{\"a\":1} {}", "{\"a\" 1}",
-                          "{\"a\":[1 2]}", "{\"a\":-}", "{\"a\":1e}", "{\"a\":1} // c", "{\"a\":\"\xff\"}"}) {
+  for (const char* bad : {"",
+                          " ",
+                          "{",
+                          "{\"a\":1,}",
+                          "{'a':1}",
+                          "{a:1}",
+                          "{\"a\":01}",
+                          "{\"a\":1.}",
+                          "{\"a\":.5}",
+                          "{\"a\":NaN}",
+                          "{\"a\":True}",
+                          "{\"a\":\"x}",
+                          "{\"a\":\"\\x\"}",
+                          "{\"a\":\"\\u12g4\"}",
+                          "{\"a\":\"tab\there\"}",
+                          "{\"a\":1} {}",
+                          "{\"a\" 1}",
+                          "{\"a\":[1 2]}",
+                          "{\"a\":-}",
+                          "{\"a\":1e}",
+                          "{\"a\":1} // c",
+                          "{\"a\":\"\xff\"}"}) {
     EXPECT_THROW(parse_json(bad), JsonSyntaxError) << bad;
   }
 }

@@ -1,8 +1,8 @@
 // The Eigen forward pass against a naive double-precision reference (the networks of
 // schema/model_format.md), the scalers around it, and the dense kernels on their own.
 #include <gmock/gmock.h>
-#include "core/layers.hpp"
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -94,10 +94,12 @@ TEST(NnInverseModel, KeepsTheArchitecture) {
 TEST(NnInverseModel, RefusesAnIncompleteModel) {
   ModelFile m = random_model(fcn({8, 8}), 15);
   m.weights.erase("hidden.1.weight");
-  EXPECT_THAT([&] { InverseModel net(m); }, ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("missing tensor hidden.1.weight")));
+  EXPECT_THAT([&] { InverseModel net(m); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("missing tensor hidden.1.weight")));
   m = random_model(fcn({8, 8}), 15);
   m.weights.at("out.weight") = Weights::mapped_type::Zero(6, 7);
-  EXPECT_THAT([&] { InverseModel net(m); }, ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("tensor out.weight is [6, 7], expected [6, 8]")));
+  EXPECT_THAT([&] { InverseModel net(m); }, ::testing::ThrowsMessage<InputError>(
+                                                ::testing::HasSubstr("tensor out.weight is [6, 7], expected [6, 8]")));
   m = random_model(fcn({8, 8}), 15);
   m.input_scaler.mean.resize(13);
   EXPECT_THROW(InverseModel{m}, InputError);
@@ -111,7 +113,8 @@ std::vector<double> dense_reference(const std::vector<float>& w, int rows, int l
   std::vector<double> y(static_cast<std::size_t>(rows));
   for (int i = 0; i < rows; ++i) {
     double s = b[static_cast<std::size_t>(i)] + (r ? (*r)[static_cast<std::size_t>(i)] : 0.0f);
-    for (int j = 0; j < ld; ++j) s += static_cast<double>(w[static_cast<std::size_t>(i * ld + j)]) * x[static_cast<std::size_t>(j)];
+    for (int j = 0; j < ld; ++j)
+      s += static_cast<double>(w[static_cast<std::size_t>(i * ld + j)]) * x[static_cast<std::size_t>(j)];
     y[static_cast<std::size_t>(i)] = relu ? std::max(s, 0.0) : s;
   }
   return y;
@@ -133,14 +136,17 @@ void check_kernel(detail::DenseKernel kernel) {
         std::vector<float> y(static_cast<std::size_t>(rows), 99.0f);
         kernel(w.data(), rows, ld, x.data(), b.data(), nullptr, y.data(), relu, reverse);
         const auto plain = dense_reference(w, rows, ld, x, b, nullptr, relu);
-        for (int i = 0; i < rows; ++i) ASSERT_NEAR(y[static_cast<std::size_t>(i)], plain[static_cast<std::size_t>(i)], tol);
+        for (int i = 0; i < rows; ++i)
+          ASSERT_NEAR(y[static_cast<std::size_t>(i)], plain[static_cast<std::size_t>(i)], tol);
         // With the residual: separate, then in place (y is r, as in the rfcn blocks).
         kernel(w.data(), rows, ld, x.data(), b.data(), r.data(), y.data(), relu, reverse);
         const auto res = dense_reference(w, rows, ld, x, b, &r, relu);
-        for (int i = 0; i < rows; ++i) ASSERT_NEAR(y[static_cast<std::size_t>(i)], res[static_cast<std::size_t>(i)], tol);
+        for (int i = 0; i < rows; ++i)
+          ASSERT_NEAR(y[static_cast<std::size_t>(i)], res[static_cast<std::size_t>(i)], tol);
         std::vector<float> in_place = r;
         kernel(w.data(), rows, ld, x.data(), b.data(), in_place.data(), in_place.data(), relu, reverse);
-        for (int i = 0; i < rows; ++i) ASSERT_NEAR(in_place[static_cast<std::size_t>(i)], res[static_cast<std::size_t>(i)], tol);
+        for (int i = 0; i < rows; ++i)
+          ASSERT_NEAR(in_place[static_cast<std::size_t>(i)], res[static_cast<std::size_t>(i)], tol);
       }
   }
 }

@@ -1,8 +1,8 @@
 // The .nsmodel format (schema/model_format.md): bit-exact round trips, the byte layout a Python
 // reader relies on, and every kind of bad file refused with its path and its problem.
 #include <gmock/gmock.h>
-#include "core/layers.hpp"
 #include <gtest/gtest.h>
+#include "core/layers.hpp"
 
 #include <cstdint>
 #include <cstdio>
@@ -21,8 +21,8 @@
 namespace needlesteer::nn {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::fcn;
+using ::testing::HasSubstr;
 using testing::random_model;
 using testing::rfcn;
 namespace fs = std::filesystem;
@@ -254,13 +254,14 @@ TEST(NnExpectedTensors, FollowPyTorchStateDictNames) {
   const auto f = expected_tensors(fcn({32, 16}));
   const std::vector<std::pair<std::string, std::vector<int>>> want_f{
       {"hidden.0.weight", {32, 14}}, {"hidden.0.bias", {32}}, {"hidden.1.weight", {16, 32}},
-      {"hidden.1.bias", {16}},       {"out.weight", {6, 16}},  {"out.bias", {6}}};
+      {"hidden.1.bias", {16}},       {"out.weight", {6, 16}}, {"out.bias", {6}}};
   EXPECT_EQ(f, want_f);
   const auto r = expected_tensors(rfcn(8, 1));
   const std::vector<std::pair<std::string, std::vector<int>>> want_r{
-      {"inp.weight", {8, 14}},          {"inp.bias", {8}},          {"blocks.0.fc1.weight", {8, 8}},
-      {"blocks.0.fc1.bias", {8}},       {"blocks.0.fc2.weight", {8, 8}}, {"blocks.0.fc2.bias", {8}},
-      {"out.weight", {6, 8}},           {"out.bias", {6}}};
+      {"inp.weight", {8, 14}},         {"inp.bias", {8}},
+      {"blocks.0.fc1.weight", {8, 8}}, {"blocks.0.fc1.bias", {8}},
+      {"blocks.0.fc2.weight", {8, 8}}, {"blocks.0.fc2.bias", {8}},
+      {"out.weight", {6, 8}},          {"out.bias", {6}}};
   EXPECT_EQ(r, want_r);
   Architecture bad;
   bad.kind = "cnn";
@@ -294,7 +295,8 @@ TEST_F(NnModelFile, RefusesAFileTruncatedByOneByte) {
   const fs::path p = good_file();
   const std::string b = read_all(p);
   write_all(p, b.substr(0, b.size() - 1));
-  expect_refused(p, "truncated: " + std::to_string(b.size() - 1) + " bytes, the header says " + std::to_string(b.size()));
+  expect_refused(p,
+                 "truncated: " + std::to_string(b.size() - 1) + " bytes, the header says " + std::to_string(b.size()));
 }
 
 TEST_F(NnModelFile, RefusesAFileTruncatedInsideTheHeader) {
@@ -321,7 +323,8 @@ TEST_F(NnModelFile, RefusesATrailingByte) {
   const fs::path p = good_file();
   const std::string b = read_all(p);
   write_all(p, b + '\0');
-  expect_refused(p, "trailing bytes: " + std::to_string(b.size() + 1) + " bytes, the header says " + std::to_string(b.size()));
+  expect_refused(
+      p, "trailing bytes: " + std::to_string(b.size() + 1) + " bytes, the header says " + std::to_string(b.size()));
 }
 
 TEST_F(NnModelFile, RefusesAPng) {
@@ -404,7 +407,8 @@ TEST_F(NnModelFile, RefusesArchitectureCnn) {
 TEST_F(NnModelFile, RefusesInputSize13) {
   const fs::path p = good_file();
   edit_header(p, "\"input_size\":14", "\"input_size\":13");
-  expect_refused(p, "input size 13, expected 14 (layout paper), 21 (layout needle-frame) or 24 (layout needle-frame-ref)");
+  expect_refused(p,
+                 "input size 13, expected 14 (layout paper), 21 (layout needle-frame) or 24 (layout needle-frame-ref)");
 }
 
 TEST_F(NnModelFile, RefusesOutputSize7) {
@@ -427,7 +431,8 @@ TEST_F(NnModelFile, RefusesAMissingTensor) {
 
 TEST_F(NnModelFile, RefusesAnUnexpectedTensor) {
   const fs::path p = good_file();
-  edit_header(p, "{\"name\":\"out.bias\"", "{\"name\":\"extra\",\"dtype\":\"float32\",\"shape\":[1],\"offset\":0},{\"name\":\"out.bias\"");
+  edit_header(p, "{\"name\":\"out.bias\"",
+              "{\"name\":\"extra\",\"dtype\":\"float32\",\"shape\":[1],\"offset\":0},{\"name\":\"out.bias\"");
   expect_refused(p, "unexpected tensor extra");
 }
 
@@ -501,7 +506,8 @@ TEST_F(NnModelFile, WriteRefusesBadModels) {
   expect_write_refused(p, m, "tensor out.weight holds a value that is not finite");
   m = good;
   m.arch.input_size = 13;
-  expect_write_refused(p, m, "input size 13, expected 14 (layout paper), 21 (layout needle-frame) or 24 (layout needle-frame-ref)");
+  expect_write_refused(
+      p, m, "input size 13, expected 14 (layout paper), 21 (layout needle-frame) or 24 (layout needle-frame-ref)");
   m = good;
   m.arch.kind = "cnn";
   expect_write_refused(p, m, "architecture kind \"cnn\" is not fcn or rfcn");
@@ -571,7 +577,8 @@ TEST_F(NnModelFile, HeaderBytesAreTheFormats) {
       R"({"name":"input_scale","dtype":"float64","shape":[14],"offset":304},)"
       R"({"name":"output_mean","dtype":"float64","shape":[6],"offset":416},)"
       R"({"name":"output_scale","dtype":"float64","shape":[6],"offset":464}],"payload_bytes":512,)"
-      R"("payload_fnv1a64":")" + m.payload_hash + R"(","provenance":{"k": [1, 2.5]}})";
+      R"("payload_fnv1a64":")" +
+      m.payload_hash + R"(","provenance":{"k": [1, 2.5]}})";
   EXPECT_EQ(header, want);
 }
 

@@ -25,11 +25,12 @@ fs::path scratch(const std::string& name) { return test::scratch_dir("ns_sweeps"
 // A variant's resolved YAML: the world's E (Pa) and Coulomb mu, the controller's model scales,
 // and an arc of one curvature (k > 0) or a straight path.
 std::string world(double E, double mu, double e_scale = 1.0, double mu_scale = 1.0, double k = 0.0) {
-  std::string y = "tissue:\n  mesh:\n    source: box\n  material:\n    young_modulus: " + num(E) +
-                  "\ninsertion:\n  friction_coefficient: " + num(mu) + "\ntrajectory:\n  shape: " +
-                  (k > 0.0 ? "arc\n  min_curvature: " + num(k) + "\n  max_curvature: " + num(k) : std::string("straight")) +
-                  "\ncontroller:\n  kind: x\n  internal_model:\n    young_modulus_scale: " + num(e_scale) +
-                  "\n    friction_scale: " + num(mu_scale) + "\n";
+  std::string y =
+      "tissue:\n  mesh:\n    source: box\n  material:\n    young_modulus: " + num(E) +
+      "\ninsertion:\n  friction_coefficient: " + num(mu) + "\ntrajectory:\n  shape: " +
+      (k > 0.0 ? "arc\n  min_curvature: " + num(k) + "\n  max_curvature: " + num(k) : std::string("straight")) +
+      "\ncontroller:\n  kind: x\n  internal_model:\n    young_modulus_scale: " + num(e_scale) +
+      "\n    friction_scale: " + num(mu_scale) + "\n";
   return y;
 }
 
@@ -43,8 +44,10 @@ const std::map<std::string, std::string>* row_of(const std::vector<std::map<std:
 }
 
 double variant_mean_mm(const fs::path& db, const std::string& variant) {
-  return 1e3 * test::sql_double(db, "SELECT avg(t.end_tip_error) FROM trial t JOIN variant v ON v.id = t.variant_id "
-                              "WHERE t.status = 'done' AND v.name = '" + variant + "'");
+  return 1e3 * test::sql_double(db,
+                                "SELECT avg(t.end_tip_error) FROM trial t JOIN variant v ON v.id = t.variant_id "
+                                "WHERE t.status = 'done' AND v.name = '" +
+                                    variant + "'");
 }
 
 TEST(MismatchFigure, RatiosOfModelBasedAndLearnedControllersAndTheCsvIsSql) {
@@ -54,13 +57,13 @@ TEST(MismatchFigure, RatiosOfModelBasedAndLearnedControllersAndTheCsvIsSql) {
   s.study_yaml = world(15e3, 0.3);  // the base: what the controllers believe
   s.failed_trial = 2;
   s.variants = {
-      {"iso E 0.5", "iso-constraint", world(30e3, 0.3, 0.5)},   // believes 15 kPa in a 30 kPa world
+      {"iso E 0.5", "iso-constraint", world(30e3, 0.3, 0.5)},  // believes 15 kPa in a 30 kPa world
       {"iso E 1", "iso-constraint", world(15e3, 0.3)},
       {"iso friction 2", "iso-constraint", world(15e3, 0.15, 1.0, 2.0)},
-      {"fcn E 0.5", "fcn", world(30e3, 0.3)},                   // trained on the base: 15 / 30
+      {"fcn E 0.5", "fcn", world(30e3, 0.3)},  // trained on the base: 15 / 30
       {"fcn E 1", "fcn", world(15e3, 0.3)},
       {"iso both", "iso-constraint", world(30e3, 0.15, 0.5, 2.0)},  // left out, said why
-      {"iso E 0.5 matched", "iso-constraint", world(30e3, 0.3)},   // the 30 kPa world, model = world
+      {"iso E 0.5 matched", "iso-constraint", world(30e3, 0.3)},    // the 30 kPa world, model = world
   };
   const fs::path db = dir / "mismatch_gel.sqlite";
   test::make_study_db(db, s);
@@ -71,8 +74,9 @@ TEST(MismatchFigure, RatiosOfModelBasedAndLearnedControllersAndTheCsvIsSql) {
   EXPECT_FALSE(fs::exists(dir / "out" / "steerability.png"));
   // A swept study is not pooled into Fig. 8/9 (same controller under other worlds).
   EXPECT_FALSE(fs::exists(dir / "out" / "fig9_end_errors.png"));
-  EXPECT_TRUE(std::any_of(rep.messages.begin(), rep.messages.end(),
-                          [](const std::string& m) { return m.find("iso both: both the stiffness") != std::string::npos; }));
+  EXPECT_TRUE(std::any_of(rep.messages.begin(), rep.messages.end(), [](const std::string& m) {
+    return m.find("iso both: both the stiffness") != std::string::npos;
+  }));
 
   const auto rows = test::read_csv(dir / "out" / "mismatch.csv");
   ASSERT_EQ(rows.size(), 8u);  // E panel: iso 0.5, 1; fcn 0.5, 1; matched iso 0.5; friction: iso 1, 2; fcn 1

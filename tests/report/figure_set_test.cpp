@@ -33,7 +33,8 @@ FixtureStudy gel(const std::string& name, const std::string& waveform, const std
 }
 
 bool has_message(const FigureReport& r, const std::string& part) {
-  return std::any_of(r.messages.begin(), r.messages.end(), [&](const std::string& m) { return m.find(part) != std::string::npos; });
+  return std::any_of(r.messages.begin(), r.messages.end(),
+                     [&](const std::string& m) { return m.find(part) != std::string::npos; });
 }
 
 class FigureSet : public ::testing::Test {
@@ -63,8 +64,8 @@ class FigureSet : public ::testing::Test {
 
 TEST_F(FigureSet, DrawsWhatIsPresentAndSaysWhatIsAbsent) {
   EXPECT_EQ(report_->drawn, 3);  // fig8, fig9, table2; fig11 and table1 are absent
-  for (const char* f : {"fig8_error_vs_time.png", "fig8_error_vs_time.csv", "fig9_end_errors.png", "fig9_end_errors.csv",
-                        "table2_timings.md", "table2_timings.csv"})
+  for (const char* f : {"fig8_error_vs_time.png", "fig8_error_vs_time.csv", "fig9_end_errors.png",
+                        "fig9_end_errors.csv", "table2_timings.md", "table2_timings.csv"})
     EXPECT_TRUE(fs::exists(out(f))) << f;
   EXPECT_FALSE(fs::exists(out("fig11_liver.png")));
   EXPECT_TRUE(has_message(*report_, "fig11: absent"));
@@ -85,8 +86,10 @@ TEST(FigureTable1, ListsFinishedTrainingRunsOnly) {
         "trials_test,initial_loss,final_loss,best_epoch,status,started_at) VALUES ";
     const std::string rest = ",'s.yaml','','','fcn','[]','0.1.0','test','host',1,1,7,2,2,3,1,1,";
     s.exec(cols + "('gel_fcn','Deformable gel'" + rest + "0.952,0.462,15,'done','2026-01-01T00:00:00Z')");
-    s.exec(cols + "('gel_fcn_dagger1','Deformable gel (relabelled)'" + rest + "0.98,0.45,1,'interrupted','2026-01-01T00:00:00Z')");
-    s.exec(cols + "('gel_fcn_dagger1','Deformable gel (relabelled)'" + rest + "0.97974,0.41,9,'done','2026-01-01T00:00:00Z')");
+    s.exec(cols + "('gel_fcn_dagger1','Deformable gel (relabelled)'" + rest +
+           "0.98,0.45,1,'interrupted','2026-01-01T00:00:00Z')");
+    s.exec(cols + "('gel_fcn_dagger1','Deformable gel (relabelled)'" + rest +
+           "0.97974,0.41,9,'done','2026-01-01T00:00:00Z')");
   }
   FigureOptions o;
   o.out_dir = dir / "out";
@@ -108,14 +111,17 @@ TEST_F(FigureSet, ErrorVsTimeCsvEqualsSqlAggregates) {
   for (size_t i = 0; i < rows.size(); i += 7) {
     const auto& r = rows[i];
     const fs::path db = r.at("scenario") == "static straight" ? straight_ : curved_;
-    const std::string where = " FROM step s JOIN trial tr ON tr.id = s.trial_id JOIN variant v ON v.id = tr.variant_id "
-                              "WHERE tr.status = 'done' AND v.controller = '" + r.at("controller") +
-                              "' AND abs(s.t - " + r.at("t_s") + ") < 1e-9";
+    const std::string where =
+        " FROM step s JOIN trial tr ON tr.id = s.trial_id JOIN variant v ON v.id = tr.variant_id "
+        "WHERE tr.status = 'done' AND v.controller = '" +
+        r.at("controller") + "' AND abs(s.t - " + r.at("t_s") + ") < 1e-9";
     const double n = sql_double(db, "SELECT COUNT(*)" + where);
     ASSERT_EQ(std::stoi(r.at("n")), static_cast<int>(n)) << r.at("t_s");
     const double mean = sql_double(db, "SELECT AVG(s.tip_error) * 1e3" + where);
-    const double sd = sql_double(db, "SELECT sqrt((SUM(s.tip_error * s.tip_error) - COUNT(*) * AVG(s.tip_error) * "
-                                     "AVG(s.tip_error)) / (COUNT(*) - 1)) * 1e3" + where);
+    const double sd = sql_double(db,
+                                 "SELECT sqrt((SUM(s.tip_error * s.tip_error) - COUNT(*) * AVG(s.tip_error) * "
+                                 "AVG(s.tip_error)) / (COUNT(*) - 1)) * 1e3" +
+                                     where);
     const double ang = sql_double(db, "SELECT AVG(s.theta1)" + where);
     ASSERT_GT(mean, 0.05);  // non-trivial: errors of a tenth of a millimetre and more
     EXPECT_NEAR(std::stod(r.at("distance_mean_mm")), mean, 1e-8 * mean);
@@ -134,8 +140,10 @@ TEST_F(FigureSet, EndErrorCsvEqualsSqlAggregates) {
   for (const auto& r : rows) {
     const fs::path db = r.at("scenario") == "static straight" ? straight_ : curved_;
     const std::string col = r.at("metric") == "distance" ? "tr.end_tip_error * 1e3" : "tr.end_theta1";
-    const std::string from = " FROM trial tr JOIN variant v ON v.id = tr.variant_id WHERE tr.status = 'done' AND "
-                             "v.controller = '" + r.at("controller") + "'";
+    const std::string from =
+        " FROM trial tr JOIN variant v ON v.id = tr.variant_id WHERE tr.status = 'done' AND "
+        "v.controller = '" +
+        r.at("controller") + "'";
     const int n = static_cast<int>(sql_double(db, "SELECT COUNT(*)" + from));
     ASSERT_EQ(n, 4);  // 5 trials, one diverged
     EXPECT_EQ(std::stoi(r.at("n")), n);
@@ -158,15 +166,19 @@ TEST_F(FigureSet, TimingCsvEqualsSqlAggregates) {
     if (r.at("phase") != "MM") continue;
     // The straight study stores trial.end_mm_ms; the curved one only steps: the median of the
     // last 10% of steps; mm_ms = 2 + 0.02 i is linear in the step, so that median is the mean.
-    const std::string from = " FROM trial tr JOIN variant v ON v.id = tr.variant_id WHERE tr.status = 'done' "
-                             "AND v.controller = '" + r.at("controller") + "'";
+    const std::string from =
+        " FROM trial tr JOIN variant v ON v.id = tr.variant_id WHERE tr.status = 'done' "
+        "AND v.controller = '" +
+        r.at("controller") + "'";
     const double sum_straight = sql_double(straight_, "SELECT SUM(tr.end_mm_ms)" + from);
     const double sum_curved = sql_double(
-        curved_, "WITH ranked AS (SELECT trial_id, mm_ms, ROW_NUMBER() OVER (PARTITION BY trial_id ORDER BY step DESC) "
-                 "AS rk, COUNT(*) OVER (PARTITION BY trial_id) AS cnt FROM step), tail AS (SELECT trial_id, "
-                 "AVG(mm_ms) AS m FROM ranked WHERE rk <= MAX(1, cnt / 10) GROUP BY trial_id) "
-                 "SELECT SUM(tail.m) FROM tail JOIN trial tr ON tr.id = tail.trial_id JOIN variant v ON "
-                 "v.id = tr.variant_id WHERE tr.status = 'done' AND v.controller = '" + r.at("controller") + "'");
+        curved_,
+        "WITH ranked AS (SELECT trial_id, mm_ms, ROW_NUMBER() OVER (PARTITION BY trial_id ORDER BY step DESC) "
+        "AS rk, COUNT(*) OVER (PARTITION BY trial_id) AS cnt FROM step), tail AS (SELECT trial_id, "
+        "AVG(mm_ms) AS m FROM ranked WHERE rk <= MAX(1, cnt / 10) GROUP BY trial_id) "
+        "SELECT SUM(tail.m) FROM tail JOIN trial tr ON tr.id = tail.trial_id JOIN variant v ON "
+        "v.id = tr.variant_id WHERE tr.status = 'done' AND v.controller = '" +
+            r.at("controller") + "'");
     EXPECT_EQ(std::stoi(r.at("trials")), 8);
     const double expect = (sum_straight + sum_curved) / 8.0;
     ASSERT_GT(expect, 1.0);
@@ -198,7 +210,8 @@ TEST_F(FigureSet, SameDatabasesGiveSameBytes) {
   FigureOptions o;
   o.out_dir = *dir_ / "again";
   make_figures({straight_, curved_}, o);
-  for (const char* f : {"fig8_error_vs_time.png", "fig8_error_vs_time.csv", "fig9_end_errors.png", "table2_timings.md"}) {
+  for (const char* f :
+       {"fig8_error_vs_time.png", "fig8_error_vs_time.csv", "fig9_end_errors.png", "table2_timings.md"}) {
     const std::string a = test::read_bytes(out(f)), b = test::read_bytes(*dir_ / "again" / f);
     ASSERT_FALSE(a.empty());
     EXPECT_EQ(a, b) << f;

@@ -2,8 +2,8 @@
 // written with the asked size, show the palette's colours, are deterministic, and bad
 // selections give clear InputErrors.
 #include <gtest/gtest.h>
-#include "core/layers.hpp"
 #include <unistd.h>
+#include "core/layers.hpp"
 
 #include "core/error.hpp"
 #include "report/insertion_view.hpp"

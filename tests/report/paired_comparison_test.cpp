@@ -162,8 +162,8 @@ TEST(PairedComparison, TextAndJsonCarryTheNumbers) {
   const std::string text = comparison_text(c);
   EXPECT_NE(text.find("A = iso, B = obj"), std::string::npos) << text;
   EXPECT_NE(text.find("end error (mm)"), std::string::npos) << text;
-  EXPECT_NE(text.find("7.7250"), std::string::npos) << text;  // mean A
-  EXPECT_NE(text.find("0.1589"), std::string::npos) << text;  // the angle's p
+  EXPECT_NE(text.find("7.7250"), std::string::npos) << text;    // mean A
+  EXPECT_NE(text.find("0.1589"), std::string::npos) << text;    // the angle's p
   const nn::Json j = nn::parse_json(comparison_json(c)).value;  // strict JSON
   EXPECT_EQ(j["a"], "iso");
   EXPECT_EQ(j["pairs"], 10);

@@ -16,7 +16,7 @@ namespace {
 TEST(PairedStats, IncompleteBetaClosedForms) {
   for (double x : {0.0, 0.1, 0.37, 0.5, 0.9, 1.0}) {
     EXPECT_NEAR(regularized_incomplete_beta(1.0, 1.0, x), x, 1e-14);
-    EXPECT_NEAR(regularized_incomplete_beta(3.0, 1.0, x), x * x * x, 1e-14);                  // x^a
+    EXPECT_NEAR(regularized_incomplete_beta(3.0, 1.0, x), x * x * x, 1e-14);                     // x^a
     EXPECT_NEAR(regularized_incomplete_beta(1.0, 2.5, x), 1.0 - std::pow(1.0 - x, 2.5), 1e-14);  // 1-(1-x)^b
   }
   EXPECT_NEAR(regularized_incomplete_beta(7.5, 7.5, 0.5), 0.5, 1e-14);  // symmetric

@@ -1,9 +1,9 @@
 #pragma once
 #include "test_namespaces.hpp"
 // Helpers for the report tests: read CSV files and look at PNG pixels.
+#include <unistd.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -18,7 +18,8 @@ namespace needlesteer::test {
 
 /// A fresh, empty directory <temp>/<prefix>_<pid>/<name>, left behind for a look after a failure.
 inline std::filesystem::path scratch_dir(const std::string& prefix, const std::string& name) {
-  const std::filesystem::path d = std::filesystem::temp_directory_path() / (prefix + "_" + std::to_string(getpid())) / name;
+  const std::filesystem::path d =
+      std::filesystem::temp_directory_path() / (prefix + "_" + std::to_string(getpid())) / name;
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;
@@ -62,7 +63,8 @@ inline double non_white_fraction(const cv::Mat& img) {
 }
 
 /// How many of the given BGR colours occur (within `tol` per channel) in at least `min_pixels` pixels.
-inline int colours_present(const cv::Mat& img, const std::vector<cv::Vec3b>& colours, int tol = 6, int min_pixels = 50) {
+inline int colours_present(const cv::Mat& img, const std::vector<cv::Vec3b>& colours, int tol = 6,
+                           int min_pixels = 50) {
   int present = 0;
   for (const auto& c : colours) {
     int n = 0;

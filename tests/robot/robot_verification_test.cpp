@@ -1,6 +1,6 @@
 // Every robot verification row passes, and the table covers FK, Jacobian, IK and latency.
-#include "robot/verification.hpp"
 #include "core/layers.hpp"
+#include "robot/verification.hpp"
 
 #include <gtest/gtest.h>
 

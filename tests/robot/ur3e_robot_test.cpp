@@ -80,9 +80,9 @@ TEST(Ur3eRobot, StepResponseWithDefaultsSettlesAndReportsItsRiseTime) {
     r.advance(kDt);
     if (t90 < 0 && (r.actual_pose().p - target.p).norm() < 1e-4) t90 = r.time();
   }
-  std::printf("UR3e defaults, 1 mm step: 90%% rise time %.0f ms (latency %.0f ms, speed limit 5 mm/s), final error %.2e m\n",
-              t90 * 1e3, ur3e_config().ur3e.latency * 1e3,
-              (r.actual_pose().p - target.p).norm());
+  std::printf(
+      "UR3e defaults, 1 mm step: 90%% rise time %.0f ms (latency %.0f ms, speed limit 5 mm/s), final error %.2e m\n",
+      t90 * 1e3, ur3e_config().ur3e.latency * 1e3, (r.actual_pose().p - target.p).norm());
   ::testing::Test::RecordProperty("step_rise_time_90_ms", std::to_string(t90 * 1e3));
   // At least the latency plus the 0.18 s the 5 mm/s limit needs for 0.9 mm; settled within 1.5 s.
   EXPECT_GT(t90, 0.02 + 0.18);
@@ -106,8 +106,8 @@ TEST(Ur3eRobot, LatencyDelaysTheResponseByExactlyTheLatency) {
     return p;
   };
   const auto p0 = response(0.0), p40 = response(0.04);  // 40 ms = 2 control periods
-  ASSERT_GT((p0.back() - kInitial.p).norm(), 1e-3);      // it moved
-  EXPECT_LT((p40[0] - kInitial.p).norm(), 1e-15);        // nothing delivered yet
+  ASSERT_GT((p0.back() - kInitial.p).norm(), 1e-3);     // it moved
+  EXPECT_LT((p40[0] - kInitial.p).norm(), 1e-15);       // nothing delivered yet
   EXPECT_LT((p40[1] - kInitial.p).norm(), 1e-15);
   EXPECT_GT((p40[2] - kInitial.p).norm(), 1e-6);
   for (std::size_t k = 0; k + 2 < p0.size(); ++k) EXPECT_LT((p40[k + 2] - p0[k]).norm(), 1e-12) << k;
@@ -128,20 +128,21 @@ TEST(Ur3eRobot, SineTrackingLagIsTheLatencyPlusTheControllerLag) {
     c.max_linear_speed = 0.05;
     Ur3eRobot r(c);
     const TrackingStats s = track_reference(r, sine, 8.0, kDt, 4.0);
-    std::printf("UR3e sine 10 mm / 4 s, latency %.0f ms: lag %.0f ms, rms error %.3f mm, max %.3f mm, rms after lag %.4f mm\n",
-                latency * 1e3, s.lag * 1e3, s.rms_error * 1e3, s.max_error * 1e3, s.rms_after_lag * 1e3);
+    std::printf(
+        "UR3e sine 10 mm / 4 s, latency %.0f ms: lag %.0f ms, rms error %.3f mm, max %.3f mm, rms after lag %.4f mm\n",
+        latency * 1e3, s.lag * 1e3, s.rms_error * 1e3, s.max_error * 1e3, s.rms_after_lag * 1e3);
     ::testing::Test::RecordProperty("sine_lag_ms_latency_" + std::to_string(static_cast<int>(latency * 1e3)),
                                     std::to_string(s.lag * 1e3));
     EXPECT_GT(s.lag, latency + 0.02);  // the controller adds a lag of its own
     EXPECT_LT(s.lag, latency + 0.3);
-    EXPECT_GT(s.rms_error, 1e-4);      // non-trivial
+    EXPECT_GT(s.rms_error, 1e-4);                   // non-trivial
     EXPECT_LT(s.rms_after_lag, 0.1 * s.rms_error);  // what remains is mostly a pure delay
   }
   RobotConfig slow = ur3e_config();
   Ur3eRobot r(slow);
   const TrackingStats s = track_reference(r, sine, 8.0, kDt, 4.0);
-  std::printf("UR3e sine 10 mm / 4 s, default 5 mm/s limit: lag %.0f ms, rms error %.3f mm, max %.3f mm\n",
-              s.lag * 1e3, s.rms_error * 1e3, s.max_error * 1e3);
+  std::printf("UR3e sine 10 mm / 4 s, default 5 mm/s limit: lag %.0f ms, rms error %.3f mm, max %.3f mm\n", s.lag * 1e3,
+              s.rms_error * 1e3, s.max_error * 1e3);
   EXPECT_GT(s.max_error, 3e-3);  // the speed limit dominates
 }
 

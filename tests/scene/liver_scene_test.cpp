@@ -2,10 +2,10 @@
 // respiration on the diaphragm surface, the skin moving by its gain, the tumour (the trajectory's
 // end, a material point of the liver) moving with the liver, a user's own .msh with the same
 // group names, and bad groups as input errors that list what the mesh has.
-#include <gtest/gtest.h>
-#include "core/layers.hpp"
 #include <gmsh.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
+#include "core/layers.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -111,7 +111,8 @@ TEST(LiverScene, TheTumourMovesWithTheLiverTheEntryWithTheWall) {
     ASSERT_TRUE(r.converged) << k;
   }
   const Vec3 d(0.0013, -0.0119, 0.0038);
-  const Vec3 tumour_moved = trajectory.point(path.length(), state.x) - trajectory.point(path.length(), m.rest_positions());
+  const Vec3 tumour_moved =
+      trajectory.point(path.length(), state.x) - trajectory.point(path.length(), m.rest_positions());
   EXPECT_NEAR((tumour_moved - d).norm(), 0.0, 1e-9);
   const Vec3 entry_moved = trajectory.point(0.0, state.x) - trajectory.point(0.0, m.rest_positions());
   EXPECT_NEAR((entry_moved - Vec3(0, 0, 0.5 * d.z())).norm(), 0.0, 1e-9);
@@ -175,7 +176,7 @@ std::string write_user_msh() {
     (z > 19.9 ? outer : z < 10.1 ? inner : rim).push_back(tag);
   }
   const std::vector<std::tuple<int, std::vector<int>, const char*>> groups = {
-      {3, {liver}, "liver"},    {3, {skin}, "skin"},        {2, dia, "diaphragm"}, {2, rest, "liver_surface"},
+      {3, {liver}, "liver"},    {3, {skin}, "skin"},      {2, dia, "diaphragm"}, {2, rest, "liver_surface"},
       {2, outer, "skin_outer"}, {2, inner, "skin_inner"}, {2, rim, "skin_rim"}};
   for (const auto& [dim, tags, name] : groups)
     gmsh::model::setPhysicalName(dim, gmsh::model::addPhysicalGroup(dim, tags), name);
@@ -204,7 +205,7 @@ TEST(LiverScene, AUsersMeshWithTheGroupNamesTakesTheSamePath) {
   EXPECT_NEAR((scene.entry_point() - Vec3(0, 0, 0.020)).norm(), 0.0, 1e-12);
   for (int id : m.fixed_nodes()) {
     const Vec3& p = m.mesh().nodes[id];
-    if (m.body_of_node(id) == 0) EXPECT_NEAR(p.y(), 0.020, 1e-12);                 // the diaphragm face
+    if (m.body_of_node(id) == 0) EXPECT_NEAR(p.y(), 0.020, 1e-12);               // the diaphragm face
     else EXPECT_NEAR(std::max(std::abs(p.x()), std::abs(p.y())), 0.030, 1e-12);  // the rim
   }
   std::filesystem::remove_all(temp_dir());

@@ -8,9 +8,9 @@
 
 #include "core/error.hpp"
 #include "scene/embedded_trajectory.hpp"
-#include "scene/tissue_scene.hpp"
 #include "scene/skin_layer.hpp"
 #include "scene/target_sampler.hpp"
+#include "scene/tissue_scene.hpp"
 
 namespace needlesteer::scene {
 namespace {
@@ -48,8 +48,8 @@ TEST(SkinScene, SkinIsASecondBodyInFrontOfTheEntryFaceWithItsOwnMaterial) {
   // Entry point: the centre of the skin's outer face.
   EXPECT_NEAR((scene.entry_point() - Vec3(-0.011, 0, 0)).norm(), 0.0, 1e-12);
   ASSERT_NE(scene.target_body_locator(), nullptr);
-  EXPECT_TRUE(scene.rest_locator().locate(Vec3(-0.008, 0.01, 0)).has_value());   // in the skin
-  EXPECT_FALSE(scene.rest_locator().locate(Vec3(-0.002, 0.0, 0)).has_value());   // the gap
+  EXPECT_TRUE(scene.rest_locator().locate(Vec3(-0.008, 0.01, 0)).has_value());  // in the skin
+  EXPECT_FALSE(scene.rest_locator().locate(Vec3(-0.002, 0.0, 0)).has_value());  // the gap
   EXPECT_FALSE(scene.target_body_locator()->locate(Vec3(-0.008, 0.01, 0)).has_value());
 }
 

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "scene/tissue_scene.hpp"
 #include "scene/target_sampler.hpp"
+#include "scene/tissue_scene.hpp"
 
 namespace needlesteer::scene {
 namespace {
@@ -31,8 +31,8 @@ TEST(TargetSampler, StraightTargetsAreTenCentimetresAwayInsideTheConeAndTheGel) 
   double widest = 0.0;
   for (int i = 0; i < 40; ++i) {
     Rng rng = trajectory_rng(1234 + static_cast<unsigned>(i), i);
-    const PathShape p = sample_trajectory(traj, targets, scene.rest_locator(), scene.clearance(),
-                                          scene.entry_point(), scene.entry_direction(), rng);
+    const PathShape p = sample_trajectory(traj, targets, scene.rest_locator(), scene.clearance(), scene.entry_point(),
+                                          scene.entry_direction(), rng);
     const Vec3 end = p.end();
     EXPECT_NEAR((end - scene.entry_point()).norm(), 0.10, 1e-12);
     const double a = angle(end - scene.entry_point(), scene.entry_direction());
@@ -53,8 +53,8 @@ TEST(TargetSampler, ArcsHaveTheTrajectoryLengthAndSampledCurvature) {
   TargetConfig targets;
   for (int i = 0; i < 20; ++i) {
     Rng rng = trajectory_rng(99, i);
-    const PathShape p = sample_trajectory(traj, targets, scene.rest_locator(), scene.clearance(),
-                                          scene.entry_point(), scene.entry_direction(), rng);
+    const PathShape p = sample_trajectory(traj, targets, scene.rest_locator(), scene.clearance(), scene.entry_point(),
+                                          scene.entry_direction(), rng);
     EXPECT_DOUBLE_EQ(p.length(), 0.10);
     EXPECT_GE(p.curvature(), traj.min_curvature);
     EXPECT_LE(p.curvature(), traj.max_curvature);
@@ -100,7 +100,13 @@ TEST(TissueScene, EntryAtTheCentreOfTheEntryFaceAndTheClampOnItsFace) {
   const auto clamped = scene.mesh().nodes_with_tag("y-");
   EXPECT_EQ(scene.tissue().fixed_nodes(), clamped);
   EXPECT_EQ(static_cast<int>(clamped.size()), (6 + 1) * (4 + 1));
-  EXPECT_THROW(TissueScene(f.tissue, [] { NeedleStartConfig s; s.entry_face = "nope"; return s; }()), InputError);
+  EXPECT_THROW(TissueScene(f.tissue,
+                           [] {
+                             NeedleStartConfig s;
+                             s.entry_face = "nope";
+                             return s;
+                           }()),
+               InputError);
   TissueConfig bad = f.tissue;
   bad.clamp = "w+";
   EXPECT_THROW(TissueScene(bad, f.start), InputError);

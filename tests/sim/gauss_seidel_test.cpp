@@ -8,9 +8,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 #include <string>
-#include <limits>
 
 #include "core/error.hpp"
 
@@ -68,7 +68,8 @@ TEST(GaussSeidel, FrictionSlidesAndSticksAndRespectsBound) {
   const ConstraintProblem p = chain_problem(0.2);
   Eigen::VectorXd lambda;
   EXPECT_TRUE(solve_from_zero(p, lambda, {.tolerance = 1e-13}).converged);
-  for (int b = 0; b < 3; ++b) ASSERT_GT(0.2 * lambda.segment<2>(3 * b).norm(), 0.01);  // guard: non-trivial lateral forces
+  for (int b = 0; b < 3; ++b)
+    ASSERT_GT(0.2 * lambda.segment<2>(3 * b).norm(), 0.01);  // guard: non-trivial lateral forces
   EXPECT_GE(check_friction_law(p, lambda, 1e-12, true), 1);
 }
 
@@ -169,7 +170,8 @@ TEST(GaussSeidel, DirectStageSettlesSlowSlidingBoundsOfARealStep) {
 
 TEST(GaussSeidel, IterationCapIsReported) {
   Eigen::VectorXd lambda;
-  const auto rep = solve_from_zero(chain_problem(0.2), lambda, {.max_iterations = 1, .tolerance = 1e-15, .direct_start = false});
+  const auto rep =
+      solve_from_zero(chain_problem(0.2), lambda, {.max_iterations = 1, .tolerance = 1e-15, .direct_start = false});
   EXPECT_EQ(rep.iterations, 1);
   EXPECT_FALSE(rep.converged);
   EXPECT_GT(rep.residual, 1e-15);

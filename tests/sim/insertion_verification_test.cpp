@@ -15,6 +15,7 @@ TEST_P(InsertionVerification, EveryRowPasses) {
   testing::expect_rows_pass(table);
 }
 
-INSTANTIATE_TEST_SUITE_P(FreeMotion, InsertionVerification, ::testing::Values(FreeMotion::kPcg, FreeMotion::kFactorized));
+INSTANTIATE_TEST_SUITE_P(FreeMotion, InsertionVerification,
+                         ::testing::Values(FreeMotion::kPcg, FreeMotion::kFactorized));
 
 }  // namespace needlesteer::sim

@@ -29,9 +29,7 @@ struct Insertion {
     sim = std::make_unique<Simulator>(model);
     state = sim->initial_state(setup.base_for_tip(0.0));
   }
-  Pose base_at_step(int k) const {
-    return setup.base_for_tip(kSpeed * setup.sim.dt * k);
-  }
+  Pose base_at_step(int k) const { return setup.base_for_tip(kSpeed * setup.sim.dt * k); }
   StepReport advance() { return sim->step(state, base_at_step(state.step + 1)); }
 };
 
@@ -87,10 +85,8 @@ TEST(Simulator, AutoFreeMotionIsPcgOnSmallMeshesFactorizedOnLarge) {
     ASSERT_EQ(ins.model->tissue().num_free_nodes() >= 2000, large);
     int pcg = 0;
     for (int k = 0; k < 5; ++k) pcg += ins.advance().pcg_iterations;
-    if (large)
-      EXPECT_EQ(pcg, 0);
-    else
-      EXPECT_GT(pcg, 0);
+    if (large) EXPECT_EQ(pcg, 0);
+    else EXPECT_GT(pcg, 0);
   }
 }
 
@@ -179,7 +175,8 @@ TEST(Simulator, FinishWithTheSamePoseEqualsTheFullStep) {
   ins.sim->prepare(start, next);
   // Perturbed finishes from the same prepared step must not disturb the nominal one.
   SimState perturbed;
-  const StepReport moved = ins.sim->finish(start, next.moved_by((Vec6() << 0, 1e-4, 0, 0, 0, 0.01).finished()), perturbed);
+  const StepReport moved =
+      ins.sim->finish(start, next.moved_by((Vec6() << 0, 1e-4, 0, 0, 0, 0.01).finished()), perturbed);
   ins.sim->finish(start, next, out);
   EXPECT_TRUE(same_state(out, full));
   EXPECT_GT(std::abs(perturbed.needle.tip().y() - out.needle.tip().y()), 1e-7);  // guard: the pose mattered
@@ -207,7 +204,8 @@ TEST(Simulator, AStepPreparedAtItsEndPoseEqualsOneFinishedThereThroughG) {
   ASSERT_GT(scale, 1e-5);  // guard: the step moved the tip (m)
   EXPECT_LT((direct.needle.tip() - via_g.needle.tip()).norm(), 1e-12 * scale + 1e-15);
   EXPECT_LT((direct.tissue.x - via_g.tissue.x).lpNorm<Eigen::Infinity>(), 1e-15);
-  EXPECT_LT((direct.needle.v - via_g.needle.v).lpNorm<Eigen::Infinity>(), 1e-10 * via_g.needle.v.lpNorm<Eigen::Infinity>());
+  EXPECT_LT((direct.needle.v - via_g.needle.v).lpNorm<Eigen::Infinity>(),
+            1e-10 * via_g.needle.v.lpNorm<Eigen::Infinity>());
   EXPECT_GT((from.p - to.p).norm(), 1e-5);  // guard: the end pose is not the start pose
 }
 
@@ -267,7 +265,8 @@ double total_energy(const SmallInsertion& setup, const SimModel& model, const Si
   for (int i = 0; i < t.num_nodes(); ++i) e += 0.5 * t.lumped_mass()[i] * s.tissue.v.segment<3>(3 * i).squaredNorm();
   e += beam_elastic_energy(model.needle(), s.needle);
   const double r = setup.needle.outer_radius, ri = setup.needle.inner_radius;
-  const double node_mass = setup.needle.density * M_PI * (r * r - ri * ri) * setup.needle.length / (setup.needle.nodes - 1);
+  const double node_mass =
+      setup.needle.density * M_PI * (r * r - ri * ri) * setup.needle.length / (setup.needle.nodes - 1);
   for (int i = 1; i < model.needle().nodes(); ++i) e += 0.5 * node_mass * s.needle.v.segment<3>(6 * i).squaredNorm();
   return e;
 }
@@ -302,7 +301,7 @@ TEST(Simulator, TenThousandStepsWithoutEnergyBlowUp) {
   // after 10^4 steps 0.979 e_inserted, unchanged since step 9000 to 1.4e-15.
   EXPECT_LE(rise, 3e-13 * e_inserted);  // never climbs, step to step (dissipative step)
   EXPECT_LE(e_max, (1.0 + 3e-13) * e_inserted);
-  EXPECT_LT(e_prev, 0.995 * e_inserted);  // dissipated: the punctured gel settled from moving
+  EXPECT_LT(e_prev, 0.995 * e_inserted);                        // dissipated: the punctured gel settled from moving
   EXPECT_LT(std::abs(e_prev - e_at_9000), 1e-12 * e_inserted);  // and stays settled
   EXPECT_TRUE(ins.state.punctured);
   EXPECT_LT(ins.state.tissue.v.cwiseAbs().maxCoeff(), 1e-6);  // settled (m/s)

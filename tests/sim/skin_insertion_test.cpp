@@ -16,7 +16,7 @@ TEST(SkinInsertion, WithoutFrictionTheGapForceIsZero) {
   const SkinInsertionStats st = run_skin_insertion(ins);
   EXPECT_EQ(st.punctures, 2);
   EXPECT_GE(st.gap_steps, 10);
-  EXPECT_LT(st.gap_force, 1e-9);  // lateral rows only, normal to the straight shaft
+  EXPECT_LT(st.gap_force, 1e-9);                            // lateral rows only, normal to the straight shaft
   EXPECT_GT(st.min_tissue_force, 0.9 * ins.cutting_force);  // the tip cuts inside either body
   // Inside, the force is the cutting force alone (measured 1e-15 relative; the Coulomb case is a
   // row of needlesteer verify).

@@ -237,7 +237,6 @@ TEST(ResultsDb, PendingRowsAreAddedOnce) {
   for (const auto& [key, status] : st) EXPECT_EQ(status, TrialStatus::kPending);
 }
 
-
 TEST(ResultsDb, UpgradesASchema2FileInPlaceAndRefusesSchema1) {
   ScratchDir dir("store");
   make_old_schema_file(dir / "r.sqlite", 2);
@@ -250,8 +249,10 @@ TEST(ResultsDb, UpgradesASchema2FileInPlaceAndRefusesSchema1) {
   {
     ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kExisting);
     EXPECT_EQ(db.db().query_int("PRAGMA user_version"), kResultsSchemaVersion);
-    EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM sample WHERE exec_dx IS NULL AND exec_drz IS NULL AND drz = 20"), 1);
-    EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM pragma_table_info('trial') WHERE name IN ('owner', 'heartbeat')"), 2);
+    EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM sample WHERE exec_dx IS NULL AND exec_drz IS NULL AND drz = 20"),
+              1);
+    EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM pragma_table_info('trial') WHERE name IN ('owner', 'heartbeat')"),
+              2);
     EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM sample WHERE tip_x IS NULL AND entry_z IS NULL"), 1);
   }
   {
@@ -271,9 +272,12 @@ TEST(ResultsDb, UpgradesASchema3FileToTheClaimColumns) {
   for (const char* name : {"a.sqlite", "b.sqlite"}) {
     make_old_schema_file(dir / name, 3);
     Database raw(dir / name, Database::Mode::kReadWrite);
-    raw.exec("INSERT INTO study (name, source_path, yaml, resolved_yaml, content_hash, trials, seed, program_version,"
-             " git_revision, host, threads, created_at) VALUES ('s', 's', '', '', 'h', 1, 1, '', '', '', 1, '')");
-    raw.exec("INSERT INTO variant (study_id, idx, name, controller, overrides_yaml, resolved_yaml) VALUES (1, 0, 'v', 'c', '', '')");
+    raw.exec(
+        "INSERT INTO study (name, source_path, yaml, resolved_yaml, content_hash, trials, seed, program_version,"
+        " git_revision, host, threads, created_at) VALUES ('s', 's', '', '', 'h', 1, 1, '', '', '', 1, '')");
+    raw.exec(
+        "INSERT INTO variant (study_id, idx, name, controller, overrides_yaml, resolved_yaml) VALUES (1, 0, 'v', 'c', "
+        "'', '')");
     raw.exec("INSERT INTO trial (variant_id, trial_index, seed, status) VALUES (1, 0, 3, 'running')");
   }
   {

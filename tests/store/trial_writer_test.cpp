@@ -48,7 +48,8 @@ TEST(TrialRecorder, StoresRowSummaryStepsAndShape) {
   const TrialResult r = synthetic_result(5, 12);
   rec.record(f.key(3), 77, r);
   Database& db = f.db.db();
-  Statement t(db, "SELECT status, seed, n_steps, end_tip_error, mean_tip_error, end_depth, target_x, reason, id FROM trial");
+  Statement t(
+      db, "SELECT status, seed, n_steps, end_tip_error, mean_tip_error, end_depth, target_x, reason, id FROM trial");
   ASSERT_TRUE(t.step());
   EXPECT_EQ(t.column_text(0), "done");
   EXPECT_EQ(t.column_int(1), 77);
@@ -306,8 +307,8 @@ TEST(FileSystem, NetworkFileSystemsAreNamedAndLocalOnesAreNot) {
   const auto fuse = remote_file_system_kind(0x65735546);
   ASSERT_TRUE(fuse.has_value());
   EXPECT_FALSE(fuse->network);  // may be local: a warning, not an error
-  for (unsigned long long local : {0xEF53ULL /*ext4*/, 0x01021994ULL /*tmpfs*/, 0x58465342ULL /*xfs*/,
-                                   0x794C7630ULL /*overlayfs*/})
+  for (unsigned long long local :
+       {0xEF53ULL /*ext4*/, 0x01021994ULL /*tmpfs*/, 0x58465342ULL /*xfs*/, 0x794C7630ULL /*overlayfs*/})
     EXPECT_FALSE(remote_file_system_kind(local).has_value()) << std::hex << local;
   ScratchDir dir("fs");
   if (!std::getenv("NEEDLESTEER_TEST_FS_TYPE")) {

@@ -5,9 +5,9 @@
 // left to it while its claim is live and taken over once it is not (store/trial_claim.hpp).
 // Each case runs the runner in a forked child (one worker thread: no TBB scheduler in the child).
 #include <gtest/gtest.h>
-#include "core/layers.hpp"
 #include <sqlite3.h>
 #include <sys/wait.h>
+#include "core/layers.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -313,12 +313,15 @@ TEST(RunnerWorkers, AStoppedWorkersTrialIsLeftToItUntilItsHeartbeatIsStaleThenTa
   const Study s = signal_study();
   const ClaimTiming timing{0.05, 3.0};
   // The worker stops itself (SIGSTOP: alive, but its heartbeat stops) inside trial 1.
-  const pid_t a = spawn_worker(db, s, dir / "a.calls", [&](int, int trial, int step) {
-    if (trial == 1 && step == 2) {
-      wait_done(db, 1);
-      raise(SIGSTOP);
-    }
-  }, 0.0, timing);
+  const pid_t a = spawn_worker(
+      db, s, dir / "a.calls",
+      [&](int, int trial, int step) {
+        if (trial == 1 && step == 2) {
+          wait_done(db, 1);
+          raise(SIGSTOP);
+        }
+      },
+      0.0, timing);
   int status = 0;
   ASSERT_EQ(waitpid(a, &status, WUNTRACED), a);
   ASSERT_TRUE(WIFSTOPPED(status)) << child_status_text(status);
@@ -366,12 +369,15 @@ TEST(RunnerWorkers, AKilledWorkersTrialIsTakenOverByARunningWorkerOnceItsHeartbe
   const auto db = dir / "r.sqlite";
   const Study s = signal_study();
   const ClaimTiming timing{0.05, 1.5};
-  const int status = wait_child(spawn_worker(db, s, dir / "a.calls", [&](int, int trial, int step) {
-    if (trial == 1 && step == 2) {
-      wait_done(db, 1);
-      raise(SIGKILL);
-    }
-  }, 0.0, timing));
+  const int status = wait_child(spawn_worker(
+      db, s, dir / "a.calls",
+      [&](int, int trial, int step) {
+        if (trial == 1 && step == 2) {
+          wait_done(db, 1);
+          raise(SIGKILL);
+        }
+      },
+      0.0, timing));
   ASSERT_TRUE(WIFSIGNALED(status)) << child_status_text(status);
   // A worker of another machine (no process to look at, only the heartbeat's age): the same
   // claim under another host name.
@@ -390,10 +396,15 @@ TEST(RunnerWorkers, AKilledWorkersTrialIsTakenOverByARunningWorkerOnceItsHeartbe
   o.observer = &progress;
   // The first trial this worker runs outlasts the claim's stale limit, so when the worker reaches
   // the held trial (last in its list) the claim has gone stale.
-  const RunReport r = run_study(s, double_programs(s, &calls, [&](int, int, int) {
-    if (!slept) std::this_thread::sleep_for(std::chrono::duration<double>(timing.stale_after_s + 0.3));
-    slept = true;
-  }), db, o);
+  const RunReport r = run_study(
+      s,
+      double_programs(s, &calls,
+                      [&](int, int, int) {
+                        if (!slept)
+                          std::this_thread::sleep_for(std::chrono::duration<double>(timing.stale_after_s + 0.3));
+                        slept = true;
+                      }),
+      db, o);
   EXPECT_EQ(r.held_by_others, 1);
   EXPECT_EQ(r.taken_over, 1);
   EXPECT_EQ(calls.load(), kTrials - 1);

@@ -78,11 +78,12 @@ TEST(Runner, ResumeRunsOnlyTrialsThatAreNotResults) {
     Database db(dir / "r.sqlite", Database::Mode::kReadWrite);
     // Leave behind what crashes and signals leave: running, interrupted, pending; and a failed
     // trial, which is a result and stays.
-    db.exec("UPDATE trial SET status = 'running' WHERE trial_index = 0 AND variant_id = 1;"
-            "UPDATE trial SET status = 'interrupted' WHERE trial_index = 1;"
-            "UPDATE trial SET status = 'pending' WHERE trial_index = 2 AND variant_id = 2;"
-            "UPDATE trial SET status = 'failed', reason = 'kept' WHERE trial_index = 3 AND variant_id = 1;"
-            "DELETE FROM trial WHERE trial_index = 4 AND variant_id = 2;");
+    db.exec(
+        "UPDATE trial SET status = 'running' WHERE trial_index = 0 AND variant_id = 1;"
+        "UPDATE trial SET status = 'interrupted' WHERE trial_index = 1;"
+        "UPDATE trial SET status = 'pending' WHERE trial_index = 2 AND variant_id = 2;"
+        "UPDATE trial SET status = 'failed', reason = 'kept' WHERE trial_index = 3 AND variant_id = 1;"
+        "DELETE FROM trial WHERE trial_index = 4 AND variant_id = 2;");
   }
   calls = 0;
   const RunReport r = run_study(s, programs, dir / "r.sqlite", o);

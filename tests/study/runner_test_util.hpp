@@ -102,7 +102,8 @@ class DoubleProgram : public TrialProgram {
       s.delta_x.setConstant(rng.normal());
       s.n_constraints = i;
       s.solver_iterations = static_cast<int>(rng.next_u64() % 20);
-      s.mm_ms = clock.elapsed_ms() + 1e-6 * static_cast<double>(std::chrono::steady_clock::now().time_since_epoch().count() % 1000);
+      s.mm_ms = clock.elapsed_ms() +
+                1e-6 * static_cast<double>(std::chrono::steady_clock::now().time_since_epoch().count() % 1000);
       s.fe_ms = s.mm_ms * 2;
       r.steps.push_back(s);
     }
@@ -121,9 +122,8 @@ class DoubleProgram : public TrialProgram {
 inline std::vector<std::unique_ptr<TrialProgram>> double_programs(const Study& s, std::atomic<int>* calls,
                                                                   StepHook hook = {}, double sleep_s = 0.0) {
   int v = 0;
-  return build_programs(s, [&](const VariantSpec&) {
-    return std::make_unique<DoubleProgram>(v++, calls, hook, sleep_s);
-  });
+  return build_programs(s,
+                        [&](const VariantSpec&) { return std::make_unique<DoubleProgram>(v++, calls, hook, sleep_s); });
 }
 
 /// Every stored value except ids and wall-clock/timing columns, keyed by (variant idx, trial
@@ -141,14 +141,16 @@ inline std::string dump_metrics(const std::filesystem::path& db_path) {
     }
     return out;
   };
-  const std::string trial_cols = cols("trial", {"id", "variant_id", "wall_s", "finished_at", "end_mm_ms",
-                                                "end_inv_ms", "end_fe_ms", "mean_step_ms"}, "t.");
+  const std::string trial_cols =
+      cols("trial",
+           {"id", "variant_id", "wall_s", "finished_at", "end_mm_ms", "end_inv_ms", "end_fe_ms", "mean_step_ms"}, "t.");
   const std::string step_cols = cols("step", {"trial_id", "mm_ms", "inv_ms", "fe_ms"}, "s.");
   std::string out;
   Statement t(db, "SELECT v.idx, v.name, " + trial_cols + ", (SELECT group_concat(" + step_cols +
                       ", char(10)) FROM (SELECT * FROM step WHERE trial_id = t.id ORDER BY step) s)"
                       " FROM trial t JOIN variant v ON t.variant_id = v.id ORDER BY v.idx, t.trial_index");
-  while (t.step()) out += t.column_text(0) + " " + t.column_text(1) + " " + t.column_text(2) + "\n" + t.column_text(3) + "\n";
+  while (t.step())
+    out += t.column_text(0) + " " + t.column_text(1) + " " + t.column_text(2) + "\n" + t.column_text(3) + "\n";
   return out;
 }
 

@@ -77,9 +77,7 @@ TEST(Studies, GelStudiesInheritAndSweepsAgree) {
   EXPECT_EQ(steer.variants.at(44).name, "fcn-k5-E50");
 }
 
-TEST(Studies, GelStraightHas200Trials) {
-  EXPECT_EQ(load_study(kSource / "studies" / "gel_straight.yaml").trials, 200);
-}
+TEST(Studies, GelStraightHas200Trials) { EXPECT_EQ(load_study(kSource / "studies" / "gel_straight.yaml").trials, 200); }
 
 // docs/cli.md's SLURM section links cluster/slurm_array.sh, the script the cluster test submits
 // (tests/cluster), instead of a copy that could drift from it.

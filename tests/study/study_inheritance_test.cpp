@@ -44,9 +44,9 @@ TEST(StudyBase, MapsMergeKeyByKeyListsAndScalarsReplace) {
                                  "tissue:\n  material: {young_modulus: 20 kPa}\n"
                                  "start: {direction: [0, 1, 0]}\n"}});
   const Study s = load_study(dir / "child.yaml");
-  EXPECT_EQ(s.name, "child");  // the file that is run names the study
-  EXPECT_EQ(s.seed, 5u);       // from the base
-  EXPECT_EQ(s.trials, 4);      // the child's
+  EXPECT_EQ(s.name, "child");        // the file that is run names the study
+  EXPECT_EQ(s.seed, 5u);             // from the base
+  EXPECT_EQ(s.trials, 4);            // the child's
   ASSERT_EQ(s.variants.size(), 2u);  // the base's variants, over the merged base
   const TrialConfig& b = s.variants[1].config;
   EXPECT_EQ(b.tissue.material.young_modulus, 20e3);
@@ -61,8 +61,8 @@ TEST(StudyBase, MapsMergeKeyByKeyListsAndScalarsReplace) {
 
 TEST(StudyBase, ResolvesToTheStudyItReplaces) {
   // A child and the single file holding the same keys are one study: same resolved YAML and hash.
-  const auto dir = write_files({{"base.yaml", kBase},
-                                {"child.yaml", "base: base.yaml\ntissue: {material: {young_modulus: 20 kPa}}\n"}});
+  const auto dir = write_files(
+      {{"base.yaml", kBase}, {"child.yaml", "base: base.yaml\ntissue: {material: {young_modulus: 20 kPa}}\n"}});
   std::string flat_text = kBase;
   flat_text.replace(flat_text.find("10 kPa"), 6, "20 kPa");
   const Study child = load_study(dir / "child.yaml");
@@ -108,16 +108,17 @@ TEST(StudyBase, CyclesAreRefusedWhereTheyClose) {
 }
 
 TEST(StudyBase, ErrorsPointAtTheFileThatHoldsTheKey) {
-  const auto dir = write_files({{"bad_base.yaml", "study: {trials: 2}\nneedle:\n  nodez: 5\n"},
-                                {"child_of_bad.yaml", "base: bad_base.yaml\n"},
-                                {"good.yaml", kBase},
-                                {"bad_child.yaml", "base: good.yaml\n\nneedle: {nodes: -3}\n"},
-                                {"missing.yaml", "study: {trials: 2}\nbase: nowhere.yaml\n"},
-                                {"empty.yaml", ""},
-                                {"child_of_empty.yaml", "base: empty.yaml\n"},
-                                {"list.yaml", "base: [good.yaml]\n"},
-                                {"bad_variant.yaml", "study: {trials: 2}\nvariants:\n  - {name: x, needle: {nodes: 0}}\n"},
-                                {"child_of_bad_variant.yaml", "base: bad_variant.yaml\n"}});
+  const auto dir =
+      write_files({{"bad_base.yaml", "study: {trials: 2}\nneedle:\n  nodez: 5\n"},
+                   {"child_of_bad.yaml", "base: bad_base.yaml\n"},
+                   {"good.yaml", kBase},
+                   {"bad_child.yaml", "base: good.yaml\n\nneedle: {nodes: -3}\n"},
+                   {"missing.yaml", "study: {trials: 2}\nbase: nowhere.yaml\n"},
+                   {"empty.yaml", ""},
+                   {"child_of_empty.yaml", "base: empty.yaml\n"},
+                   {"list.yaml", "base: [good.yaml]\n"},
+                   {"bad_variant.yaml", "study: {trials: 2}\nvariants:\n  - {name: x, needle: {nodes: 0}}\n"},
+                   {"child_of_bad_variant.yaml", "base: bad_variant.yaml\n"}});
   EXPECT_HAS(input_error([&] { load_study(dir / "child_of_bad.yaml"); }),
              (dir / "bad_base.yaml").string() + ":3:3: needle.nodez: unknown key; did you mean 'nodes'?");
   EXPECT_HAS(input_error([&] { load_study(dir / "bad_child.yaml"); }),
@@ -199,13 +200,15 @@ TEST(StudySweep, ErrorsNameTheSweepKey) {
   EXPECT_HAS(sweep("      name: x\n"), "variants[0].sweep.over: missing");
   EXPECT_HAS(sweep("      name: x{q}\n      over: {r: [1, 2]}\n"), ":6:13: variants[0].sweep.name: {q} names no axis");
   EXPECT_HAS(sweep("      name: x\n      over: {r: [1, 2]}\n"), "the pattern 'x' lacks {r}");
-  EXPECT_HAS(sweep("      name: x{r}\n      over: {r: []}\n"), ":7:17: variants[0].sweep.over.r: expected a non-empty list");
+  EXPECT_HAS(sweep("      name: x{r}\n      over: {r: []}\n"),
+             ":7:17: variants[0].sweep.over.r: expected a non-empty list");
   EXPECT_HAS(sweep("      name: x{r}\n      over: {r: [1, 2]}\n      set: {needle.nodez: r}\n"),
              ":8:13: variants[0].sweep.set.needle.nodez: not a key of a variant; did you mean 'needle.nodes'?");
   EXPECT_HAS(sweep("      name: x{r}\n      over: {r: [1, 2]}\n      set: {needle.nodes: r + 1}\n"),
              ":8:27: variants[0].sweep.set.needle.nodes: 'r + 1' is not an expression");
-  EXPECT_HAS(sweep("      name: x{r}\n      over: {r: [1, 2 kPa]}\n      set: {tissue.material.young_modulus: base * r}\n"),
-             ":7:21: variants[0].sweep.over.r: '2 kPa' is not a plain number");
+  EXPECT_HAS(
+      sweep("      name: x{r}\n      over: {r: [1, 2 kPa]}\n      set: {tissue.material.young_modulus: base * r}\n"),
+      ":7:21: variants[0].sweep.over.r: '2 kPa' is not a plain number");
   EXPECT_HAS(sweep("      name: x{r}\n      over: {r: [1, 0]}\n      set: {tissue.material.young_modulus: base / r}\n"),
              "divides by it");
   EXPECT_HAS(sweep("      name: x{c}\n      over: {c: {a: {}, b: {}}}\n      set: {needle.nodes: c}\n"),
@@ -213,13 +216,17 @@ TEST(StudySweep, ErrorsNameTheSweepKey) {
   // A value out of range points at the axis value it came from, or at the expression that computed it.
   EXPECT_HAS(sweep("      name: x{r}\n      over: {r: [5, -1]}\n      set: {needle.nodes: r}\n"),
              ":7:21: variants.x-1.needle.nodes: -1 is out of range");
-  EXPECT_HAS(sweep("      name: x{r}\n      over: {r: [1, -1]}\n      set: {tissue.material.young_modulus: base * r}\n"),
-             ":8:44: variants.x-1.tissue.material.young_modulus: -15000 Pa is out of range");
-  EXPECT_HAS(sweep("      name: x{c}\n      over: {c: {a: {needle: {nodez: 1}}}}\n"), ":7:31: variants.xa.needle.nodez: unknown key");
-  EXPECT_HAS(load_error(std::string(kSweepBase) + "variants:\n  - name: x1\n  - sweep: {name: 'x{r}', over: {r: [1]}}\n"),
-             "duplicate variant name 'x1'");
-  EXPECT_HAS(load_error(std::string(kSweepBase) + "variants:\n  - sweep: {name: 'x{r}', over: {r: [1]}}\n    name: y\n"),
-             "variants[0].sweep: a sweep entry has no other keys");
+  EXPECT_HAS(
+      sweep("      name: x{r}\n      over: {r: [1, -1]}\n      set: {tissue.material.young_modulus: base * r}\n"),
+      ":8:44: variants.x-1.tissue.material.young_modulus: -15000 Pa is out of range");
+  EXPECT_HAS(sweep("      name: x{c}\n      over: {c: {a: {needle: {nodez: 1}}}}\n"),
+             ":7:31: variants.xa.needle.nodez: unknown key");
+  EXPECT_HAS(
+      load_error(std::string(kSweepBase) + "variants:\n  - name: x1\n  - sweep: {name: 'x{r}', over: {r: [1]}}\n"),
+      "duplicate variant name 'x1'");
+  EXPECT_HAS(
+      load_error(std::string(kSweepBase) + "variants:\n  - sweep: {name: 'x{r}', over: {r: [1]}}\n    name: y\n"),
+      "variants[0].sweep: a sweep entry has no other keys");
   EXPECT_HAS(sweep("      name: 'x{r}'\n      over: {r: [a/b]}\n"), "'xa/b' is not a valid variant name");
 }
 

@@ -139,7 +139,8 @@ TEST(StudyLoader, ResolvedYamlRoundTrips) {
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_EQ(again.variants[i].name, s.variants[i].name);
     EXPECT_EQ(again.variants[i].resolved_yaml, s.variants[i].resolved_yaml);
-    EXPECT_EQ(again.variants[i].config.tissue.material.young_modulus, s.variants[i].config.tissue.material.young_modulus);
+    EXPECT_EQ(again.variants[i].config.tissue.material.young_modulus,
+              s.variants[i].config.tissue.material.young_modulus);
   }
   EXPECT_EQ(again.variants[1].config.trajectory.target_speed, 0.3e-3);  // exact, not approximately
   EXPECT_EQ(s.variants[0].config.tissue.material.young_modulus, 12345.678901234567);
@@ -159,7 +160,8 @@ TEST(StudyLoader, ContentHashIsStableAndSensitive) {
   hashes.insert(load_text("study: {trials: 5}\nneedle: {nodes: 9}\n", {}, "h").content_hash);
   hashes.insert(load_text("study: {trials: 4}\nneedle: {nodes: 10}\n", {}, "h").content_hash);
   hashes.insert(load_text(text, {}, "h2").content_hash);  // another name
-  hashes.insert(load_text("study: {trials: 4}\nneedle: {nodes: 9, density: 7850.000000000001}\n", {}, "h").content_hash);
+  hashes.insert(
+      load_text("study: {trials: 4}\nneedle: {nodes: 9, density: 7850.000000000001}\n", {}, "h").content_hash);
   EXPECT_EQ(hashes.size(), 5u);
 }
 

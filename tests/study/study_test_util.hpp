@@ -3,13 +3,13 @@
 // Helpers for the study tests: temporary study files and InputError expectations.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <initializer_list>
 #include <string>
-#include <unistd.h>
 
 #include "core/error.hpp"
 #include "study/study.hpp"

@@ -18,16 +18,18 @@ TEST(YamlFile, Utf8ValidationFollowsTheStandard) {
   EXPECT_EQ(first_invalid_utf8(""), npos);
   EXPECT_EQ(first_invalid_utf8("plain ascii: 8 kPa"), npos);
   EXPECT_EQ(first_invalid_utf8("\xC3\xA9t\xC3\xA9, 20 \xC2\xB0, \xE2\x82\xAC, \xF0\x9F\x98\x80"), npos);  // é ° € 😀
-  EXPECT_EQ(first_invalid_utf8("ab\xE9" "cd"), 2u);              // Latin-1 é
-  EXPECT_EQ(first_invalid_utf8("\x80"), 0u);                     // a lone continuation byte
-  EXPECT_EQ(first_invalid_utf8("x\xC0\xAF"), 1u);                // overlong '/'
-  EXPECT_EQ(first_invalid_utf8("x\xE0\x80\xAF"), 1u);            // overlong, 3 bytes
-  EXPECT_EQ(first_invalid_utf8("x\xED\xA0\x80"), 1u);            // a UTF-16 surrogate
-  EXPECT_EQ(first_invalid_utf8("x\xF4\x90\x80\x80"), 1u);        // above U+10FFFF
+  EXPECT_EQ(first_invalid_utf8("ab\xE9"
+                               "cd"),
+            2u);                                           // Latin-1 é
+  EXPECT_EQ(first_invalid_utf8("\x80"), 0u);               // a lone continuation byte
+  EXPECT_EQ(first_invalid_utf8("x\xC0\xAF"), 1u);          // overlong '/'
+  EXPECT_EQ(first_invalid_utf8("x\xE0\x80\xAF"), 1u);      // overlong, 3 bytes
+  EXPECT_EQ(first_invalid_utf8("x\xED\xA0\x80"), 1u);      // a UTF-16 surrogate
+  EXPECT_EQ(first_invalid_utf8("x\xF4\x90\x80\x80"), 1u);  // above U+10FFFF
   EXPECT_EQ(first_invalid_utf8("x\xF5\x80\x80\x80"), 1u);
-  EXPECT_EQ(first_invalid_utf8("x\xE2\x82"), 1u);                // cut short
-  EXPECT_EQ(first_invalid_utf8("x\xE2(\xAC"), 1u);               // a bad continuation
-  EXPECT_EQ(first_invalid_utf8(std::string("a\0b", 3)), npos);   // NUL is UTF-8 (YAML refuses it)
+  EXPECT_EQ(first_invalid_utf8("x\xE2\x82"), 1u);               // cut short
+  EXPECT_EQ(first_invalid_utf8("x\xE2(\xAC"), 1u);              // a bad continuation
+  EXPECT_EQ(first_invalid_utf8(std::string("a\0b", 3)), npos);  // NUL is UTF-8 (YAML refuses it)
 }
 
 TEST(YamlFile, NotUtf8IsAnErrorAtItsPosition) {
@@ -56,7 +58,11 @@ std::string input_error(const std::function<void()>& f) {
 // database); a device or a directory named as the study file was read until memory ran out, or
 // as an empty file.
 TEST(YamlFile, SetItemsMustBeUtf8TooAndTheMessageShowsWhere) {
-  const std::string m = input_error([] { parse_set_item("study.description=ab\xFF\xFE" "cd \xC3\xA9"); });
+  const std::string m = input_error([] {
+    parse_set_item(
+        "study.description=ab\xFF\xFE"
+        "cd \xC3\xA9");
+  });
   EXPECT_NE(m.find("--set 'study.description=ab??cd \xC3\xA9': not UTF-8 text (byte 0xFF at column 21)"),
             std::string::npos)
       << m;
@@ -65,10 +71,13 @@ TEST(YamlFile, SetItemsMustBeUtf8TooAndTheMessageShowsWhere) {
 }
 
 TEST(YamlFile, ADeviceOrADirectoryIsNotAnInputFile) {
-  EXPECT_NE(input_error([] { read_input_file("/dev/zero", "study file"); })
-                .find("/dev/zero: cannot read the study file: not a regular file"),
+  EXPECT_NE(input_error([] {
+              read_input_file("/dev/zero", "study file");
+            }).find("/dev/zero: cannot read the study file: not a regular file"),
             std::string::npos);
-  EXPECT_NE(input_error([] { read_input_file("/tmp", "training file"); }).find("/tmp: cannot read the training file: is a directory"),
+  EXPECT_NE(input_error([] {
+              read_input_file("/tmp", "training file");
+            }).find("/tmp: cannot read the training file: is a directory"),
             std::string::npos);
 }
 

@@ -45,7 +45,8 @@ TEST(YamlReader, WrongTypes) {
   EXPECT_HAS(load_error("needle:\n  nodes: 2.5\n"), "needle.nodes: '2.5' is not an integer");
   EXPECT_HAS(load_error("needle:\n  nodes: [1, 2]\n"), "needle.nodes: got a list; expected an integer");
   EXPECT_HAS(load_error("tissue: 5\n"), ":1:9: tissue: got '5'; expected a mapping of keys");
-  EXPECT_HAS(load_error("tissue:\n  mesh:\n    size: [1, 2]\n"), "tissue.mesh.size: got a list; expected a list of 3 values");
+  EXPECT_HAS(load_error("tissue:\n  mesh:\n    size: [1, 2]\n"),
+             "tissue.mesh.size: got a list; expected a list of 3 values");
   EXPECT_HAS(load_error("tissue:\n  mesh:\n    size: [1, 2, x]\n"), ":3:18: tissue.mesh.size[2]: 'x' is not a number");
   EXPECT_HAS(load_error("study:\n  seed: -3\n"), "study.seed: '-3' is not a seed");
   EXPECT_HAS(load_error("needle:\n  length:\n"), "needle.length: got no value; expected a length");
@@ -63,7 +64,9 @@ TEST(YamlReader, OutOfRangeValues) {
   EXPECT_HAS(load_error("needle:\n  nodes: 99999999999\n"), "needle.nodes: 99999999999 is out of range");
   // Bounds are inclusive where documented so: the edges themselves load.
   EXPECT_EQ(load_text("study:\n  trials: 1\n").trials, 1);
-  EXPECT_EQ(load_text("tissue:\n  material:\n    poisson_ratio: 0.49\n").variants[0].config.tissue.material.poisson_ratio, 0.49);
+  EXPECT_EQ(
+      load_text("tissue:\n  material:\n    poisson_ratio: 0.49\n").variants[0].config.tissue.material.poisson_ratio,
+      0.49);
 }
 
 TEST(YamlReader, WrongUnitNamesKeyLineAndExpectedUnit) {
@@ -71,14 +74,16 @@ TEST(YamlReader, WrongUnitNamesKeyLineAndExpectedUnit) {
   EXPECT_HAS(msg, "t.yaml:4:20: tissue.material.young_modulus: unit 'mm' is a length; expected a pressure");
   EXPECT_HAS(msg, "kPa");
   EXPECT_HAS(load_error("simulation:\n  dt: 20 parsecs\n"), "simulation.dt: unknown unit 'parsecs'; expected a time");
-  EXPECT_HAS(load_error("needle:\n  poisson_ratio: 0.3 mm\n"), "needle.poisson_ratio: unit 'mm' is a length; expected a plain number");
+  EXPECT_HAS(load_error("needle:\n  poisson_ratio: 0.3 mm\n"),
+             "needle.poisson_ratio: unit 'mm' is a length; expected a plain number");
 }
 
 TEST(YamlReader, ChoiceListsOptions) {
   const std::string msg = load_error("needle:\n  beam: timoshenk\n");
   EXPECT_HAS(msg, ":2:9: needle.beam: 'timoshenk' is not a valid choice; did you mean 'timoshenko'?");
   EXPECT_HAS(msg, "euler-bernoulli, timoshenko");
-  EXPECT_HAS(load_error("robot:\n  kind: kuka\n"), "robot.kind: 'kuka' is not a valid choice; expected one of: ideal, ur3e");
+  EXPECT_HAS(load_error("robot:\n  kind: kuka\n"),
+             "robot.kind: 'kuka' is not a valid choice; expected one of: ideal, ur3e");
 }
 
 TEST(YamlReader, MalformedYamlReportsParserPosition) {
