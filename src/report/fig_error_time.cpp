@@ -31,14 +31,14 @@ std::string capitalized(std::string_view s) {
 
 }  // namespace
 
-bool uses_log_axis(const std::vector<double>& peaks) {
+bool uses_log_axis(const std::vector<double>& levels) {
   double hi = 0.0, lo = 0.0;
-  for (double p : peaks)
+  for (double p : levels)
     if (p > 0.0) {
       hi = std::max(hi, p);
       lo = lo == 0.0 ? p : std::min(lo, p);
     }
-  return lo > 0.0 && hi > kLogAxisPeakRatio * lo;
+  return lo > 0.0 && hi > kLogAxisLevelRatio * lo;
 }
 
 std::vector<ErrorTimeCurve> error_time_curves(const std::vector<const SeriesGroup*>& groups,
@@ -131,21 +131,26 @@ void draw_error_time_figure(const FigureInputs& inputs, const std::vector<ErrorT
       const cv::Rect r = single ? fig.panel(0, metric, 1, 2) : fig.panel(metric, col, 2, n);
       Axes ax(fig.canvas(), r);
       double t_end = 0.0, y_max = 0.0;
-      std::vector<double> peaks, positive_means;  // per controller; every positive mean of the panel
+      std::vector<double> levels, positive_means;  // per controller; every positive mean of the panel
       for (const auto& c : curves) {
         if (c.scenario != scenarios[static_cast<size_t>(col)]) continue;
         t_end = std::max(t_end, c.t.back());
-        double peak = 0.0;
+        std::vector<double> means;
         for (const auto& m : metric == 0 ? c.distance : c.angle)
           if (m.n > 0) {
             y_max = std::max(y_max, m.mean + m.sd);
-            peak = std::max(peak, m.mean);
+            means.push_back(m.mean);
             if (m.mean > 0.0) positive_means.push_back(m.mean);
           }
-        peaks.push_back(peak);
+        if (means.empty()) continue;
+        // The median over time: the level a reader compares, not the first instants' transient,
+        // which every controller shares.
+        const auto mid = means.begin() + static_cast<long>(means.size() / 2);
+        std::nth_element(means.begin(), mid, means.end());
+        levels.push_back(*mid);
       }
       ax.set_x(nice_ticks(0.0, t_end, 7));
-      const bool log_axis = uses_log_axis(peaks) && !positive_means.empty();
+      const bool log_axis = uses_log_axis(levels) && !positive_means.empty();
       if (log_axis) {
         // The bottom at the 5th percentile of the means, so the first instants near zero error
         // do not stretch the axis over decades nobody reads.

@@ -29,11 +29,12 @@ std::vector<ErrorTimeCurve> error_time_curves(const std::vector<const SeriesGrou
                                               std::vector<std::string>& messages);
 /// Exactly what is plotted: scenario, controller, t_s, n, distance mean/sd (mm), angle mean/sd (rad).
 TextTable error_time_table(const std::vector<ErrorTimeCurve>& curves);
-/// A panel's y axis is logarithmic when one controller's peak mean error is over this many times
-/// another's (open-loop's millimetres would flatten the closed-loop controllers' hundredths).
-inline constexpr double kLogAxisPeakRatio = 10.0;
-/// Whether a panel whose controllers peak at `peaks` (mean error, any unit) uses a log axis.
-bool uses_log_axis(const std::vector<double>& peaks);
+/// A panel's y axis is logarithmic when one controller's level (the median over time of its mean
+/// error) is over this many times another's: open-loop's millimetres would flatten the closed-loop
+/// controllers' hundredths.
+inline constexpr double kLogAxisLevelRatio = 10.0;
+/// Whether a panel whose controllers' levels are `levels` (any unit) uses a log axis.
+bool uses_log_axis(const std::vector<double>& levels);
 /// Draws the figure (1600+ x 1000 px) to `png`.
 void draw_error_time_figure(const FigureInputs& inputs, const std::vector<ErrorTimeCurve>& curves,
                             const std::string& title, const std::filesystem::path& png);

@@ -83,7 +83,9 @@ void Axes::frame(const std::string& title, const std::string& xlabel, const std:
     const int py = static_cast<int>(std::lround(to_px(x_.lo, v).y));
     cv::line(canvas_, {plot_.x, py}, {plot_.x + plot_.width - 1, py}, style_.grid, 1, cv::LINE_AA);
     cv::line(canvas_, {plot_.x - 8, py}, {plot_.x, py}, style_.ink, style_.axis_thickness, cv::LINE_AA);
-    draw_text(canvas_, format_tick(v, y_.decimals), {plot_.x - 14, py}, ticks, HAlign::kRight, VAlign::kMiddle);
+    // A decade tick shows its own digits ("10", "1", "0.01"), not the smallest one's.
+    const int decimals = log_y_ ? std::max(0, -static_cast<int>(std::floor(std::log10(v) + 1e-9))) : y_.decimals;
+    draw_text(canvas_, format_tick(v, decimals), {plot_.x - 14, py}, ticks, HAlign::kRight, VAlign::kMiddle);
   }
   const int base = plot_.y + plot_.height - 1;
   if (categories_.empty()) {

@@ -61,7 +61,7 @@ TEST(PlotAxes, LogAxisMapsDecadesToEqualHeights) {
 TEST(ErrorTimeFigure, LogAxisOnlyWhenControllersDifferByAnOrderOfMagnitude) {
   EXPECT_TRUE(uses_log_axis({3.0, 0.05, 0.02}));  // open-loop's millimetres against hundredths
   EXPECT_FALSE(uses_log_axis({0.19, 0.05, 0.02}));
-  EXPECT_FALSE(uses_log_axis({0.0, 0.02}));  // a zero peak has no decade
+  EXPECT_FALSE(uses_log_axis({0.0, 0.02}));  // a zero level has no decade
   EXPECT_FALSE(uses_log_axis({}));
 }
 
