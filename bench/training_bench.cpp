@@ -67,20 +67,13 @@ nn::Architecture rfcn256x3() {
   return a;
 }
 
-BENCHMARK_CAPTURE(BM_TrainEpoch, fcn_512x3, fcn512x3())
-    ->Arg(1)
-    ->Arg(2)
-    ->ArgName("threads")
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(3.0);
-BENCHMARK_CAPTURE(BM_TrainEpoch, rfcn_256x3, rfcn256x3())
-    ->Arg(1)
-    ->Arg(2)
-    ->ArgName("threads")
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(3.0);
+// One and two training threads, wall-clock (the threads' work is what is timed).
+void on_one_and_two_threads(benchmark::internal::Benchmark* b) {
+  b->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+}
+
+BENCHMARK_CAPTURE(BM_TrainEpoch, fcn_512x3, fcn512x3())->Apply(on_one_and_two_threads);
+BENCHMARK_CAPTURE(BM_TrainEpoch, rfcn_256x3, rfcn256x3())->Apply(on_one_and_two_threads);
 
 }  // namespace
 }  // namespace needlesteer::learn
