@@ -192,7 +192,9 @@ bool InsertionRun::finished(std::string* why) const {
   return false;
 }
 
-StepSample InsertionRun::step() {
+StepSample InsertionRun::step(const Vec6* external_delta_x) {
+  if (external_delta_x && !external_delta_x->allFinite())
+    throw InputError("delta_x", "the commanded Delta X must be 6 finite numbers (m, rad), got a NaN or an infinity");
   const TrialConfig& c = model_->config();
   const double dt = c.simulation.dt, t = t_;
   sim_->set_clamp_targets(state_, model_->scene().fixed_targets(t + dt));
@@ -200,8 +202,8 @@ StepSample InsertionRun::step() {
   // A controller that does not read the prepared step (open-loop, the learned ones) commands from
   // the EEF pose and T alone, before the step's mechanics; they are then prepared for the pose the
   // robot reaches, without the base-response columns that only a step finished at other poses needs.
-  const bool command_first =
-      !controller_->reads_prepared_step() && !(labeller_ && labeller_->reads_prepared_step()) && !controller_sim_;
+  const bool command_first = (external_delta_x || !controller_->reads_prepared_step()) &&
+                             !(labeller_ && labeller_->reads_prepared_step()) && !controller_sim_;
   if (!command_first) {
     // Registration: the controller's model starts the step from the world's state (copied
     // before the world's prepare, which updates the element rotations; the model's prepare
@@ -237,7 +239,7 @@ StepSample InsertionRun::step() {
     ctx.state = &model_state;
     ctx.next = references(model_state, t + dt, Aim::kControl);
   }
-  const Vec6 delta = controller_->command(ctx);
+  const Vec6 delta = external_delta_x ? *external_delta_x : controller_->command(ctx);
   const double inv_ms = inv.elapsed_ms();
   if (!delta.allFinite()) throw NumericalError("controller returned a non-finite Delta X");
   sample_.step = step_;

@@ -75,7 +75,11 @@ class InsertionRun {
 
   /// One control step; returns its record (state at the end of the step).
   /// Throws NumericalError on divergence (non-finite state or objectives included).
-  StepSample step();
+  /// `external_delta_x` (m, rad, world; the Python module's step(delta_x)): command it instead of
+  /// asking the controller, through the same robot and speed limits; the step is then prepared
+  /// after the command, as for a controller that does not read the prepared step, and the
+  /// controller is told it was executed. InputError (state unchanged) when it is not finite.
+  StepSample step(const Vec6* external_delta_x = nullptr);
   /// True once an end criterion holds (see the file comment); `why` names it.
   bool finished(std::string* why = nullptr) const;
 
