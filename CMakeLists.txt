@@ -6,6 +6,7 @@ option(NEEDLESTEER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(NEEDLESTEER_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(NEEDLESTEER_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(NEEDLESTEER_FUZZ "Build the libFuzzer target of the input readers (clang; tests/fuzz)" OFF)
+option(NEEDLESTEER_BUILD_PYTHON "Build the Python module `needlesteer` (python/, pybind11) and its tests" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -39,6 +40,19 @@ target_compile_options(needlesteer_options INTERFACE -Wall -Wextra -Wpedantic)
 if(NEEDLESTEER_SANITIZE)
   target_compile_options(needlesteer_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(needlesteer_options INTERFACE -fsanitize=address,undefined)
+endif()
+# The Python module links the layers' static libraries into one shared object: they are compiled
+# position-independent for it, without semantic interposition (the code inlines as in the CLI).
+# Not under the sanitizers: an ASan-instrumented module loads only into a python that has the ASan
+# runtime preloaded (LD_PRELOAD), which the pytest tests would need set up by hand; the C++ suite
+# under ASan covers the code the module calls.
+if(NEEDLESTEER_BUILD_PYTHON AND (NEEDLESTEER_SANITIZE OR NEEDLESTEER_FUZZ))
+  message(STATUS "needlesteer: the Python module is not built with the sanitizers (see CMakeLists.txt)")
+  set(NEEDLESTEER_BUILD_PYTHON OFF)
+endif()
+if(NEEDLESTEER_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(needlesteer_options INTERFACE -fno-semantic-interposition)
 endif()
 if(NEEDLESTEER_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "NEEDLESTEER_FUZZ needs clang (libFuzzer): configure with the fuzz preset "
@@ -104,4 +118,7 @@ endif()
 if(NEEDLESTEER_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+if(NEEDLESTEER_BUILD_PYTHON)
+  add_subdirectory(python)  # after the tests: its pytest tests (tests/python) register with ctest
 endif()

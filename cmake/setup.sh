@@ -8,6 +8,8 @@
 #                         or inline function defined twice with different bodies (One Definition Rule)
 #   cmake/setup.sh sanitize   deps + ASan/UBSan build (no benchmarks) + the whole test suite under
 #                         the sanitizers (third-party leaks: cmake/lsan.supp)
+#   cmake/setup.sh python deps + the Python module in the Release build (docs/python.md):
+#                         PYTHONPATH=build/release/python python3 -c 'import needlesteer'
 set -euo pipefail
 cd "$(dirname "$0")/.."
 action=${1:-test}
@@ -22,6 +24,7 @@ packages=(
   clang-format-14   # the format check of the test command (tests/format/check_format.sh)
   libtorch-dev
   slurm-wlm munge   # the cluster test (tests/cluster): a single-node SLURM cluster runs the job array
+  pybind11-dev python3-dev python3-numpy python3-pytest   # the Python module (python/) and its tests
 )
 
 install_deps() {
@@ -64,5 +67,10 @@ case "$action" in
     cmake --preset asan >/dev/null
     cmake --build --preset asan -j "$jobs"
     ctest --preset asan ;;
-  *) echo "usage: cmake/setup.sh deps|run|test|format|odr|sanitize" >&2; exit 64 ;;
+  python)
+    install_deps
+    cmake --preset release >/dev/null
+    cmake --build --preset release -j "$jobs" --target needlesteer needlesteer_python
+    echo "setup: PYTHONPATH=build/release/python python3 -c 'import needlesteer' (docs/python.md)" >&2 ;;
+  *) echo "usage: cmake/setup.sh deps|run|test|format|odr|sanitize|python" >&2; exit 64 ;;
 esac
