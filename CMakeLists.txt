@@ -101,7 +101,7 @@ function(ns_add_layer layer)
 endfunction()
 
 # Layers, bottom to top (a layer may only use the ones above it in this list).
-foreach(layer core mesh fem sim robot scene nn control store study learn report cli)
+foreach(layer core io mesh fem sim robot scene nn control store study learn report cli)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/CMakeLists.txt")
     add_subdirectory(src/${layer})
   endif()

@@ -52,7 +52,7 @@ void run_predict(benchmark::State& st, const Architecture& arch) {
 
 void BM_FcnPredict(benchmark::State& st) {
   Architecture a;
-  a.kind = "fcn";
+  a.kind = NetworkKind::kFcn;
   a.hidden = {512, 512, 512};
   run_predict(st, a);
 }
@@ -60,7 +60,7 @@ BENCHMARK(BM_FcnPredict)->Unit(benchmark::kMicrosecond);
 
 void BM_RfcnPredict(benchmark::State& st) {
   Architecture a;
-  a.kind = "rfcn";
+  a.kind = NetworkKind::kRfcn;
   a.width = 256;
   a.blocks = 3;
   run_predict(st, a);

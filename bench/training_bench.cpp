@@ -54,14 +54,14 @@ void BM_TrainEpoch(benchmark::State& st, const nn::Architecture& arch) {
 
 nn::Architecture fcn512x3() {
   nn::Architecture a;
-  a.kind = "fcn";
+  a.kind = NetworkKind::kFcn;
   a.hidden = {512, 512, 512};
   return a;
 }
 
 nn::Architecture rfcn256x3() {
   nn::Architecture a;
-  a.kind = "rfcn";
+  a.kind = NetworkKind::kRfcn;
   a.width = 256;
   a.blocks = 3;
   return a;

@@ -25,7 +25,7 @@ function(ns_add_tests layer)
   endif()
 endfunction()
 
-foreach(layer core mesh fem sim robot scene nn control store study learn report cli)
+foreach(layer core io mesh fem sim robot scene nn control store study learn report cli)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt")
     add_subdirectory(${layer})
   endif()

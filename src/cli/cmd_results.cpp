@@ -13,7 +13,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "core/error.hpp"
-#include "nn/json.hpp"
+#include "io/json.hpp"
 #include "report/paired_comparison.hpp"
 #include "store/results_db.hpp"
 #include "store/results_summary.hpp"
@@ -24,7 +24,7 @@ namespace {
 using namespace needlesteer;
 using namespace needlesteer::cli;  // and through it every layer (core/layers.hpp)
 
-nn::Json optional_text(const std::optional<std::string>& s) { return s ? nn::Json(*s) : nn::Json(); }
+io::Json optional_text(const std::optional<std::string>& s) { return s ? io::Json(*s) : io::Json(); }
 
 std::string ms(double v) {
   if (!std::isfinite(v)) return "-";
@@ -33,10 +33,10 @@ std::string ms(double v) {
   return buf;
 }
 
-nn::Json summary_json(const StudyRecord& s, const std::vector<VariantStats>& stats) {
-  nn::Json variants = nn::Json::array();
+io::Json summary_json(const StudyRecord& s, const std::vector<VariantStats>& stats) {
+  io::Json variants = io::Json::array();
   for (const VariantStats& v : stats) {
-    nn::Json status = nn::Json::object();
+    io::Json status = io::Json::object();
     for (int k = 0; k < 6; ++k)
       status[std::string(to_string(static_cast<TrialStatus>(k)))] = v.by_status[static_cast<size_t>(k)];
     variants.push_back(
@@ -58,7 +58,7 @@ nn::Json summary_json(const StudyRecord& s, const std::vector<VariantStats>& sta
            {"off_label_share", v.off_label_share},
            {"mean_relative_difference", v.mean_relative_difference}}}});
   }
-  const nn::Json study = {{"name", s.name},
+  const io::Json study = {{"name", s.name},
                           {"source_path", s.source_path},
                           {"content_hash", s.content_hash},
                           {"trials", s.trials},
@@ -135,7 +135,7 @@ const cli::Registrar kRegister{
         }
         const auto stats = variant_stats(db.db());
         std::ostringstream out;
-        if (args->json) out << nn::json_text(summary_json(*study, stats), nn::JsonLayout::kIndented) << "\n";
+        if (args->json) out << io::json_text(summary_json(*study, stats), io::JsonLayout::kIndented) << "\n";
         else print_text(out, *study, stats);
         std::cout << out.str();
         result = exit_code::kOk;

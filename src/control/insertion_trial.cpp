@@ -47,9 +47,9 @@ InsertionModel::InsertionModel(const TrialConfig& config, const std::string& bas
     std::filesystem::path file(config.controller.model);
     if (file.is_relative() && !base_dir.empty()) file = std::filesystem::path(base_dir) / file;
     learned_ = std::make_shared<const nn::ModelFile>(nn::read_model_file(file));
-    if (learned_->arch.kind != config.controller.kind)
-      throw InputError(file.string(),
-                       "holds an " + learned_->arch.kind + " network; controller.kind is " + config.controller.kind);
+    if (nn::network_kind_name(learned_->arch.kind) != config.controller.kind)
+      throw InputError(file.string(), "holds an " + std::string(nn::network_kind_name(learned_->arch.kind)) +
+                                          " network; controller.kind is " + config.controller.kind);
   }
   const std::string& label_with = config.dataset.label_with;
   if (label_with != "self" && !config.dataset.record)

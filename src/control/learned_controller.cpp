@@ -12,9 +12,9 @@ LearnedController::LearnedController(std::string kind, const nn::ModelFile& mode
       input_(nn::layout_input_size(layout_)),
       robot_(setup.robot),
       dt_(setup.dt) {
-  if (model.arch.kind != kind_)
-    throw InputError("controller.model",
-                     "the model is an " + model.arch.kind + " network, controller.kind is " + kind_);
+  if (nn::network_kind_name(model.arch.kind) != kind_)
+    throw InputError("controller.model", "the model is an " + std::string(nn::network_kind_name(model.arch.kind)) +
+                                             " network, controller.kind is " + kind_);
 }
 
 Vec6 LearnedController::command(const ControlContext& ctx) {

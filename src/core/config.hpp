@@ -9,9 +9,11 @@
 #include <functional>
 #include <initializer_list>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/pose.hpp"
 #include "core/units.hpp"
@@ -46,6 +48,14 @@ struct Doc {
   std::string_view source = "";
 };
 
+/// What the items of a list key are called, in the reader's messages and in the reference.
+struct ListItems {
+  std::string_view plural;    // "expected a list of <plural>": "database paths"
+  std::string_view singular;  // one item: "'x' is not a <singular>", "expected a <singular>, an integer >= 1"
+  std::string_view type;      // the reference's type column: "list of paths"
+  std::string_view allowed;   // the reference's allowed column (a list of choices: its options)
+};
+
 class ConfigVisitor {
  public:
   virtual ~ConfigVisitor() = default;
@@ -61,6 +71,12 @@ class ConfigVisitor {
   /// A string that must be one of `options`.
   virtual void choice(std::string_view key, std::string& value, std::initializer_list<std::string_view> options,
                       Doc doc) = 0;
+  /// Distinct non-empty strings (YAML: [a, b]; `key:` alone is the empty list); with `options`,
+  /// each must be one of them.
+  virtual void text_list(std::string_view key, std::vector<std::string>& value, ListItems items,
+                         std::span<const std::string> options, Doc doc) = 0;
+  /// Integers, each within `bounds` (YAML: [512, 512]; `key:` alone is the empty list).
+  virtual void integer_list(std::string_view key, std::vector<int>& value, ListItems items, Bounds bounds, Doc doc) = 0;
   /// A nested mapping; `body` visits its fields.
   virtual void section(std::string_view key, Doc doc, const std::function<void(ConfigVisitor&)>& body) = 0;
 };

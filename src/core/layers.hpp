@@ -5,8 +5,10 @@
 // names the layers it links against (src/<layer>/CMakeLists.txt), so a name resolves downward
 // only, and two layers that define the same name define two types (no ODR clash), which an
 // upper layer that sees both must qualify. Using-directives are transitive: sim sees fem, and
-// through it mesh.
+// through it mesh. io (files, hashes, JSON, the YAML reader and writer) sits just above core and
+// is seen by the layers that read or write files: nn, store and every layer above them.
 namespace needlesteer {
+namespace io {}
 namespace mesh {}
 namespace fem {
 using namespace mesh;
@@ -18,13 +20,17 @@ namespace robot {}
 namespace scene {
 using namespace sim;
 }
-namespace nn {}
+namespace nn {
+using namespace io;
+}
 namespace control {
 using namespace scene;
 using namespace robot;
 using namespace nn;
 }  // namespace control
-namespace store {}
+namespace store {
+using namespace io;
+}
 namespace study {
 using namespace control;
 using namespace store;

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/text.hpp"
+
 namespace needlesteer {
 namespace {
 
@@ -54,12 +56,6 @@ constexpr std::array kUnits = {
     UnitDef{"N s/m^2", Dimension::kViscosity, 1.0},
     UnitDef{"m/s^2", Dimension::kAcceleration, 1.0},
 };
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
 
 std::string expected_text(Dimension d) {
   if (d == Dimension::kDimensionless) return "a plain number";

@@ -8,8 +8,8 @@
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "io/key_suggestion.hpp"
 #include "store/results_db.hpp"
-#include "study/key_suggestion.hpp"
 
 namespace needlesteer::learn {
 namespace {

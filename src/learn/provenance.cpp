@@ -5,8 +5,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "io/json.hpp"
 #include "needlesteer/version.hpp"
-#include "nn/json.hpp"
 #include "nn/model_file.hpp"
 #include "store/results_db.hpp"
 
@@ -27,8 +27,8 @@ std::string shell_word(const std::string& w) {
 
 }  // namespace
 
-nn::Json datasets_value(const std::vector<DatabaseUse>& databases) {
-  nn::Json items = nn::Json::array();
+io::Json datasets_value(const std::vector<DatabaseUse>& databases) {
+  io::Json items = io::Json::array();
   for (const auto& d : databases)
     items.push_back({{"path", d.path.string()},
                      {"study", d.study_name},
@@ -41,12 +41,12 @@ nn::Json datasets_value(const std::vector<DatabaseUse>& databases) {
 }
 
 std::string datasets_json(const std::vector<DatabaseUse>& databases) {
-  return nn::json_text(datasets_value(databases), nn::JsonLayout::kSpaced);
+  return io::json_text(datasets_value(databases), io::JsonLayout::kSpaced);
 }
 
-nn::Json test_rmse_value(const Rmse& r, const nn::StandardScaler& output_scaler,
+io::Json test_rmse_value(const Rmse& r, const nn::StandardScaler& output_scaler,
                          const std::vector<std::string>& names) {
-  nn::Json standardized = nn::Json::object(), physical = nn::Json::object();
+  io::Json standardized = io::Json::object(), physical = io::Json::object();
   for (std::size_t j = 0; j < names.size(); ++j) {
     const auto i = static_cast<Eigen::Index>(j);
     standardized[names[j]] = r.per_output[i];
@@ -61,7 +61,7 @@ nn::Json test_rmse_value(const Rmse& r, const nn::StandardScaler& output_scaler,
 
 std::string test_rmse_json(const Rmse& r, const nn::StandardScaler& output_scaler,
                            const std::vector<std::string>& names) {
-  return nn::json_text(test_rmse_value(r, output_scaler, names), nn::JsonLayout::kSpaced);
+  return io::json_text(test_rmse_value(r, output_scaler, names), io::JsonLayout::kSpaced);
 }
 
 std::vector<std::string> provenance_commands(const std::vector<DatabaseUse>& databases,
@@ -75,13 +75,13 @@ std::vector<std::string> provenance_commands(const std::vector<DatabaseUse>& dat
   return out;
 }
 
-std::string provenance_json(const std::vector<std::string>& commands, nn::Json training) {
-  const nn::Json p = {{"program_version", kVersion},
+std::string provenance_json(const std::vector<std::string>& commands, io::Json training) {
+  const io::Json p = {{"program_version", kVersion},
                       {"git_revision", kGitRevision},
                       {"created_at", utc_now_iso8601()},
                       {"commands", commands},
                       {"training", std::move(training)}};
-  return nn::json_text(p, nn::JsonLayout::kSpaced);
+  return io::json_text(p, io::JsonLayout::kSpaced);
 }
 
 std::string this_command_line(const std::string& fallback) {

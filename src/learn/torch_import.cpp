@@ -8,7 +8,7 @@
 #include <map>
 
 #include "core/error.hpp"
-#include "study/key_suggestion.hpp"
+#include "io/key_suggestion.hpp"
 
 namespace needlesteer::learn {
 namespace {
@@ -63,10 +63,11 @@ std::optional<Scalers> read_scalers(const torch::jit::Module& m, int inputs, con
 }  // namespace
 
 std::string describe_architecture(const nn::Architecture& a) {
-  if (a.kind == "rfcn") return "rfcn width " + std::to_string(a.width) + ", " + std::to_string(a.blocks) + " blocks";
+  if (a.kind == nn::NetworkKind::kRfcn)
+    return "rfcn width " + std::to_string(a.width) + ", " + std::to_string(a.blocks) + " blocks";
   std::vector<std::string> w;
   for (const int h : a.hidden) w.push_back(std::to_string(h));
-  return a.kind + " [" + join(w) + "]";
+  return std::string(nn::network_kind_name(a.kind)).append(" [").append(join(w)).append("]");
 }
 
 ImportedModule import_torchscript(const std::filesystem::path& path, const nn::Architecture& arch,

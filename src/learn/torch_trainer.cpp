@@ -65,9 +65,8 @@ struct Rfcn final : Net {
 };
 
 std::shared_ptr<Net> make_net(const nn::Architecture& a) {
-  if (a.kind == "fcn") return std::make_shared<Fcn>(a.hidden, a.input_size, a.output_size);
-  if (a.kind == "rfcn") return std::make_shared<Rfcn>(a.width, a.blocks, a.input_size, a.output_size);
-  throw InvariantError("TorchTrainer: unknown architecture '" + a.kind + "'");
+  if (a.kind == nn::NetworkKind::kFcn) return std::make_shared<Fcn>(a.hidden, a.input_size, a.output_size);
+  return std::make_shared<Rfcn>(a.width, a.blocks, a.input_size, a.output_size);
 }
 
 torch::Tensor to_tensor(const RowMatrixXf& m) {

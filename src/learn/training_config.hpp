@@ -1,14 +1,13 @@
 #pragma once
 #include "core/layers.hpp"
 // The training file (`needlesteer train FILE.yaml`, schema/train.md): typed sections described
-// once by visit_fields() (scalars, read by the study reader) and visit_lists() (the list keys,
-// which ConfigVisitor has no type for: read, written and documented by learn/ itself).
-#include <functional>
+// once by visit_fields(), which the YAML reader and writer (io/) and the reference all follow.
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/config.hpp"
+#include "nn/model_file.hpp"
 
 namespace needlesteer::learn {
 
@@ -46,6 +45,12 @@ struct SplitConfig {
   }
 };
 
+/// The trial statuses a `sample` row's trial may have (schema/results.sql).
+inline const std::vector<std::string>& trial_status_names() {
+  static const std::vector<std::string> names{"pending", "running", "done", "failed", "diverged", "interrupted"};
+  return names;
+}
+
 /// `data:` which samples of which results databases.
 struct DataConfig {
   std::vector<std::string> databases;  // relative to the training file
@@ -59,6 +64,14 @@ struct DataConfig {
   SplitConfig split;
 
   void visit_fields(ConfigVisitor& v) {
+    v.text_list("databases", databases,
+                {"database paths", "database path", "list of paths", "results databases (schema 2)"}, {},
+                {"required: results databases made by `needlesteer study` (dataset.record: true), relative to the "
+                 "training file; their samples are pooled (an insertion is a database, variant and trial index)"});
+    v.text_list("variants", variants, {"variant names", "variant name", "list of names", "variant names"}, {},
+                {"variants whose trials are used; empty: all (a name no database has is an error)"});
+    v.text_list("statuses", statuses, {"trial statuses", "trial status", "list of choices", ""}, trial_status_names(),
+                {"trial statuses whose samples are used (done: only completed insertions)"});
     v.integer("every", every, Bounds::at_least(1),
               {"use every k-th sample of each insertion (1: all; consecutive steps are nearly alike)"});
     v.integer("label_window", label_window, Bounds::at_least(1),
@@ -82,16 +95,18 @@ struct DataConfig {
 
 /// `network:` the inverse model's architecture (schema/model_format.md).
 struct NetworkConfig {
-  std::string kind = "fcn";
+  nn::NetworkKind kind = nn::NetworkKind::kFcn;
   std::string layout = "paper";
   std::vector<int> hidden{512, 512, 512};  // fcn
   int width = 256;                         // rfcn
   int blocks = 3;                          // rfcn
 
   void visit_fields(ConfigVisitor& v) {
-    v.choice("kind", kind, {"fcn", "rfcn"},
-             {"fcn: ReLU layers of `hidden` widths; rfcn: an input layer of `width`, `blocks` residual blocks",
-              "paper III.B"});
+    enum_choice(v, "kind", kind, {"fcn", "rfcn"},
+                {"fcn: ReLU layers of `hidden` widths; rfcn: an input layer of `width`, `blocks` residual blocks",
+                 "paper III.B"});
+    v.integer_list("hidden", hidden, {"layer widths", "layer width", "list of integers", "each >= 1, at least one"},
+                   Bounds::at_least(1), {"fcn: widths of the ReLU layers"});
     v.choice("layout", layout, {"paper", "needle-frame", "needle-frame-ref"},
              {"what the network sees and says (schema/model_format.md): paper, the EEF pose and T in, Delta X out, "
               "world frame (14 -> 6, eq. 11-13); needle-frame, the EEF pose, then e_p, the tip and aim directions, "
@@ -165,78 +180,21 @@ struct OutputConfig {
   }
 };
 
+/// The training file: its sections in file order.
 struct TrainingConfig {
   TrainSettings train;
   DataConfig data;
   NetworkConfig network;
   OptimizerConfig optimizer;
   OutputConfig output;
+
+  void visit_fields(ConfigVisitor& v) {
+    visit_section(v, "train", train, {"the run: name, Table I scenario, seed, threads"});
+    visit_section(v, "data", data, {"the samples: databases, variants, statuses, thinning, the split"});
+    visit_section(v, "network", network, {"the architecture (schema/model_format.md)"});
+    visit_section(v, "optimizer", optimizer, {"Adam, mini-batches, early stopping, the learning-rate schedule"});
+    visit_section(v, "output", output, {"the model file and the database of the run"});
+  }
 };
-
-/// The trial statuses a `sample` row's trial may have (schema/results.sql).
-inline const std::vector<std::string>& trial_status_names() {
-  static const std::vector<std::string> names{"pending", "running", "done", "failed", "diverged", "interrupted"};
-  return names;
-}
-
-/// What a list key holds: the reader's checks and the reference's type column.
-enum class ListKind { kPaths, kNames, kStatuses, kWidths };
-
-/// A list key of a section. `after`: the scalar key of the section it is written after (in the
-/// resolved YAML and the reference); empty: first.
-struct ListKey {
-  std::string_view section, key;
-  ListKind kind;
-  std::string_view after;
-  Doc doc;
-};
-
-/// Visits the list keys of a training config with their values.
-class ListVisitor {
- public:
-  virtual ~ListVisitor() = default;
-  virtual void strings(const ListKey& key, std::vector<std::string>& value) = 0;
-  virtual void integers(const ListKey& key, std::vector<int>& value) = 0;
-};
-
-inline void visit_lists(TrainingConfig& c, ListVisitor& v) {
-  v.strings({"data",
-             "databases",
-             ListKind::kPaths,
-             "",
-             {"required: results databases made by `needlesteer study` (dataset.record: true), relative to the "
-              "training file; their samples are pooled (an insertion is a database, variant and trial index)"}},
-            c.data.databases);
-  v.strings({"data",
-             "variants",
-             ListKind::kNames,
-             "",
-             {"variants whose trials are used; empty: all (a name no database has is an error)"}},
-            c.data.variants);
-  v.strings({"data",
-             "statuses",
-             ListKind::kStatuses,
-             "",
-             {"trial statuses whose samples are used (done: only completed insertions)"}},
-            c.data.statuses);
-  v.integers({"network", "hidden", ListKind::kWidths, "kind", {"fcn: widths of the ReLU layers"}}, c.network.hidden);
-}
-
-using SectionBody = std::function<void(ConfigVisitor&)>;
-
-/// The top-level sections in file order, each with its scalar keys: f(key, doc, body).
-template <class F>
-void for_each_section(TrainingConfig& c, F&& f) {
-  f("train", Doc{"the run: name, Table I scenario, seed, threads"},
-    SectionBody([&](ConfigVisitor& v) { c.train.visit_fields(v); }));
-  f("data", Doc{"the samples: databases, variants, statuses, thinning, the split"},
-    SectionBody([&](ConfigVisitor& v) { c.data.visit_fields(v); }));
-  f("network", Doc{"the architecture (schema/model_format.md)"},
-    SectionBody([&](ConfigVisitor& v) { c.network.visit_fields(v); }));
-  f("optimizer", Doc{"Adam, mini-batches, early stopping, the learning-rate schedule"},
-    SectionBody([&](ConfigVisitor& v) { c.optimizer.visit_fields(v); }));
-  f("output", Doc{"the model file and the database of the run"},
-    SectionBody([&](ConfigVisitor& v) { c.output.visit_fields(v); }));
-}
 
 }  // namespace needlesteer::learn

@@ -1,7 +1,7 @@
 #pragma once
 #include "core/layers.hpp"
 // load_training: training file -> YAML tree -> TrainingConfig (+ --set, --threads) -> checks ->
-// resolved YAML. The same reader as studies (study/yaml_reader.hpp): unknown keys, types, bounds
+// resolved YAML. The same reader as studies (io/yaml_reader.hpp): unknown keys, types, bounds
 // and choices are InputErrors "file:line:column: key.path: what; expected ...".
 #include <filesystem>
 #include <optional>
@@ -10,8 +10,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "io/yaml_reader.hpp"
 #include "learn/training_config.hpp"
-#include "study/yaml_reader.hpp"
 
 namespace needlesteer::learn {
 

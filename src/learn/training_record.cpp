@@ -1,8 +1,6 @@
 #include "learn/training_record.hpp"
 #include "core/layers.hpp"
 
-#include <unistd.h>
-
 #include "core/error.hpp"
 
 namespace needlesteer::learn {
@@ -13,12 +11,6 @@ Statement& bind_optional(Statement& st, int i, const std::optional<double>& v) {
 }
 
 }  // namespace
-
-std::string host_name() {
-  char buf[256] = {};
-  if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
-  return buf;
-}
 
 TrainingRecorder::TrainingRecorder(const std::filesystem::path& db) : results_(db, ResultsDb::Open::kExisting) {}
 

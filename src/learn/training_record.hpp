@@ -54,7 +54,4 @@ class TrainingRecorder {
   std::int64_t run_id_ = 0;
 };
 
-/// This machine's host name ("unknown" when it has none).
-std::string host_name();
-
 }  // namespace needlesteer::learn

@@ -1,7 +1,7 @@
 #pragma once
 #include "core/layers.hpp"
-// The training-file reference (schema/train.md), generated from the same visit_fields() and
-// visit_lists() the loader reads, so the documented keys are exactly the parsed keys.
+// The training-file reference (schema/train.md), generated from the same visit_fields() the
+// loader reads, so the documented keys are exactly the parsed keys.
 // Regenerate with: needlesteer train --reference > schema/train.md
 #include <string>
 

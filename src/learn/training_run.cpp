@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "core/stopwatch.hpp"
+#include "io/host_name.hpp"
 #include "learn/epoch_progress.hpp"
 #include "learn/lr_schedule.hpp"
 #include "learn/provenance.hpp"
@@ -46,7 +47,7 @@ RunStart run_start(const Context& c, const RunOutcome& o, std::optional<double> 
   r.source_path = c.spec.source_path;
   r.yaml = c.spec.yaml_text;
   r.resolved_yaml = c.spec.resolved_yaml;
-  r.architecture = c.arch.kind;
+  r.architecture = nn::network_kind_name(c.arch.kind);
   r.datasets_json = datasets_json(c.dataset.databases);
   r.program_version = kVersion;
   r.git_revision = kGitRevision;
@@ -64,8 +65,8 @@ RunStart run_start(const Context& c, const RunOutcome& o, std::optional<double> 
 }
 
 // The run as the model file's provenance.training records it.
-nn::Json training_value(const Context& c, const RunOutcome& o, nn::Json test_rmse) {
-  nn::Json split = nn::Json::object();
+io::Json training_value(const Context& c, const RunOutcome& o, io::Json test_rmse) {
+  io::Json split = io::Json::object();
   const char* names[] = {"train", "validation", "test"};
   for (std::size_t p = 0; p < kParts; ++p)
     split[names[p]] = {{"samples", o.samples[p]}, {"insertions", o.insertions[p]}};
@@ -79,7 +80,7 @@ nn::Json training_value(const Context& c, const RunOutcome& o, nn::Json test_rms
           {"threads", c.threads},
           {"initial_loss", o.initial_loss},
           {"final_loss", o.final_loss},
-          {"best_epoch", o.best_epoch > 0 ? nn::Json(o.best_epoch) : nn::Json()},
+          {"best_epoch", o.best_epoch > 0 ? io::Json(o.best_epoch) : io::Json()},
           {"epochs_run", o.epochs_run},
           {"split", std::move(split)},
           {"test_rmse", std::move(test_rmse)},
@@ -92,7 +93,7 @@ void finish(Context& c, TrainingRecorder& rec, RunOutcome& o, const nn::Weights&
             const Stopwatch& wall) {
   o.test_rmse.resize(nn::kModelOutputs);
   for (int j = 0; j < nn::kModelOutputs; ++j) o.test_rmse[j] = test.per_output[j] * c.data.output_scaler.scale[j];
-  const nn::Json rmse = test_rmse_value(test, c.data.output_scaler, nn::layout_output_names(c.dataset.layout));
+  const io::Json rmse = test_rmse_value(test, c.data.output_scaler, nn::layout_output_names(c.dataset.layout));
   nn::ModelFile& m = o.model;
   m.arch = c.arch;
   m.inputs = nn::layout_input_names(c.dataset.layout);
@@ -108,7 +109,7 @@ void finish(Context& c, TrainingRecorder& rec, RunOutcome& o, const nn::Weights&
   end.final_loss = o.final_loss;
   if (o.best_epoch > 0) end.best_epoch = o.best_epoch;
   end.epochs_run = o.epochs_run;
-  end.test_rmse_json = nn::json_text(rmse, nn::JsonLayout::kSpaced);
+  end.test_rmse_json = io::json_text(rmse, io::JsonLayout::kSpaced);
   end.model_path = o.model_path.string();
   end.model_hash = m.payload_hash;
   end.status = o.status;
@@ -139,7 +140,7 @@ void import_module(Context& c, TrainingRecorder& rec, RunOutcome& o, const Stopw
     if (!(diff <= 1e-4 * size))
       throw InputError(c.options.import_module.string(),
                        "the module's forward() differs from " + describe_architecture(c.arch) +
-                           " with its own weights (max difference " + nn::json_number(diff) +
+                           " with its own weights (max difference " + io::json_number(diff) +
                            " on standardized outputs): it is not the network of schema/model_format.md");
   }
   const Rmse test = net.evaluate(TensorSet(c.data.part(Part::kTest)));

@@ -1,1 +1,1 @@
-ns_add_layer(nn DEPS needlesteer::core nlohmann_json::nlohmann_json)
+ns_add_layer(nn DEPS needlesteer::io)

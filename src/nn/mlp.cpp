@@ -68,7 +68,7 @@ InverseModel::InverseModel(const ModelFile& model) : arch_(model.arch), kernel_(
   z_.setZero(layers_.front().w.cols());
   y_.setZero(layers_.back().w.rows());
   out_.setZero(arch_.output_size);
-  if (arch_.kind == "fcn") {
+  if (arch_.kind == NetworkKind::kFcn) {
     for (std::size_t k = 0; k + 1 < layers_.size(); ++k) act_.push_back(Eigen::VectorXf::Zero(layers_[k].w.rows()));
   } else {
     act_.assign(2, Eigen::VectorXf::Zero(layers_.front().w.rows()));
@@ -82,7 +82,7 @@ void InverseModel::apply(const Dense& d, const Eigen::VectorXf& x, const Eigen::
 }
 
 void InverseModel::run() {
-  if (arch_.kind == "fcn") {
+  if (arch_.kind == NetworkKind::kFcn) {
     const Eigen::VectorXf* x = &z_;
     for (std::size_t k = 0; k + 1 < layers_.size(); ++k) {
       apply(layers_[k], *x, nullptr, act_[k], true);

@@ -1,14 +1,9 @@
 #include "nn/model_file.hpp"
 #include "core/layers.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
 #include <bit>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -18,7 +13,10 @@
 
 #include "core/error.hpp"
 #include "core/quoted_text.hpp"
-#include "nn/json.hpp"
+#include "core/text.hpp"
+#include "io/file.hpp"
+#include "io/hash.hpp"
+#include "io/json.hpp"
 
 namespace needlesteer::nn {
 
@@ -37,21 +35,6 @@ constexpr int kMaxLayers = 1024;
 constexpr std::size_t kTensorAlign = 8;  // payload offsets: a float64 never straddles 8 bytes
 
 using Shape = std::vector<std::int64_t>;
-
-std::uint64_t fnv1a64(const unsigned char* p, std::size_t n) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= p[i];
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
-std::string hex16(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
 
 template <class Int>
 std::string shape_text(const std::vector<Int>& s) {
@@ -76,8 +59,6 @@ std::string number_text(double v) {
 }
 
 void check_architecture(const Architecture& a, const std::string& where) {
-  if (a.kind != "fcn" && a.kind != "rfcn")
-    throw InputError(where, "architecture kind " + json_quote(a.kind) + " is not fcn or rfcn");
   if (a.input_size != kPaperInputs && a.input_size != kNeedleFrameInputs && a.input_size != kNeedleFrameRefInputs)
     throw InputError(where, "input size " + std::to_string(a.input_size) + ", expected " +
                                 std::to_string(kPaperInputs) + " (layout paper), " +
@@ -90,7 +71,7 @@ void check_architecture(const Architecture& a, const std::string& where) {
     if (w < 1 || w > kMaxWidth)
       throw InputError(where, what + " " + std::to_string(w) + " is not in [1, " + std::to_string(kMaxWidth) + "]");
   };
-  if (a.kind == "fcn") {
+  if (a.kind == NetworkKind::kFcn) {
     if (a.hidden.empty() || a.hidden.size() > static_cast<std::size_t>(kMaxLayers))
       throw InputError(where, "architecture fcn has " + std::to_string(a.hidden.size()) +
                                   " hidden layers, expected 1 to " + std::to_string(kMaxLayers));
@@ -142,38 +123,9 @@ void check_scaler(const StandardScaler& s, int n, const std::string& name, const
 
 // ---- reading ---------------------------------------------------------------------------------
 
-// A model file is a regular file of at most this size (the shipped FCN is 2.1 MB): a study
-// naming /dev/zero or a huge file as its model is refused instead of read until memory runs out.
-constexpr std::uintmax_t kMaxModelBytes = 256u << 20;
-
-std::vector<unsigned char> read_bytes(const fs::path& path, const std::string& where) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(where, "cannot open: is a directory");
-  const fs::file_status st = fs::status(path, ec);
-  if (!ec && fs::exists(st) && !fs::is_regular_file(st))
-    throw InputError(where, "cannot open: not a regular file (a device, socket or pipe)");
-  if (const std::uintmax_t n = fs::file_size(path, ec); !ec && n > kMaxModelBytes)
-    throw InputError(where, "is " + std::to_string(n >> 20) + " MiB, larger than a model file can be (" +
-                                std::to_string(kMaxModelBytes >> 20) + " MiB)");
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw InputError(where, std::string("cannot open: ") + std::strerror(errno));
-  std::vector<unsigned char> bytes;
-  unsigned char buf[1 << 16];
-  for (;;) {
-    const std::size_t n = std::fread(buf, 1, sizeof buf, f);
-    bytes.insert(bytes.end(), buf, buf + n);
-    if (n < sizeof buf) break;
-    if (bytes.size() > kMaxModelBytes) {  // grew while being read
-      std::fclose(f);
-      throw InputError(where, "larger than a model file can be (" + std::to_string(kMaxModelBytes >> 20) + " MiB)");
-    }
-  }
-  const bool failed = std::ferror(f);
-  const int err = errno;
-  std::fclose(f);
-  if (failed) throw InputError(where, std::string("cannot read: ") + std::strerror(err));
-  return bytes;
-}
+// A model file is at most this large (the shipped FCN is 2.1 MB): a study naming /dev/zero or a
+// huge file as its model is refused instead of read until memory runs out.
+constexpr std::size_t kMaxModelBytes = 256u << 20;
 
 std::uint32_t read_u32(const unsigned char* p) {
   std::uint32_t v;
@@ -224,6 +176,7 @@ class Field {
     return Field(*it, field_ + "." + key, where_);
   }
   std::size_t size() const { return n_.size(); }
+  const std::string& where() const { return where_; }
   Field at(std::size_t i) const { return Field(n_[i], field_ + "[" + std::to_string(i) + "]", where_); }
 
   std::int64_t integer() const {
@@ -280,14 +233,17 @@ int int_in(const Field& f, std::int64_t lo, std::int64_t hi) {
 
 Architecture read_architecture(const Field& a) {
   Architecture arch;
-  arch.kind = a["kind"].string();
+  const std::string kind = a["kind"].string();
+  if (kind == network_kind_name(NetworkKind::kFcn)) arch.kind = NetworkKind::kFcn;
+  else if (kind == network_kind_name(NetworkKind::kRfcn)) arch.kind = NetworkKind::kRfcn;
+  else throw InputError(a.where(), "architecture kind " + json_quote(kind) + " is not fcn or rfcn");
   // Sizes are read loosely here and judged by check_architecture, for one message per problem.
   constexpr std::int64_t kBig = 1LL << 30;
   arch.input_size = int_in(a["input_size"], -kBig, kBig);
   arch.output_size = int_in(a["output_size"], -kBig, kBig);
-  if (arch.kind == "fcn") {
+  if (arch.kind == NetworkKind::kFcn) {
     arch.hidden = a["hidden"].integers<int>(-kBig, kBig);
-  } else if (arch.kind == "rfcn") {
+  } else {
     arch.hidden.clear();
     arch.width = int_in(a["width"], -kBig, kBig);
     arch.blocks = int_in(a["blocks"], -kBig, kBig);
@@ -372,53 +328,9 @@ void append_le_u32(std::string& out, std::uint32_t v) {
   out.append(b, 4);
 }
 
-std::string_view trim(std::string_view s) {
-  const auto ws = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
-  while (!s.empty() && ws(s.front())) s.remove_prefix(1);
-  while (!s.empty() && ws(s.back())) s.remove_suffix(1);
-  return s;
-}
-
-// Writes `bytes` to a new temporary file beside `path`, flushes it to disk and renames it over
-// `path`: a reader sees the old file or the new one, never half of one.
-void write_atomically(const fs::path& path, const std::string& bytes, const std::string& where) {
-  static std::atomic<unsigned> counter{0};
-  std::error_code ec;
-  if (path.has_parent_path()) {
-    fs::create_directories(path.parent_path(), ec);
-    if (ec) throw InputError(where, "cannot create the directory: " + ec.message());
-  }
-  const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError(where, std::string("cannot write: ") + std::strerror(errno));
-  auto fail = [&](const char* what, int err) {
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    throw InputError(where, std::string(what) + std::strerror(err));
-  };
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail("cannot write: ", errno);
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) fail("cannot write: ", errno);
-  if (::close(fd) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    throw InputError(where, std::string("cannot write: ") + std::strerror(err));
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    ::unlink(tmp.c_str());
-    throw InputError(where, "cannot write: " + ec.message());
-  }
-}
-
 }  // namespace
+
+std::string_view network_kind_name(NetworkKind kind) { return kind == NetworkKind::kFcn ? "fcn" : "rfcn"; }
 
 // ---- scaler ----------------------------------------------------------------------------------
 
@@ -468,20 +380,18 @@ std::vector<std::pair<std::string, std::vector<int>>> expected_tensors(const Arc
     t.push_back({name + ".bias", {out}});
   };
   int last = a.input_size;
-  if (a.kind == "fcn") {
+  if (a.kind == NetworkKind::kFcn) {
     for (std::size_t k = 0; k < a.hidden.size(); ++k) {
       linear("hidden." + std::to_string(k), a.hidden[k], last);
       last = a.hidden[k];
     }
-  } else if (a.kind == "rfcn") {
+  } else {
     linear("inp", a.width, last);
     for (int k = 0; k < a.blocks; ++k) {
       linear("blocks." + std::to_string(k) + ".fc1", a.width, a.width);
       linear("blocks." + std::to_string(k) + ".fc2", a.width, a.width);
     }
     last = a.width;
-  } else {
-    throw InputError("architecture.kind", json_quote(a.kind) + " is not fcn or rfcn");
   }
   linear("out", a.output_size, last);
   return t;
@@ -491,29 +401,29 @@ std::vector<std::pair<std::string, std::vector<int>>> expected_tensors(const Arc
 
 ModelFile read_model_file(const fs::path& path) {
   const std::string where = path.string();
-  const std::vector<unsigned char> bytes = read_bytes(path, where);
-  const std::size_t size = bytes.size();
+  const std::string file = read_input_file(path, "model file", kMaxModelBytes);
+  const auto* bytes = reinterpret_cast<const unsigned char*>(file.data());
+  const std::size_t size = file.size();
 
   // Compared as views: an empty file has no data pointer to hand memcmp (UB even for 0 bytes).
   const std::size_t magic_n = std::min<std::size_t>(size, sizeof kMagic);
-  if (std::string_view(reinterpret_cast<const char*>(bytes.data()), magic_n) != std::string_view(kMagic, magic_n))
-    throw InputError(where, "not a needlesteer model file (magic " + hex_bytes(bytes.data(), magic_n) + ", expected " +
+  if (std::string_view(file).substr(0, magic_n) != std::string_view(kMagic, magic_n))
+    throw InputError(where, "not a needlesteer model file (magic " + hex_bytes(bytes, magic_n) + ", expected " +
                                 hex_bytes(reinterpret_cast<const unsigned char*>(kMagic), 8) + ")");
   if (size < kPreambleBytes)
     throw InputError(where, "truncated: " + std::to_string(size) + " bytes, shorter than the " +
                                 std::to_string(kPreambleBytes) + "-byte preamble");
-  const std::uint32_t version = read_u32(bytes.data() + 8);
+  const std::uint32_t version = read_u32(bytes + 8);
   if (version > kModelFormatVersion)
     throw InputError(where, "format version " + std::to_string(version) + " is newer than this program reads (" +
                                 std::to_string(kModelFormatVersion) + ")");
   if (version == 0) throw InputError(where, "format version 0 does not exist");
-  const std::size_t header_bytes = read_u32(bytes.data() + 12);
+  const std::size_t header_bytes = read_u32(bytes + 12);
   if (size < kPreambleBytes + header_bytes)
     throw InputError(where, "truncated: " + std::to_string(size) + " bytes, the " + std::to_string(header_bytes) +
                                 "-byte header alone needs " + std::to_string(kPreambleBytes + header_bytes));
 
-  const Header header(std::string_view(reinterpret_cast<const char*>(bytes.data()) + kPreambleBytes, header_bytes),
-                      where);
+  const Header header(std::string_view(file).substr(kPreambleBytes, header_bytes), where);
   const Field format(header.node("format"), "format", where);
   if (format.string() != kFormatName)
     throw InputError(where, "header format " + json_quote(format.string()) + " is not " + kFormatName);
@@ -534,11 +444,11 @@ ModelFile read_model_file(const fs::path& path) {
   if (size > expected_size)
     throw InputError(
         where, "trailing bytes: " + std::to_string(size) + " bytes, the header says " + std::to_string(expected_size));
-  const unsigned char* payload = bytes.data() + kPreambleBytes + header_bytes;
+  const unsigned char* payload = bytes + kPreambleBytes + header_bytes;
   std::string declared_hash = Field(header.node("payload_fnv1a64"), "payload_fnv1a64", where).string();
   std::transform(declared_hash.begin(), declared_hash.end(), declared_hash.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  const std::string actual_hash = hex16(fnv1a64(payload, payload_bytes));
+  const std::string actual_hash = content_hash_hex(std::string_view(file).substr(kPreambleBytes + header_bytes));
   if (declared_hash != actual_hash)
     throw InputError(
         where, "payload hash mismatch: the header says " + declared_hash + ", the payload hashes to " + actual_hash);
@@ -615,7 +525,7 @@ void write_model_file(const fs::path& path, ModelFile& model) {
   for (const auto& entry : model.weights)
     if (std::none_of(wanted.begin(), wanted.end(), [&](const auto& t) { return t.first == entry.first; }))
       throw InputError(where, "unexpected tensor " + entry.first);
-  const std::string_view provenance = trim(model.provenance_json);
+  const std::string_view provenance = trim(model.provenance_json, " \t\n\r");
   try {
     if (!parse_json(provenance).value.is_object()) throw JsonSyntaxError(0, "it is not an object");
   } catch (const JsonSyntaxError& e) {
@@ -641,10 +551,10 @@ void write_model_file(const fs::path& path, ModelFile& model) {
   for (std::size_t i = 0; i < scalers.size(); ++i)
     add(scalers[i].first, "float64", scalers[i].second, scaler_src[i]->data(),
         sizeof(double) * static_cast<std::size_t>(scaler_src[i]->size()));
-  const std::string hash = hex16(fnv1a64(reinterpret_cast<const unsigned char*>(payload.data()), payload.size()));
+  const std::string hash = content_hash_hex(payload);
 
-  Json arch = {{"kind", a.kind}, {"input_size", a.input_size}, {"output_size", a.output_size}};
-  if (a.kind == "fcn") {
+  Json arch = {{"kind", network_kind_name(a.kind)}, {"input_size", a.input_size}, {"output_size", a.output_size}};
+  if (a.kind == NetworkKind::kFcn) {
     arch["hidden"] = a.hidden;
   } else {
     arch["width"] = a.width;
@@ -664,7 +574,7 @@ void write_model_file(const fs::path& path, ModelFile& model) {
   append_le_u32(file, static_cast<std::uint32_t>(header.size()));
   file += header;
   file += payload;
-  write_atomically(path, file, where);
+  write_file_atomically(path, file, where);
   model.payload_hash = hash;
 }
 

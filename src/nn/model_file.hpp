@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -21,8 +22,13 @@ inline constexpr int kModelOutputs = 6;            // Delta X, eq. 13
 
 /// fcn: ReLU layers of `hidden` widths then a linear output; rfcn: an input layer of `width` +
 /// ReLU, `blocks` residual blocks x = relu(x + fc2(relu(fc1(x)))), a linear output.
+enum class NetworkKind { kFcn, kRfcn };
+
+/// "fcn", "rfcn": the spelling of the model file, the training file and controller.kind.
+std::string_view network_kind_name(NetworkKind kind);
+
 struct Architecture {
-  std::string kind = "fcn";  // fcn | rfcn
+  NetworkKind kind = NetworkKind::kFcn;
   int input_size = kModelInputs;
   int output_size = kModelOutputs;
   std::vector<int> hidden{512, 512, 512};  // fcn

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "nn/json.hpp"
+#include "io/json.hpp"
 
 namespace needlesteer::report {
 namespace {
@@ -159,7 +159,7 @@ std::string comparison_text(const PairedComparison& c) {
 }
 
 std::string comparison_json(const PairedComparison& c) {
-  nn::Json metrics = nn::Json::object();
+  io::Json metrics = io::Json::object();
   for (const MetricComparison& m : c.metrics) {
     const WilcoxonResult& w = m.wilcoxon;
     metrics[m.key] = {{"unit", m.unit},
@@ -182,7 +182,7 @@ std::string comparison_json(const PairedComparison& c) {
                       {"b_better", m.b_better},
                       {"ties", m.ties}};
   }
-  const nn::Json j = {{"study", c.study},
+  const io::Json j = {{"study", c.study},
                       {"a", c.a},
                       {"b", c.b},
                       {"difference", "a - b"},
@@ -190,7 +190,7 @@ std::string comparison_json(const PairedComparison& c) {
                       {"pairs", c.pairs},
                       {"confidence_level", 0.95},
                       {"metrics", std::move(metrics)}};
-  return nn::json_text(j, nn::JsonLayout::kIndented) + "\n";
+  return io::json_text(j, io::JsonLayout::kIndented) + "\n";
 }
 
 }  // namespace needlesteer::report

@@ -41,7 +41,7 @@ PairedComparison compare_variants(Database& db, const std::string& a, const std:
 
 /// An aligned text table (one row per metric) with a header naming the variants.
 std::string comparison_text(const PairedComparison& c);
-/// The same as one JSON object (NaN as null; nn/json.hpp writes it).
+/// The same as one JSON object (NaN as null; io/json.hpp writes it).
 std::string comparison_json(const PairedComparison& c);
 
 }  // namespace needlesteer::report

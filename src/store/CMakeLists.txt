@@ -1,4 +1,4 @@
-ns_add_layer(store DEPS needlesteer::core SQLite::SQLite3 Threads::Threads)
+ns_add_layer(store DEPS needlesteer::io SQLite::SQLite3 Threads::Threads)
 # schema/results.sql is compiled into the library (generated/needlesteer/results_schema.hpp),
 # so the binary needs no data files; editing the .sql file re-runs the configure step.
 set(_schema "${PROJECT_SOURCE_DIR}/schema/results.sql")

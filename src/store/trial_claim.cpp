@@ -14,6 +14,8 @@
 #include <set>
 #include <sstream>
 
+#include "io/host_name.hpp"
+
 namespace needlesteer::store {
 namespace {
 
@@ -74,7 +76,7 @@ std::optional<ClaimOwner> ClaimOwner::parse(const std::string& text) {
 }
 
 ClaimRun::ClaimRun() {
-  owner_.host = this_host_name();
+  owner_.host = host_name();
   owner_.pid = static_cast<long>(getpid());
   owner_.start = process_start(owner_.pid);
   std::random_device rd;
@@ -95,17 +97,11 @@ ClaimRun::~ClaimRun() {
 
 double unix_now() { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); }
 
-std::string this_host_name() {
-  char buf[256] = {};
-  if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
-  return buf;
-}
-
 bool claim_is_live(const std::optional<std::string>& owner, double heartbeat, double now, const ClaimTiming& timing) {
   if (!owner || owner->empty()) return false;                    // before schema 4: nobody to wait for
   if (!(now - heartbeat <= timing.stale_after_s)) return false;  // stale (or no heartbeat: NaN)
   const std::optional<ClaimOwner> o = ClaimOwner::parse(*owner);
-  if (!o || o->host != this_host_name()) return true;  // elsewhere: only the heartbeat tells
+  if (!o || o->host != host_name()) return true;  // elsewhere: only the heartbeat tells
   if (o->pid == static_cast<long>(getpid())) {
     std::lock_guard lock(registry_mutex());
     return live_nonces().count(o->nonce) > 0;

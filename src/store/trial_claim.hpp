@@ -66,9 +66,6 @@ class ClaimRun {
 /// Seconds since the Unix epoch (the `heartbeat` column's clock).
 double unix_now();
 
-/// The host name (gethostname), "unknown" when it fails.
-std::string this_host_name();
-
 /// Whether a `running` trial's claim (owner text, or nullopt; heartbeat in unix seconds, NaN for
 /// NULL) is held by a live worker at time `now`: see the rules at the top of this file.
 bool claim_is_live(const std::optional<std::string>& owner, double heartbeat, double now, const ClaimTiming& timing);

@@ -2,9 +2,9 @@
 #include "core/layers.hpp"
 
 #include "core/error.hpp"
+#include "io/value_text.hpp"
 #include "mesh/box_mesh.hpp"
 #include "scene/target_sampler.hpp"
-#include "study/value_text.hpp"
 
 namespace needlesteer::study {
 

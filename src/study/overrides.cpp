@@ -6,7 +6,8 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "study/yaml_file.hpp"
+#include "core/text.hpp"
+#include "io/yaml_file.hpp"
 
 namespace needlesteer::study {
 namespace {
@@ -21,13 +22,6 @@ std::vector<std::string> split_path(const std::string& path) {
     start = dot + 1;
   }
   return parts;
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t");
-  return s.substr(b, e - b + 1);
 }
 
 YAML::Node value_node(const std::string& value) {
@@ -64,7 +58,7 @@ SetItem parse_set_item(const std::string& item) {
     throw InputError(where, "expected key.path=value (e.g. tissue.material.young_modulus=8 kPa)");
   SetItem s;
   s.text = item;
-  const std::string path = trim(item.substr(0, eq));
+  const std::string path(trim(std::string_view(item).substr(0, eq)));
   std::vector<std::string> parts = split_path(path);
   for (const auto& p : parts)
     if (p.empty()) throw InputError(where, "the key path '" + path + "' has an empty part; expected key.path=value");
@@ -74,7 +68,7 @@ SetItem parse_set_item(const std::string& item) {
     parts.erase(parts.begin(), parts.begin() + 2);
   }
   for (std::size_t i = 0; i < parts.size(); ++i) s.path += (i ? "." : "") + parts[i];
-  YAML::Node leaf = value_node(trim(item.substr(eq + 1)));
+  YAML::Node leaf = value_node(std::string(trim(std::string_view(item).substr(eq + 1))));
   for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
     YAML::Node m(YAML::NodeType::Map);
     m[*it] = leaf;

@@ -8,7 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "study/yaml_reader.hpp"
+#include "io/yaml_reader.hpp"
 
 namespace needlesteer::study {
 

@@ -1,8 +1,8 @@
 #include "study/reference_table.hpp"
 #include "core/layers.hpp"
 
-#include "study/key_suggestion.hpp"
-#include "study/value_text.hpp"
+#include "io/key_suggestion.hpp"
+#include "io/value_text.hpp"
 
 namespace needlesteer::study {
 namespace {
@@ -55,6 +55,20 @@ void ReferenceWriter::choice(std::string_view k, std::string& value, std::initia
   add(k, "choice", "-", yaml_string(value), join(opts), d);
 }
 
+void ReferenceWriter::text_list(std::string_view k, std::vector<std::string>& value, ListItems items,
+                                std::span<const std::string> options, Doc d) {
+  std::vector<std::string> def, opts;
+  for (const auto& x : value) def.push_back(yaml_string(x));
+  for (const auto& o : options) opts.push_back(markdown_code(o));
+  add(k, std::string(items.type), "-", format_list(def), opts.empty() ? std::string(items.allowed) : join(opts), d);
+}
+
+void ReferenceWriter::integer_list(std::string_view k, std::vector<int>& value, ListItems items, Bounds, Doc d) {
+  std::vector<std::string> def;
+  for (const int x : value) def.push_back(std::to_string(x));
+  add(k, std::string(items.type), "-", format_list(def), std::string(items.allowed), d);
+}
+
 void ReferenceWriter::section(std::string_view k, Doc d, const std::function<void(ConfigVisitor&)>& body) {
   const std::string path = prefix_ + std::string(k);
   tables_.push_back({path, std::string(d.text), {}});
@@ -66,6 +80,13 @@ void ReferenceWriter::add(std::string_view k, std::string type, std::string unit
                           Doc d) {
   tables_[table_].rows.push_back({prefix_ + std::string(k), std::move(type), std::move(unit), std::move(def),
                                   std::move(allowed), std::string(d.text), std::string(d.source)});
+}
+
+std::vector<ReferenceTable> reference_tables(const std::function<void(ConfigVisitor&)>& body) {
+  std::vector<ReferenceTable> tables{{"", "", {}}};
+  ReferenceWriter writer(tables, 0, "");
+  body(writer);
+  return tables;
 }
 
 std::string render_reference_tables(const std::vector<ReferenceTable>& tables) {

@@ -36,6 +36,9 @@ class ReferenceWriter final : public ConfigVisitor {
   void flag(std::string_view k, bool& value, Doc d) override;
   void text(std::string_view k, std::string& value, Doc d) override;
   void choice(std::string_view k, std::string& value, std::initializer_list<std::string_view> options, Doc d) override;
+  void text_list(std::string_view k, std::vector<std::string>& value, ListItems items,
+                 std::span<const std::string> options, Doc d) override;
+  void integer_list(std::string_view k, std::vector<int>& value, ListItems items, Bounds b, Doc d) override;
   void section(std::string_view k, Doc d, const std::function<void(ConfigVisitor&)>& body) override;
 
  private:
@@ -45,6 +48,10 @@ class ReferenceWriter final : public ConfigVisitor {
   std::size_t table_;
   std::string prefix_;
 };
+
+/// The tables of what `body` visits: one per section, in visiting order, after a first one
+/// without a path for the keys outside any section.
+std::vector<ReferenceTable> reference_tables(const std::function<void(ConfigVisitor&)>& body);
 
 /// "`s`": how the tables write keys, defaults and options.
 std::string markdown_code(const std::string& s);

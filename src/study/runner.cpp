@@ -15,10 +15,11 @@
 
 #include "core/error.hpp"
 #include "core/stopwatch.hpp"
+#include "io/host_name.hpp"
+#include "io/key_suggestion.hpp"
 #include "needlesteer/version.hpp"
 #include "store/results_db.hpp"
 #include "store/trial_writer.hpp"
-#include "study/key_suggestion.hpp"
 #include "study/runner_math_threads.hpp"
 
 namespace needlesteer::study {
@@ -127,7 +128,7 @@ void prepare_database(const std::filesystem::path& db_path, const Study& study, 
   s.seed = study.seed;
   s.program_version = kVersion;
   s.git_revision = kGitRevision;
-  s.host = this_host_name();
+  s.host = host_name();
   s.threads = threads;
   s.shard = shard_text;
   s.created_at = utc_now_iso8601();
@@ -187,7 +188,7 @@ RunReport run_study(const Study& study, const std::vector<std::unique_ptr<TrialP
     }
   }
   db.add_pending(missing);
-  db.begin_run(report.threads, this_host_name());
+  db.begin_run(report.threads, host_name());
   report.skipped = static_cast<int>(all.size() - todo.size() - held.size());
   report.held_by_others = static_cast<int>(held.size());
   const size_t n_free = todo.size();

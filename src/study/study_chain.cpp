@@ -4,7 +4,8 @@
 #include <system_error>
 
 #include "core/error.hpp"
-#include "study/yaml_file.hpp"
+#include "io/file.hpp"
+#include "io/yaml_file.hpp"
 
 namespace needlesteer::study {
 namespace {

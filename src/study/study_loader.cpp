@@ -3,18 +3,18 @@
 #include "core/error.hpp"
 #include "core/layers.hpp"
 #include "core/rng.hpp"
+#include "io/hash.hpp"
+#include "io/key_suggestion.hpp"
+#include "io/yaml_file.hpp"
+#include "io/yaml_reader.hpp"
+#include "io/yaml_writer.hpp"
 #include "nn/model_file.hpp"
 #include "study/cross_checks.hpp"
-#include "study/hash.hpp"
-#include "study/key_suggestion.hpp"
 #include "study/overrides.hpp"
 #include "study/study.hpp"
 #include "study/study_chain.hpp"
 #include "study/study_document.hpp"
 #include "study/variant_sweep.hpp"
-#include "study/yaml_file.hpp"
-#include "study/yaml_reader.hpp"
-#include "study/yaml_writer.hpp"
 
 namespace needlesteer::study {
 namespace {
@@ -169,9 +169,9 @@ Study load_study(const std::filesystem::path& file, const StudyOverrides& overri
     std::filesystem::path model(v.config.controller.model);
     if (model.is_relative()) model = file.parent_path() / model;
     const nn::ModelFile m = nn::read_model_file(model);
-    if (m.arch.kind != v.controller)
-      throw InputError(model.string(), "holds an " + m.arch.kind + " network; variant '" + v.name +
-                                           "' has controller.kind " + v.controller);
+    if (nn::network_kind_name(m.arch.kind) != v.controller)
+      throw InputError(model.string(), "holds an " + std::string(nn::network_kind_name(m.arch.kind)) +
+                                           " network; variant '" + v.name + "' has controller.kind " + v.controller);
     study.resolved_yaml += "# model of variant " + v.name + ": " + v.config.controller.model + ", payload fnv1a64 " +
                            m.payload_hash + "\n";
   }

@@ -7,9 +7,9 @@
 #include <optional>
 
 #include "core/error.hpp"
-#include "study/key_suggestion.hpp"
-#include "study/value_text.hpp"
-#include "study/yaml_writer.hpp"
+#include "io/key_suggestion.hpp"
+#include "io/value_text.hpp"
+#include "io/yaml_writer.hpp"
 
 namespace needlesteer::study {
 namespace {

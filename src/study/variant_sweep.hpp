@@ -11,7 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "control/trial_config.hpp"
-#include "study/yaml_reader.hpp"
+#include "io/yaml_reader.hpp"
 
 namespace needlesteer::study {
 

@@ -9,7 +9,7 @@
 
 #include "cli/exit_codes.hpp"
 #include "cli_run.hpp"
-#include "nn/json.hpp"
+#include "io/json.hpp"
 #include "store/results_db.hpp"
 
 namespace needlesteer::cli {
@@ -75,13 +75,13 @@ TEST(CliCompare, PrintsPairedTableAndJson) {
 
   const auto json = run_cli("results " + db + " --compare iso obj --json", dir.path());
   ASSERT_EQ(json.code, exit_code::kOk) << json.err;
-  const nn::Json j = nn::parse_json(json.out).value;  // strict JSON, one object
+  const io::Json j = io::parse_json(json.out).value;  // strict JSON, one object
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
   EXPECT_EQ(keys, (std::vector<std::string>{"study", "a", "b", "difference", "done", "pairs", "confidence_level",
                                             "metrics"}));
   EXPECT_EQ(j["pairs"], 6);
-  const nn::Json& end = j["metrics"]["end_error_mm"];
+  const io::Json& end = j["metrics"]["end_error_mm"];
   EXPECT_EQ(end["wilcoxon"]["p"], 0.15625);
   EXPECT_EQ(end["wilcoxon"]["method"], "exact");
   EXPECT_EQ(end["wilcoxon"]["w_plus"], 18);

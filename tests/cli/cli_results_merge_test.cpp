@@ -9,7 +9,7 @@
 
 #include "cli/exit_codes.hpp"
 #include "cli_run.hpp"
-#include "nn/json.hpp"
+#include "io/json.hpp"
 #include "store/results_db.hpp"
 #include "store/trial_recorder.hpp"
 
@@ -60,8 +60,8 @@ TEST(CliResults, PrintsTablesAndJson) {
   const auto json = run_cli("results --json '" + (dir / "r.sqlite").string() + "'", dir.path());
   ASSERT_EQ(json.code, exit_code::kOk) << json.err;
   EXPECT_NE(json.out.find("\"name\": \"cli \\\"quoted\\\"\""), std::string::npos) << json.out;
-  const nn::Json j = nn::parse_json(json.out).value;  // strict JSON, one object
-  const auto keys = [](const nn::Json& o) {
+  const io::Json j = io::parse_json(json.out).value;  // strict JSON, one object
+  const auto keys = [](const io::Json& o) {
     std::vector<std::string> k;
     for (const auto& item : o.items()) k.push_back(item.key());
     return k;
@@ -72,7 +72,7 @@ TEST(CliResults, PrintsTablesAndJson) {
                                                         "created_at", "started_at", "finished_at"}));
   EXPECT_EQ(j["study"]["name"], "cli \"quoted\"");
   ASSERT_EQ(j["variants"].size(), 2u);
-  const nn::Json& open = j["variants"][0];
+  const io::Json& open = j["variants"][0];
   EXPECT_EQ(keys(open),
             (std::vector<std::string>{"name", "controller", "trials", "status", "end_tip_error_m",
                                       "end_theta1_mean_rad", "end_theta2_mean_rad", "timings_ms", "samples"}));

@@ -6,10 +6,11 @@ if(NEEDLESTEER_FUZZ)
   # reader uses a new file: add it to this list.
   set(_src "${PROJECT_SOURCE_DIR}/src")
   add_executable(input_fuzz input_fuzz_target.cpp
-    ${_src}/study/study_loader.cpp ${_src}/study/cross_checks.cpp ${_src}/study/hash.cpp
-    ${_src}/study/key_suggestion.cpp ${_src}/study/overrides.cpp ${_src}/study/value_text.cpp
-    ${_src}/study/yaml_file.cpp ${_src}/study/yaml_reader.cpp ${_src}/study/yaml_writer.cpp
-    ${_src}/learn/training_loader.cpp ${_src}/nn/model_file.cpp ${_src}/nn/json.cpp
+    ${_src}/study/study_loader.cpp ${_src}/study/study_chain.cpp ${_src}/study/variant_sweep.cpp
+    ${_src}/study/cross_checks.cpp ${_src}/study/overrides.cpp
+    ${_src}/learn/training_loader.cpp ${_src}/nn/model_file.cpp ${_src}/nn/input_layout.cpp
+    ${_src}/io/file.cpp ${_src}/io/hash.cpp ${_src}/io/json.cpp ${_src}/io/key_suggestion.cpp
+    ${_src}/io/value_text.cpp ${_src}/io/yaml_file.cpp ${_src}/io/yaml_reader.cpp ${_src}/io/yaml_writer.cpp
     ${_src}/core/units.cpp ${_src}/core/quoted_text.cpp)
   target_include_directories(input_fuzz PRIVATE "${_src}" "${PROJECT_BINARY_DIR}/generated")
   target_link_libraries(input_fuzz PRIVATE Eigen3::Eigen yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json)

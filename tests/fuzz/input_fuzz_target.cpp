@@ -21,9 +21,9 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "io/yaml_file.hpp"
 #include "learn/training_loader.hpp"
 #include "study/study.hpp"
-#include "study/yaml_file.hpp"
 
 namespace {
 
@@ -65,14 +65,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       needlesteer::learn::TrainingOverrides o;
       o.set = set;
       const auto spec = needlesteer::learn::load_training(file, o);
-      if (needlesteer::study::first_invalid_utf8(spec.resolved_yaml) != std::string_view::npos)
+      if (needlesteer::io::first_invalid_utf8(spec.resolved_yaml) != std::string_view::npos)
         finding("text that is not UTF-8", "in the resolved training file");
     } else {
       needlesteer::study::StudyOverrides o;
       o.set = set;
       const needlesteer::study::Study study = needlesteer::study::load_study(file, o);
       for (const std::string* t : {&study.resolved_yaml, &study.name, &study.description})
-        if (needlesteer::study::first_invalid_utf8(*t) != std::string_view::npos)
+        if (needlesteer::io::first_invalid_utf8(*t) != std::string_view::npos)
           finding("text that is not UTF-8", "in the resolved study");
     }
   } catch (const needlesteer::InputError& e) {

@@ -52,19 +52,19 @@ void expect_same_forward(const nn::Architecture& arch) {
     const Eigen::VectorXf yt = torch_y.row(r).transpose();
     worst = std::max(worst, static_cast<double>((ye - yt).cwiseAbs().maxCoeff() / yt.cwiseAbs().maxCoeff()));
   }
-  EXPECT_LT(worst, 1e-5) << arch.kind;
+  EXPECT_LT(worst, 1e-5) << network_kind_name(arch.kind);
 }
 
 TEST(ForwardEquality, EigenFcnEqualsLibtorchOn200Inputs) {
   nn::Architecture a;
-  a.kind = "fcn";
+  a.kind = NetworkKind::kFcn;
   a.hidden = {64, 48, 32};
   expect_same_forward(a);
 }
 
 TEST(ForwardEquality, EigenRfcnEqualsLibtorchOn200Inputs) {
   nn::Architecture a;
-  a.kind = "rfcn";
+  a.kind = NetworkKind::kRfcn;
   a.width = 40;
   a.blocks = 3;
   expect_same_forward(a);
@@ -73,7 +73,7 @@ TEST(ForwardEquality, EigenRfcnEqualsLibtorchOn200Inputs) {
 TEST(ForwardEquality, WeightsRoundTripThroughTheModelFileAndSetWeights) {
   testing::ScratchDir dir("learn");
   nn::Architecture a;
-  a.kind = "rfcn";
+  a.kind = NetworkKind::kRfcn;
   a.width = 24;
   a.blocks = 2;
   TorchTrainer net(a, TrainerOptions{});

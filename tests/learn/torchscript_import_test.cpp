@@ -52,7 +52,7 @@ void save_module(const std::filesystem::path& path, const ModuleSpec& s) {
   torch::jit::Module m("Net" + std::to_string(g_class++));
   const std::string act = s.activation;
   std::string body = "def forward(self, x):\n";
-  if (s.arch.kind == "fcn") {
+  if (s.arch.kind == NetworkKind::kFcn) {
     torch::jit::Module hidden("ModuleList" + std::to_string(g_class++));
     for (std::size_t k = 0; k < s.arch.hidden.size(); ++k) {
       hidden.register_module(std::to_string(k), linear(s, "hidden." + std::to_string(k)));
@@ -121,7 +121,7 @@ class Import : public ::testing::Test {
   }
   static ModuleSpec fcn16() {
     ModuleSpec s;
-    s.arch.kind = "fcn";
+    s.arch.kind = NetworkKind::kFcn;
     s.arch.hidden = {16, 16};
     TrainerOptions o;
     o.seed = 21;
@@ -162,7 +162,7 @@ TEST_F(Import, AnFcnModuleIsEvaluatedAndStoredAsImported) {
 
 TEST_F(Import, AnRfcnModuleBringsItsOwnScalers) {
   ModuleSpec s;
-  s.arch.kind = "rfcn";
+  s.arch.kind = NetworkKind::kRfcn;
   s.arch.width = 12;
   s.arch.blocks = 2;
   s.weights = TorchTrainer(s.arch, TrainerOptions{}).weights();

@@ -53,7 +53,7 @@ TEST(TrainingLoader, DefaultsFillEveryKeyAndPathsResolveNextToTheFile) {
   const TrainingConfig& c = s.config;
   EXPECT_EQ(c.train.name, "gel_fcn");
   EXPECT_EQ(c.train.scenario, "gel_fcn");
-  EXPECT_EQ(c.network.kind, "fcn");
+  EXPECT_EQ(c.network.kind, NetworkKind::kFcn);
   EXPECT_EQ(c.network.hidden, (std::vector<int>{512, 512, 512}));
   EXPECT_EQ(c.data.statuses, (std::vector<std::string>{"done"}));
   EXPECT_DOUBLE_EQ(c.data.split.train, 0.70);

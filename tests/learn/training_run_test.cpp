@@ -115,7 +115,7 @@ TEST(TrainingRun, LossFallsAndTheRunEpochsAndModelAreStored) {
   // The model file holds exactly the kept weights, the training split's scalers and provenance.
   const nn::ModelFile m = nn::read_model_file(o.model_path);
   EXPECT_EQ(m.payload_hash, o.model.payload_hash);
-  EXPECT_EQ(m.arch.kind, "fcn");
+  EXPECT_EQ(m.arch.kind, NetworkKind::kFcn);
   EXPECT_EQ(m.arch.hidden, (std::vector<int>{32, 32}));
   ASSERT_EQ(m.weights.size(), o.model.weights.size());
   for (const auto& [name, w] : o.model.weights) EXPECT_EQ(m.weights.at(name), w) << name;
@@ -159,7 +159,7 @@ TEST(TrainingRun, RfcnTrainsAndEarlyStoppingKeepsTheBestEpoch) {
       file, {"network.kind=rfcn", "network.width=16", "network.blocks=2", "optimizer.epochs=40", "optimizer.patience=2",
              "optimizer.learning_rate=0.05", "optimizer.schedule.kind=step", "optimizer.schedule.step_epochs=5"});
   EXPECT_EQ(o.status, "done");
-  EXPECT_EQ(o.model.arch.kind, "rfcn");
+  EXPECT_EQ(o.model.arch.kind, NetworkKind::kRfcn);
   EXPECT_EQ(o.model.weights.count("blocks.1.fc2.weight"), 1u);
   EXPECT_GE(o.best_epoch, 1);
   EXPECT_LE(o.epochs_run - o.best_epoch, 2);

@@ -75,7 +75,7 @@ TEST(NnInverseModel, ForwardAllocatesNothing) {
                 }
               }),
               0)
-        << arch.kind;
+        << network_kind_name(arch.kind);
     EXPECT_TRUE(std::isfinite(sink));
   }
 }

@@ -49,7 +49,7 @@ void expect_matches_reference(const Architecture& arch, std::uint64_t seed) {
     ASSERT_EQ(y.size(), kModelOutputs);
     worst = std::max(worst, relative_error(y, reference_forward(m, z)));
   }
-  EXPECT_LT(worst, 1e-5) << arch.kind;
+  EXPECT_LT(worst, 1e-5) << network_kind_name(arch.kind);
 }
 
 TEST(NnInverseModel, FcnMatchesTheReference) { expect_matches_reference(fcn({8, 8}), 1); }
@@ -70,7 +70,8 @@ TEST(NnInverseModel, PredictIsTheScaledForward) {
       const Eigen::Matrix<double, 6, 1> got = a.predict(x);
       const Eigen::VectorXf zf = m.input_scaler.transform(x).cast<float>();
       const Eigen::VectorXd want = m.output_scaler.inverse(b.forward_scaled(zf).cast<double>());
-      EXPECT_LT((got - want).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + want.cwiseAbs().maxCoeff())) << arch.kind;
+      EXPECT_LT((got - want).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + want.cwiseAbs().maxCoeff()))
+          << network_kind_name(arch.kind);
     }
   }
 }
@@ -86,7 +87,7 @@ TEST(NnInverseModel, RepeatedCallsAreBitIdentical) {  // the row order alternate
 TEST(NnInverseModel, KeepsTheArchitecture) {
   const ModelFile m = random_model(rfcn(16, 2), 14);
   const InverseModel net(m);
-  EXPECT_EQ(net.architecture().kind, "rfcn");
+  EXPECT_EQ(net.architecture().kind, NetworkKind::kRfcn);
   EXPECT_EQ(net.architecture().width, 16);
   EXPECT_EQ(net.architecture().blocks, 2);
 }

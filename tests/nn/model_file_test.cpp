@@ -14,7 +14,8 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "nn/json.hpp"
+#include "io/hash.hpp"  // fnv1a64: checked against the published vectors in tests/io
+#include "io/json.hpp"
 #include "nn/model_file.hpp"
 #include "nn_test_models.hpp"
 
@@ -41,13 +42,6 @@ std::uint32_t u32_at(const std::string& b, std::size_t at) {
   std::uint32_t v;
   std::memcpy(&v, b.data() + at, 4);
   return v;
-}
-
-// Written here, independently of the library, from the published definition.
-std::uint64_t fnv1a64(std::string_view s) {
-  std::uint64_t h = 14695981039346656037ULL;
-  for (const char c : s) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
-  return h;
 }
 
 struct Parts {
@@ -87,7 +81,7 @@ void expect_same(const ModelFile& a, const ModelFile& b) {
   EXPECT_EQ(a.arch.kind, b.arch.kind);
   EXPECT_EQ(a.arch.input_size, b.arch.input_size);
   EXPECT_EQ(a.arch.output_size, b.arch.output_size);
-  if (a.arch.kind == "fcn") {
+  if (a.arch.kind == NetworkKind::kFcn) {
     EXPECT_EQ(a.arch.hidden, b.arch.hidden);
   } else {
     EXPECT_EQ(a.arch.width, b.arch.width);
@@ -154,7 +148,7 @@ TEST_F(NnModelFile, NeedleFrameRoundTripKeepsItsLayout) {
     expect_same(m, back);
     EXPECT_EQ(back.arch.input_size, 21);
     EXPECT_EQ(model_layout(back), InputLayout::kNeedleFrame);
-    EXPECT_EQ(back.weights.at(a.kind == "fcn" ? "hidden.0.weight" : "inp.weight").cols(), 21);
+    EXPECT_EQ(back.weights.at(a.kind == NetworkKind::kFcn ? "hidden.0.weight" : "inp.weight").cols(), 21);
   }
   EXPECT_EQ(model_layout(random_model(fcn({4}), 1)), InputLayout::kPaper);
 }
@@ -191,12 +185,6 @@ TEST_F(NnModelFile, WriteCreatesTheDirectory) {
 }
 
 // ---- the byte layout (what load_nsmodel in schema/model_format.md reads) ---------------------
-
-TEST(NnFnv1a64, KnownVectors) {  // the test's own hash, checked against the published values
-  EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ULL);
-  EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cULL);
-  EXPECT_EQ(fnv1a64("foobar"), 0x85944171f73967e8ULL);
-}
 
 TEST_F(NnModelFile, LayoutFollowsTheSchema) {
   ModelFile m = random_model(rfcn(16, 2), 6);
@@ -263,9 +251,6 @@ TEST(NnExpectedTensors, FollowPyTorchStateDictNames) {
       {"blocks.0.fc2.weight", {8, 8}}, {"blocks.0.fc2.bias", {8}},
       {"out.weight", {6, 8}},          {"out.bias", {6}}};
   EXPECT_EQ(r, want_r);
-  Architecture bad;
-  bad.kind = "cnn";
-  EXPECT_THROW(expected_tensors(bad), InputError);
 }
 
 TEST(NnDefaultNames, MatchTheSampleTableOrder) {
@@ -282,10 +267,10 @@ TEST(NnDefaultNames, MatchTheSampleTableOrder) {
 TEST_F(NnModelFile, GoodFileReads) { EXPECT_NO_THROW(read_model_file(good_file())); }
 
 TEST_F(NnModelFile, RefusesAMissingFile) {
-  expect_refused(dir_ / "nope.nsmodel", "cannot open: No such file or directory");
+  expect_refused(dir_ / "nope.nsmodel", "cannot read the model file: No such file or directory");
 }
 
-TEST_F(NnModelFile, RefusesADirectory) { expect_refused(dir_, "cannot open"); }
+TEST_F(NnModelFile, RefusesADirectory) { expect_refused(dir_, "cannot read the model file: is a directory"); }
 
 // A study naming a device as its model (found by the input fuzzer: /dev/zero was read until
 // memory ran out) is refused at once.
@@ -508,9 +493,6 @@ TEST_F(NnModelFile, WriteRefusesBadModels) {
   m.arch.input_size = 13;
   expect_write_refused(
       p, m, "input size 13, expected 14 (layout paper), 21 (layout needle-frame) or 24 (layout needle-frame-ref)");
-  m = good;
-  m.arch.kind = "cnn";
-  expect_write_refused(p, m, "architecture kind \"cnn\" is not fcn or rfcn");
   m = good;
   m.inputs.pop_back();
   expect_write_refused(p, m, "inputs has 13 names, expected 14");

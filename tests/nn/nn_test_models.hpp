@@ -17,14 +17,14 @@ namespace needlesteer::nn::testing {
 
 inline Architecture fcn(std::vector<int> hidden) {
   Architecture a;
-  a.kind = "fcn";
+  a.kind = NetworkKind::kFcn;
   a.hidden = std::move(hidden);
   return a;
 }
 
 inline Architecture rfcn(int width, int blocks) {
   Architecture a;
-  a.kind = "rfcn";
+  a.kind = NetworkKind::kRfcn;
   a.hidden.clear();
   a.width = width;
   a.blocks = blocks;
@@ -88,7 +88,7 @@ inline std::vector<double> reference_forward(const ModelFile& m, const std::vect
     return v;
   };
   std::vector<double> x = z;
-  if (m.arch.kind == "fcn") {
+  if (m.arch.kind == NetworkKind::kFcn) {
     for (std::size_t k = 0; k < m.arch.hidden.size(); ++k) x = relu(linear("hidden." + std::to_string(k), x));
   } else {
     x = relu(linear("inp", x));

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "nn/json.hpp"
+#include "io/json.hpp"
 #include "report/paired_comparison.hpp"
 #include "store/results_db.hpp"
 #include "store/store_test_util.hpp"
@@ -164,11 +164,11 @@ TEST(PairedComparison, TextAndJsonCarryTheNumbers) {
   EXPECT_NE(text.find("end error (mm)"), std::string::npos) << text;
   EXPECT_NE(text.find("7.7250"), std::string::npos) << text;    // mean A
   EXPECT_NE(text.find("0.1589"), std::string::npos) << text;    // the angle's p
-  const nn::Json j = nn::parse_json(comparison_json(c)).value;  // strict JSON
+  const io::Json j = io::parse_json(comparison_json(c)).value;  // strict JSON
   EXPECT_EQ(j["a"], "iso");
   EXPECT_EQ(j["pairs"], 10);
   EXPECT_EQ(j["confidence_level"], 0.95);
-  const nn::Json& end = j["metrics"]["end_error_mm"];
+  const io::Json& end = j["metrics"]["end_error_mm"];
   EXPECT_EQ(end["n"], 10);
   EXPECT_NEAR(end["mean_diff"].get<double>(), 1.225, 1e-12);
   EXPECT_EQ(end["ci95"][0].get<double>(), c.metrics[0].diff.lo);  // numbers read back bit-exact

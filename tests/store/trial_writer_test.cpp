@@ -13,6 +13,7 @@
 #include <cstring>
 #include <thread>
 
+#include "io/host_name.hpp"
 #include "store/file_system.hpp"
 #include "store/results_db.hpp"
 #include "store/trial_claim.hpp"
@@ -184,7 +185,7 @@ TEST(ClaimOwner, RoundTripsAndRefusesOtherText) {
   const ClaimRun run;
   const auto back = ClaimOwner::parse(run.owner_text());
   ASSERT_TRUE(back.has_value());
-  EXPECT_EQ(back->host, this_host_name());
+  EXPECT_EQ(back->host, host_name());
   EXPECT_EQ(back->pid, static_cast<long>(getpid()));
   EXPECT_NE(back->start, "-");  // Linux: /proc/self/stat
   EXPECT_EQ(back->nonce.size(), 16u);
@@ -209,7 +210,7 @@ TEST(ClaimIsLive, HeartbeatAgeOwnerProcessAndRunDecide) {
   EXPECT_TRUE(claim_is_live(std::string("elsewhere:1:2:abc"), now - 9.0, now, timing));
   EXPECT_FALSE(claim_is_live(std::string("elsewhere:1:2:abc"), now - 11.0, now, timing));
   // This host: a process that exited is taken over at once, even with a fresh heartbeat.
-  const std::string host = this_host_name();
+  const std::string host = host_name();
   EXPECT_FALSE(claim_is_live(host + ":" + std::to_string(dead_pid()) + ":-:abc", now, now, timing));
   // A live process (the parent of this one) is live; with another start time it is a reused pid.
   const ClaimRun run;

@@ -21,7 +21,7 @@ const std::filesystem::path kSource = NEEDLESTEER_SOURCE_DIR;
 /// and the training file that made it.
 nn::ModelFile shipped_model(const std::string& scenario, const std::string& kind) {
   const nn::ModelFile m = nn::read_model_file(kSource / "models" / (scenario + "_" + kind + ".nsmodel"));
-  EXPECT_EQ(m.arch.kind, kind);
+  EXPECT_EQ(nn::network_kind_name(m.arch.kind), kind);
   EXPECT_NE(m.provenance_json.find("needlesteer study studies/dataset_" + scenario + ".yaml"), std::string::npos);
   EXPECT_NE(m.provenance_json.find("needlesteer train studies/train_" + scenario + "_" + kind + ".yaml"),
             std::string::npos);

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "io/yaml_file.hpp"
 #include "study/overrides.hpp"
-#include "study/yaml_file.hpp"
 
 namespace needlesteer::study {
 namespace {

@@ -1,39 +1,12 @@
-#include "study/yaml_file.hpp"
+#include "io/yaml_file.hpp"
 #include "core/layers.hpp"
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 #include "core/error.hpp"
 
-namespace needlesteer::study {
-
-std::string read_input_file(const std::filesystem::path& file, std::string_view what) {
-  // A regular file or a pipe (`<(...)`), of a size an input file can have: a directory or a
-  // device (/dev/zero) is refused instead of read as empty or until memory runs out.
-  constexpr std::size_t kMaxBytes = 64u << 20;
-  std::error_code ec;
-  const std::filesystem::file_status st = std::filesystem::status(file, ec);
-  if (!ec && std::filesystem::is_directory(st))
-    throw InputError(file.string(), "cannot read the " + std::string(what) + ": is a directory");
-  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st) && !std::filesystem::is_fifo(st))
-    throw InputError(file.string(),
-                     "cannot read the " + std::string(what) + ": not a regular file (a device or socket)");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "cannot read the " + std::string(what));
-  std::string text;
-  char buf[1 << 16];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    text.append(buf, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxBytes)
-      throw InputError(file.string(), "the " + std::string(what) + " is larger than " +
-                                          std::to_string(kMaxBytes >> 20) + " MiB: not a " + std::string(what));
-  }
-  if (in.bad()) throw InputError(file.string(), "cannot read the " + std::string(what));
-  return text;
-}
+namespace needlesteer::io {
 
 std::size_t first_invalid_utf8(std::string_view text) {
   const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
@@ -83,4 +56,4 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   }
 }
 
-}  // namespace needlesteer::study
+}  // namespace needlesteer::io

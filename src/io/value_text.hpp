@@ -4,10 +4,11 @@
 // study reference, so all three print a value the same way.
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/config.hpp"
 
-namespace needlesteer::study {
+namespace needlesteer::io {
 
 /// Shortest text that parses back to exactly `x` ("0.02", "2e+11", "15000").
 std::string format_number(double x);
@@ -18,7 +19,10 @@ std::string format_bounds(const Bounds& b, std::string_view unit = "");
 /// A string as a YAML scalar: plain when unambiguous ("open-loop", "y-"), else double-quoted.
 std::string yaml_string(std::string_view s);
 
+/// "[a, b, c]": texts as a YAML flow list.
+std::string format_list(const std::vector<std::string>& items);
+
 /// "[x, y, z]" with format_number.
 std::string format_vector3(const Vec3& v);
 
-}  // namespace needlesteer::study
+}  // namespace needlesteer::io

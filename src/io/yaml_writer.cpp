@@ -1,9 +1,9 @@
-#include "study/yaml_writer.hpp"
+#include "io/yaml_writer.hpp"
 #include "core/layers.hpp"
 
-#include "study/value_text.hpp"
+#include "io/value_text.hpp"
 
-namespace needlesteer::study {
+namespace needlesteer::io {
 namespace {
 
 class Writer final : public ConfigVisitor {
@@ -28,6 +28,17 @@ class Writer final : public ConfigVisitor {
   void text(std::string_view key, std::string& value, Doc) override { leaf(key, yaml_string(value), ""); }
   void choice(std::string_view key, std::string& value, std::initializer_list<std::string_view>, Doc) override {
     leaf(key, yaml_string(value), "");
+  }
+  void text_list(std::string_view key, std::vector<std::string>& value, ListItems, std::span<const std::string>,
+                 Doc) override {
+    std::vector<std::string> items;
+    for (const auto& x : value) items.push_back(yaml_string(x));
+    leaf(key, format_list(items), "");
+  }
+  void integer_list(std::string_view key, std::vector<int>& value, ListItems, Bounds, Doc) override {
+    std::vector<std::string> items;
+    for (const int x : value) items.push_back(std::to_string(x));
+    leaf(key, format_list(items), "");
   }
   void section(std::string_view key, Doc, const std::function<void(ConfigVisitor&)>& body) override {
     std::string inner;
@@ -70,4 +81,4 @@ std::string write_yaml(const VisitBody& body, int indent, const FlatValues* base
   return out;
 }
 
-}  // namespace needlesteer::study
+}  // namespace needlesteer::io

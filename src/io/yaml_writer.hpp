@@ -6,9 +6,9 @@
 #include <map>
 #include <string>
 
-#include "study/yaml_reader.hpp"
+#include "io/yaml_reader.hpp"
 
-namespace needlesteer::study {
+namespace needlesteer::io {
 
 /// "key.path" -> value text of every leaf (as written, without the unit comment).
 using FlatValues = std::map<std::string, std::string>;
@@ -19,4 +19,4 @@ using FlatValues = std::map<std::string, std::string>;
 std::string write_yaml(const VisitBody& body, int indent = 0, const FlatValues* baseline = nullptr,
                        FlatValues* flat = nullptr);
 
-}  // namespace needlesteer::study
+}  // namespace needlesteer::io

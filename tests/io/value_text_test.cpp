@@ -6,10 +6,10 @@
 #include <cmath>
 
 #include "core/rng.hpp"
-#include "study/key_suggestion.hpp"
-#include "study/value_text.hpp"
+#include "io/key_suggestion.hpp"
+#include "io/value_text.hpp"
 
-namespace needlesteer::study {
+namespace needlesteer::io {
 namespace {
 
 TEST(ValueText, NumbersRoundTripExactly) {
@@ -59,4 +59,4 @@ TEST(KeySuggestion, SuggestsOnlyCloseKeys) {
 }
 
 }  // namespace
-}  // namespace needlesteer::study
+}  // namespace needlesteer::io

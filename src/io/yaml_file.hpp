@@ -1,16 +1,12 @@
 #pragma once
 #include "core/layers.hpp"
 // Reading a YAML input file (a study, a training file) into a tree, with errors as InputErrors.
-#include <filesystem>
 #include <string>
 #include <string_view>
 
 #include <yaml-cpp/yaml.h>
 
-namespace needlesteer::study {
-
-/// The file's bytes. Throws InputError(file, "cannot read the <what>").
-std::string read_input_file(const std::filesystem::path& file, std::string_view what);
+namespace needlesteer::io {
 
 /// Offset of the first byte that is not part of well-formed UTF-8 (no overlong forms, no
 /// surrogates, nothing above U+10FFFF), or std::string_view::npos when the text is UTF-8.
@@ -20,4 +16,4 @@ std::size_t first_invalid_utf8(std::string_view text);
 /// is text that is not UTF-8 (the study's strings go into the database's TEXT columns).
 YAML::Node parse_yaml(const std::string& text, const std::string& file);
 
-}  // namespace needlesteer::study
+}  // namespace needlesteer::io

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-namespace needlesteer::study {
+namespace needlesteer::io {
 
 /// Optimal string alignment distance (Levenshtein plus adjacent transpositions).
 std::size_t edit_distance(std::string_view a, std::string_view b);
@@ -20,4 +20,4 @@ std::string did_you_mean(std::string_view word, const std::vector<std::string>& 
 /// "a, b, c".
 std::string join(const std::vector<std::string>& items, std::string_view separator = ", ");
 
-}  // namespace needlesteer::study
+}  // namespace needlesteer::io

@@ -1,10 +1,10 @@
-#include "study/key_suggestion.hpp"
+#include "io/key_suggestion.hpp"
 #include "core/layers.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-namespace needlesteer::study {
+namespace needlesteer::io {
 namespace {
 char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
 }  // namespace
@@ -56,4 +56,4 @@ std::string join(const std::vector<std::string>& items, std::string_view separat
   return out;
 }
 
-}  // namespace needlesteer::study
+}  // namespace needlesteer::io

@@ -12,7 +12,7 @@
 
 #include "core/config.hpp"
 
-namespace needlesteer::study {
+namespace needlesteer::io {
 
 /// Where nodes come from, for messages.
 struct YamlSource {
@@ -31,7 +31,10 @@ void apply_yaml(const YAML::Node& node, const YamlSource& source, const VisitBod
 /// "file:line:column" of a node (1-based), or the source name when there is no position.
 std::string yaml_where(const YAML::Node& node, const YamlSource& source);
 
+/// How messages name what a node is: "a mapping", "a list", "no value", "'text'".
+std::string yaml_kind_name(const YAML::Node& node);
+
 /// The keys `body` visits at its own level, in visiting order.
 std::vector<std::string> config_keys(const VisitBody& body);
 
-}  // namespace needlesteer::study
+}  // namespace needlesteer::io

@@ -1,9 +1,9 @@
-#include "study/hash.hpp"
+#include "io/hash.hpp"
 #include "core/layers.hpp"
 
 #include <cstdio>
 
-namespace needlesteer::study {
+namespace needlesteer::io {
 
 std::uint64_t fnv1a64(std::string_view bytes) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -20,4 +20,4 @@ std::string content_hash_hex(std::string_view bytes) {
   return buf;
 }
 
-}  // namespace needlesteer::study
+}  // namespace needlesteer::io

@@ -1,4 +1,4 @@
-#include "study/value_text.hpp"
+#include "io/value_text.hpp"
 #include "core/layers.hpp"
 
 #include <array>
@@ -7,7 +7,7 @@
 
 #include "core/quoted_text.hpp"
 
-namespace needlesteer::study {
+namespace needlesteer::io {
 
 std::string format_number(double x) {
   std::array<char, 64> buf{};
@@ -55,10 +55,16 @@ std::string yaml_string(std::string_view s) {
   return quoted(s, QuoteSyntax::kYaml);
 }
 
+std::string format_list(const std::vector<std::string>& items) {
+  std::string s = "[";  // appended: GCC 12 warns falsely (-Wrestrict, bug 105329) on "literal" + string
+  for (std::size_t i = 0; i < items.size(); ++i) s.append(i ? ", " : "").append(items[i]);
+  return s.append("]");
+}
+
 std::string format_vector3(const Vec3& v) {
   std::string s = "[";
   s.append(format_number(v.x())).append(", ").append(format_number(v.y())).append(", ");
   return s.append(format_number(v.z())).append("]");
 }
 
-}  // namespace needlesteer::study
+}  // namespace needlesteer::io

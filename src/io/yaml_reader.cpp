@@ -1,16 +1,17 @@
-#include "study/yaml_reader.hpp"
+#include "io/yaml_reader.hpp"
 #include "core/layers.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include "core/error.hpp"
-#include "study/key_suggestion.hpp"
-#include "study/value_text.hpp"
+#include "io/key_suggestion.hpp"
+#include "io/value_text.hpp"
 
-namespace needlesteer::study {
+namespace needlesteer::io {
 namespace {
 
 class KeyLister final : public ConfigVisitor {
@@ -23,13 +24,19 @@ class KeyLister final : public ConfigVisitor {
   void flag(std::string_view k, bool&, Doc) override { add(k); }
   void text(std::string_view k, std::string&, Doc) override { add(k); }
   void choice(std::string_view k, std::string&, std::initializer_list<std::string_view>, Doc) override { add(k); }
+  void text_list(std::string_view k, std::vector<std::string>&, ListItems, std::span<const std::string>, Doc) override {
+    add(k);
+  }
+  void integer_list(std::string_view k, std::vector<int>&, ListItems, Bounds, Doc) override { add(k); }
   void section(std::string_view k, Doc, const std::function<void(ConfigVisitor&)>&) override { add(k); }
 
  private:
   void add(std::string_view k) { keys.emplace_back(k); }
 };
 
-std::string kind_name(const YAML::Node& n) {
+}  // namespace
+
+std::string yaml_kind_name(const YAML::Node& n) {
   switch (n.Type()) {
     case YAML::NodeType::Map: return "a mapping";
     case YAML::NodeType::Sequence: return "a list";
@@ -38,6 +45,8 @@ std::string kind_name(const YAML::Node& n) {
     default: return "nothing";
   }
 }
+
+namespace {
 
 // "what; did you mean 'x'? (expected one of: ...)" or "what; expected one of: ...".
 std::string with_options(const std::string& what, const std::string& word, const std::vector<std::string>& options) {
@@ -75,7 +84,8 @@ class Reader final : public ConfigVisitor {
     const std::string kp = path_ + e->key;
     if (!e->value.IsSequence() || e->value.size() != 3)
       fail(e->value, kp,
-           "got " + kind_name(e->value) + "; expected a list of 3 values [x, y, z], each " + quantity_expected(dim));
+           "got " + yaml_kind_name(e->value) + "; expected a list of 3 values [x, y, z], each " +
+               quantity_expected(dim));
     for (std::size_t i = 0; i < 3; ++i)
       value[static_cast<Eigen::Index>(i)] =
           read_quantity(e->value[i], dim, Bounds::any(), kp + "[" + std::to_string(i) + "]");
@@ -149,6 +159,51 @@ class Reader final : public ConfigVisitor {
     fail(e->value, kp, with_options("'" + s + "' is not a valid choice", s, opts));
   }
 
+  void text_list(std::string_view key, std::vector<std::string>& value, ListItems items,
+                 std::span<const std::string> options, Doc) override {
+    std::vector<std::string> opts(options.begin(), options.end());
+    const std::string expected =
+        "a list of " + std::string(items.plural) + (opts.empty() ? "" : " (" + join(opts) + ")");
+    const YAML::Node* list = sequence(key, expected);
+    if (!list) return;
+    const std::string kp = path_ + std::string(key);
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const YAML::Node item = (*list)[i];
+      const std::string ip = kp + "[" + std::to_string(i) + "]";
+      if (!item.IsScalar() || item.Scalar().empty())
+        fail(item, ip, "got " + yaml_kind_name(item) + "; expected a non-empty string");
+      const std::string s = item.Scalar();
+      if (!opts.empty() && std::find(opts.begin(), opts.end(), s) == opts.end())
+        fail(item, ip,
+             "'" + s + "' is not a " + std::string(items.singular) + did_you_mean(s, opts) +
+                 " (expected one of: " + join(opts) + ")");
+      if (std::find(out.begin(), out.end(), s) != out.end()) fail(item, ip, "'" + s + "' is listed twice");
+      out.push_back(s);
+    }
+    value = std::move(out);
+  }
+
+  void integer_list(std::string_view key, std::vector<int>& value, ListItems items, Bounds bounds, Doc) override {
+    const std::string each = "an integer " + format_bounds(bounds);
+    const YAML::Node* list = sequence(key, "a list of " + std::string(items.plural) + ", each " + each);
+    if (!list) return;
+    const std::string kp = path_ + std::string(key);
+    std::vector<int> out;
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const YAML::Node item = (*list)[i];
+      const std::string s = item.IsScalar() ? item.Scalar() : "";
+      int x = 0;
+      const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+      if (!item.IsScalar() || ec != std::errc() || ptr != s.data() + s.size() || s.empty() ||
+          !bounds.contains(static_cast<double>(x)))
+        fail(item, kp + "[" + std::to_string(i) + "]",
+             "got " + yaml_kind_name(item) + "; expected a " + std::string(items.singular) + ", " + each);
+      out.push_back(x);
+    }
+    value = std::move(out);
+  }
+
   void section(std::string_view key, Doc, const std::function<void(ConfigVisitor&)>& body) override {
     const Entry* e = find(key);
     if (!e) return;
@@ -162,12 +217,22 @@ class Reader final : public ConfigVisitor {
     return nullptr;
   }
 
+  // The list given for `key` (`key:` alone: the empty list), or nullptr when the key is absent.
+  const YAML::Node* sequence(std::string_view key, const std::string& expected) {
+    const Entry* e = find(key);
+    if (!e) return nullptr;
+    if (e->value.IsNull()) return &empty_list_;
+    if (!e->value.IsSequence())
+      fail(e->value, path_ + e->key, "got " + yaml_kind_name(e->value) + "; expected " + expected);
+    return &e->value;
+  }
+
   [[noreturn]] void fail(const YAML::Node& n, const std::string& key_path, const std::string& what) const {
     throw InputError(yaml_where(n, source_), key_path + ": " + what);
   }
 
   std::string scalar(const YAML::Node& n, const std::string& kp, const std::string& expected) const {
-    if (!n.IsScalar()) fail(n, kp, "got " + kind_name(n) + "; expected " + expected);
+    if (!n.IsScalar()) fail(n, kp, "got " + yaml_kind_name(n) + "; expected " + expected);
     return n.Scalar();
   }
 
@@ -191,6 +256,7 @@ class Reader final : public ConfigVisitor {
   const YamlSource& source_;
   std::string path_;
   std::vector<Entry> entries_;
+  YAML::Node empty_list_{YAML::NodeType::Sequence};
 };
 
 }  // namespace
@@ -212,7 +278,7 @@ void apply_yaml(const YAML::Node& node, const YamlSource& source, const VisitBod
   const std::string where_path = path.empty() ? "the study" : path.substr(0, path.size() - 1);
   if (node.IsNull()) return;
   if (!node.IsMap())
-    throw InputError(yaml_where(node, source), where_path + ": got " + kind_name(node) +
+    throw InputError(yaml_where(node, source), where_path + ": got " + yaml_kind_name(node) +
                                                    "; expected a mapping of keys (" + join(config_keys(body)) + ")");
   const std::vector<std::string> known = config_keys(body);
   std::vector<std::string> accepted = known;
@@ -222,7 +288,7 @@ void apply_yaml(const YAML::Node& node, const YamlSource& source, const VisitBod
   for (auto it = node.begin(); it != node.end(); ++it) {
     const YAML::Node k = it->first;
     if (!k.IsScalar())
-      throw InputError(yaml_where(k, source), where_path + ": a key must be a plain name, got " + kind_name(k));
+      throw InputError(yaml_where(k, source), where_path + ": a key must be a plain name, got " + yaml_kind_name(k));
     const std::string key = k.Scalar();
     bool ok = false;
     for (const auto& a : accepted) ok = ok || a == key;
@@ -240,4 +306,4 @@ void apply_yaml(const YAML::Node& node, const YamlSource& source, const VisitBod
   body(reader);
 }
 
-}  // namespace needlesteer::study
+}  // namespace needlesteer::io

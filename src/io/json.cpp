@@ -1,4 +1,4 @@
-#include "nn/json.hpp"
+#include "io/json.hpp"
 #include "core/layers.hpp"
 
 #include <charconv>
@@ -7,7 +7,7 @@
 #include <iterator>
 #include <set>
 
-namespace needlesteer::nn {
+namespace needlesteer::io {
 
 // ---- text ------------------------------------------------------------------------------------
 
@@ -230,4 +230,4 @@ JsonDocument parse_json(std::string_view text) {
   return doc;
 }
 
-}  // namespace needlesteer::nn
+}  // namespace needlesteer::io

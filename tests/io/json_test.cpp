@@ -1,4 +1,4 @@
-// nn/json.hpp, the one place JSON becomes text and text becomes JSON: the three layouts, the
+// io/json.hpp, the one place JSON becomes text and text becomes JSON: the three layouts, the
 // numbers' spelling (the model file's bytes depend on it), and what the parser refuses.
 #include <gtest/gtest.h>
 #include "core/layers.hpp"
@@ -8,9 +8,9 @@
 #include <limits>
 #include <string>
 
-#include "nn/json.hpp"
+#include "io/json.hpp"
 
-namespace needlesteer::nn {
+namespace needlesteer::io {
 namespace {
 
 Json sample() {
@@ -176,4 +176,4 @@ TEST(NnJson, SaysWhere) {
 }
 
 }  // namespace
-}  // namespace needlesteer::nn
+}  // namespace needlesteer::io

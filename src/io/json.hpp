@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace needlesteer::nn {
+namespace needlesteer::io {
 
 /// A JSON value whose objects keep their members in insertion (document) order: the order of
 /// the model header's members is part of its bytes.
@@ -57,4 +57,4 @@ struct JsonDocument {
 /// (refused before it is built), or when an object has a name twice (JSON leaves its meaning open).
 JsonDocument parse_json(std::string_view text);
 
-}  // namespace needlesteer::nn
+}  // namespace needlesteer::io

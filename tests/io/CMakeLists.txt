@@ -1,0 +1,1 @@
+ns_add_tests(io DEPS needlesteer::io)
