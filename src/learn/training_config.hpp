@@ -182,19 +182,20 @@ struct OutputConfig {
 
 /// The training file: its sections in file order.
 struct TrainingConfig {
+  void visit_fields(ConfigVisitor& v) {
+    visit_section(v, "train", train, {"the run: name, Table I scenario, seed, threads"});
+    v.section("data", {"the samples: databases, variants, statuses, thinning, the split"},
+              [this](ConfigVisitor& d) { data.visit_fields(d); });
+    visit_section(v, "network", network, {"the architecture (schema/model_format.md)"});
+    visit_section(v, "optimizer", optimizer, {"Adam, mini-batches, early stopping, the learning-rate schedule"});
+    visit_section(v, "output", output, {"the model file and the database of the run"});
+  }
+
   TrainSettings train;
   DataConfig data;
   NetworkConfig network;
   OptimizerConfig optimizer;
   OutputConfig output;
-
-  void visit_fields(ConfigVisitor& v) {
-    visit_section(v, "train", train, {"the run: name, Table I scenario, seed, threads"});
-    visit_section(v, "data", data, {"the samples: databases, variants, statuses, thinning, the split"});
-    visit_section(v, "network", network, {"the architecture (schema/model_format.md)"});
-    visit_section(v, "optimizer", optimizer, {"Adam, mini-batches, early stopping, the learning-rate schedule"});
-    visit_section(v, "output", output, {"the model file and the database of the run"});
-  }
 };
 
 }  // namespace needlesteer::learn
