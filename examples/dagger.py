@@ -41,7 +41,9 @@ class Rows:
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--train", default=os.path.join(ROOT, "studies", "train_gel_fcn.yaml"))
+    p.add_argument("--set", action="append", default=[], help="training-file override (key=value)")
     p.add_argument("--study", default=os.path.join(ROOT, "studies", "gel_curved.yaml"))
+    p.add_argument("--study-set", action="append", default=[], help="study override (key=value)")
     p.add_argument("--expert", default="obj-constraint", choices=["obj-constraint", "iso-constraint"])
     p.add_argument("--rounds", type=int, default=3)
     p.add_argument("--trials", type=int, default=10, help="trials steered per round")
@@ -51,8 +53,8 @@ def main():
     args = p.parse_args()
     torch.set_num_threads(max(1, os.cpu_count() or 1))
 
-    data = needlesteer.dataset(train=args.train, split="train")
-    validation = needlesteer.dataset(train=args.train, split="validation")
+    data = needlesteer.dataset(train=args.train, set=args.set, split="train")
+    validation = needlesteer.dataset(train=args.train, set=args.set, split="validation")
     layout = data.layout
     scalers = {k: getattr(data, k) for k in ("input_mean", "input_scale", "output_mean", "output_scale")}
     net = FCN(args.hidden, data.inputs.shape[1], scalers)
@@ -61,7 +63,7 @@ def main():
     xs, ys = [data.inputs], [data.labels]
 
     env = NeedleSteerEnv(args.study, variant="fcn", layout=layout,
-                         set=["dataset.record=true", f"dataset.label_with={args.expert}"])
+                         set=args.study_set + ["dataset.record=true", f"dataset.label_with={args.expert}"])
     for r in range(1, args.rounds + 1):
         policy = make_policy(net.eval(), data, layout, env.trial.step_limits)
         new_x, new_y, ends = [], [], []

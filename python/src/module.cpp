@@ -151,6 +151,7 @@ class PyTrial {
   std::vector<double> run_to_end() {
     std::vector<double> errors;
     while (status_ == TrialStatus::kRunning) {
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // Ctrl-C between steps
       step(py::none());
       if (last_ && status_ != TrialStatus::kDiverged && status_ != TrialStatus::kFailed)
         errors.push_back(last_->tip_error);
