@@ -1,9 +1,6 @@
 """needlesteer.dataset gives the rows, split and scalers `needlesteer train` uses: the scalers
 equal the ones train writes into its model file, bit for bit; the parts split by insertion; the
 scaled rows are the standardized float32 matrices. open_results reads the stored runs."""
-import json
-import struct
-
 import numpy as np
 import pytest
 
@@ -28,21 +25,9 @@ def data(tmp_path_factory):
     return folder
 
 
-def model_tensors(path):
-    raw = open(path, "rb").read()
-    assert raw[:8] == b"NSMODEL\0"
-    _, hlen = struct.unpack_from("<II", raw, 8)
-    header = json.loads(raw[16:16 + hlen])
-    payload = raw[16 + hlen:]
-    out = {}
-    for t in header["tensors"]:
-        dt = np.float32 if t["dtype"] == "float32" else np.float64
-        out[t["name"]] = np.frombuffer(payload, dt, int(np.prod(t["shape"])), t["offset"]).reshape(t["shape"])
-    return header, out
-
-
 def test_scalers_are_the_trainers(ns, data):
-    header, t = model_tensors(data / "tiny.nsmodel")
+    from needlesteer.policy import load_nsmodel
+    header, t = load_nsmodel(data / "tiny.nsmodel")
     ds = ns.dataset(str(data / "ds.sqlite"), layout="needle-frame-ref", split="train", set=["train.seed=3"])
     assert ds.layout == "needle-frame-ref" and ds.input_names == header["inputs"]
     for name in ["input_mean", "input_scale", "output_mean", "output_scale"]:
