@@ -83,6 +83,9 @@ insertion:
   viscous_friction: 1000 N s/m^2  # speed: 0.1 N at 5 cm and 2 mm/s (Barnett 2015's friction share);
                                   # with Coulomb friction the needle stalls inside the liver
                                   # (numbers: docs/results/2026-12-21-liver-respiration.md)
+  spacing_elements: 0             # points every 10 mm, the coupling the shipped model was trained on;
+                                  # one element apart, Coulomb friction no longer locks
+                                  # (docs/results/2026-12-22-coulomb-lock.md)
 
 robot:
   kind: ur3e                      # Cartesian motion controller dynamics, 20 ms latency, +-0.03 mm

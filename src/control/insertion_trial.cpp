@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -78,6 +79,9 @@ InsertionRun::InsertionRun(const InsertionModel& model, int trial_index, std::ui
   if (model.controller_sim_model()) controller_sim_ = std::make_unique<Simulator>(model.controller_sim_model());
   robot_ = make_robot(c.robot);
   robot_->reset(start, seed);
+  stall_window_ = std::max(1, static_cast<int>(std::lround(1.0 / c.simulation.dt)));
+  advances_.assign(static_cast<std::size_t>(stall_window_ + 1),
+                   {std::numeric_limits<double>::quiet_NaN(), Vec3::Zero()});
   ControllerSetup setup;
   setup.start = start;
   setup.insertion_axis = start.R.col(0);
@@ -192,6 +196,24 @@ bool InsertionRun::finished(std::string* why) const {
   return false;
 }
 
+bool InsertionRun::stalled(std::string* why) const {
+  if (step_ <= stall_window_ || !state_.punctured) return false;
+  const Advance& now = advances_[static_cast<std::size_t>(step_ % (stall_window_ + 1))];
+  const Advance& then = advances_[static_cast<std::size_t>((step_ - stall_window_) % (stall_window_ + 1))];
+  if (!std::isfinite(then.depth)) return false;  // not punctured a second ago
+  const Vec3 axis = robot_->actual_pose().R.col(0);
+  const double base = (now.base_from_entry - then.base_from_entry).dot(axis), tip = now.depth - then.depth;
+  if (base < 5e-4 || tip >= 0.2 * base) return false;
+  if (why) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "stalled: over %.2f s to t = %.2f s the base advanced %.2f mm and the tip %.2f mm (depth %.1f mm)",
+                  stall_window_ * model_->config().simulation.dt, t_, base * 1e3, tip * 1e3, now.depth * 1e3);
+    *why = text;
+  }
+  return true;
+}
+
 StepSample InsertionRun::step(const Vec6* external_delta_x) {
   if (external_delta_x && !external_delta_x->allFinite())
     throw InputError("delta_x", "the commanded Delta X must be 6 finite numbers (m, rad), got a NaN or an infinity");
@@ -271,6 +293,13 @@ StepSample InsertionRun::step(const Vec6* external_delta_x) {
   ++step_;
   t_ = step_ * dt;
   if (end_reached_at_ < 0.0 && c.trajectory.target_speed * t_ >= path_.length() - 1e-12) end_reached_at_ = t_;
+  Advance& adv = advances_[static_cast<std::size_t>(step_ % (stall_window_ + 1))];
+  if (state_.punctured) {
+    const auto& tets = model_->sim_model()->tissue().mesh().tets;
+    adv = {state_.depth, actual.p - state_.shaft_points.front().at.point(tets, state_.tissue.x)};
+  } else {
+    adv = {std::numeric_limits<double>::quiet_NaN(), Vec3::Zero()};
+  }
 
   StepSample s;
   s.step = step_ - 1;
@@ -332,10 +361,15 @@ class InsertionTrialProgram final : public TrialProgram {
           break;
         }
         last = run->step();
+        if (std::string why; run->stalled(&why)) {
+          r.status = TrialStatus::kFailed;
+          r.reason = why;
+        }
         if (data.record && last.step % data.every == 0) r.samples.push_back(run->last_sample());
         last_kept = (last.step % rec.every == 0);
         if (last_kept) r.steps.push_back(last);
         if (rec.shape_every > 0 && last.step % rec.shape_every == 0) r.shapes.push_back(run->shape());
+        if (r.status == TrialStatus::kFailed) break;
       }
       if (r.status == TrialStatus::kRunning) r.status = TrialStatus::kDone;
     } catch (const NumericalError& e) {

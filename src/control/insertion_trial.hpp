@@ -82,6 +82,11 @@ class InsertionRun {
   StepSample step(const Vec6* external_delta_x = nullptr);
   /// True once an end criterion holds (see the file comment); `why` names it.
   bool finished(std::string* why = nullptr) const;
+  /// True when the needle stalls: over the last second of insertion the tip advanced less than
+  /// 20% of the base's advance (both along the base axis, relative to the entry point, the base
+  /// having advanced at least 0.5 mm); `why` says by how much and where. The trial program
+  /// stores such a trial as failed (docs/model.md#coupling).
+  bool stalled(std::string* why = nullptr) const;
 
   int steps_done() const { return step_; }
   /// The learning sample of the last step (paper eq. 11-13): the EEF pose and T the controller
@@ -142,6 +147,14 @@ class InsertionRun {
   int step_ = 0;
   double t_ = 0.0;                // s: time of the current state (step_ * dt)
   double end_reached_at_ = -1.0;  // s: when the virtual target reached the end (-1: not yet)
+  // The stall window: per step of the last second, the inserted depth and the base's position
+  // relative to the entry point (m); NaN before the puncture. Ring buffer of stall_window_ entries.
+  struct Advance {
+    double depth = 0.0;
+    Vec3 base_from_entry = Vec3::Zero();
+  };
+  std::vector<Advance> advances_;
+  int stall_window_ = 1;
 };
 
 /// The TrialProgram of a TrialConfig (core/trial.hpp): builds the InsertionModel once; run()

@@ -13,6 +13,7 @@ enum class ShaftFriction { kNone, kCoulomb, kViscous };
 
 struct InsertionConfig {
   double constraint_spacing = 0.01;  // m between shaft constraint points (paper IV.C: 10 mm)
+  double spacing_elements = 1.0;     // shaft points at least this many tissue element sizes apart
   double puncture_force = 0.5;       // N: tip contact force that punctures the surface
   double cutting_force = 0.3;        // N: axial resistance at the tip once inside
   ShaftFriction friction = ShaftFriction::kCoulomb;
@@ -24,6 +25,13 @@ struct InsertionConfig {
   void visit_fields(ConfigVisitor& v) {
     v.quantity("constraint_spacing", constraint_spacing, Dimension::kLength, Bounds::positive(),
                {"distance along the path between shaft constraint points", "paper IV.C: 10 mm"});
+    v.quantity("spacing_elements", spacing_elements, Dimension::kDimensionless, Bounds::non_negative(),
+               {"shaft points are at least this many element sizes of the tet they sit in apart (the size: the edge "
+                "of the regular tet of its volume), constraint_spacing where the mesh is finer. Points denser than "
+                "the tissue mesh over-constrain it (the multipliers of an embedded constraint must be coarser than "
+                "the mesh, the inf-sup condition): their lateral forces alternate in sign, grow, and lock the "
+                "Coulomb friction; 0: constraint_spacing alone",
+                "chosen: 1 (docs/results/2026-12-22-coulomb-lock.md)"});
     v.quantity("puncture_force", puncture_force, Dimension::kForce, Bounds::non_negative(),
                {"tip contact force at which the needle punctures the tissue surface"});
     v.quantity("cutting_force", cutting_force, Dimension::kForce, Bounds::non_negative(),

@@ -2,6 +2,7 @@
 #include "core/layers.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.hpp"
 
@@ -33,6 +34,9 @@ std::shared_ptr<const SimModel> SimModel::create(std::shared_ptr<const TissueMod
       any = any || f.tag == tags.front();
     }
   if (!any) throw InputError("entry face", "face tag '" + entry_face + "' has no triangles");
+  m->element_size_.resize(static_cast<std::size_t>(mesh.num_tets()));
+  for (int e = 0; e < mesh.num_tets(); ++e)
+    m->element_size_[static_cast<std::size_t>(e)] = std::cbrt(6.0 * std::sqrt(2.0) * std::abs(mesh.tet_volume(e)));
   m->locator_ = std::make_unique<TetLocator>(mesh);  // references the model's mesh (kept alive by tissue_)
   return m;
 }

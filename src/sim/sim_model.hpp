@@ -4,6 +4,7 @@
 // fem/tissue_model.hpp), the needle, the solver and insertion settings, and the derived lookup
 // data (rest-mesh point locator over every body, each body's entry surface). Built once per
 // variant, shared read-only by every trial and thread.
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,6 +40,13 @@ class SimModel {
   const InsertionConfig& insertion() const { return insertion_; }
   /// Point location on the rest mesh of all bodies (material points of the constraints).
   const TetLocator& rest_locator() const { return *locator_; }
+  /// The size of tet e (m): the edge of the regular tet of its rest volume.
+  double element_size(int tet) const { return element_size_[static_cast<std::size_t>(tet)]; }
+  /// Depth (m) between a shaft point in tet e and the next one: constraint_spacing, or
+  /// spacing_elements element sizes where the mesh is coarser (docs/model.md#coupling).
+  double shaft_spacing(int tet) const {
+    return std::max(insertion_.constraint_spacing, insertion_.spacing_elements * element_size(tet));
+  }
   /// Boundary triangles of body b's entry face (outward normals; empty when it has none).
   const std::vector<Tri>& entry_triangles(int body = 0) const { return entry_triangles_[body]; }
 
@@ -50,6 +58,7 @@ class SimModel {
   InsertionConfig insertion_;
   std::unique_ptr<TetLocator> locator_;
   std::vector<std::vector<Tri>> entry_triangles_;  // per body
+  std::vector<double> element_size_;               // per tet (m)
 };
 
 }  // namespace needlesteer::sim

@@ -15,16 +15,19 @@ namespace needlesteer::sim {
 struct ShaftPoint {
   TetLocation at;                 // material point (tet + barycentric weights)
   double created_at_depth = 0.0;  // m: inserted depth when it was created
-  // k of the spacing grid (depth k * constraint_spacing) this point was made for; a body's entry
-  // point (puncture) takes the last grid depth already passed, so the next point is k + 1.
-  int grid_index = 0;
+  // m: the depth on the points' grid this point was made for; the next point is made at
+  // grid_depth + spacing. A body's entry point (puncture) takes the last grid depth already passed.
+  double grid_depth = 0.0;
+  // m: depth to the next point, the shaft length this point stands for (its grip and viscous
+  // friction): SimModel::shaft_spacing of its tet.
+  double spacing = 0.0;
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  // warm start: (lateral 1, lateral 2, axial) N
 };
 
 struct SimState {
   TissueState tissue;
   BeamState needle;
-  // The first entry point first, then in creation order: every constraint_spacing of depth while
+  // The first entry point first, then in creation order: every spacing of depth while
   // the tip is inside a body, and each later body's entry (puncture) point. A body the needle
   // passes through is one that holds a shaft point.
   std::vector<ShaftPoint> shaft_points;

@@ -277,7 +277,7 @@ void Simulator::build_constraint_set(const SimState& state) {
       case ConstraintPointKind::kShaft:
         blk.kind = ins.friction == ShaftFriction::kCoulomb ? BlockKind::kLateralFriction : BlockKind::kBilateral;
         blk.friction_coefficient = ins.friction_coefficient;
-        blk.bound_constant = ins.shaft_grip * ins.constraint_spacing;
+        blk.bound_constant = ins.shaft_grip * state.shaft_points[p.shaft_index].spacing;
         lambda_warm_.segment(p.first_row, p.rows) = state.shaft_points[p.shaft_index].force.head(p.rows);
         break;
     }
@@ -313,7 +313,8 @@ void Simulator::build_constraint_set(const SimState& state) {
   if (ins.friction == ShaftFriction::kViscous && ins.viscous_friction > 0)
     for (const auto& p : points_)
       if (p.kind == ConstraintPointKind::kShaft)  // lambda = -(eta L / h) g: compliance h / (eta L)
-        problem_.W(p.first_row + 2, p.first_row + 2) += h / (ins.viscous_friction * ins.constraint_spacing);
+        problem_.W(p.first_row + 2, p.first_row + 2) +=
+            h / (ins.viscous_friction * state.shaft_points[p.shaft_index].spacing);
 }
 
 void Simulator::prepare(SimState& state, const Pose& base_end, FinishAt finish_at) {
@@ -397,7 +398,8 @@ StepReport Simulator::finish(const SimState& state, const Pose& base_end, SimSta
 
   // Puncture, depth, shaft points (docs/model.md#coupling): a punctured surface's contact point becomes
   // a shaft point (the first body's: the entry point depth is measured from); a new point every
-  // constraint_spacing of depth while the tip is inside a body; points ahead of the tip go when
+  // spacing of depth (SimModel::shaft_spacing of the last point's tet) while the tip is inside a
+  // body; points ahead of the tip go when
   // the needle retracts; the tip constraint holds while the tip is inside a body it entered.
   const auto& tets = M.tissue().mesh().tets;
   const Point* punctured_at = nullptr;
@@ -405,7 +407,8 @@ StepReport Simulator::finish(const SimState& state, const Pose& base_end, SimSta
     if (p.kind == ConstraintPointKind::kContact && contact > 0.0 && contact >= ins.puncture_force) punctured_at = &p;
   const bool first_entry = punctured_at && !out.punctured;
   if (first_entry) {
-    out.shaft_points.assign(1, ShaftPoint{punctured_at->at, 0.0, 0, Eigen::Vector3d::Zero()});
+    out.shaft_points.assign(
+        1, ShaftPoint{punctured_at->at, 0.0, 0.0, M.shaft_spacing(punctured_at->at.tet), Eigen::Vector3d::Zero()});
     out.punctured = true;
   }
   if (punctured_at) {
@@ -438,16 +441,18 @@ StepReport Simulator::finish(const SimState& state, const Pose& base_end, SimSta
         if (body_of(last) == out.tip_body && body_of(last - 1) != out.tip_body) break;
         out.shaft_points.pop_back();
       }
-      const double spacing = ins.constraint_spacing;
       if (punctured_at && !first_entry) {  // a later body's surface: its entry point
-        int k = out.shaft_points.back().grid_index;
-        while (static_cast<double>(k + 1) * spacing <= out.depth) ++k;
-        out.shaft_points.push_back(ShaftPoint{punctured_at->at, out.depth, k, Eigen::Vector3d::Zero()});
+        const ShaftPoint& last = out.shaft_points.back();
+        double grid = last.grid_depth;
+        while (grid + last.spacing <= out.depth) grid += last.spacing;
+        out.shaft_points.push_back(ShaftPoint{punctured_at->at, out.depth, grid, M.shaft_spacing(punctured_at->at.tet),
+                                              Eigen::Vector3d::Zero()});
       }
-      const int next = out.shaft_points.back().grid_index + 1;
-      if (out.tip_body >= 0 && out.depth >= static_cast<double>(next) * spacing)
-        out.shaft_points.push_back(
-            ShaftPoint{locate_material(out, out.needle.tip()), out.depth, next, Eigen::Vector3d::Zero()});
+      const double next = out.shaft_points.back().grid_depth + out.shaft_points.back().spacing;
+      if (out.tip_body >= 0 && out.depth >= next) {
+        const TetLocation at = locate_material(out, out.needle.tip());
+        out.shaft_points.push_back(ShaftPoint{at, out.depth, next, M.shaft_spacing(at.tet), Eigen::Vector3d::Zero()});
+      }
     }
   }
   out.t = state.t + h;

@@ -51,7 +51,8 @@ VerificationTable verify_insertion(FreeMotion free_motion) {
   auto base = [&](int k) { return Pose{Vec3(tip0 + speed * sim.dt * k - needle.length, 0.0, 0.0), Mat3::Identity()}; };
   Simulator s(model);
   SimState state = s.initial_state(base(0));
-  const double spacing = insertion.constraint_spacing, grip = insertion.shaft_grip * spacing;
+  // Every tet of the box has one volume, so every shaft point the same spacing (and grip).
+  const double spacing = model->shaft_spacing(0), grip = insertion.shaft_grip * spacing;
   double lateral = 0.0, force_err = 0.0, force_end = 0.0;
   int force_samples = 0;
   const int steps = 450;

@@ -66,12 +66,18 @@ SkinInsertionStats run_skin_insertion(const InsertionConfig& insertion, const Si
   SkinInsertionStats st;
   double gap_depth_lo = 1e300, gap_depth_hi = -1e300;
   const int steps = 500;
-  // Axial Coulomb bound of one shaft point without lateral force (0 without friction).
-  const double grip =
-      insertion.friction == ShaftFriction::kCoulomb ? insertion.shaft_grip * insertion.constraint_spacing : 0.0;
+  // Axial Coulomb bound of the shaft points without lateral force (0 without friction): each
+  // point's grip is shaft_grip times the shaft length it stands for (its spacing).
+  const bool coulomb = insertion.friction == ShaftFriction::kCoulomb;
+  auto grips = [&](const std::vector<ShaftPoint>& points, int body) {
+    double sum = 0.0;
+    for (const ShaftPoint& p : points)
+      if (body < 0 || tissue->body_of_tet(p.at.tet) == body) sum += coulomb ? insertion.shaft_grip * p.spacing : 0.0;
+    return sum;
+  };
   for (int k = 1; k <= steps; ++k) {
     const int tip_body_before = state.tip_body;
-    const double points_before = static_cast<double>(state.shaft_points.size());
+    const double grip_before = grips(state.shaft_points, -1);
     const StepReport r = s.step(state, base(k));
     st.punctures += r.punctured_now ? 1 : 0;
     const Vec3 tip = state.needle.tip();
@@ -82,8 +88,8 @@ SkinInsertionStats run_skin_insertion(const InsertionConfig& insertion, const Si
       st.skin_points = static_cast<int>(state.shaft_points.size());
       st.gap_force = std::max(st.gap_force, std::abs(r.insertion_force));
       // Sliding: every shaft point (the skin's entry point) at its bound, nothing else acts.
-      if (grip > 0)
-        st.gap_ratio_err = std::max(st.gap_ratio_err, std::abs(r.insertion_force / (grip * points_before) - 1.0));
+      if (grip_before > 0)
+        st.gap_ratio_err = std::max(st.gap_ratio_err, std::abs(r.insertion_force / grip_before - 1.0));
       gap_depth_lo = std::min(gap_depth_lo, state.depth);
       gap_depth_hi = std::max(gap_depth_hi, state.depth);
       st.gap_x_lo = std::min(st.gap_x_lo, tip.x());
@@ -93,7 +99,7 @@ SkinInsertionStats run_skin_insertion(const InsertionConfig& insertion, const Si
       st.min_tissue_force = std::min(st.min_tissue_force, r.insertion_force);
     // Tip inside a body through the step: the cutting force plus every shaft point's bound.
     if (tip_body_before >= 0 && state.tip_body >= 0 && !r.punctured_now) {
-      const double expected = insertion.cutting_force + grip * points_before;
+      const double expected = insertion.cutting_force + grip_before;
       st.tissue_force_err = std::max(st.tissue_force_err, std::abs(r.insertion_force - expected) / expected);
       ++st.tissue_steps;
     }
@@ -110,14 +116,15 @@ SkinInsertionStats run_skin_insertion(const InsertionConfig& insertion, const Si
     st.gel_points += body == 0 ? 1 : 0;
   }
   st.depth = state.depth;
-  st.friction_bound = st.skin_points * insertion.shaft_grip * insertion.constraint_spacing;
+  st.friction_bound = grips(state.shaft_points, 1);
+  st.gel_spacing = model->shaft_spacing(0);  // body 0's tets are the gel's, all of one volume
   return st;
 }
 
 void add_skin_insertion_rows(VerificationTable& table, const SimConfig& sim) {
   const InsertionConfig insertion;  // Coulomb friction, 10 mm spacing
   const SkinInsertionStats st = run_skin_insertion(insertion, sim);
-  const double spacing = insertion.constraint_spacing;
+  const double spacing = st.gel_spacing;
   table.push_back({"insertion, skin + gap + gel: puncture events", 2.0, static_cast<double>(st.punctures), 0.0});
   // The skin tents with the cutting force until the tip leaves it (about 3 mm here), so the tip
   // is free over the rest of the gap only: at least 10 steps of 0.1 mm.

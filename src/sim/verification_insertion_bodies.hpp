@@ -31,10 +31,11 @@ struct SkinInsertionStats {
   double lateral = 0.0;                 // m: largest lateral tip deviation
   double min_tissue_force = std::numeric_limits<double>::infinity();  // N: smallest insertion force, tip inside
   double depth = 0.0;                                                 // m at the end
-  // Against the insertion model's forces while sliding (grip = shaft_grip * spacing per shaft
-  // point with Coulomb friction, 0 without):
-  double gap_ratio_err = 0.0;     // max | |force| / (grip x shaft points) - 1 | in the gap
-  double tissue_force_err = 0.0;  // max |force - (cutting + grip x shaft points)| / that, tip inside
+  double gel_spacing = 0.0;  // m: the gel's shaft point spacing (SimModel::shaft_spacing; one tet size)
+  // Against the insertion model's forces while sliding (grip = shaft_grip * the point's spacing per
+  // shaft point with Coulomb friction, 0 without):
+  double gap_ratio_err = 0.0;     // max | |force| / (sum of the points' grips) - 1 | in the gap
+  double tissue_force_err = 0.0;  // max |force - (cutting + sum of the points' grips)| / that, tip inside
   int tissue_steps = 0;           // steps that sampled tissue_force_err
 };
 

@@ -207,6 +207,9 @@ TEST(InsertionTrial, NaNProducingConfigDivergesInsteadOfCrashing) {
 TEST(InsertionTrial, StraightOpenLoopStaysStraightWithPointsEvery10mmAndGrowingForce) {
   TrialConfig c = straight_config(0.035);
   c.tissue.clamp = "x+";  // symmetric about the axis (the bottom clamp y- is not)
+  // Every 10 mm even in this 19 mm mesh: the fixed spacing's bookkeeping (a straight, symmetric
+  // insertion has no lateral forces to lock; tests/sim has the spacing of one element size).
+  c.insertion.spacing_elements = 0.0;
   const InsertionModel model(c);
   InsertionRun run(model, 0, 7);
   double max_lateral = 0.0, force_at_15 = kNaN, force_at_32 = kNaN;

@@ -10,9 +10,13 @@ namespace {
 
 // A coarse default gel, a 4 cm straight trajectory up to 10 deg off the needle's initial axis
 // (trial 3: 5 deg, its end 3.5 mm off the axis; the needle starts normal to the face: the
-// controller must steer).
+// controller must steer). 8 x 6 x 6 cells: shaft points 15.5 mm apart (one element size), 3 on
+// the path; on 6 x 4 x 4 cells they are 22 mm apart, 2 on the path, and iso ends 0.16 mm off.
 TrialConfig steering_config(const char* kind) {
   TrialConfig c = testing::coarse_gel_trial(0.04, 0.17, kind);
+  c.tissue.mesh.cells_x = 8;
+  c.tissue.mesh.cells_y = 6;
+  c.tissue.mesh.cells_z = 6;
   c.start.tip_offset = 1e-3;
   c.record.shape_every = 0;
   return c;
@@ -22,7 +26,8 @@ TrialResult run_trial(const TrialConfig& c) { return testing::run_trial_program(
 
 // The requirement: the end error the paper reports for each controller on the straight gel
 // (docs/references.md#the-paper: iso-constraint 0.12 mm, obj-constraint 0.24 mm). Measured: iso
-// 0.055 mm, obj 0.062 mm, open loop 3.7 mm. Any of these fails both: the commanded step x 0.5
+// 0.087 mm, obj 0.086 mm, open loop 3.7 mm. On 6 x 4 x 4 cells with points every 10 mm (before
+// the points kept one element apart: iso 0.055, obj 0.062 mm) any of these failed both: the commanded step x 0.5
 // (controller.*.solve.gain: 0.50 and 1.19 mm), no theta_1 weight (2.1 and 0.85 mm), no
 // look-ahead (0.78 and 0.91 mm), the RCM weight x 10 (0.27 and 0.29 mm); gain 0.9, the RCM
 // weight x 2 or the damping x 10 pass. (Over 2 cm the tip cannot turn enough: 0.68, 1.05 mm.)

@@ -320,3 +320,73 @@ TEST(Simulator, AbsurdStepIsANumericalError) {
 
 }  // namespace
 }  // namespace needlesteer::sim
+
+namespace needlesteer::sim {
+namespace {
+
+// On a mesh coarser than constraint_spacing the shaft points are one element size apart (the
+// edge of the regular tet of the element's volume), and each stands for that length of shaft.
+TEST(Simulator, ShaftPointsAreOneElementSizeApartWhereTheMeshIsCoarser) {
+  test::SmallInsertion coarse;
+  coarse.mesh.cells_y = 2;  // 10 x 15 x 15 mm cells: tets of 375 mm^3, size 14.7 mm > 10 mm
+  coarse.mesh.cells_z = 2;
+  Insertion ins(coarse);
+  for (int k = 0; k < 200; ++k) ins.advance();
+  const SimState& s = ins.state;
+  ASSERT_GE(s.shaft_points.size(), 3u);  // guard: inserted past two spacings (38 mm)
+  const double size = std::cbrt(6.0 * std::sqrt(2.0) * 0.01 * 0.015 * 0.015 / 6.0);
+  ASSERT_GT(size, coarse.insertion.constraint_spacing);
+  for (std::size_t i = 0; i < s.shaft_points.size(); ++i) {
+    EXPECT_NEAR(s.shaft_points[i].spacing, size, 1e-12) << i;
+    if (i > 0) EXPECT_NEAR(s.shaft_points[i].created_at_depth, i * size, kSpeed * coarse.sim.dt * 1.5) << i;
+  }
+  // spacing_elements 0: constraint_spacing alone, as before.
+  coarse.insertion.spacing_elements = 0.0;
+  Insertion dense(coarse);
+  for (int k = 0; k < 200; ++k) dense.advance();
+  EXPECT_EQ(dense.state.shaft_points.size(), 1 + static_cast<std::size_t>(std::floor(dense.state.depth / 0.01)));
+  EXPECT_GT(dense.state.shaft_points.size(), s.shaft_points.size());
+}
+
+// The shaft friction obeys the Coulomb law at every shaft point of every step of a bending
+// insertion: the axial force within shaft_grip * spacing + mu |lateral force|, on that bound
+// and opposing the slip where the point slides, and no slip where it is inside the bound.
+TEST(Simulator, ShaftFrictionObeysTheCoulombLawAtEveryPoint) {
+  Insertion ins;
+  const InsertionConfig& c = ins.setup.insertion;
+  int sliding = 0, lateral_loaded = 0;
+  for (int k = 1; k <= 200; ++k) {
+    Pose base = ins.base_at_step(ins.state.step + 1);
+    base = base.moved_by((Vec6() << 0, 0, 0, 0, 0, 2e-4 * k).finished());  // the base turns: the needle bends
+    const StepReport r = ins.sim->step(ins.state, base);
+    ASSERT_TRUE(r.solver_converged) << "step " << k;
+    const ConstraintProblem& P = ins.sim->problem();
+    const Eigen::VectorXd& lambda = ins.sim->forces();
+    const Eigen::VectorXd gap = P.g_free + P.W * lambda;
+    const auto& points = ins.sim->constraint_points();
+    for (std::size_t b = 0; b < P.blocks.size(); ++b) {
+      if (points[b].kind != ConstraintPointKind::kShaft) continue;
+      const ConstraintBlock& blk = P.blocks[b];
+      ASSERT_EQ(blk.kind, BlockKind::kLateralFriction);
+      const int r0 = blk.first_row;
+      const double lateral = lambda.segment<2>(r0).norm(), axial = lambda[r0 + 2], slip = gap[r0 + 2];
+      const double bound = c.shaft_grip * c.constraint_spacing + c.friction_coefficient * lateral;
+      EXPECT_NEAR(blk.bound_constant, c.shaft_grip * c.constraint_spacing, 1e-15);
+      EXPECT_LE(std::abs(axial), bound * (1 + 1e-7)) << "step " << k << " block " << b;
+      if (std::abs(slip) > 1e-9) {  // sliding: on the bound, against the slip
+        ++sliding;
+        EXPECT_NEAR(std::abs(axial), bound, 1e-6 * bound) << "step " << k << " block " << b;
+        EXPECT_LT(axial * slip, 0.0) << "step " << k << " block " << b;
+      } else {
+        EXPECT_LE(std::abs(axial), bound * (1 + 1e-7));
+      }
+      if (std::abs(axial) < bound * (1 - 1e-6)) EXPECT_LT(std::abs(slip), 1e-9) << "sticks: no slip";
+      lateral_loaded += lateral > 1e-3 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(sliding, 100);        // guard: points slid
+  EXPECT_GT(lateral_loaded, 50);  // guard: the bend loaded the lateral rows (the mu part of the bound)
+}
+
+}  // namespace
+}  // namespace needlesteer::sim
