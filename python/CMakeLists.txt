@@ -52,13 +52,15 @@ install(FILES ${_py_out} DESTINATION "${NEEDLESTEER_PYTHON_INSTALL_DIR}/needlest
 # side by side. They compare with the CLI's stored trials, so they need the needlesteer program.
 if(NEEDLESTEER_BUILD_TESTS AND TARGET needlesteer)
   file(GLOB _py_tests CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/tests/python/test_*.py")
+  set(_py_env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" "PYTHONDONTWRITEBYTECODE=1"
+      "NEEDLESTEER_CLI=$<TARGET_FILE:needlesteer>" "NEEDLESTEER_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      "NEEDLESTEER_BINARY_DIR=${PROJECT_BINARY_DIR}" "NEEDLESTEER_CMAKE=${CMAKE_COMMAND}")
   foreach(t ${_py_tests})
     get_filename_component(_name "${t}" NAME_WE)
     string(REGEX REPLACE "^test_" "" _name "${_name}")
     add_test(NAME python.${_name}
              COMMAND Python3::Interpreter -m pytest -q -p no:cacheprovider "${t}"
              WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
-    set_tests_properties(python.${_name} PROPERTIES LABELS "python" TIMEOUT 300
-      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;NEEDLESTEER_CLI=$<TARGET_FILE:needlesteer>;NEEDLESTEER_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    set_tests_properties(python.${_name} PROPERTIES LABELS "python" TIMEOUT 300 ENVIRONMENT "${_py_env}")
   endforeach()
 endif()

@@ -106,3 +106,25 @@ def test_bad_layout_and_split(ns):
         trial.observation("nope")
     with pytest.raises(ns.InputError, match="split"):
         ns.dataset(str(ROOT), split="nope")
+
+
+def test_a_trial_that_cannot_start_is_failed_as_in_the_database(ns, tmp_path):
+    """A 4 mm trajectory leaves gel_straight's target sampler no room: the CLI stores the trial
+    `failed` with the reason; from Python it is the same status and reason, and stepping it or
+    resetting an environment on it is an exception."""
+    import sqlite3
+    from conftest import run_study
+    gel, bad = study_path("gel_straight.yaml"), ["trajectory.length=4 mm"]
+    db = tmp_path / "failed.sqlite"
+    run_study(db, gel, ["fcn"], 1, bad)
+    with sqlite3.connect(db) as con:
+        status, reason = con.execute("SELECT status, reason FROM trial").fetchone()
+    trial = ns.load_study(gel, set=bad, trials=1).trial("fcn", 0)
+    assert (trial.status, trial.reason) == (status, reason) == ("failed", reason) and trial.done
+    with pytest.raises(ns.TrialEnded, match="failed"):
+        trial.step()
+    from needlesteer.gym import NeedleSteerEnv
+    env = NeedleSteerEnv(gel, variant="fcn", set=bad, trials=1)
+    with pytest.raises(ns.InputError) as e:
+        env.reset(seed=0)
+    assert str(e.value) == reason
