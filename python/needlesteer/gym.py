@@ -14,7 +14,8 @@ lets the variant's own controller command (an extension: the expert drives).
 Reward per step, in mm: -(tip_error + rcm_weight x rcm_error) / 1 mm, the tip's distance to the
 virtual target and the push on the entry point (e_rcm); a trial that diverges or fails also gets
 -divergence_penalty. terminated: the trial ended (inserted the trajectory length, or the target
-waited at its end for run.settle_time), diverged or failed; truncated: the step cap.
+waited at its end for run.settle_time), diverged or failed (a stalled insertion: the base pushes
+on and the tip does not advance); truncated: the step cap.
 reset(seed, options): options={"trial": i} picks trial i of the study; otherwise the trial index
 is drawn from the seeded generator among the study's trials, so a seed gives the same episode.
 

@@ -117,6 +117,11 @@ class PyTrial {
       reason_ = e.what();
       return;
     }
+    if (std::string why; run_->stalled(&why)) {  // as the trial program: `failed`, before the end criteria
+      status_ = TrialStatus::kFailed;
+      reason_ = why;
+      return;
+    }
     update_end();
   }
 
@@ -142,6 +147,11 @@ class PyTrial {
     } catch (const std::exception& e) {  // as the runner (run_guarded): `failed` with the reason
       status_ = TrialStatus::kFailed;
       reason_ = e.what();
+      return;
+    }
+    if (std::string why; run_->stalled(&why)) {  // as the trial program: `failed`, before the end criteria
+      status_ = TrialStatus::kFailed;
+      reason_ = why;
       return;
     }
     update_end();
