@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "io/file.hpp"
 #include "io/yaml_file.hpp"
 #include "study/overrides.hpp"
 
