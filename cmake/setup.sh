@@ -41,36 +41,38 @@ install_deps() {
 }
 
 jobs=$(nproc)
+# Configures and builds a preset (extra arguments go to the build: --target ...).
+build() {
+  local preset=$1
+  shift
+  cmake --preset "$preset" >/dev/null
+  cmake --build --preset "$preset" -j "$jobs" "$@"
+}
 
 case "$action" in
   deps) install_deps ;;
   run)
     install_deps
-    cmake --preset release >/dev/null
-    cmake --build --preset release -j "$jobs" --target needlesteer
+    build release --target needlesteer
     ./build/release/needlesteer study studies/gel_straight.yaml
     ./build/release/needlesteer results results/gel_straight.sqlite ;;
   test)
     install_deps
-    cmake --preset ci >/dev/null
-    cmake --build --preset ci -j "$jobs"
+    build ci
     ctest --preset ci ;;
   format)
     install_deps
     tests/format/check_format.sh --fix ;;
   odr)
     install_deps
-    cmake --preset odr >/dev/null
-    cmake --build --preset odr -j "$jobs" ;;
+    build odr ;;
   sanitize)
     install_deps
-    cmake --preset asan >/dev/null
-    cmake --build --preset asan -j "$jobs"
+    build asan
     ctest --preset asan ;;
   python)
     install_deps
-    cmake --preset release >/dev/null
-    cmake --build --preset release -j "$jobs" --target needlesteer needlesteer_python
+    build release --target needlesteer needlesteer_python
     echo "setup: PYTHONPATH=build/release/python python3 -c 'import needlesteer' (docs/python.md)" >&2 ;;
   *) echo "usage: cmake/setup.sh deps|run|test|format|odr|sanitize|python" >&2; exit 64 ;;
 esac

@@ -27,6 +27,15 @@ SyntheticStudy two_thousand() {
   return s;
 }
 
+// 12 insertions x 40 samples in dir/data.sqlite, and the small training file reading it.
+std::filesystem::path small_dataset_and_training_file(const ScratchDir& dir) {
+  SyntheticStudy s;
+  s.trials = 12;
+  s.samples_per_trial = 40;
+  make_dataset_db(dir / "data.sqlite", s);
+  return write_file(dir / "small.yaml", small_training_yaml());
+}
+
 RunOutcome train(const std::filesystem::path& file, const std::vector<std::string>& set = {},
                  const StopFlag* stop = nullptr) {
   TrainingOverrides o;
@@ -130,11 +139,7 @@ TEST(TrainingRun, LossFallsAndTheRunEpochsAndModelAreStored) {
 
 TEST(TrainingRun, SameDataSeedAndThreadsGiveTheSameWeightsBitForBit) {
   ScratchDir dir("learn");
-  SyntheticStudy s;
-  s.trials = 12;
-  s.samples_per_trial = 40;
-  make_dataset_db(dir / "data.sqlite", s);
-  const auto file = write_file(dir / "small.yaml", small_training_yaml());
+  const auto file = small_dataset_and_training_file(dir);
   const RunOutcome a = train(file);
   const RunOutcome b = train(file);
   const RunOutcome c = train(file, {"train.seed=4"});
@@ -150,11 +155,7 @@ TEST(TrainingRun, SameDataSeedAndThreadsGiveTheSameWeightsBitForBit) {
 
 TEST(TrainingRun, RfcnTrainsAndEarlyStoppingKeepsTheBestEpoch) {
   ScratchDir dir("learn");
-  SyntheticStudy s;
-  s.trials = 12;
-  s.samples_per_trial = 40;
-  make_dataset_db(dir / "data.sqlite", s);
-  const auto file = write_file(dir / "small.yaml", small_training_yaml());
+  const auto file = small_dataset_and_training_file(dir);
   const RunOutcome o = train(
       file, {"network.kind=rfcn", "network.width=16", "network.blocks=2", "optimizer.epochs=40", "optimizer.patience=2",
              "optimizer.learning_rate=0.05", "optimizer.schedule.kind=step", "optimizer.schedule.step_epochs=5"});
