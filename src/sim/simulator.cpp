@@ -399,8 +399,8 @@ StepReport Simulator::finish(const SimState& state, const Pose& base_end, SimSta
   // Puncture, depth, shaft points (docs/model.md#coupling): a punctured surface's contact point becomes
   // a shaft point (the first body's: the entry point depth is measured from); a new point every
   // spacing of depth (SimModel::shaft_spacing of the last point's tet) while the tip is inside a
-  // body; points ahead of the tip go when
-  // the needle retracts; the tip constraint holds while the tip is inside a body it entered.
+  // body; points ahead of the tip go when the needle retracts; the tip constraint holds while the
+  // tip is inside a body it entered.
   const auto& tets = M.tissue().mesh().tets;
   const Point* punctured_at = nullptr;
   for (const auto& p : points_)
