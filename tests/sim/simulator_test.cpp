@@ -338,7 +338,9 @@ TEST(Simulator, ShaftPointsAreOneElementSizeApartWhereTheMeshIsCoarser) {
   ASSERT_GT(size, coarse.insertion.constraint_spacing);
   for (std::size_t i = 0; i < s.shaft_points.size(); ++i) {
     EXPECT_NEAR(s.shaft_points[i].spacing, size, 1e-12) << i;
-    if (i > 0) EXPECT_NEAR(s.shaft_points[i].created_at_depth, i * size, kSpeed * coarse.sim.dt * 1.5) << i;
+    if (i > 0) {
+      EXPECT_NEAR(s.shaft_points[i].created_at_depth, i * size, kSpeed * coarse.sim.dt * 1.5) << i;
+    }
   }
   // spacing_elements 0: constraint_spacing alone, as before.
   coarse.insertion.spacing_elements = 0.0;
@@ -380,7 +382,9 @@ TEST(Simulator, ShaftFrictionObeysTheCoulombLawAtEveryPoint) {
       } else {
         EXPECT_LE(std::abs(axial), bound * (1 + 1e-7));
       }
-      if (std::abs(axial) < bound * (1 - 1e-6)) EXPECT_LT(std::abs(slip), 1e-9) << "sticks: no slip";
+      if (std::abs(axial) < bound * (1 - 1e-6)) {
+        EXPECT_LT(std::abs(slip), 1e-9) << "sticks: no slip";
+      }
       lateral_loaded += lateral > 1e-3 ? 1 : 0;
     }
   }
