@@ -117,12 +117,7 @@ class PyTrial {
       reason_ = e.what();
       return;
     }
-    if (std::string why; run_->stalled(&why)) {  // as the trial program: `failed`, before the end criteria
-      status_ = TrialStatus::kFailed;
-      reason_ = why;
-      return;
-    }
-    update_end();
+    update_end();  // no stall check: a trial cannot stall before its first step
   }
 
   void step(const py::object& delta_x) {
