@@ -15,7 +15,6 @@ study:
   trials: 1                       # one target (trial 0 of every variant: the same seed)
 
 insertion:
-  shaft_lateral_stiffness: 0      # the coupling under test: rigid rows, Coulomb friction
   constraint_spacing: 19 mm       # the coarsest mesh's element size, on every mesh
   spacing_elements: 1
 

@@ -29,9 +29,6 @@ tissue:
 start:
   entry_face: x-                  # the skin's outer face (the gel's x- face is behind it)
 
-insertion:
-  shaft_lateral_stiffness: 0      # rigid lateral rows, as when this study was set up
-
 variants:
   - name: open-loop
     controller: {kind: open-loop}

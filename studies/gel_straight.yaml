@@ -63,10 +63,8 @@ insertion:
   constraint_spacing: 10 mm       # paper IV.C
   friction: coulomb
   friction_coefficient: 0.3
-  shaft_lateral_stiffness: 100 N/mm   # the tissue's give around the shaft: rigid lateral rows can lock
-                                      # (docs/results/2026-12-21-gel-rigid-rows.md)
-  spacing_elements: 0             # points every 10 mm, the coupling the shipped models were trained on;
-                                  # points one element apart need no spring (docs/results/2026-12-22-coulomb-lock.md)
+  spacing_elements: 1             # and at least one element apart: denser points lock the Coulomb
+                                  # friction (docs/results/2026-12-22-coulomb-lock.md)
 
 robot:
   kind: ideal                     # gel experiments: the EEF reaches the command within the limits

@@ -16,9 +16,10 @@
 #   needlesteer study studies/mismatch_gel.yaml          # 33 variants x 20 trials -> results/mismatch_gel.sqlite
 #   needlesteer figures results/mismatch_gel.sqlite --only mismatch   # -> mismatch.png + .csv
 #
-# The shaft points' lateral rows are rigid here, as when this study's results were made
-# (docs/results/2026-12-18-mismatch-gel.md); so the fcn variants use the model trained with
-# rigid rows, models/gel_fcn_rigid.nsmodel.
+# The shaft points are every 10 mm (spacing_elements 0) with rigid lateral rows, as when this
+# study's results were made (docs/results/2026-12-18-mismatch-gel.md), so the fcn variants use the model
+# trained that way, models/gel_fcn_rigid.nsmodel. That coupling can lock the Coulomb friction
+# (docs/results/2026-12-22-coulomb-lock.md): these are the older physics, not gel_straight's.
 
 base: gel_straight.yaml
 
@@ -27,7 +28,7 @@ study:
   trials: 20                      # per variant: 33 variants
 
 insertion:
-  shaft_lateral_stiffness: 0      # rigid lateral rows (gel_straight has the lateral spring)
+  spacing_elements: 0             # the coupling these results were made with (see the top)
 
 variants:                         # identical trials (targets, seeds) for every variant; name: controller-<E or mu><ratio>
   - sweep:

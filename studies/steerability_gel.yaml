@@ -8,9 +8,10 @@
 #   needlesteer study studies/steerability_gel.yaml      # 45 variants x 20 trials -> results/steerability_gel.sqlite
 #   needlesteer figures results/steerability_gel.sqlite --only steerability   # -> steerability.png + .csv
 #
-# The shaft points' lateral rows are rigid here, as when this study's results were made
-# (docs/results/2026-12-18-steerability-gel.md); so the fcn variants use the model trained with
-# rigid rows, models/gel_fcn_rigid.nsmodel.
+# The shaft points are every 10 mm (spacing_elements 0) with rigid lateral rows, as when this
+# study's results were made (docs/results/2026-12-18-steerability-gel.md), so the fcn variants use the model
+# trained that way, models/gel_fcn_rigid.nsmodel. That coupling can lock the Coulomb friction
+# (docs/results/2026-12-22-coulomb-lock.md): these are the older physics, not gel_straight's.
 
 base: gel_curved.yaml
 
@@ -22,7 +23,7 @@ trajectory:
   max_curvature: 0.2              # 1/m: each variant sets min and max to its one curvature
 
 insertion:
-  shaft_lateral_stiffness: 0      # rigid lateral rows (gel_straight has the lateral spring)
+  spacing_elements: 0             # the coupling these results were made with (see the top)
 
 variants:                         # identical trials (arc planes, seeds) for every variant
   - sweep:
