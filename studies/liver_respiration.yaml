@@ -79,13 +79,10 @@ simulation:
 
 insertion:
   constraint_spacing: 10 mm
-  friction: viscous               # axial shaft friction proportional to inserted length and sliding
-  viscous_friction: 1000 N s/m^2  # speed: 0.1 N at 5 cm and 2 mm/s (Barnett 2015's friction share);
-                                  # with Coulomb friction the needle stalls inside the liver
-                                  # (numbers: docs/results/2026-12-21-liver-respiration.md)
-  spacing_elements: 0             # points every 10 mm, the coupling the shipped model was trained on;
-                                  # one element apart, Coulomb friction no longer locks
-                                  # (docs/results/2026-12-22-coulomb-lock.md)
+  friction: coulomb
+  friction_coefficient: 0.3       # shaft points one element apart (spacing_elements 1): with points
+                                  # every 10 mm the Coulomb friction locked about 10 mm into the liver
+                                  # and an element inverted (docs/results/2026-12-22-coulomb-lock.md)
 
 robot:
   kind: ur3e                      # Cartesian motion controller dynamics, 20 ms latency, +-0.03 mm
