@@ -50,6 +50,13 @@ struct StudyOverrides {
 /// expected) on bad input.
 Study load_study(const std::filesystem::path& file, const StudyOverrides& overrides = {});
 
+/// The same from a study's text (one compiled into the program: study/convergence_study.hpp).
+/// `name` stands for the file's path: messages name it (name:line:column), its stem is the
+/// default study.name, its folder resolves model paths. A text study cannot inherit: `base:` is
+/// an InputError at its line. Equal text and overrides give the study, and the content hash,
+/// that load_study gives for a file holding that text.
+Study load_study_text(const std::string& text, const std::string& name, const StudyOverrides& overrides = {});
+
 /// The seed of trial `trial_index`: depends only on the study seed and the index, so every
 /// variant runs the same trial with the same seed (identical targets).
 std::uint64_t trial_seed(std::uint64_t study_seed, int trial_index);

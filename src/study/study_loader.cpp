@@ -83,14 +83,15 @@ std::vector<ParsedVariant> read_variants(const YAML::Node& list, const YamlSourc
   return out;
 }
 
-}  // namespace
-
-Study load_study(const std::filesystem::path& file, const StudyOverrides& overrides) {
+// A study from its chain of files (the root-most base first; one layer for a text study).
+// `file` is the study as given: its path names it in messages, its stem is the default
+// study.name, and its folder resolves model paths.
+Study resolve_study(const std::vector<StudyLayer>& chain, const std::filesystem::path& file,
+                    const StudyOverrides& overrides) {
   Study study;
   study.source_path = file.string();
   // The file's bases first: each applies its keys over the one before (maps merge key by key,
   // lists and scalars replace), read with its own source so messages name the file at fault.
-  const std::vector<StudyLayer> chain = read_study_chain(file);
   study.yaml_text = chain.back().text;
   for (std::size_t i = chain.size() - 1; i-- > 0;) study.bases.push_back(chain[i + 1].base);
 
@@ -177,6 +178,27 @@ Study load_study(const std::filesystem::path& file, const StudyOverrides& overri
   }
   study.content_hash = content_hash_hex(study.resolved_yaml);
   return study;
+}
+
+}  // namespace
+
+Study load_study(const std::filesystem::path& file, const StudyOverrides& overrides) {
+  return resolve_study(read_study_chain(file), file, overrides);
+}
+
+Study load_study_text(const std::string& text, const std::string& name, const StudyOverrides& overrides) {
+  StudyLayer layer;
+  layer.path = name;
+  layer.text = text;
+  layer.source = {name, true};
+  layer.root = parse_yaml(text, name);
+  if (layer.root.IsNull())
+    throw InputError(name, "the study text is empty; expected a mapping with study, tissue, needle, ... sections");
+  if (layer.root.IsMap() && layer.root["base"].IsDefined())
+    throw InputError(yaml_where(layer.root["base"], layer.source),
+                     "base: a study given as text cannot inherit (a base is a file beside its study's "
+                     "file, and a text has none); write the keys it needs into the study itself");
+  return resolve_study({std::move(layer)}, name, overrides);
 }
 
 std::string Study::inheritance_comment() const { return bases.empty() ? "" : "# base: " + join(bases, " -> ") + "\n"; }
