@@ -1,6 +1,9 @@
 // needlesteer verify: runs the analytic verification cases of the physics (tissue FEM, needle
-// beam, needle-tissue coupling, robot) and prints case | reference | computed | rel. error |
-// tolerance | pass. Exit code 1 when a case fails.
+// beam, needle-tissue coupling, insertion, robot) and the mesh convergence of the gel insertion,
+// and prints case | reference | computed | rel. error | tolerance | pass. Exit code 1 when a
+// case fails. The convergence group runs ten insertions (studies/convergence_gel.yaml, compiled
+// in; study/verification_convergence.hpp): minutes (417 s on 2 shared cores,
+// docs/results/2026-12-22-mesh-convergence.md), where the others take seconds.
 //
 // Test seam (hidden from --help, documented in docs/cli.md#commands): --scale-reference 'TEXT=FACTOR'
 // multiplies the reference of every case whose name contains TEXT by FACTOR, as a wrong
@@ -24,11 +27,12 @@
 #include "robot/verification.hpp"
 #include "sim/verification_coupling.hpp"
 #include "sim/verification_insertion.hpp"
+#include "study/verification_convergence.hpp"
 
 namespace {
 
 struct VerifyArgs {
-  std::string only;   // tissue | beam | coupling | robot (empty: all)
+  std::string only;   // one of verify_groups() (empty: all)
   std::string scale;  // test seam: "TEXT=FACTOR" (empty: none)
 };
 
@@ -67,12 +71,25 @@ void apply_scale(needlesteer::VerificationTable& table, ReferenceScale& s) {
   }
 }
 
+using Group = std::pair<std::string, std::function<needlesteer::VerificationTable()>>;
+
+// The groups, in the order they run: --only takes their names.
+const std::vector<Group>& verify_groups() {
+  static const std::vector<Group> k = {{"tissue", needlesteer::fem::verify_tissue},
+                                       {"beam", needlesteer::fem::verify_beam},
+                                       {"coupling", needlesteer::sim::verify_coupling},
+                                       {"insertion", [] { return needlesteer::sim::verify_insertion(); }},
+                                       {"robot", needlesteer::robot::verify_robot},
+                                       {"convergence", needlesteer::study::verify_convergence}};
+  return k;
+}
+
 void print_table(const std::string& group, const needlesteer::VerificationTable& table, int& failed) {
   for (const auto& row : table) {
     const bool ok = row.pass();
     if (!ok) ++failed;
-    std::printf("%-9s | %-78s | %13.6g | %13.6g | %9.2e | %8.1e | %s\n", group.c_str(), row.name.c_str(), row.reference,
-                row.computed, row.relative_error(), row.tolerance, ok ? "pass" : "FAIL");
+    std::printf("%-11s | %-78s | %13.6g | %13.6g | %9.2e | %8.1e | %s\n", group.c_str(), row.name.c_str(),
+                row.reference, row.computed, row.relative_error(), row.tolerance, ok ? "pass" : "FAIL");
   }
 }
 
@@ -80,22 +97,17 @@ const needlesteer::cli::Registrar kRegister{
     "verify", 60, [](CLI::App& app, int& result) {
       auto args = std::make_shared<VerifyArgs>();
       auto* cmd = app.add_subcommand("verify", "Run the physics verification cases against analytic references");
-      cmd->add_option("--only", args->only, "run one group only")
-          ->check(CLI::IsMember({"tissue", "beam", "coupling", "insertion", "robot"}));
+      std::vector<std::string> names;
+      for (const auto& g : verify_groups()) names.push_back(g.first);
+      cmd->add_option("--only", args->only, "run one group only (convergence: minutes)")->check(CLI::IsMember(names));
       cmd->add_option("--scale-reference", args->scale, "test seam: scale the matching cases' references")->group("");
       cmd->callback([args, &result] {
         std::optional<ReferenceScale> scale;
         if (!args->scale.empty()) scale = parse_scale(args->scale);
-        using Group = std::pair<std::string, std::function<needlesteer::VerificationTable()>>;
-        const std::vector<Group> groups = {{"tissue", needlesteer::fem::verify_tissue},
-                                           {"beam", needlesteer::fem::verify_beam},
-                                           {"coupling", needlesteer::sim::verify_coupling},
-                                           {"insertion", [] { return needlesteer::sim::verify_insertion(); }},
-                                           {"robot", needlesteer::robot::verify_robot}};
-        std::printf("%-9s | %-78s | %13s | %13s | %9s | %8s | %s\n", "group", "case", "reference", "computed",
+        std::printf("%-11s | %-78s | %13s | %13s | %9s | %8s | %s\n", "group", "case", "reference", "computed",
                     "rel. err", "tol.", "pass");
         int failed = 0, total = 0;
-        for (const auto& [name, run] : groups) {
+        for (const auto& [name, run] : verify_groups()) {
           if (!args->only.empty() && args->only != name) continue;
           auto table = run();
           if (scale) apply_scale(table, *scale);

@@ -44,5 +44,20 @@ TEST(CliVerify, AScaleThatMatchesNoCaseIsAUsageError) {
   EXPECT_EQ(run_cli("verify --only tissue --scale-reference 'patch test=2'", dir.path()).code, exit_code::kUsage);
 }
 
+// The convergence group runs ten insertions (minutes): only its name is checked here, with a
+// --scale-reference that is refused before any group runs (its rows: tests/study/verification_convergence_test.cpp).
+TEST(CliVerify, ConvergenceIsAGroup) {
+  CliScratch dir("verify_groups");
+  const auto help = run_cli("verify --help", dir.path());
+  EXPECT_EQ(help.code, exit_code::kOk);
+  EXPECT_NE(help.out.find("{tissue,beam,coupling,insertion,robot,convergence}"), std::string::npos) << help.out;
+  const auto r = run_cli("verify --only convergence --scale-reference 'convergence=x'", dir.path());
+  EXPECT_EQ(r.code, exit_code::kUsage);
+  EXPECT_NE(r.err.find("FACTOR must be a finite number"), std::string::npos) << r.err;  // --only was accepted
+  const auto bad = run_cli("verify --only convergenc", dir.path());
+  EXPECT_EQ(bad.code, exit_code::kUsage);
+  EXPECT_NE(bad.err.find("convergenc not in"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 }  // namespace needlesteer::cli
