@@ -1,5 +1,6 @@
 // needlesteer figures DB... [--out DIR] [--only NAME,...]: the paper's figures and tables (Fig. 8,
-// 9, 11, Tables I, II, and the mismatch and steerability figures of swept studies) from stored runs, never
+// 9, 11, Tables I, II, the mismatch and steerability figures of swept studies, and the mesh convergence
+// figure of studies/convergence_gel.yaml) from stored runs, never
 // re-simulated. Several databases (one per study) combine into one set; variants are matched by controller name.
 // Messages go to stderr; the exit code is non-zero only when nothing could be drawn.
 #include <iostream>
@@ -28,12 +29,12 @@ const cli::Registrar kRegister{
           "Draw the paper's figures and tables from results databases: fig8 (error vs time per gel "
           "scenario), fig9 (end-of-insertion box plots), fig11 (liver), table1 (training), table2 "
           "(phase timings), mismatch (end error vs the controller's model / the world) and steerability (end "
-          "error vs curvature per stiffness) from swept studies. PNG + CSV of the plotted data; tables as "
-          "Markdown + CSV.");
+          "error vs curvature per stiffness) from swept studies, convergence (difference to the finest mesh vs "
+          "element size, studies/convergence_gel.yaml). PNG + CSV of the plotted data; tables as Markdown + CSV.");
       cmd->add_option("db", args->dbs, "results databases (.sqlite), one per study")->required();
       cmd->add_option("--out", args->out, "output folder")->capture_default_str();
       cmd->add_option("--only", args->only,
-                      "comma-separated subset: fig8,fig9,fig11,table1,table2,mismatch,steerability")
+                      "comma-separated subset: fig8,fig9,fig11,table1,table2,mismatch,steerability,convergence")
           ->delimiter(',');
       cmd->callback([args, &result] {
         report::FigureOptions opt;

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "core/error.hpp"
+#include "report/fig_convergence.hpp"
 #include "report/fig_end_errors.hpp"
 #include "report/fig_error_time.hpp"
 #include "report/fig_sweeps.hpp"
@@ -20,15 +21,17 @@ std::string title_for(const char* figure, const FigureInputs& in, const std::vec
 }  // namespace
 
 const std::vector<std::string>& figure_names() {
-  static const std::vector<std::string> k{"fig8", "fig9", "fig11", "table1", "table2", "mismatch", "steerability"};
+  static const std::vector<std::string> k{"fig8",   "fig9",     "fig11",        "table1",
+                                          "table2", "mismatch", "steerability", "convergence"};
   return k;
 }
 
 FigureReport make_figures(const std::vector<std::filesystem::path>& databases, const FigureOptions& options) {
   for (const auto& name : options.only)
     if (std::find(figure_names().begin(), figure_names().end(), name) == figure_names().end())
-      throw InputError("--only", "unknown figure '" + name +
-                                     "' (expected fig8, fig9, fig11, table1, table2, mismatch, steerability)");
+      throw InputError("--only",
+                       "unknown figure '" + name +
+                           "' (expected fig8, fig9, fig11, table1, table2, mismatch, steerability, convergence)");
   auto wanted = [&](const char* n) { return options.only.empty() || options.only.count(n) > 0; };
   FigureReport rep;
   const FigureInputs in(databases, rep.messages);
@@ -129,6 +132,25 @@ FigureReport make_figures(const std::vector<std::filesystem::path>& databases, c
                       out((file + ".png").c_str()));
     write_text_file(out((file + ".csv").c_str()), to_csv(sweep_table(fig)));
     ++rep.drawn;
+  }
+  if (wanted("convergence")) {
+    const ConvergenceFigure fig = convergence_figure(in);
+    for (const auto& why : fig.skipped) rep.messages.push_back("convergence: left out " + why);
+    if (fig.series.empty()) {
+      rep.messages.push_back(
+          "convergence: absent: no study of one trial on three or more box meshes that differ only in their "
+          "cells (studies/convergence_gel.yaml)");
+    } else {
+      std::string names;
+      for (const auto& s : fig.series)
+        if (names.find(s.study) == std::string::npos) names += (names.empty() ? "" : ", ") + s.study;
+      draw_convergence_figure(in, fig,
+                              "Mesh convergence: difference to the finest mesh against element size - " + names,
+                              out("convergence.png"));
+      write_text_file(out("convergence.csv"), to_csv(convergence_table(fig)));
+      write_text_file(out("convergence_orders.csv"), to_csv(convergence_order_table(fig)));
+      ++rep.drawn;
+    }
   }
   return rep;
 }

@@ -8,6 +8,8 @@
 //   table2 phase timings at end of insertion   table2_timings.md + .csv
 //   mismatch     end error vs controller model / world (report/fig_sweeps.hpp)   mismatch.png + .csv
 //   steerability end error vs curvature per stiffness                           steerability.png + .csv
+//   convergence  difference to the finest mesh vs element size (report/fig_convergence.hpp)
+//                                                             convergence.png + .csv, convergence_orders.csv
 #include <filesystem>
 #include <set>
 #include <string>
