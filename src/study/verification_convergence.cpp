@@ -33,8 +33,11 @@ constexpr Recorded kRecorded[] = {
 // more), under 1% so that a 1% change of a reference fails.
 constexpr double kRecordedTipTolerance = 0.003;
 constexpr double kRecordedForceTolerance = 0.005;
-// The bounds on the two finest meshes.
+// The bounds on the two finest meshes. iso-constraint's closed loop moves with round-off
+// by more than that: a 10% change of simulation.gs_tolerance moves its gel_straight trials by up
+// to 0.21 mm (mean 0.015 mm), so its lateral bound is that floor (docs/results/2026-12-22-mesh-convergence.md).
 constexpr double kTipBoundMm = 0.1;
+constexpr double kIsoTipBoundMm = 0.25;
 constexpr double kForceBound = 0.05;
 
 const char* depth_label(int k) { return k == 0 ? "5 cm" : "10 cm"; }
@@ -130,8 +133,9 @@ VerificationTable rows_from(const std::vector<ConvergenceRun>& runs) {
     const std::string meshes = std::to_string(f.tets) + " vs " + std::to_string(s.tets) + " tets, ";
     // a. The lateral tip position at 10 cm depth, the two finest apart (mm).
     const Vec3 df = f.at[1].tip - s.at[1].tip;
-    rows.push_back({who + "tip (y,z) at 10 cm, " + meshes + "mm apart", 0.0, value(1e3 * std::hypot(df.y(), df.z())),
-                    kTipBoundMm});
+    const double tip_bound = c == "iso-constraint" ? kIsoTipBoundMm : kTipBoundMm;
+    rows.push_back(
+        {who + "tip (y,z) at 10 cm, " + meshes + "mm apart", 0.0, value(1e3 * std::hypot(df.y(), df.z())), tip_bound});
     // b. The base force at 5 and 10 cm, the two finest's relative difference.
     for (int d = 0; d < 2; ++d)
       rows.push_back({who + "base force at " + depth_label(d) + ", " + meshes + "|dF|/F", 0.0,
