@@ -79,10 +79,12 @@ simulation:
 
 insertion:
   constraint_spacing: 10 mm
-  friction: coulomb
-  friction_coefficient: 0.3       # shaft points one element apart (spacing_elements 1): with points
-                                  # every 10 mm the Coulomb friction locked about 10 mm into the liver
-                                  # and an element inverted (docs/results/2026-12-22-coulomb-lock.md)
+  friction: viscous               # axial shaft friction proportional to inserted length and sliding
+  viscous_friction: 1000 N s/m^2  # speed: 0.1 N at 5 cm and 2 mm/s (Barnett 2015's friction share)
+  spacing_elements: 0             # points every 10 mm: the coupling the shipped rfcn was trained on.
+                                  # Coulomb mu 0.3 on points one element apart: 45 of 480 dataset
+                                  # insertions stall at the liver's surface, 15 mm deep, so the liver
+                                  # keeps this until that is solved (docs/results/2026-12-22-coulomb-retrained.md)
 
 robot:
   kind: ur3e                      # Cartesian motion controller dynamics, 20 ms latency, +-0.03 mm
