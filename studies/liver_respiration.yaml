@@ -82,8 +82,8 @@ insertion:
   friction: viscous               # axial shaft friction proportional to inserted length and sliding
   viscous_friction: 1000 N s/m^2  # speed: 0.1 N at 5 cm and 2 mm/s (Barnett 2015's friction share)
   spacing_elements: 0             # points every 10 mm: the coupling the shipped rfcn was trained on.
-                                  # Coulomb mu 0.3 on points one element apart: 45 of 480 dataset
-                                  # insertions stall at the liver's surface, 15 mm deep, so the liver
+                                  # Coulomb mu 0.3 on points one element apart: 46 of 500 dataset
+                                  # insertions stall at the liver's surface, 15-20 mm deep, so the liver
                                   # keeps this until that is solved (docs/results/2026-12-22-coulomb-retrained.md)
 
 robot:

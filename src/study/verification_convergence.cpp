@@ -34,8 +34,9 @@ constexpr Recorded kRecorded[] = {
 constexpr double kRecordedTipTolerance = 0.003;
 constexpr double kRecordedForceTolerance = 0.005;
 // The bounds on the two finest meshes. iso-constraint's closed loop moves with round-off
-// by more than that: a 10% change of simulation.gs_tolerance moves its gel_straight trials by up
-// to 0.21 mm (mean 0.015 mm), so its lateral bound is that floor (docs/results/2026-12-22-mesh-convergence.md).
+// by more than that: the same needle matrix factorized another way moved gel_straight's 200 iso
+// trials by up to 0.25 mm (docs/results/2026-12-21-gel-studies.md#gel_straight), so its lateral
+// bound is that floor (docs/results/2026-12-22-mesh-convergence.md).
 constexpr double kTipBoundMm = 0.1;
 constexpr double kIsoTipBoundMm = 0.25;
 constexpr double kForceBound = 0.05;
