@@ -52,19 +52,19 @@ bool mesh_key(const std::string& resolved_yaml, Cells& cells, std::string& key) 
   return true;
 }
 
-std::vector<ConvergenceStep> stored_steps(const RunDatabase& db, long long trial_id) {
-  std::vector<ConvergenceStep> out;
+std::vector<StepSample> stored_steps(const RunDatabase& db, long long trial_id) {
+  std::vector<StepSample> out;
   auto st = db.reader().prepare(
       "SELECT step, t, depth, tip_x, tip_y, tip_z, force_x, force_y, force_z FROM step WHERE trial_id = ?1 "
       "ORDER BY step");
   st.bind(1, trial_id);
   while (st.step()) {
-    ConvergenceStep s;
+    StepSample s;
     s.step = static_cast<int>(st.int_at(0));
     s.t = st.real_at(1);
     s.depth = st.real_at(2);
     s.tip = Vec3(st.real_at(3), st.real_at(4), st.real_at(5));
-    s.force = Vec3(st.real_at(6), st.real_at(7), st.real_at(8));
+    s.base_force = Vec3(st.real_at(6), st.real_at(7), st.real_at(8));
     out.push_back(s);
   }
   return out;
@@ -83,23 +83,6 @@ std::string quantity_key(ConvergenceQuantity q) {
 double value_mm(double m) { return m * 1e3; }
 
 }  // namespace
-
-ConvergenceDepth measure_stored(const std::vector<ConvergenceStep>& steps, double depth, double window) {
-  ConvergenceDepth m{-1, Vec3::Constant(kNaN), kNaN};
-  const auto at = std::find_if(steps.begin(), steps.end(), [&](const ConvergenceStep& s) { return s.depth >= depth; });
-  if (at == steps.end()) return m;
-  m.step = at->step;
-  m.tip = at->tip;
-  double sum = 0.0;
-  int n = 0;
-  for (auto it = steps.begin(); it != at + 1; ++it)
-    if (at->t - it->t < window - 1e-9) {
-      sum += it->force.norm();
-      ++n;
-    }
-  m.force = sum / n;
-  return m;
-}
 
 double ConvergenceSeries::difference(std::size_t level, ConvergenceQuantity q) const {
   const ConvergenceLevel& a = levels.at(level);
@@ -180,7 +163,7 @@ ConvergenceFigure convergence_figure(const FigureInputs& inputs) {
       const Vec3& size = v.scenario.box_size;
       level.h = std::cbrt(6.0 * std::sqrt(2.0) * size.x() * size.y() * size.z() / level.tets);
       const auto steps = stored_steps(*db, trial->id);
-      for (int d = 0; d < 2; ++d) level.at[d] = measure_stored(steps, kDepths[d]);
+      for (int d = 0; d < 2; ++d) level.at[d] = measure_at_depth(steps, kDepths[d]);
       level.tip_end = steps.empty() ? Vec3::Constant(kNaN) : steps.back().tip;
       auto wt = db->reader().prepare("SELECT wall_s FROM trial WHERE id = ?1");
       wt.bind(1, trial->id);

@@ -16,33 +16,19 @@
 #include <string>
 #include <vector>
 
+#include "core/depth_measurement.hpp"
 #include "core/pose.hpp"
 #include "report/figure_inputs.hpp"
 #include "report/text_table.hpp"
 
 namespace needlesteer::report {
 
-/// One stored step, the columns the measurement reads (SI).
-struct ConvergenceStep {
-  int step = 0;
-  double t = 0.0, depth = 0.0;
-  Vec3 tip = Vec3::Zero(), force = Vec3::Zero();
-};
-
-/// The state at the first step whose depth reaches a depth (study::measure_at_depth's definition).
-struct ConvergenceDepth {
-  int step = -1;  // -1: never reached
-  Vec3 tip;       // m (NaN when never reached)
-  double force;   // N: mean |force| over the steps with t in (t_step - window, t_step]
-};
-ConvergenceDepth measure_stored(const std::vector<ConvergenceStep>& steps, double depth, double window = 0.5);
-
 /// One mesh of a series: trial 0 of one variant.
 struct ConvergenceLevel {
   std::string variant, status;
   int tets = 0;
   double h = 0.0;          // m: cbrt(6 sqrt(2) V), V = box volume / tets
-  ConvergenceDepth at[2];  // at 5 and 10 cm depth
+  DepthMeasurement at[2];  // at 5 and 10 cm depth (core/depth_measurement.hpp)
   Vec3 tip_end;            // m, the last stored step
   double wall_s = 0.0;
 };

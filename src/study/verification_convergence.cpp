@@ -45,23 +45,6 @@ const char* depth_label(int k) { return k == 0 ? "5 cm" : "10 cm"; }
 
 }  // namespace
 
-DepthMeasurement measure_at_depth(const std::vector<StepSample>& steps, double depth, double window) {
-  DepthMeasurement m;
-  const auto at = std::find_if(steps.begin(), steps.end(), [&](const StepSample& s) { return s.depth >= depth; });
-  if (at == steps.end()) return m;
-  m.step = at->step;
-  m.tip = at->tip;
-  double sum = 0.0;
-  int n = 0;
-  for (auto it = steps.begin(); it != at + 1; ++it)
-    if (at->t - it->t < window - 1e-9) {
-      sum += it->base_force.norm();
-      ++n;
-    }
-  m.force = sum / n;  // n >= 1: the step itself
-  return m;
-}
-
 double box_element_size(const TrialConfig& config) {
   const MeshConfig& mesh = config.tissue.mesh;
   if (mesh.source != "box") return kNaN;

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/depth_measurement.hpp"
 #include "core/pose.hpp"
 #include "core/trial.hpp"
 #include "core/verification.hpp"
@@ -26,22 +27,8 @@
 
 namespace needlesteer::study {
 
-/// The depths measured (m) and the force's averaging window (s).
+/// The depths measured (m); the measurement: core/depth_measurement.hpp.
 inline constexpr double kConvergenceDepths[2] = {0.05, 0.10};
-inline constexpr double kConvergenceForceWindow = 0.5;
-
-/// The state at the first step whose depth reaches a given depth.
-struct DepthMeasurement {
-  int step = -1;                    // -1: the depth was never reached
-  Vec3 tip = Vec3::Constant(kNaN);  // world (m)
-  double force = kNaN;              // mean |base force| over the window ending at `step` (N)
-};
-
-/// Measures `steps` (a trial's step series, in order; decimated series work, the window is in
-/// time): the first step with depth >= `depth`, and the mean |base_force| over the steps with
-/// t in (t_step - window, t_step]. Pure.
-DepthMeasurement measure_at_depth(const std::vector<StepSample>& steps, double depth,
-                                  double window = kConvergenceForceWindow);
 
 /// One run of the convergence study (SI units).
 struct ConvergenceRun {

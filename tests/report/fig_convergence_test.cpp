@@ -1,6 +1,6 @@
 // The mesh-convergence figure (issue 28) on a synthetic database: which variants make a mesh
 // series, the element size, the measurement (the same as `verify --only convergence` makes on
-// the same steps: study::measure_at_depth), the plotted differences and the observed order.
+// the same steps: measure_at_depth), the plotted differences and the observed order.
 #include <gtest/gtest.h>
 #include "core/layers.hpp"
 
@@ -106,8 +106,8 @@ TEST(ConvergenceFigure, MeasuresAsVerifyDoesAndPlotsTheDifferencesToTheFinestMes
   for (int c = 0; c < 2; ++c) {
     // The finest mesh's measurement, as the verify group makes it from the same steps.
     const auto finest_steps = synthetic_steps(element_size(kMeshes[3]), c);
-    const study::DepthMeasurement f10 = study::measure_at_depth(finest_steps, 0.10);
-    const study::DepthMeasurement f5 = study::measure_at_depth(finest_steps, 0.05);
+    const DepthMeasurement f10 = measure_at_depth(finest_steps, 0.10);
+    const DepthMeasurement f5 = measure_at_depth(finest_steps, 0.05);
     for (int k = 0; k < 4; ++k) {
       const Mesh& m = kMeshes[k];
       const std::string variant =
@@ -121,8 +121,7 @@ TEST(ConvergenceFigure, MeasuresAsVerifyDoesAndPlotsTheDifferencesToTheFinestMes
       const double h = element_size(m);
       expect_csv(row, "h_mm", 1e3 * h);
       const auto steps = synthetic_steps(h, c);
-      const study::DepthMeasurement at[2] = {study::measure_at_depth(steps, 0.05),
-                                             study::measure_at_depth(steps, 0.10)};
+      const DepthMeasurement at[2] = {measure_at_depth(steps, 0.05), measure_at_depth(steps, 0.10)};
       EXPECT_NEAR(at[1].step, 500, 1);  // depth 0.01 * t reaches 10 cm at t = 10 s
       expect_csv(row, "tip_x_10cm_mm", 1e3 * at[1].tip.x());
       expect_csv(row, "tip_y_10cm_mm", 1e3 * at[1].tip.y());
@@ -140,7 +139,7 @@ TEST(ConvergenceFigure, MeasuresAsVerifyDoesAndPlotsTheDifferencesToTheFinestMes
   }
   // The mean of 25 steps of a jitter of period 3 is not one step's value.
   const auto steps = synthetic_steps(element_size(kMeshes[0]), 0);
-  EXPECT_NE(study::measure_at_depth(steps, 0.10).force, steps[500].base_force.norm());
+  EXPECT_NE(measure_at_depth(steps, 0.10).force, steps[500].base_force.norm());
   const auto orders = test::read_csv(opt.out_dir / "convergence_orders.csv");
   ASSERT_EQ(orders.size(), 8u);  // 2 controllers x 4 quantities
   for (const auto& o : orders) EXPECT_EQ(o.at("levels"), "3");
