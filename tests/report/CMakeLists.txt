@@ -1,1 +1,1 @@
-ns_add_tests(report DEPS needlesteer::report needlesteer::study SQLite::SQLite3)
+ns_add_tests(report DEPS needlesteer::report SQLite::SQLite3)

@@ -6,11 +6,11 @@
 
 #include <cmath>
 
+#include "core/depth_measurement.hpp"
 #include "report/fig_convergence.hpp"
 #include "report/figure_set.hpp"
 #include "report_fixture.hpp"
 #include "report_test_util.hpp"
-#include "study/verification_convergence.hpp"
 
 namespace needlesteer::report {
 namespace {
