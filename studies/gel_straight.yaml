@@ -82,6 +82,10 @@ controller:
     rcm_radius: 1 mm              # the RCM weight doubles at a 1 mm entry push, x10 at 3 mm: keeps the
                                   # push small on targets near the clamped bottom
   look_ahead: 20 mm               # theta_1 aims 20 mm down the path from the tip (pure pursuit)
+  iso:
+    step_filter: 0.5              # iso-constraint commands half the change of its least-squares step:
+                                  # without it its commands oscillate and round-off moves its trials
+                                  # (docs/results/2026-12-24-iso-round-off.md)
 
 variants:                         # identical trials (targets, seeds) for every variant
   - name: open-loop               # baseline: pushes the base straight along the initial axis

@@ -26,7 +26,11 @@ namespace needlesteer::control {
 class ObjectiveProbe {
  public:
   virtual ~ObjectiveProbe() = default;
+  /// With the step's constraint problem solved (which sets the constraint set evaluate_held holds).
   virtual Objectives evaluate(const Pose& base_pose) const = 0;
+  /// With the constraint set of the last evaluate() held (sim::Simulator::ConstraintSet::kHoldSet);
+  /// a probe without constraints has nothing to hold and evaluates.
+  virtual Objectives evaluate_held(const Pose& base_pose) const { return evaluate(base_pose); }
 };
 
 /// The objectives' references at the end of the step being controlled, on the current tissue:

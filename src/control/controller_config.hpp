@@ -76,12 +76,20 @@ struct InverseSolveConfig {
 /// iso-constraint's operating point (the order is linearize_at's names).
 enum class LinearizeAt { kPreviousStep, kCurrentPose };
 
+/// Which constraint set the 12 probes finish with (the order is IsoConstraintConfig's names).
+enum class ProbeSet {
+  kHeld,    // one solved evaluation at X, the 12 with its set held: J is the derivative of that branch
+  kSolved,  // each probe solved: probes that straddle a stick/slip switch give the secant across its kink
+};
+
 /// iso-constraint (Ha 2024, the paper's ref. [20]): J by central differences over 12 perturbed
 /// finishes of the prepared step (eq. 10).
 struct IsoConstraintConfig {
   double translation_step = 1e-4;  // m: +-delta along each world axis of the EEF position
   double rotation_step = 1e-3;     // rad: +-delta about each world axis of the EEF orientation
   LinearizeAt linearize_at = LinearizeAt::kPreviousStep;
+  ProbeSet probe_set = ProbeSet::kSolved;
+  double step_filter = 1.0;  // -: Delta X = p + f (Delta X_ls - p), p the previous increment
   InverseSolveConfig solve;
 
   void visit_fields(ConfigVisitor& v) {
@@ -97,6 +105,20 @@ struct IsoConstraintConfig {
                  "written)",
                  "chosen: previous-step (held, the needle stops in the tissue and the probes straddle the shaft "
                  "friction's stick-slip kink: docs/results/2026-12-15-controller-choices.md)"});
+    enum_choice(v, "probe_set", probe_set, {"held", "solved"},
+                {"constraint set of the 12 probes: held, one solved step at the operating point and the 12 with its "
+                 "stick/slip and contact set held (J is the derivative of that branch); solved, each probe's "
+                 "constraint problem solved on its own",
+                 "chosen: solved (held, the derivative of one branch at the kink the insertion runs along is a worse "
+                 "model of a whole step than the probes' secant across it: gel_straight 0.037 against 0.015 mm, "
+                 "docs/results/2026-12-24-iso-round-off.md)"});
+    v.quantity("step_filter", step_filter, Dimension::kDimensionless, Bounds{0.0, 1.0, true, false},
+               {"fraction of the least-squares step's change from the previous increment that is commanded: Delta X = "
+                "p + f (Delta X_ls - p), p the previous increment (a first-order filter on the increments: a steady "
+                "insertion speed passes unscaled, unlike solve.gain); 1 commands the least-squares step",
+                "chosen: 1, the least-squares step as published (the gel studies set 0.5: without it the commands "
+                "oscillate from one period to the next and round-off moves the trials; in the liver's wall 0.5 stalls: "
+                "docs/results/2026-12-24-iso-round-off.md)"});
     visit_section(v, "solve", solve, {"damped least squares of the step"});
   }
 };

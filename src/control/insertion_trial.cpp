@@ -166,9 +166,9 @@ class PreparedStepProbe final : public ObjectiveProbe {
  public:
   PreparedStepProbe(const InsertionRun& run, Simulator& sim, const SimState& prepared, double t_end, SimState& scratch)
       : run_(run), sim_(sim), prepared_(prepared), t_end_(t_end), scratch_(scratch) {}
-  Objectives evaluate(const Pose& base_pose) const override {
-    sim_.finish(prepared_, base_pose, scratch_);
-    return run_.objectives_of(scratch_, t_end_, InsertionRun::Aim::kControl);
+  Objectives evaluate(const Pose& base_pose) const override { return at(base_pose, Simulator::ConstraintSet::kSolve); }
+  Objectives evaluate_held(const Pose& base_pose) const override {
+    return at(base_pose, Simulator::ConstraintSet::kHoldSet);
   }
 
  private:
@@ -177,6 +177,11 @@ class PreparedStepProbe final : public ObjectiveProbe {
   const SimState& prepared_;
   double t_end_;
   SimState& scratch_;
+
+  Objectives at(const Pose& base_pose, Simulator::ConstraintSet set) const {
+    sim_.finish(prepared_, base_pose, scratch_, set);
+    return run_.objectives_of(scratch_, t_end_, InsertionRun::Aim::kControl);
+  }
 };
 
 }  // namespace

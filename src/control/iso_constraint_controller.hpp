@@ -7,6 +7,12 @@
 // E the mean of the 12 evaluations (T after this step, target one period on), clamped to the
 // robot's speed limits. Needs the ObjectiveProbe of the context.
 //
+// step_filter f < 1 commands p + f (Delta X - p), p the previous increment: at f = 1 the commands
+// oscillate from one period to the next (a chaotic, bounded loop, in which a round-off change of
+// the state grows to micrometres within 200 steps); the gel studies set 0.5. probe_set: held
+// solves once at the operating point and holds its stick/slip set in the 12 probes
+// (docs/results/2026-12-24-iso-round-off.md).
+//
 // The 12 perturbations are taken about an operating point (IsoConstraintConfig::linearize_at):
 // "previous-step" (default) the base moved by this controller's last increment, "current-pose"
 // the base held where it is (eq. 10 literally). Held, the needle stops relative to the tissue,

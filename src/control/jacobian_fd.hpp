@@ -16,12 +16,13 @@ using Mat86 = Eigen::Matrix<double, 8, 6>;
 
 struct FdJacobian {
   Mat86 J = Mat86::Zero();     // weighted objectives per EEF increment (m/m, m/rad)
-  Vec8 center = Vec8::Zero();  // mean of the 12 evaluations: E at X to second order
+  Vec8 center = Vec8::Zero();  // E at X: evaluated there (held set), or the mean of the 12 (to second order)
 };
 
-/// The 12 probe evaluations of eq. 10 around `eef`.
+/// The probe evaluations of eq. 10 around `eef` (12, and the one at `eef` with kHeld).
 FdJacobian central_difference_jacobian(const ObjectiveProbe& probe, const Pose& eef, double translation_step,
-                                       double rotation_step, const ObjectiveWeights& weights);
+                                       double rotation_step, const ObjectiveWeights& weights,
+                                       ProbeSet set = ProbeSet::kSolved);
 
 /// The world increment of EEF axis i (0-2 translation, 3-5 rotation) of size `step`.
 Vec6 axis_increment(int i, double step);

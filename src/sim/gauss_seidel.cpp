@@ -69,72 +69,79 @@ void cholesky_solve(const Eigen::MatrixXd& l, int n, Eigen::VectorXd& b) {
   }
 }
 
+/// The row whose law a block's set place is about (-1: a bilateral block, always free).
+int law_row(const ConstraintBlock& blk) {
+  return blk.kind == BlockKind::kLateralFriction ? blk.first_row + 2
+         : blk.kind == BlockKind::kBilateral     ? -1
+                                                 : blk.first_row;
+}
+
+/// The law row's bound (N) given the lateral forces in `lambda`.
+double bound_of(const ConstraintBlock& blk, const Eigen::VectorXd& lambda) {
+  if (blk.kind == BlockKind::kContact) return 0.0;
+  if (blk.kind == BlockKind::kBounded) return blk.bound_constant;
+  return blk.bound_constant + blk.friction_coefficient * lambda.segment<2>(blk.first_row).norm();
+}
+
 }  // namespace
 
-bool GaussSeidelSolver::direct_stage(const ConstraintProblem& problem, Eigen::VectorXd& lambda) {
+void GaussSeidelSolver::active_set_of(const ConstraintProblem& problem, const Eigen::VectorXd& lambda, ActiveSet& set) {
   const int m = problem.rows();
-  const auto& W = problem.W;
-  if (static_cast<int>(at_bound_.size()) < m) at_bound_.resize(m);
-  if (reduced_.rows() < m) {
-    reduced_.resize(m, m);
-    rhs_.resize(m);
-  }
-  trial_ = lambda;
-  free_rows_.clear();
-  // The axial row's bound of a block (N) given the current lateral forces.
-  auto bound_of = [&](const ConstraintBlock& blk) {
-    if (blk.kind == BlockKind::kContact) return 0.0;
-    if (blk.kind == BlockKind::kBounded) return blk.bound_constant;
-    return blk.bound_constant + blk.friction_coefficient * trial_.segment<2>(blk.first_row).norm();
-  };
-  auto law_row = [](const ConstraintBlock& blk) {
-    return blk.kind == BlockKind::kLateralFriction ? blk.first_row + 2
-           : blk.kind == BlockKind::kBilateral     ? -1
-                                                   : blk.first_row;
-  };
-  // Initial guess from the warm start: rows on (or beyond) their bound stay there.
-  std::fill(at_bound_.begin(), at_bound_.begin() + m, 0);
+  NS_CHECK(lambda.size() == m, "active_set_of: forces and problem differ in size");
+  set.assign(static_cast<std::size_t>(m), 0);
   for (const auto& blk : problem.blocks) {
     const int r = law_row(blk);
     if (r < 0) continue;
     if (blk.kind == BlockKind::kContact) {
-      at_bound_[r] = trial_[r] <= 0.0 ? 1 : 0;
+      set[r] = lambda[r] <= 0.0 ? 1 : 0;
     } else {
-      const double b = bound_of(blk);
-      if (std::abs(trial_[r]) >= b * (1.0 - 1e-6)) at_bound_[r] = trial_[r] >= 0.0 ? 1 : -1;
+      const double b = bound_of(blk, lambda);
+      if (std::abs(lambda[r]) >= b * (1.0 - 1e-6)) set[r] = lambda[r] >= 0.0 ? 1 : -1;
     }
   }
+}
+
+int GaussSeidelSolver::direct_rounds(const ConstraintProblem& problem, bool correct_set) {
+  const int m = problem.rows();
+  const auto& W = problem.W;
+  if (reduced_.rows() < m) {
+    reduced_.resize(m, m);
+    rhs_.resize(m);
+  }
   constexpr int kRounds = 60;
-  bool set_changed = true;  // the last round moved a row between the sets
+  bool set_changed = true;  // the last round moved a row between the sets (or none ran yet)
   for (int round = 0; round < kRounds; ++round) {
     // Rows on a bound take its value (friction bounds from the current lateral forces).
     for (const auto& blk : problem.blocks) {
       const int r = law_row(blk);
-      if (r >= 0 && at_bound_[r] != 0) trial_[r] = at_bound_[r] * bound_of(blk);
+      if (r >= 0 && at_bound_[r] != 0) trial_[r] = at_bound_[r] * bound_of(blk, trial_);
     }
-    // The free rows solve W_ff lambda_f = -(g_free + W_fb lambda_b)_f.
-    free_rows_.clear();
-    for (int i = 0; i < m; ++i)
-      if (at_bound_[i] == 0) free_rows_.push_back(i);
+    // The free rows solve W_ff lambda_f = -(g_free + W_fb lambda_b)_f; the factor of W_ff is
+    // kept while the set stays (the same matrix, so the same factor bit for bit).
+    if (set_changed) {
+      free_rows_.clear();
+      for (int i = 0; i < m; ++i)
+        if (at_bound_[i] == 0) free_rows_.push_back(i);
+    }
     const int nf = static_cast<int>(free_rows_.size());
     for (int i : free_rows_) trial_[i] = 0.0;
-    for (int a = 0; a < nf; ++a) {
-      const int i = free_rows_[a];
-      rhs_[a] = -(problem.g_free[i] + W.col(i).dot(trial_));
-      for (int b = 0; b <= a; ++b) reduced_(a, b) = W(i, free_rows_[b]);
+    for (int a = 0; a < nf; ++a) rhs_[a] = -(problem.g_free[free_rows_[a]] + W.col(free_rows_[a]).dot(trial_));
+    if (set_changed) {
+      for (int a = 0; a < nf; ++a)
+        for (int b = 0; b <= a; ++b) reduced_(a, b) = W(free_rows_[a], free_rows_[b]);
+      if (!cholesky_in_place(reduced_, nf)) return -1;
     }
-    if (!cholesky_in_place(reduced_, nf)) return false;
     cholesky_solve(reduced_, nf, rhs_);
     for (int a = 0; a < nf; ++a) trial_[free_rows_[a]] = rhs_[a];
-    // Check the laws; move rows between the sets where they are violated.
+    // Check the laws; move rows between the sets where they are violated (when correcting).
     bool settled = true;
     set_changed = false;
     for (const auto& blk : problem.blocks) {
       const int r = law_row(blk);
       if (r < 0) continue;
-      const double b = bound_of(blk);
+      const double b = bound_of(blk, trial_);
       if (at_bound_[r] == 0) {
-        if (blk.kind == BlockKind::kContact ? trial_[r] < 0.0 : std::abs(trial_[r]) > b) {
+        if (correct_set && (blk.kind == BlockKind::kContact ? trial_[r] < 0.0 : std::abs(trial_[r]) > b)) {
           at_bound_[r] = blk.kind == BlockKind::kContact || trial_[r] >= 0.0 ? 1 : -1;
           settled = false;
           set_changed = true;
@@ -143,7 +150,7 @@ bool GaussSeidelSolver::direct_stage(const ConstraintProblem& problem, Eigen::Ve
         const double g = problem.g_free[r] + W.col(r).dot(trial_);
         // Contact: open (g >= 0). Friction on a bound: it opposes the slip (lambda g <= 0).
         const bool consistent = blk.kind == BlockKind::kContact ? g >= 0.0 : at_bound_[r] * g <= 0.0;
-        if (!consistent) {
+        if (correct_set && !consistent) {
           at_bound_[r] = 0;
           settled = false;
           set_changed = true;
@@ -153,21 +160,37 @@ bool GaussSeidelSolver::direct_stage(const ConstraintProblem& problem, Eigen::Ve
         }
       }
     }
-    if (settled) {
-      if (!trial_.allFinite()) return false;
-      lambda = trial_;
-      return true;
-    }
+    if (settled) return trial_.allFinite() ? 1 : -1;
   }
+  return !set_changed && trial_.allFinite() ? 0 : -1;
+}
+
+bool GaussSeidelSolver::direct_stage(const ConstraintProblem& problem, Eigen::VectorXd& lambda) {
+  trial_ = lambda;
+  // Initial guess from the warm start: rows on (or beyond) their bound stay there.
+  active_set_of(problem, trial_, at_bound_);
   // Out of rounds with a consistent set, only the sliding bounds still moving: their fixed
   // point (bound = c + mu |lateral|) converges linearly, at a rate set by mu and the lateral
   // coupling, and deep in the gel it can need more rounds than these. The point reached is far
   // closer than the warm start (from which the sweeps crawl for their whole cap): hand it over.
-  if (!set_changed && trial_.allFinite()) {
-    lambda = trial_;
-    return true;
-  }
-  return false;
+  if (direct_rounds(problem, false) < 0) return false;
+  lambda = trial_;
+  return true;
+}
+
+bool GaussSeidelSolver::solve_with_set(const ConstraintProblem& problem, Eigen::VectorXd& lambda,
+                                       const ActiveSet& set) {
+  const int m = problem.rows();
+  NS_CHECK(static_cast<int>(set.size()) == m && lambda.size() == m,
+           "solve_with_set: the set, the forces and the problem differ in size");
+  if (m == 0) return true;
+  if (!problem.g_free.allFinite() || !problem.W.allFinite()) return false;
+  trial_ = lambda;
+  at_bound_ = set;
+  // Out of rounds the point reached is still a smooth function of the gaps (the set is held).
+  if (direct_rounds(problem, false) < 0) return false;
+  lambda = trial_;
+  return true;
 }
 
 GaussSeidelReport GaussSeidelSolver::solve(const ConstraintProblem& problem, Eigen::VectorXd& lambda,

@@ -15,6 +15,12 @@
 // beam (W is ill conditioned, eigenvalues spread over many decades), where plain PGS needs
 // thousands of sweeps to reach a tight tolerance. The sweeps stay the authority on the laws:
 // a wrong guess only costs iterations.
+//
+// The set found can also be held (solve_with_set): the rows keep their places (free, or on the
+// upper / lower bound) and the rest is one linear solve, with only the sliding bounds' fixed
+// point iterated. The forces are then a smooth function of the free gaps, which finite
+// differences over a few nearby problems need (iso-constraint's probes): with the sets solved
+// each time, probes on either side of a stick/slip switch differentiate across its kink.
 #include <Eigen/Core>
 #include <vector>
 
@@ -30,6 +36,10 @@ struct GaussSeidelSettings {
   bool direct_start = true;   // active-set direct stage before the sweeps (see above)
 };
 
+/// Per row: 0 free (g = 0: bilateral, sticking, closed contact), +1 / -1 on the row's upper /
+/// lower bound (sliding friction, an open contact is +1 at lambda = 0).
+using ActiveSet = std::vector<signed char>;
+
 struct GaussSeidelReport {
   int iterations = 0;
   double residual = 0.0;  // last relative force change (see GaussSeidelSettings::tolerance)
@@ -44,6 +54,15 @@ class GaussSeidelSolver {
   GaussSeidelReport solve(const ConstraintProblem& problem, Eigen::VectorXd& lambda,
                           const GaussSeidelSettings& settings);
 
+  /// The set `lambda` (a solution of `problem`) is at: friction and bounded rows within 1e-6
+  /// (relative) of their bound are on it, contacts with lambda <= 0 are open.
+  static void active_set_of(const ConstraintProblem& problem, const Eigen::VectorXd& lambda, ActiveSet& set);
+
+  /// Solves `problem` with `set` held (sized to its rows); `lambda` holds the warm start on entry
+  /// (the sliding bounds' first lateral forces). False when the reduced system is singular
+  /// (`lambda` then unchanged); out of rounds it hands over the point reached, as the direct stage.
+  bool solve_with_set(const ConstraintProblem& problem, Eigen::VectorXd& lambda, const ActiveSet& set);
+
  private:
   std::vector<Eigen::Matrix3d> block_inverse_;    // inverse of each diagonal block (top-left size x size)
   std::vector<Eigen::Matrix2d> lateral_inverse_;  // friction blocks: inverse of the 2x2 lateral part
@@ -51,9 +70,14 @@ class GaussSeidelSolver {
   /// The active-set direct stage: improves `lambda` in place; false when it gave up (singular
   /// reduced system, no consistent set within its few rounds), leaving `lambda` as it was.
   bool direct_stage(const ConstraintProblem& problem, Eigen::VectorXd& lambda);
+  /// Rounds of the direct stage from `at_bound_` and `trial_`: solve the free rows, then (when
+  /// `correct_set`) move rows between the sets where their laws are violated; stops when nothing
+  /// moves. 1: settled, 0: out of rounds with the set unchanged in the last one, -1: failed.
+  int direct_rounds(const ConstraintProblem& problem, bool correct_set);
   // Direct stage scratch (sized to the rows; no allocation while the size does not grow).
-  std::vector<signed char> at_bound_;  // per row: 0 free (g = 0), +1 / -1 on the upper / lower bound
+  ActiveSet at_bound_;
   std::vector<int> free_rows_;
+  int factored_rows_ = -1;  // rows of the free set `reduced_` holds the factor of (-1: none)
   Eigen::MatrixXd reduced_;
   Eigen::VectorXd rhs_, trial_, gap_;
 };

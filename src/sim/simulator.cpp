@@ -330,9 +330,10 @@ void Simulator::prepare(SimState& state, const Pose& base_end, FinishAt finish_a
   build_constraint_set(state);
   fe_prepare_ms_ = sw.elapsed_ms();
   prepared_ = true;
+  held_valid_ = false;
 }
 
-StepReport Simulator::finish(const SimState& state, const Pose& base_end, SimState& out) {
+StepReport Simulator::finish(const SimState& state, const Pose& base_end, SimState& out, ConstraintSet set) {
   NS_CHECK(prepared_, "Simulator::finish without prepare");
   const SimModel& M = *model_;
   const BeamModel& beam = M.needle();
@@ -364,7 +365,17 @@ StepReport Simulator::finish(const SimState& state, const Pose& base_end, SimSta
   gs.max_iterations = M.sim().gs_max_iterations;
   gs.tolerance = M.sim().gs_tolerance;
   gs.direct_start = direct_start_;
-  const GaussSeidelReport pgs = pgs_.solve(problem_, lambda_, gs);
+  GaussSeidelReport pgs;
+  rep.set_held = set == ConstraintSet::kHoldSet && held_valid_ && pgs_.solve_with_set(problem_, lambda_, held_set_);
+  if (rep.set_held) {
+    pgs.converged = true;
+  } else {
+    pgs = pgs_.solve(problem_, lambda_, gs);
+    if (set == ConstraintSet::kSolve) {
+      GaussSeidelSolver::active_set_of(problem_, lambda_, held_set_);
+      held_valid_ = true;
+    }
+  }
 
   // Correction (eq. 4): +F on the needle, -F on the tissue, F = D lambda; dv += h A^-1 F.
   tissue_dv_ = tissue_dv_free_;

@@ -61,6 +61,7 @@ struct StepReport {
   int solver_iterations = 0;
   double solver_residual = 0.0;
   bool solver_converged = true;
+  bool set_held = false;           // ConstraintSet::kHoldSet was asked and the held solve gave the forces
   Vec3 base_force = Vec3::Zero();  // N: total force of the tissue on the needle (reaches the base)
   double insertion_force = 0.0;    // N: -base_force . (base axis): > 0 when the tissue resists
   double contact_force = 0.0;      // N: tip-surface contact force (before puncture)
@@ -101,10 +102,16 @@ class Simulator {
   /// nominal needle-base pose at the end of the step. Updates state.tissue.rotations only.
   void prepare(SimState& state, const Pose& base_end, FinishAt finish_at = FinishAt::kAnyPose);
 
+  /// How finish() solves the constraint problem: kSolve, the complementarity solve (the set of
+  /// rows it leaves on their bounds is remembered); kHoldSet, with the set of this prepared step's
+  /// last kSolve finish held (GaussSeidelSolver::solve_with_set: smooth in the base pose, for
+  /// finite differences), or solved where there is none or the held solve fails.
+  enum class ConstraintSet { kSolve, kHoldSet };
   /// FE phase for the base end pose `base_end`: needle free motion, free gaps, PGS, correction,
   /// integration, puncture / shaft point bookkeeping. `state` must be the one given to prepare();
   /// `out` receives the next state (may be `state` itself only for the last finish of a step).
-  StepReport finish(const SimState& state, const Pose& base_end, SimState& out);
+  StepReport finish(const SimState& state, const Pose& base_end, SimState& out,
+                    ConstraintSet set = ConstraintSet::kSolve);
 
   /// prepare + finish in place.
   StepReport step(SimState& state, const Pose& base_end);
@@ -167,6 +174,8 @@ class Simulator {
   Eigen::VectorXd g_static_;  // (m) gap part independent of the base pose (m)
   Eigen::VectorXd tissue_dv_free_;
   Eigen::VectorXd lambda_, lambda_warm_;
+  ActiveSet held_set_;  // the set of the last kSolve finish of this prepared step
+  bool held_valid_ = false;
 
   // Compliance cache: A0^-1 P^T per material point, valid for one tissue factorization.
   struct CacheEntry {

@@ -75,13 +75,18 @@ TEST(IsoConstraint, SpeedLimitsAndGainAreApplied) {
   EXPECT_LT((quarter.command(ctx) - 0.25 * full).norm(), 1e-12 * full.norm());
 }
 
-/// Records the base poses it is asked about.
+/// Records the base poses it is asked about (and how many with the constraint set held).
 struct RecordingProbe final : ObjectiveProbe {
   test::RigidNeedleProbe inner;
   mutable std::vector<Pose> asked;
+  mutable int held = 0;
   Objectives evaluate(const Pose& eef) const override {
     asked.push_back(eef);
     return inner.evaluate(eef);
+  }
+  Objectives evaluate_held(const Pose& eef) const override {
+    ++held;
+    return evaluate(eef);
   }
   /// Mean position of the poses asked since the last call (the operating point of the 12).
   Vec3 centre() const {
@@ -115,6 +120,49 @@ TEST(IsoConstraint, LinearizesAboutTheLastIncrementOrTheHeldPose) {
     // Either way the commanded increment (not the correction from the operating point) meets the limits.
     EXPECT_LE(second.head<3>().norm(), 5e-3 * 0.02 * (1 + 1e-12)) << static_cast<int>(at);
   }
+}
+
+TEST(IsoConstraint, HeldProbesSolveOnceAtTheOperatingPointThenHoldItsSet) {
+  RecordingProbe probe;
+  probe.inner.ref.target = Vec3(0.2, 0.01, 0.0);
+  probe.inner.ref.target_tangent = Vec3(1, 0.05, 0);
+  ControlContext ctx;
+  ctx.probe = &probe;
+  for (const ProbeSet set : {ProbeSet::kHeld, ProbeSet::kSolved}) {
+    IsoConstraintConfig cfg;
+    cfg.probe_set = set;
+    IsoConstraintController c(cfg, ObjectiveWeights{}, setup_with(5e-3, 0.2));
+    c.executed(axis_increment(0, 4e-5));
+    probe.asked.clear();
+    probe.held = 0;
+    c.command(ctx);
+    const bool held = set == ProbeSet::kHeld;
+    EXPECT_EQ(probe.asked.size(), held ? 13u : 12u);
+    EXPECT_EQ(probe.held, held ? 12 : 0);
+    if (held) EXPECT_LT((probe.asked.front().p - Vec3(4e-5, 0, 0)).norm(), 1e-18);  // solved at the operating point
+  }
+}
+
+// step_filter f: Delta X = p + f (Delta X_ls - p), p the previous increment; a steady increment
+// (the least-squares step equal to p) passes unscaled, where solve.gain would scale it.
+TEST(IsoConstraint, StepFilterMovesPartWayFromThePreviousIncrement) {
+  RecordingProbe probe;
+  probe.inner.ref.target = Vec3(0.2, 0.01, 0.0);
+  probe.inner.ref.target_tangent = Vec3(1, 0.05, 0);
+  ControlContext ctx;
+  ctx.probe = &probe;
+  const Vec6 p = axis_increment(0, 4e-5) + axis_increment(4, 1e-3);
+  IsoConstraintConfig cfg;
+  IsoConstraintController full(cfg, ObjectiveWeights{}, setup_with(100.0, 100.0));
+  cfg.step_filter = 0.3;
+  IsoConstraintController filtered(cfg, ObjectiveWeights{}, setup_with(100.0, 100.0));
+  full.executed(p);
+  filtered.executed(p);
+  const Vec6 ls = full.command(ctx), f = filtered.command(ctx);
+  ASSERT_GT((ls - p).norm(), 1e-4);  // guard: the least-squares step changes the increment
+  EXPECT_LT((f - (p + 0.3 * (ls - p))).norm(), 1e-12 * ls.norm());
+  cfg.step_filter = 0.0;
+  EXPECT_THROW(IsoConstraintController(cfg, ObjectiveWeights{}, setup_with(5e-3, 0.2)), InputError);
 }
 
 TEST(IsoConstraint, NeedsAProbeAndPositivePerturbations) {

@@ -52,6 +52,21 @@ TEST(JacobianFd, CentralMatchesOneSidedOnThePreparedGelStep) {
   EXPECT_LT((c.center - e0).norm(), 4e-6 * e0.norm());
 }
 
+// Held probes (ProbeSet::kHeld): where the shaft slides on both sides of every probe the held set
+// is the one each probe's solve finds, so J is the solved one (to the GS tolerance's noise), and
+// the centre is E evaluated at the pose itself.
+TEST(JacobianFd, HeldProbesMatchSolvedOnesWhereTheShaftSlides) {
+  test::PreparedGelStep gel;
+  const ObjectiveWeights w;
+  const FdJacobian solved = central_difference_jacobian(gel, gel.base, 1e-4, 1e-3, w, ProbeSet::kSolved);
+  const FdJacobian held = central_difference_jacobian(gel, gel.base, 1e-4, 1e-3, w, ProbeSet::kHeld);
+  ASSERT_GT(held.J.norm(), 0.5);  // guard: the tip follows the base
+  EXPECT_LT((held.J - solved.J).norm(), 1e-9 * solved.J.norm()) << "held\n" << held.J << "\nsolved\n" << solved.J;
+  const Vec8 e0 = weighted_objectives(gel.evaluate(gel.base), w);
+  EXPECT_EQ(held.center, e0);
+  EXPECT_GT((solved.center - e0).norm(), 0.0);  // guard: the solved centre is the mean of the 12
+}
+
 TEST(JacobianFd, RigidNeedleMatchesTheAnalyticDerivative) {
   test::RigidNeedleProbe rigid;
   rigid.ref.target = Vec3(0.12, 0.01, 0.0);

@@ -77,6 +77,10 @@ struct PreparedGelStep final : ObjectiveProbe {
     sim->finish(state, eef, scratch);
     return objectives_of(scratch);
   }
+  Objectives evaluate_held(const Pose& eef) const override {
+    sim->finish(state, eef, scratch, Simulator::ConstraintSet::kHoldSet);
+    return objectives_of(scratch);
+  }
 
   /// T of `s` against these references, as the trial computes it.
   Objectives objectives_of(const SimState& s) const { return InsertionRun::objectives_against(s, ref); }

@@ -168,6 +168,88 @@ TEST(GaussSeidel, DirectStageSettlesSlowSlidingBoundsOfARealStep) {
   EXPECT_FALSE(pgs.solve(p, slow, sweeps).converged);
 }
 
+// The held set (iso-constraint's probes): the solution's own set gives the solution back; small
+// changes of the gaps keep to the same solution as a solve; across a stick/slip switch the held
+// forces stay on their branch, an affine function of the gaps (mu = 0: constant bounds), where
+// the solve bends at the switch.
+TEST(GaussSeidel, HeldSetReproducesTheSolutionAndStaysOnItsBranch) {
+  const GaussSeidelSettings tight{.tolerance = 1e-14};
+  for (const double mu : {0.2, 0.0}) {
+    ConstraintProblem p = chain_problem(mu);
+    for (auto& b : p.blocks) b.bound_constant = 1.0;  // N
+    Eigen::VectorXd lambda;
+    solve_from_zero(p, lambda, tight);
+    ActiveSet set;
+    GaussSeidelSolver::active_set_of(p, lambda, set);
+    int sliding = 0;
+    for (const signed char s : set) sliding += s != 0;
+    ASSERT_GE(sliding, 1) << mu;  // guard: both kinds of rows
+    ASSERT_LE(sliding, 2) << mu;
+    GaussSeidelSolver held;
+    Eigen::VectorXd again = Eigen::VectorXd::Zero(p.rows());
+    ASSERT_TRUE(held.solve_with_set(p, again, set));
+    EXPECT_LT((again - lambda).norm(), 1e-10 * lambda.norm()) << mu;
+
+    // A small change of the gaps: the same set, the same forces as a solve.
+    ConstraintProblem q = p;
+    for (int i = 0; i < q.rows(); ++i) q.g_free[i] += 1e-6 * std::cos(2.0 * i);
+    Eigen::VectorXd solved;
+    solve_from_zero(q, solved, tight);
+    ActiveSet q_set;
+    GaussSeidelSolver::active_set_of(q, solved, q_set);
+    ASSERT_EQ(q_set, set) << mu;  // guard: the change is small
+    Eigen::VectorXd kept = lambda;
+    ASSERT_TRUE(held.solve_with_set(q, kept, set));
+    EXPECT_LT((kept - solved).norm(), 1e-10 * solved.norm()) << mu;
+  }
+
+  // Across a switch: push a sticking block's axial gap until the solve makes it slide.
+  ConstraintProblem p = chain_problem(0.0);
+  for (auto& b : p.blocks) b.bound_constant = 1.0;
+  Eigen::VectorXd lambda;
+  solve_from_zero(p, lambda, tight);
+  ActiveSet set;
+  GaussSeidelSolver::active_set_of(p, lambda, set);
+  int row = -1;
+  for (const auto& b : p.blocks)
+    if (set[b.first_row + 2] == 0) row = b.first_row + 2;
+  ASSERT_GE(row, 0);
+  auto forces = [&](double t, bool hold) {
+    ConstraintProblem q = p;
+    q.g_free[row] += t;
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(q.rows());
+    GaussSeidelSolver s;
+    if (hold) EXPECT_TRUE(s.solve_with_set(q, f, set));
+    else s.solve(q, f, tight);
+    return f;
+  };
+  const double t = 4e-3;  // m: about 2 N more on a 2e-3 m/N row
+  const Eigen::VectorXd solved_bend = forces(t, false) - 2.0 * forces(0.0, false) + forces(-t, false);
+  const Eigen::VectorXd held_bend = forces(t, true) - 2.0 * forces(0.0, true) + forces(-t, true);
+  ASSERT_GT(solved_bend.norm(), 0.1 * lambda.norm());  // guard: the solve switched within +-t
+  EXPECT_LT(held_bend.norm(), 1e-10 * lambda.norm());
+}
+
+// An open contact held open stays at zero force where the solve would push.
+TEST(GaussSeidel, HeldOpenContactStaysOpen) {
+  ConstraintProblem p;
+  p.W = Eigen::MatrixXd::Identity(2, 2) * 1e-3;
+  p.g_free = Eigen::Vector2d(-2e-3, 1e-3);
+  p.blocks = {{BlockKind::kContact, 0, 1}, {BlockKind::kContact, 1, 1}};
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(2);
+  GaussSeidelSolver pgs;
+  pgs.solve(p, lambda, {});
+  ActiveSet set;
+  GaussSeidelSolver::active_set_of(p, lambda, set);
+  EXPECT_EQ(set, (ActiveSet{0, 1}));
+  p.g_free[1] = -1e-3;  // now it would close
+  ASSERT_TRUE(pgs.solve_with_set(p, lambda, set));
+  EXPECT_NEAR(lambda[0], 2.0, 1e-12);
+  EXPECT_EQ(lambda[1], 0.0);
+  pgs.solve(p, lambda, {});
+  EXPECT_NEAR(lambda[1], 1.0, 1e-12);  // the solve pushes
+}
+
 TEST(GaussSeidel, IterationCapIsReported) {
   Eigen::VectorXd lambda;
   const auto rep =
