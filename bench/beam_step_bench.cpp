@@ -1,7 +1,9 @@
 // Needle (13-node beam) per-step cost: assemble M, K, f + factorize A_ff + free motion + G,
-// and the solve of one right-hand side alone.
+// and the solve of one right-hand side alone; the needle's factorization dense and banded.
 //   build/<dir>/bench/beam_step_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
+
+#include <Eigen/Cholesky>
 
 #include "fem/beam_static.hpp"
 #include "fem/beam_system.hpp"
@@ -41,6 +43,33 @@ void BM_BeamSolve(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_BeamSolve)->Unit(benchmark::kMicrosecond);
+
+// The needle's factorization as a step uses it: factorize A_ff, solve the free motion, G (6
+// columns) and the compliance columns of 8 constraint points (24); arg 0 a dense LDLT (the
+// solver before the block-tridiagonal one), arg 1 BeamSystem's block-tridiagonal Cholesky.
+void BM_NeedleFactorSolve(benchmark::State& st) {
+  const BeamModel m{NeedleConfig{}};
+  const BeamState s = bent_state(m);
+  BeamSystem sys(m);
+  sys.assemble(s, 0.02, s.base);
+  const Eigen::MatrixXd a = sys.matrix();
+  const Eigen::MatrixXd rhs = Eigen::MatrixXd::Ones(m.free_dofs(), 1 + 6 + 24);
+  Eigen::MatrixXd x = rhs;
+  Eigen::LDLT<Eigen::MatrixXd> dense(a);
+  BlockTridiagonalCholesky banded;
+  for (auto _ : st) {
+    x = rhs;
+    if (st.range(0) == 0) {
+      dense.compute(a);
+      x = dense.solve(x);
+    } else {
+      banded.compute(a);
+      banded.solve_in_place(x);
+    }
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+BENCHMARK(BM_NeedleFactorSolve)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace needlesteer::fem

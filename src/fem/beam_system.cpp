@@ -17,9 +17,7 @@ BeamSystem::BeamSystem(const BeamModel& model) : model_(&model) {
   rhs_.setZero(nf);
   free_dv_.setZero(nf);
   g_.setZero(nf, 6);
-  // Factorize a placeholder so the solver owns its storage and a defined state (Eigen 3.4 leaves
-  // LDLT::m_info uninitialized until compute(): copying the system would read it; UBSan says so).
-  ldlt_.compute(Eigen::MatrixXd::Identity(nf, nf));
+  factor_.compute(Eigen::MatrixXd::Identity(nf, nf));  // sizes its blocks
 }
 
 void BeamSystem::assemble(const BeamState& state, double h, const Pose& base_end, bool base_response) {
@@ -47,13 +45,13 @@ void BeamSystem::assemble(const BeamState& state, double h, const Pose& base_end
   rhs_.noalias() -= a_.bottomLeftCorner(nf, 6) * base_dv_;
   if (!rhs_.allFinite() || !a_ff_.allFinite()) throw NumericalError("needle step: non-finite matrix or force");
 
-  ldlt_.compute(a_ff_);
-  if (ldlt_.info() != Eigen::Success || !ldlt_.isPositive())
-    throw NumericalError("needle step: system matrix is not positive definite");
-  free_dv_ = ldlt_.solve(rhs_);
+  if (!factor_.compute(a_ff_)) throw NumericalError("needle step: system matrix is not positive definite");
+  free_dv_ = rhs_;
+  factor_.solve_in_place(free_dv_);
   has_g_ = base_response;
   if (!base_response) return;
-  g_ = ldlt_.solve(a_.bottomLeftCorner(nf, 6));
+  g_ = a_.bottomLeftCorner(nf, 6);
+  factor_.solve_in_place(Eigen::Ref<Eigen::MatrixXd>(g_));
   g_ *= -1.0 / h;
 }
 
@@ -62,8 +60,8 @@ const Eigen::Matrix<double, Eigen::Dynamic, 6>& BeamSystem::base_response() cons
   return g_;
 }
 
-void BeamSystem::solve_in_place(Eigen::Ref<Eigen::VectorXd> x) const { x = ldlt_.solve(x); }
-void BeamSystem::solve_in_place(Eigen::Ref<Eigen::MatrixXd> X) const { X = ldlt_.solve(X); }
+void BeamSystem::solve_in_place(Eigen::Ref<Eigen::VectorXd> x) const { factor_.solve_in_place(x); }
+void BeamSystem::solve_in_place(Eigen::Ref<Eigen::MatrixXd> X) const { factor_.solve_in_place(X); }
 
 void BeamSystem::apply(BeamState& state, const Eigen::Ref<const Eigen::VectorXd>& dv_free) const {
   NS_CHECK(dv_free.size() == model_->free_dofs(), "velocity increment has the wrong size");

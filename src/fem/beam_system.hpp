@@ -10,13 +10,13 @@
 // A force F (N) applied to the needle during the step adds h F to b (an impulse).
 // "Same matrices, different needle-base pose": for a base end pose moved by a world increment
 // d (6: m, rad), dv_f(base_end + d) = dv_f(base_end) + G d with G = -A_ff^-1 A_fb / h.
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "core/pose.hpp"
 #include "fem/beam_forces.hpp"
 #include "fem/beam_model.hpp"
 #include "fem/beam_state.hpp"
+#include "fem/block_tridiagonal.hpp"
 
 namespace needlesteer::fem {
 
@@ -26,7 +26,7 @@ class BeamSystem {
   explicit BeamSystem(const BeamModel& model);
 
   /// MM phase: assembles M, K (material tangent) and A, b at `state` for a step `h` (s) with the
-  /// base ending at `base_end`, factorizes A_ff (LDLT) and solves the free motion; with
+  /// base ending at `base_end`, factorizes A_ff (block-tridiagonal Cholesky) and solves the free motion; with
   /// `base_response`, also G (six more solves, 1% of a gel step: only a step finished at other
   /// base poses than `base_end` needs it). Throws NumericalError if A_ff is not positive
   /// definite or anything is not finite.
@@ -69,7 +69,7 @@ class BeamSystem {
   Eigen::Matrix<double, Eigen::Dynamic, 6> g_;
   bool has_g_ = false;
   Vec6 base_dv_ = Vec6::Zero();
-  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+  BlockTridiagonalCholesky factor_;  // of A_ff (block tridiagonal: each element couples two nodes)
 };
 
 /// Integrates a solved step: the base velocity from its motion to `base_end` over h, the free

@@ -1,11 +1,17 @@
-// The needle's implicit-Euler step pieces: base response G, static limit, prescribed base.
+// The needle's implicit-Euler step pieces: base response G, static limit, prescribed base; its
+// block-tridiagonal Cholesky against a dense factorization, and the needle's matrix block tridiagonal.
 #include <gtest/gtest.h>
 #include "core/layers.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <cstdlib>
 
 #include "core/error.hpp"
 #include "fem/beam_forces.hpp"
 #include "fem/beam_static.hpp"
 #include "fem/beam_system.hpp"
+#include "fem/block_tridiagonal.hpp"
 
 namespace needlesteer::fem {
 namespace {
@@ -104,6 +110,72 @@ TEST(BeamSystem, NonFiniteStateIsANumericalError) {
   s.v(10) = std::numeric_limits<double>::quiet_NaN();
   BeamSystem sys(m);
   EXPECT_THROW(sys.assemble(s, 0.02, s.base), NumericalError);
+}
+
+/// A random SPD block-tridiagonal matrix of n 6 x 6 blocks: B B^T + I with B block lower
+/// bidiagonal; its scales spread over `spread` decades from block to block (as the needle's
+/// translation and rotation DOFs do).
+Eigen::MatrixXd random_band(int n, double spread) {
+  std::srand(11);
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(6 * n, 6 * n);
+  for (int i = 0; i < n; ++i) {
+    B.block<6, 6>(6 * i, 6 * i) = Eigen::MatrixXd::Random(6, 6);
+    if (i > 0) B.block<6, 6>(6 * i, 6 * (i - 1)) = Eigen::MatrixXd::Random(6, 6);
+  }
+  Eigen::VectorXd scale(6 * n);
+  for (int k = 0; k < 6 * n; ++k) scale[k] = std::pow(10.0, spread * (k % 6) / 5.0);
+  const Eigen::MatrixXd a = B * B.transpose() + Eigen::MatrixXd::Identity(6 * n, 6 * n);
+  return scale.asDiagonal() * a * scale.asDiagonal();
+}
+
+TEST(BlockTridiagonalCholesky, SolvesLikeADenseFactorization) {
+  for (const double spread : {0.0, 6.0}) {
+    const Eigen::MatrixXd a = random_band(12, spread);
+    BlockTridiagonalCholesky f;
+    ASSERT_TRUE(f.compute(a));
+    const Eigen::MatrixXd x = Eigen::MatrixXd::Random(72, 4);
+    Eigen::MatrixXd y = x;
+    f.solve_in_place(y);
+    const Eigen::MatrixXd dense = a.ldlt().solve(x);
+    EXPECT_LT((y - dense).norm(), 1e-10 * dense.norm()) << spread;
+    EXPECT_LT((a * y - x).norm(), 1e-10 * x.norm()) << spread;
+    Eigen::VectorXd v = x.col(1);
+    f.solve_in_place(v);
+    EXPECT_EQ(v, y.col(1));
+  }
+}
+
+TEST(BlockTridiagonalCholesky, RefusesAnIndefiniteMatrix) {
+  Eigen::MatrixXd a = random_band(4, 0.0);
+  a.block<6, 6>(12, 12) -= 100.0 * Eigen::MatrixXd::Identity(6, 6);  // the third pivot goes negative
+  BlockTridiagonalCholesky f;
+  EXPECT_FALSE(f.compute(a));
+}
+
+TEST(BlockTridiagonalCholesky, TheNeedleMatrixIsBlockTridiagonal) {
+  NeedleConfig c;
+  c.rayleigh_mass = 1.0;
+  c.rayleigh_stiffness = 1e-3;
+  const BeamModel m{c};
+  BeamState s = make_rest_state(m, Pose{});
+  for (int i = 1; i < m.nodes(); ++i) {  // a bent, twisted needle
+    s.x[i] += Vec3(0.0, 1e-3 * i * i, -5e-4 * i);
+    s.R[i] = so3_exp(Vec3(0.02 * i, -0.03 * i, 0.01 * i)) * s.R[i];
+  }
+  update_frames(m, s);
+  BeamSystem sys(m);
+  sys.assemble(s, 0.02, s.base);
+  const Eigen::MatrixXd& a = sys.matrix();
+  ASSERT_EQ(a.rows(), 72);
+  double outside = 0.0;
+  for (int i = 0; i < a.rows(); ++i)
+    for (int j = 0; j < a.cols(); ++j)
+      if (std::abs(i / 6 - j / 6) > 1) outside = std::max(outside, std::abs(a(i, j)));
+  EXPECT_EQ(outside, 0.0);
+  ASSERT_GT((a.block<6, 6>(6, 0).norm()), 0.0);  // guard: neighbours are coupled
+  Eigen::MatrixXd x = Eigen::MatrixXd::Random(72, 3), y = x;
+  sys.solve_in_place(y);
+  EXPECT_LT((a * y - x).norm(), 1e-9 * x.norm());
 }
 
 }  // namespace
