@@ -173,7 +173,7 @@ bool GaussSeidelSolver::direct_stage(const ConstraintProblem& problem, Eigen::Ve
   // point (bound = c + mu |lateral|) converges linearly, at a rate set by mu and the lateral
   // coupling, and deep in the gel it can need more rounds than these. The point reached is far
   // closer than the warm start (from which the sweeps crawl for their whole cap): hand it over.
-  if (direct_rounds(problem, false) < 0) return false;
+  if (direct_rounds(problem, true) < 0) return false;
   lambda = trial_;
   return true;
 }
