@@ -5,7 +5,8 @@
 // perturbed base poses (eq. 10, control/jacobian_fd.hpp), then the damped least-squares step
 //   Delta X = gain * argmin ||E + J Delta X||^2 + damping^2 |S^1/2 Delta X|^2,
 // E the mean of the 12 evaluations (T after this step, target one period on; with held probes
-// the solved evaluation at the operating point), clamped to the robot's speed limits. Needs the ObjectiveProbe of the context.
+// the solved evaluation at the operating point), clamped to the robot's speed limits. Needs the ObjectiveProbe of the
+// context.
 //
 // step_filter f < 1 commands p + f (Delta X - p), p the previous increment: at f = 1 the commands
 // oscillate from one period to the next (a chaotic, bounded loop, in which a round-off change of

@@ -80,6 +80,11 @@ struct RecordingProbe final : ObjectiveProbe {
   test::RigidNeedleProbe inner;
   mutable std::vector<Pose> asked;
   mutable int held = 0;
+  /// A target ahead and off the axis, the path tangent tilted towards it.
+  RecordingProbe() {
+    inner.ref.target = Vec3(0.2, 0.01, 0.0);
+    inner.ref.target_tangent = Vec3(1, 0.05, 0);
+  }
   Objectives evaluate(const Pose& eef) const override {
     asked.push_back(eef);
     return inner.evaluate(eef);
@@ -100,8 +105,6 @@ struct RecordingProbe final : ObjectiveProbe {
 
 TEST(IsoConstraint, LinearizesAboutTheLastIncrementOrTheHeldPose) {
   RecordingProbe probe;
-  probe.inner.ref.target = Vec3(0.2, 0.01, 0.0);
-  probe.inner.ref.target_tangent = Vec3(1, 0.05, 0);
   probe.inner.ref.entry_point = Vec3(0.05, 0.0, 0.0);
   ControlContext ctx;
   ctx.probe = &probe;
@@ -124,8 +127,6 @@ TEST(IsoConstraint, LinearizesAboutTheLastIncrementOrTheHeldPose) {
 
 TEST(IsoConstraint, HeldProbesSolveOnceAtTheOperatingPointThenHoldItsSet) {
   RecordingProbe probe;
-  probe.inner.ref.target = Vec3(0.2, 0.01, 0.0);
-  probe.inner.ref.target_tangent = Vec3(1, 0.05, 0);
   ControlContext ctx;
   ctx.probe = &probe;
   for (const ProbeSet set : {ProbeSet::kHeld, ProbeSet::kSolved}) {
@@ -147,8 +148,6 @@ TEST(IsoConstraint, HeldProbesSolveOnceAtTheOperatingPointThenHoldItsSet) {
 // (the least-squares step equal to p) passes unscaled, where solve.gain would scale it.
 TEST(IsoConstraint, StepFilterMovesPartWayFromThePreviousIncrement) {
   RecordingProbe probe;
-  probe.inner.ref.target = Vec3(0.2, 0.01, 0.0);
-  probe.inner.ref.target_tangent = Vec3(1, 0.05, 0);
   ControlContext ctx;
   ctx.probe = &probe;
   const Vec6 p = axis_increment(0, 4e-5) + axis_increment(4, 1e-3);
