@@ -1,20 +1,24 @@
--- needlesteer results database, schema version 6 (2: learning samples, training runs; 3: the
+-- needlesteer results database, schema version 7 (2: learning samples, training runs; 3: the
 -- executed command of relabelled samples, sample.exec_*; 4: trial claims, trial.owner and
 -- trial.heartbeat; 5: the needle-frame geometry of samples, sample.tip_* / aim_* / entry_*;
--- 6: the virtual target's motion of samples, sample.ref_*).
+-- 6: the virtual target's motion of samples, sample.ref_*; 7: the values trials drew,
+-- trial_parameter, and the out-of-distribution guard, step.guard_score / handed_over and
+-- trial.handed_over_steps).
 -- A version-2 to -5 file is upgraded in place when needlesteer's store opens it
 -- (study, merge, results): 2 -> 3 adds sample.exec_* (NULL there: the label was executed),
 -- 3 -> 4 adds trial.owner and trial.heartbeat (NULL: no claim; a `running` row without an owner
 -- is taken over at once, as before), 4 -> 5 adds sample.tip_*, aim_*, entry_* (NULL there: not
 -- recorded; `needlesteer train` with network.layout: needle-frame refuses such samples), 5 -> 6
--- adds sample.ref_* (NULL there; network.layout: needle-frame-ref refuses such samples).
+-- adds sample.ref_* (NULL there; network.layout: needle-frame-ref refuses such samples), 6 -> 7
+-- adds trial_parameter (empty: nothing was drawn), step.guard_score, step.handed_over and
+-- trial.handed_over_steps (NULL: no guard).
 -- PRAGMA application_id = 1314018379 (0x4E52544B) marks the file as needlesteer's;
 -- PRAGMA user_version carries the schema version below. The store refuses a foreign file
 -- (another application_id) or a newer schema. All quantities SI (m, rad, s) unless the column
 -- name ends in _ms (milliseconds). Tables are STRICT; foreign keys are enforced.
 
 PRAGMA application_id = 1314018379;
-PRAGMA user_version = 6;
+PRAGMA user_version = 7;
 
 -- One row: the study this database holds (one study per database; shards of one study share
 -- content_hash and are merged with `needlesteer merge`).
@@ -79,8 +83,21 @@ CREATE TABLE trial (
   -- has exited. NULL once the trial's result (or `interrupted`) is stored.
   owner         TEXT,
   heartbeat     REAL,
+  -- controller.guard: the control steps commanded by the fallback controller (NULL: no guard).
+  handed_over_steps INTEGER,
   UNIQUE (variant_id, trial_index)
 ) STRICT;
+
+-- The values a trial drew for the study's drawn keys (a key written {uniform: [a, b]},
+-- {log_uniform: [a, b]}, {choice: [...]} or {unit_vector: any}; docs/cli.md#drawn-values), SI.
+-- A vector's components are key[0], key[1], key[2]. A trial's values depend only on its seed and
+-- the key, so `needlesteer study FILE --trial I` reruns it alone.
+CREATE TABLE trial_parameter (
+  trial_id INTEGER NOT NULL REFERENCES trial(id) ON DELETE CASCADE,
+  key      TEXT NOT NULL,              -- "tissue.material.young_modulus", "tissue.motion.direction[0]"
+  value    REAL NOT NULL,
+  PRIMARY KEY (trial_id, key)
+) STRICT, WITHOUT ROWID;
 
 -- Per-step time series (decimated by record.every; the last step is always stored).
 CREATE TABLE step (
@@ -97,6 +114,10 @@ CREATE TABLE step (
   q1 REAL, q2 REAL, q3 REAL, q4 REAL, q5 REAL, q6 REAL,
   mm_ms REAL, inv_ms REAL, fe_ms REAL,
   n_constraints INTEGER, solver_iterations INTEGER, solver_residual REAL,
+  -- controller.guard (NULL: no guard): the out-of-distribution score of the network's input
+  -- (1: the calibrated threshold) and whether the fallback controller commanded the step (1) or
+  -- the network (0).
+  guard_score REAL, handed_over INTEGER,
   PRIMARY KEY (trial_id, step)
 ) STRICT, WITHOUT ROWID;
 

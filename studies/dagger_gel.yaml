@@ -13,7 +13,9 @@
 #   needlesteer train studies/train_gel_fcn.yaml --set "data.databases=[../results/dataset_gel.sqlite, ../results/dagger_gel_1.sqlite]" ...
 #
 # Everything but the controller, the targets, the paths and the trial count is
-# studies/dataset_gel.yaml's (its base). The targets are drawn at random in the evaluation
+# studies/dataset_gel.yaml's (its base), its drawn gels, needles, speeds and entry points too,
+# and the moving variant draws its motion as the dataset's does: the roll-outs meet the
+# randomized conditions the network is trained for. The targets are drawn at random in the evaluation
 # studies' cone with a seed of the round's own (study.seed), so no round rolls out on the
 # evaluation trials of studies/gel_*.yaml (seed 2024).
 
@@ -36,9 +38,15 @@ variants:                         # the evaluation studies' paths, the needle al
   - name: straight                # gel_straight
   - name: curved                  # gel_curved: arcs of radius 2-5 m
     trajectory: {shape: arc, min_curvature: 0.2, max_curvature: 0.5}
-  - name: moving                  # gel_moving: the clamped face moves 2 mm peak, 4 s period
+  - name: moving                  # the dataset's moving gel: a drawn motion (dataset_gel.yaml)
     tissue:
-      motion: {waveform: sine, amplitude: 2 mm, period: 4 s, direction: [0, 0, 1]}
+      motion:
+        waveform: sine
+        direction: {unit_vector: any}
+        amplitude: {uniform: [0, 4 mm]}
+        period: {uniform: [3 s, 8 s]}
+        phase: {uniform: [-3.14159, 3.14159]}
+        max_speed: 4 mm/s
 
 dataset:
   label_with: obj-constraint      # the expert labels, the fcn drives

@@ -52,6 +52,11 @@ io::Json summary_json(const StudyRecord& s, const std::vector<VariantStats>& sta
          {"end_theta1_mean_rad", v.end_theta1_mean},
          {"end_theta2_mean_rad", v.end_theta2_mean},
          {"timings_ms", {{"mm", v.end_mm_ms}, {"inv", v.end_inv_ms}, {"fe", v.end_fe_ms}, {"step", v.mean_step_ms}}},
+         {"guard",
+          {{"trials", v.guarded_trials},
+           {"handed_over_steps", v.handed_over_steps},
+           {"steps", v.guarded_steps},
+           {"handed_over_share", v.handed_over_share()}}},
          {"samples",
           {{"total", v.samples},
            {"relabelled", v.relabelled},
@@ -94,6 +99,17 @@ void print_text(std::ostream& out, const StudyRecord& s, const std::vector<Varia
       out << std::string(t.size() < 10 ? 10 - t.size() : 0, ' ') << t;
     }
     out << "\n";
+  }
+  if (std::any_of(stats.begin(), stats.end(), [](const VariantStats& v) { return v.guarded_trials > 0; })) {
+    out << "\nout-of-distribution guard (controller.guard): control steps its fallback commanded\n"
+        << "variant" << std::string(w - 7, ' ') << "    trials       steps  handed over   share\n";
+    for (const auto& v : stats) {
+      if (v.guarded_trials == 0) continue;
+      char line[128];
+      std::snprintf(line, sizeof line, "%10d  %10lld  %11lld  %5.2f%%\n", v.guarded_trials, v.guarded_steps,
+                    v.handed_over_steps, 100.0 * v.handed_over_share());
+      out << v.name << std::string(w - v.name.size(), ' ') << line;
+    }
   }
   if (std::none_of(stats.begin(), stats.end(), [](const VariantStats& v) { return v.relabelled > 0; })) return;
   out << "\nexpert relabelling (dataset.label_with): executed Delta X against the expert's label\n"

@@ -1,5 +1,5 @@
 // needlesteer study FILE.yaml [--db PATH] [--threads N] [--trials N] [--shard I/N]
-//                  [--variant NAME ...] [--set key.path=value ...] [--fresh] [--quiet]
+//                  [--variant NAME ...] [--trial I ...] [--set key.path=value ...] [--fresh] [--quiet]
 //                  [--allow-network-fs]
 // Runs a study into its results database (default results/<study name>.sqlite), resuming what a
 // previous run left (see study/runner.hpp for the rules). Progress and the closing table go to
@@ -32,6 +32,7 @@ using namespace needlesteer::cli;  // and through it every layer (core/layers.hp
 struct StudyArgs {
   std::string file, db, shard;
   std::vector<std::string> set, variants;
+  std::vector<int> trial_indices;
   int threads = 0;
   int trials = 0;
   bool fresh = false;
@@ -117,6 +118,7 @@ int run(const StudyArgs& args, bool trials_given) {
   options.threads = threads;
   options.shard = shard;
   options.variants = args.variants;
+  options.trial_indices = args.trial_indices;
   options.stop = &stop;
   options.observer = &progress;
   const RunReport report = run_study(study, programs, db, options);
@@ -148,6 +150,9 @@ const cli::Registrar kRegister{
       cmd->add_option("--shard", args->shard, "run only trials with index % N == I (I/N, e.g. 0/4)");
       cmd->add_option("--variant", args->variants,
                       "run only this variant (by name; repeatable); a later run without it resumes the others");
+      cmd->add_option("--trial", args->trial_indices,
+                      "run only the trial with this index (repeatable): its seed and drawn values are those of the "
+                      "whole study's trial");
       cmd->add_option("--set", args->set, "override a key: key.path=value (repeatable)");
       cmd->add_flag("--fresh", args->fresh, "delete the database first and start over");
       cmd->add_flag("--quiet", args->quiet, "no progress or summary on stderr");

@@ -1,7 +1,10 @@
 // needlesteer train FILE.yaml [--set key.path=value ...] [--threads N] [--quiet] [--import MODULE.pt]
+//                             [--guard-for MODEL.nsmodel]
 // needlesteer train --reference
 // Trains the learned inverse model on a study's samples (schema/train.md), writes the model file
-// and the training_run row; --import brings a TorchScript module's weights in instead.
+// and the training_run row; --import brings a TorchScript module's weights in instead;
+// --guard-for fits the out-of-distribution guard of an existing model on the file's data and
+// split and writes it into that model (same weights), without training.
 // SIGINT/SIGTERM: the best model so far is written, the run stored 'interrupted', exit 130.
 #include <iostream>
 #include <memory>
@@ -20,7 +23,7 @@ using namespace needlesteer;
 using namespace needlesteer::cli;  // and through it every layer (core/layers.hpp)
 
 struct TrainArgs {
-  std::string file, import_module;
+  std::string file, import_module, guard_for;
   std::vector<std::string> set;
   int threads = 0;
   bool quiet = false;
@@ -43,6 +46,7 @@ int run(const TrainArgs& args, bool threads_given) {
   for (const auto& s : args.set) fallback += " --set '" + s + "'";
   if (threads_given) fallback += " --threads " + std::to_string(args.threads);
   if (!args.import_module.empty()) fallback += " --import " + args.import_module;
+  if (!args.guard_for.empty()) fallback += " --guard-for " + args.guard_for;
 
   StopFlag stop{false};
   StopSignals signals(stop);
@@ -51,6 +55,11 @@ int run(const TrainArgs& args, bool threads_given) {
   options.stop = &stop;
   options.command_line = learn::this_command_line(fallback);
   options.import_module = args.import_module;
+  if (!args.guard_for.empty()) {
+    if (!args.import_module.empty()) throw CLI::ValidationError("--guard-for", "cannot be combined with --import");
+    learn::add_guard(spec, args.guard_for, options);
+    return exit_code::kOk;
+  }
   const learn::RunOutcome outcome = learn::run_training(spec, options);
   return outcome.status == "interrupted" ? exit_code::kInterrupted : exit_code::kOk;
 }
@@ -67,6 +76,9 @@ const cli::Registrar kRegister{
       cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
       cmd->add_option("--import", args->import_module,
                       "evaluate and store a TorchScript module's weights instead of training (schema/model_format.md)");
+      cmd->add_option("--guard-for", args->guard_for,
+                      "fit the guard (controller.guard) of this existing model file on the training file's data and "
+                      "split, and write it into the model; no training");
       cmd->add_flag("--reference", args->reference, "print the training-file reference (schema/train.md) and exit");
       cmd->callback([args, threads, &result] { result = run(*args, threads->count() > 0); });
     }};

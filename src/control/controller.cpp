@@ -1,6 +1,7 @@
 #include "control/controller.hpp"
 #include "core/layers.hpp"
 
+#include "control/guarded_controller.hpp"
 #include "control/iso_constraint_controller.hpp"
 #include "control/learned_controller.hpp"
 #include "control/obj_constraint_controller.hpp"
@@ -26,6 +27,7 @@ std::unique_ptr<Controller> make_controller(const ControllerConfig& config, cons
     return std::make_unique<ObjConstraintController>(config.obj, config.weights, setup);
   if (config.kind == "fcn" || config.kind == "rfcn") {
     if (!setup.model) throw InputError("controller.model", "controller " + config.kind + " needs a model file");
+    if (config.guard.enabled) return std::make_unique<GuardedController>(config, setup);
     return std::make_unique<LearnedController>(config.kind, *setup.model, setup);
   }
   throw InputError("controller.kind", "unknown controller '" + config.kind +

@@ -11,6 +11,7 @@
 // iso-constraint Jacobian, eq. 10) asks the ObjectiveProbe, which the trial program implements
 // on a copy of this step's prepared state (same matrices, different base pose).
 #include <memory>
+#include <optional>
 #include <string_view>
 
 #include "control/controller_config.hpp"
@@ -75,6 +76,12 @@ struct ControllerSetup {
   std::shared_ptr<const nn::ModelFile> model;  // fcn / rfcn: the variant's model file, read once
 };
 
+/// A guarded learned controller's record of one step (controller.guard).
+struct GuardRecord {
+  double score = 0.0;        // the network input's out-of-distribution score (1: the threshold)
+  bool handed_over = false;  // the fallback commanded the step
+};
+
 class Controller {
  public:
   virtual ~Controller() = default;
@@ -89,6 +96,14 @@ class Controller {
   /// does not (open-loop, the learned ones) is asked before the step's mechanics are prepared,
   /// and those then skip what only another base pose would need (control/insertion_trial.hpp).
   virtual bool reads_prepared_step() const { return true; }
+  /// A controller whose need of the prepared step changes from step to step (a guarded learned
+  /// controller: its network does not read it, its fallback does) returns true; the program
+  /// then asks needs_prepared_step before each step's mechanics, with the step's observation
+  /// (a context without probe, sim, state and next), and prepares the step accordingly.
+  virtual bool decides_per_step() const { return false; }
+  virtual bool needs_prepared_step(const ControlContext& /*observed*/) { return reads_prepared_step(); }
+  /// The guard's record of the last command, for a controller with a guard.
+  virtual std::optional<GuardRecord> guard_record() const { return std::nullopt; }
 };
 
 /// Clamps a pose increment to the robot's speed limits over one period: translation to

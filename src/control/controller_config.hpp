@@ -170,6 +170,33 @@ struct InternalModelConfig {
   }
 };
 
+/// fcn / rfcn with an out-of-distribution guard (nn/input_guard.hpp, in the model file): when
+/// the score of the network's input rises above 1 the fallback commands, for at least
+/// hold_steps, until the score is below release again.
+struct GuardConfig {
+  bool enabled = false;
+  std::string fallback = "obj-constraint";  // obj-constraint | iso-constraint
+  double release = 0.8;                     // the score the network gets its steps back under
+  int hold_steps = 25;                      // control steps the fallback keeps at least
+
+  void visit_fields(ConfigVisitor& v) {
+    v.flag("enabled", enabled,
+           {"fcn / rfcn: score every step's network input against the model file's guard (its training data) and "
+            "hand the step to the fallback above 1; the model file must hold a guard (needlesteer train writes one)",
+            "chosen: off (the paper's controllers); the *-guarded variants: on"});
+    v.choice("fallback", fallback, {"obj-constraint", "iso-constraint"},
+             {"the controller that commands while the network's input is outside what it knows (with "
+              "controller.obj / controller.iso and the weights)",
+              "chosen: obj-constraint (its step is the cheaper of the two)"});
+    v.quantity("release", release, Dimension::kDimensionless, Bounds{0.0, 1.0, true, false},
+               {"hysteresis: the network commands again once the score is below this (and hold_steps have passed)",
+                "chosen: 0.8"});
+    v.integer("hold_steps", hold_steps, Bounds::at_least(1),
+              {"the fewest control steps the fallback commands once it took over (no hand-over every other step)",
+               "chosen: 25 (0.5 s at 50 Hz)"});
+  }
+};
+
 struct ControllerConfig {
   std::string kind = "open-loop";  // open-loop | obj-constraint | iso-constraint | fcn | rfcn
   ObjectiveWeights weights;
@@ -177,6 +204,7 @@ struct ControllerConfig {
   IsoConstraintConfig iso;
   ObjConstraintConfig obj;
   std::string model;                   // fcn / rfcn: the .nsmodel file, relative to the study file's folder
+  GuardConfig guard;                   // fcn / rfcn: the out-of-distribution guard and its fallback
   InternalModelConfig internal_model;  // iso / obj: the controller's model of the world
 
   void visit_fields(ConfigVisitor& v) {
@@ -198,6 +226,9 @@ struct ControllerConfig {
     v.text("model", model,
            {"fcn / rfcn: the trained model file (.nsmodel, made by `needlesteer train`; schema/model_format.md), "
             "relative to the study file's folder; its architecture must be kind's"});
+    visit_section(v, "guard", guard,
+                  {"fcn / rfcn: the out-of-distribution guard of the network's input and the controller that takes "
+                   "over above it"});
     visit_section(v, "internal_model", internal_model,
                   {"iso-constraint / obj-constraint (also as dataset.label_with): the controller's own model of the "
                    "tissue and the insertion as factors on the world's values; its state is synchronized from the "

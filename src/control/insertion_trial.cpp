@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "control/guarded_controller.hpp"
 #include "control/internal_model.hpp"
 #include "core/error.hpp"
 #include "core/stopwatch.hpp"
@@ -51,6 +52,7 @@ InsertionModel::InsertionModel(const TrialConfig& config, const std::string& bas
     if (nn::network_kind_name(learned_->arch.kind) != config.controller.kind)
       throw InputError(file.string(), "holds an " + std::string(nn::network_kind_name(learned_->arch.kind)) +
                                           " network; controller.kind is " + config.controller.kind);
+    if (config.controller.guard.enabled && !learned_->guard) throw InputError(file.string(), guard_missing_text());
   }
   const std::string& label_with = config.dataset.label_with;
   if (label_with != "self" && !config.dataset.record)
@@ -229,8 +231,37 @@ StepSample InsertionRun::step(const Vec6* external_delta_x) {
   // A controller that does not read the prepared step (open-loop, the learned ones) commands from
   // the EEF pose and T alone, before the step's mechanics; they are then prepared for the pose the
   // robot reaches, without the base-response columns that only a step finished at other poses needs.
-  const bool command_first = (external_delta_x || !controller_->reads_prepared_step()) &&
-                             !(labeller_ && labeller_->reads_prepared_step()) && !controller_sim_;
+  bool command_first = (external_delta_x || !controller_->reads_prepared_step()) &&
+                       !(labeller_ && labeller_->reads_prepared_step()) && !controller_sim_;
+  ControlContext ctx;
+  ctx.step = step_;
+  ctx.t = t;
+  ctx.dt = dt;
+  ctx.eef = base_now;
+  ctx.cmd = robot_->commanded_pose();
+  // What the controller observes: T and its geometry, from the state's positions (the prepare
+  // below changes none of them).
+  const auto observe = [&] {
+    const ObjectiveReferences now = references(state_, t, Aim::kControl);
+    ctx.objectives = objectives_against(state_, now);
+    ctx.tip_direction = state_.needle.tip_direction().normalized();
+    ctx.aim_direction = now.target_tangent.normalized();
+    ctx.entry_point = now.entry_point;
+    // The reference's feed-forward: where the virtual target goes over this period (the path in
+    // the tissue as it is now; the inverse controllers aim at t + dt the same way).
+    ctx.target_step = references(state_, t + dt, Aim::kRecord).target - now.target;
+    ctx.weighted = weighted_objectives(ctx.objectives, c.controller.weights);
+  };
+  // A guarded learned controller decides from the observation whether this step needs the
+  // prepared step (its fallback does, its network does not).
+  const bool decides = !command_first && !external_delta_x && controller_->decides_per_step() &&
+                       !(labeller_ && labeller_->reads_prepared_step()) && !controller_sim_;
+  Stopwatch decide;
+  if (decides) {
+    observe();
+    command_first = !controller_->needs_prepared_step(ctx);
+  }
+  const double decide_ms = decides ? decide.elapsed_ms() : 0.0;
   if (!command_first) {
     // Registration: the controller's model starts the step from the world's state (copied
     // before the world's prepare, which updates the element rotations; the model's prepare
@@ -239,26 +270,12 @@ StepSample InsertionRun::step(const Vec6* external_delta_x) {
     sim_->prepare(state_, base_now);
   }
 
-  ControlContext ctx;
-  ctx.step = step_;
-  ctx.t = t;
-  ctx.dt = dt;
-  ctx.eef = base_now;
-  ctx.cmd = robot_->commanded_pose();
   Stopwatch inv;
   // The controller's model: its own prepared step (timed as the controller's work), or the world's.
   Simulator& model_sim = controller_sim_ ? *controller_sim_ : *sim_;
   SimState& model_state = controller_sim_ ? controller_state_ : state_;
   if (controller_sim_) controller_sim_->prepare(controller_state_, base_now);
-  const ObjectiveReferences now = references(state_, t, Aim::kControl);
-  ctx.objectives = objectives_against(state_, now);
-  ctx.tip_direction = state_.needle.tip_direction().normalized();
-  ctx.aim_direction = now.target_tangent.normalized();
-  ctx.entry_point = now.entry_point;
-  // The reference's feed-forward: where the virtual target goes over this period (the path in
-  // the tissue as it is now; the inverse controllers aim at t + dt the same way).
-  ctx.target_step = references(state_, t + dt, Aim::kRecord).target - now.target;
-  ctx.weighted = weighted_objectives(ctx.objectives, c.controller.weights);
+  if (!decides) observe();
   const PreparedStepProbe probe(*this, model_sim, model_state, t + dt, probe_scratch_);
   if (!command_first) {
     ctx.probe = &probe;
@@ -267,7 +284,8 @@ StepSample InsertionRun::step(const Vec6* external_delta_x) {
     ctx.next = references(model_state, t + dt, Aim::kControl);
   }
   const Vec6 delta = external_delta_x ? *external_delta_x : controller_->command(ctx);
-  const double inv_ms = inv.elapsed_ms();
+  const double inv_ms = inv.elapsed_ms() + decide_ms;
+  const std::optional<GuardRecord> guard = external_delta_x ? std::nullopt : controller_->guard_record();
   if (!delta.allFinite()) throw NumericalError("controller returned a non-finite Delta X");
   sample_.step = step_;
   sample_.input << ctx.eef.to_vector(), ctx.objectives.vector();
@@ -331,6 +349,11 @@ StepSample InsertionRun::step(const Vec6* external_delta_x) {
   s.solver_iterations = rep.solver_iterations;
   s.solver_residual = rep.solver_residual;
   s.pcg_iterations = rep.pcg_iterations;
+  if (guard) {
+    s.guard_score = guard->score;
+    s.handed_over = guard->handed_over ? 1 : 0;
+    handed_over_steps_ = std::max(handed_over_steps_, 0) + s.handed_over;
+  }
   return s;
 }
 
@@ -385,6 +408,7 @@ class InsertionTrialProgram final : public TrialProgram {
     if (run->steps_done() > 0 && rec.shape_every > 0 && (r.shapes.empty() || r.shapes.back().step != last.step))
       r.shapes.push_back(run->shape());
     r.n_steps = run->steps_done();
+    r.handed_over_steps = run->handed_over_steps();
     r.wall_s = wall.elapsed_ms() / 1000.0;
     return r;
   }

@@ -89,6 +89,8 @@ class InsertionRun {
   bool stalled(std::string* why = nullptr) const;
 
   int steps_done() const { return step_; }
+  /// controller.guard: the steps its fallback commanded so far; -1 without a guard.
+  int handed_over_steps() const { return handed_over_steps_; }
   /// The learning sample of the last step (paper eq. 11-13): the EEF pose and T the controller
   /// saw, the Delta X it commanded (dataset.label_with: the expert's Delta X for that state,
   /// and the command actually executed beside it).
@@ -145,6 +147,7 @@ class InsertionRun {
   std::unique_ptr<Controller> labeller_;  // dataset.label_with: the expert asked at every step
   LearningSample sample_;
   int step_ = 0;
+  int handed_over_steps_ = -1;
   double t_ = 0.0;                // s: time of the current state (step_ * dt)
   double end_reached_at_ = -1.0;  // s: when the virtual target reached the end (-1: not yet)
   // The stall window: per step of the last second, the inserted depth and the base's position

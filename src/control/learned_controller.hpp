@@ -9,6 +9,7 @@
 // component about the base axis removed: no objective sees it, the experts never command it)
 // and the increment is clamped to the robot's speed limits over one period.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "control/controller.hpp"
@@ -23,12 +24,19 @@ class LearnedController final : public Controller {
   std::string_view name() const override { return kind_; }
   Vec6 command(const ControlContext& ctx) override;
   bool reads_prepared_step() const override { return false; }
+  /// The guard's score of this step's network input (the model file's guard; InvariantError
+  /// without one). Allocation-free.
+  double guard_score(const ControlContext& ctx);
 
  private:
+  const nn::SampleGeometry& observe(const ControlContext& ctx);  // builds input_
   std::string kind_;
   nn::InputLayout layout_;
   nn::InverseModel net_;
   Eigen::VectorXd input_;  // the layout's input, reused every step
+  nn::SampleGeometry geometry_;
+  std::optional<nn::InputGuard> guard_;
+  Eigen::VectorXd input_mean_, input_scale_, standardized_;
   RobotConfig robot_;
   double dt_;
 };

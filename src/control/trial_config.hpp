@@ -4,6 +4,7 @@
 // The YAML layout of a study mirrors this struct (study/ adds `study:` and `variants:`).
 #include "control/controller_config.hpp"
 #include "core/config.hpp"
+#include "core/parameter_draw.hpp"
 #include "fem/needle_config.hpp"
 #include "robot/robot_config.hpp"
 #include "scene/scene_config.hpp"
@@ -25,8 +26,12 @@ struct TrialConfig {
   RunConfig run;
   RecordConfig record;
   DatasetConfig dataset;
+  /// Keys drawn per trial (`{uniform: [a, b]}` where a number stands): the fields above hold a
+  /// placeholder for them until the runner draws a trial's values (study/drawn_program.hpp).
+  ParameterDraws draws;
 
   void visit_fields(ConfigVisitor& v) {
+    v.parameter_draws(draws);
     visit_section(v, "tissue", tissue, {"the tissue body"});
     visit_section(v, "needle", needle, {"the needle (beam FEM)"});
     visit_section(v, "start", start, {"where and how the needle starts"});

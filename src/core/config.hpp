@@ -9,6 +9,7 @@
 #include <functional>
 #include <initializer_list>
 #include <limits>
+#include <map>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -56,6 +57,10 @@ struct ListItems {
   std::string_view allowed;   // the reference's allowed column (a list of choices: its options)
 };
 
+struct ParameterDraw;  // core/parameter_draw.hpp
+/// Key path ("tissue.material.young_modulus") -> the distribution its value is drawn from per trial.
+using ParameterDraws = std::map<std::string, ParameterDraw>;
+
 class ConfigVisitor {
  public:
   virtual ~ConfigVisitor() = default;
@@ -79,6 +84,9 @@ class ConfigVisitor {
   virtual void integer_list(std::string_view key, std::vector<int>& value, ListItems items, Bounds bounds, Doc doc) = 0;
   /// A nested mapping; `body` visits its fields.
   virtual void section(std::string_view key, Doc doc, const std::function<void(ConfigVisitor&)>& body) = 0;
+  /// The per-trial draws of the keys visited after it at this level and below (a config whose
+  /// numbers may be drawn calls it first): the YAML reader fills them, the writer prints them.
+  virtual void parameter_draws(ParameterDraws& /*draws*/) {}
 };
 
 /// A choice held as an enum, so the step compares enumerators, not strings: `names` spells the

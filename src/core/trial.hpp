@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/parameter_draw.hpp"
 #include "core/pose.hpp"
 
 namespace needlesteer {
@@ -45,6 +46,8 @@ struct StepSample {
   int solver_iterations = 0;           // Gauss-Seidel iterations
   double solver_residual = 0.0;        // final Gauss-Seidel residual
   int pcg_iterations = 0;              // the tissue free motion's PCG iterations (0: a direct solve)
+  double guard_score = kNaN;           // controller.guard: the input's out-of-distribution score (NaN: no guard)
+  int handed_over = -1;  // controller.guard: 1 the fallback commanded the step, 0 the network; -1 no guard
 };
 
 using Vec14 = Eigen::Matrix<double, 14, 1>;
@@ -82,6 +85,8 @@ struct TrialResult {
   std::vector<StepSample> steps;  // recorded (decimated) steps; the last step is always kept
   std::vector<NeedleShape> shapes;
   std::vector<LearningSample> samples;  // dataset.record: every dataset.every-th control step
+  std::vector<DrawnValue> parameters;   // the values this trial drew for the study's drawn keys (SI)
+  int handed_over_steps = -1;           // controller.guard: control steps the fallback commanded; -1 no guard
   double wall_s = 0.0;                  // wall time of the trial
 };
 

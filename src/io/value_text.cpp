@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "core/parameter_draw.hpp"
 #include "core/quoted_text.hpp"
 
 namespace needlesteer::io {
@@ -65,6 +66,19 @@ std::string format_vector3(const Vec3& v) {
   std::string s = "[";
   s.append(format_number(v.x())).append(", ").append(format_number(v.y())).append(", ");
   return s.append(format_number(v.z())).append("]");
+}
+
+std::string format_draw(const ParameterDraw& d) {
+  if (d.kind == DrawKind::kUnitVector) return "{unit_vector: any}";
+  const auto w = static_cast<std::size_t>(d.width);
+  std::vector<std::string> items;
+  for (std::size_t i = 0; i + w <= d.values.size(); i += w)
+    items.push_back(w == 3 ? format_vector3(Vec3(d.values[i], d.values[i + 1], d.values[i + 2]))
+                           : format_number(d.values[i]));
+  const char* name = d.kind == DrawKind::kUniform      ? "uniform"
+                     : d.kind == DrawKind::kLogUniform ? "log_uniform"
+                                                       : "choice";
+  return "{" + std::string(name) + ": " + format_list(items) + "}";
 }
 
 }  // namespace needlesteer::io

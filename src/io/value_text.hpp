@@ -25,4 +25,7 @@ std::string format_list(const std::vector<std::string>& items);
 /// "[x, y, z]" with format_number.
 std::string format_vector3(const Vec3& v);
 
+/// A per-trial draw as YAML reads it back: "{uniform: [5000, 50000]}", "{unit_vector: any}".
+std::string format_draw(const ParameterDraw& d);
+
 }  // namespace needlesteer::io

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "core/parameter_draw.hpp"
 #include "io/key_suggestion.hpp"
 #include "io/value_text.hpp"
 
@@ -67,46 +68,40 @@ struct Entry {
   YAML::Node value;
 };
 
+void apply_to(const YAML::Node& node, const YamlSource& source, const VisitBody& body, const std::string& path,
+              const std::vector<std::string>& skipped, ParameterDraws* draws, const std::string& config_path);
+
 class Reader final : public ConfigVisitor {
  public:
-  Reader(const YamlSource& source, std::string path, std::vector<Entry> entries)
-      : source_(source), path_(std::move(path)), entries_(std::move(entries)) {}
+  Reader(const YamlSource& source, std::string path, std::vector<Entry> entries, ParameterDraws* draws,
+         std::string config_path)
+      : source_(source),
+        path_(std::move(path)),
+        entries_(std::move(entries)),
+        draws_(draws),
+        config_path_(std::move(config_path)) {}
+
+  void parameter_draws(ParameterDraws& draws) override { draws_ = &draws; }
 
   void quantity(std::string_view key, double& value, Dimension dim, Bounds bounds, Doc) override {
     const Entry* e = find(key);
     if (!e) return;
+    if (read_draw(*e, 1, false, dim, bounds)) return;
     value = read_quantity(e->value, dim, bounds, path_ + e->key);
   }
 
   void vector3(std::string_view key, Vec3& value, Dimension dim, Doc) override {
     const Entry* e = find(key);
     if (!e) return;
-    const std::string kp = path_ + e->key;
-    if (!e->value.IsSequence() || e->value.size() != 3)
-      fail(e->value, kp,
-           "got " + yaml_kind_name(e->value) + "; expected a list of 3 values [x, y, z], each " +
-               quantity_expected(dim));
-    for (std::size_t i = 0; i < 3; ++i)
-      value[static_cast<Eigen::Index>(i)] =
-          read_quantity(e->value[i], dim, Bounds::any(), kp + "[" + std::to_string(i) + "]");
+    if (read_draw(*e, 3, false, dim, Bounds::any())) return;
+    value = read_vector3(e->value, dim, path_ + e->key);
   }
 
   void integer(std::string_view key, int& value, Bounds bounds, Doc) override {
     const Entry* e = find(key);
     if (!e) return;
-    const std::string kp = path_ + e->key;
-    const std::string s = scalar(e->value, kp, "an integer");
-    long long x = 0;
-    const char* first = s.data();
-    const char* last = s.data() + s.size();
-    if (first != last && *first == '+') ++first;
-    const auto [ptr, ec] = std::from_chars(first, last, x);
-    if (ec != std::errc() || ptr != last || first == last)
-      fail(e->value, kp, "'" + s + "' is not an integer; expected an integer " + format_bounds(bounds));
-    if (!bounds.contains(static_cast<double>(x)) || x < std::numeric_limits<int>::min() ||
-        x > std::numeric_limits<int>::max())
-      fail(e->value, kp, s + " is out of range; expected " + format_bounds(bounds));
-    value = static_cast<int>(x);
+    if (read_draw(*e, 1, true, Dimension::kDimensionless, bounds)) return;
+    value = read_integer(e->value, bounds, path_ + e->key);
   }
 
   void seed(std::string_view key, unsigned long long& value, Doc) override {
@@ -207,7 +202,7 @@ class Reader final : public ConfigVisitor {
   void section(std::string_view key, Doc, const std::function<void(ConfigVisitor&)>& body) override {
     const Entry* e = find(key);
     if (!e) return;
-    apply_yaml(e->value, source_, body, path_ + e->key + ".");
+    apply_to(e->value, source_, body, path_ + e->key + ".", {}, draws_, config_path_ + e->key + ".");
   }
 
  private:
@@ -236,6 +231,107 @@ class Reader final : public ConfigVisitor {
     return n.Scalar();
   }
 
+  int read_integer(const YAML::Node& n, const Bounds& bounds, const std::string& kp) const {
+    const std::string s = scalar(n, kp, "an integer");
+    long long x = 0;
+    const char* first = s.data();
+    const char* last = s.data() + s.size();
+    if (first != last && *first == '+') ++first;
+    const auto [ptr, ec] = std::from_chars(first, last, x);
+    if (ec != std::errc() || ptr != last || first == last)
+      fail(n, kp, "'" + s + "' is not an integer; expected an integer " + format_bounds(bounds));
+    if (!bounds.contains(static_cast<double>(x)) || x < std::numeric_limits<int>::min() ||
+        x > std::numeric_limits<int>::max())
+      fail(n, kp, s + " is out of range; expected " + format_bounds(bounds));
+    return static_cast<int>(x);
+  }
+
+  Vec3 read_vector3(const YAML::Node& n, Dimension dim, const std::string& kp) const {
+    if (!n.IsSequence() || n.size() != 3)
+      fail(n, kp,
+           "got " + yaml_kind_name(n) + "; expected a list of 3 values [x, y, z], each " + quantity_expected(dim));
+    Vec3 v;
+    for (std::size_t i = 0; i < 3; ++i)
+      v[static_cast<Eigen::Index>(i)] = read_quantity(n[i], dim, Bounds::any(), kp + "[" + std::to_string(i) + "]");
+    return v;
+  }
+
+  // A drawn value (`{uniform: [a, b]}`, `{log_uniform: [a, b]}`, `{choice: [a, b, ...]}`, and for
+  // vectors `{unit_vector: any}`): recorded in the draws, true. A plain value: the key's earlier
+  // draw (a base study's) is dropped, false.
+  bool read_draw(const Entry& e, int width, bool integer, Dimension dim, const Bounds& bounds) {
+    const std::string kp = path_ + e.key;
+    const std::string config_key = config_path_ + e.key;
+    if (!e.value.IsMap()) {
+      if (draws_) draws_->erase(config_key);
+      return false;
+    }
+    std::vector<std::string> kinds = {"uniform", "choice"};
+    if (!integer) kinds.insert(kinds.begin() + 1, "log_uniform");
+    if (width == 3) kinds.push_back("unit_vector");
+    const std::string forms = width == 3 ? "{uniform: [[x, y, z], [x, y, z]]}, {choice: [[x, y, z], ...]} or "
+                                           "{unit_vector: any}"
+                                         : (integer ? "{uniform: [a, b]} or {choice: [a, b, ...]}"
+                                                    : "{uniform: [a, b]}, {log_uniform: [a, b]} or {choice: [a, ...]}");
+    if (!draws_)
+      fail(e.value, kp,
+           "got a mapping; a value drawn per trial (" + forms +
+               ") is allowed in a trial's keys only, and this key is not one");
+    if (e.value.size() != 1)
+      fail(e.value, kp,
+           "got a mapping of " + std::to_string(e.value.size()) + " keys; a drawn value is one of " + forms);
+    const std::string kind = e.value.begin()->first.Scalar();
+    if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) {
+      if (closest_match(kind, kinds))  // a misspelt distribution
+        fail(e.value.begin()->first, kp, with_options("'" + kind + "' is not a distribution", kind, kinds));
+      fail(e.value, kp,
+           "got a mapping; expected " +
+               (integer      ? "an integer " + format_bounds(bounds)
+                : width == 3 ? "a list of 3 values [x, y, z], each " + quantity_expected(dim)
+                             : quantity_expected(dim)) +
+               ", or a value drawn per trial: " + forms);
+    }
+    const YAML::Node arg = e.value.begin()->second;
+    const std::string ap = kp + "." + kind;
+    ParameterDraw d;
+    d.width = width;
+    d.integer = integer;
+    d.where = yaml_where(e.value, source_);
+    const auto one = [&](const YAML::Node& n, const std::string& at) {
+      if (width == 3) {
+        const Vec3 v = read_vector3(n, dim, at);
+        d.values.insert(d.values.end(), v.data(), v.data() + 3);
+      } else {
+        d.values.push_back(integer ? read_integer(n, bounds, at) : read_quantity(n, dim, bounds, at));
+      }
+    };
+    if (kind == "uniform" || kind == "log_uniform") {
+      d.kind = kind == "uniform" ? DrawKind::kUniform : DrawKind::kLogUniform;
+      if (!arg.IsSequence() || arg.size() != 2) fail(arg, ap, "got " + yaml_kind_name(arg) + "; expected [low, high]");
+      one(arg[0], ap + "[0]");
+      one(arg[1], ap + "[1]");
+      for (int k = 0; k < width; ++k) {
+        const double lo = d.values[static_cast<std::size_t>(k)], hi = d.values[static_cast<std::size_t>(width + k)];
+        if (!(lo < hi) && !(width == 3 && lo == hi))
+          fail(arg, ap,
+               "the low end must be below the high end (got " + format_number(lo) + " and " + format_number(hi) + ")");
+        if (d.kind == DrawKind::kLogUniform && !(lo > 0.0))
+          fail(arg, ap, "log_uniform needs a low end > 0 (got " + format_number(lo) + ")");
+      }
+    } else if (kind == "choice") {
+      d.kind = DrawKind::kChoice;
+      if (!arg.IsSequence() || arg.size() == 0)
+        fail(arg, ap, "got " + yaml_kind_name(arg) + "; expected a non-empty list of values");
+      for (std::size_t i = 0; i < arg.size(); ++i) one(arg[i], ap + "[" + std::to_string(i) + "]");
+    } else {
+      d.kind = DrawKind::kUnitVector;
+      if (!arg.IsScalar() || arg.Scalar() != "any")
+        fail(arg, ap, "got " + yaml_kind_name(arg) + "; expected any (a direction uniform on the sphere)");
+    }
+    (*draws_)[config_key] = std::move(d);
+    return true;
+  }
+
   double read_quantity(const YAML::Node& n, Dimension dim, const Bounds& bounds, const std::string& kp) const {
     const std::string s = scalar(n, kp, quantity_expected(dim));
     double x = 0.0;
@@ -256,6 +352,8 @@ class Reader final : public ConfigVisitor {
   const YamlSource& source_;
   std::string path_;
   std::vector<Entry> entries_;
+  ParameterDraws* draws_;    // bound by parameter_draws(); null: no key here may be drawn
+  std::string config_path_;  // the key path relative to the config whose draws these are
   YAML::Node empty_list_{YAML::NodeType::Sequence};
 };
 
@@ -273,8 +371,10 @@ std::vector<std::string> config_keys(const VisitBody& body) {
   return lister.keys;
 }
 
-void apply_yaml(const YAML::Node& node, const YamlSource& source, const VisitBody& body, const std::string& path,
-                const std::vector<std::string>& skipped) {
+namespace {
+
+void apply_to(const YAML::Node& node, const YamlSource& source, const VisitBody& body, const std::string& path,
+              const std::vector<std::string>& skipped, ParameterDraws* draws, const std::string& config_path) {
   const std::string where_path = path.empty() ? "the study" : path.substr(0, path.size() - 1);
   if (node.IsNull()) return;
   if (!node.IsMap())
@@ -302,8 +402,15 @@ void apply_yaml(const YAML::Node& node, const YamlSource& source, const VisitBod
     for (const auto& s : skipped) skip = skip || s == key;
     if (!skip) entries.push_back({key, k, it->second});
   }
-  Reader reader(source, path, std::move(entries));
+  Reader reader(source, path, std::move(entries), draws, config_path);
   body(reader);
+}
+
+}  // namespace
+
+void apply_yaml(const YAML::Node& node, const YamlSource& source, const VisitBody& body, const std::string& path,
+                const std::vector<std::string>& skipped) {
+  apply_to(node, source, body, path, skipped, nullptr, "");
 }
 
 }  // namespace needlesteer::io

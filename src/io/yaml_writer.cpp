@@ -1,6 +1,7 @@
 #include "io/yaml_writer.hpp"
 #include "core/layers.hpp"
 
+#include "core/parameter_draw.hpp"
 #include "io/value_text.hpp"
 
 namespace needlesteer::io {
@@ -8,13 +9,17 @@ namespace {
 
 class Writer final : public ConfigVisitor {
  public:
-  Writer(std::string& out, int indent, std::string prefix, const FlatValues* baseline, FlatValues* flat)
+  Writer(std::string& out, int indent, std::string prefix, const FlatValues* baseline, FlatValues* flat,
+         const ParameterDraws* draws)
       : out_(out),
         pad_(static_cast<std::size_t>(indent), ' '),
         indent_(indent),
         prefix_(std::move(prefix)),
         baseline_(baseline),
-        flat_(flat) {}
+        flat_(flat),
+        draws_(draws) {}
+
+  void parameter_draws(ParameterDraws& draws) override { draws_ = &draws; }
 
   void quantity(std::string_view key, double& value, Dimension dim, Bounds, Doc) override {
     leaf(key, format_number(value), si_unit(dim));
@@ -42,7 +47,7 @@ class Writer final : public ConfigVisitor {
   }
   void section(std::string_view key, Doc, const std::function<void(ConfigVisitor&)>& body) override {
     std::string inner;
-    Writer child(inner, indent_ + 2, prefix_ + std::string(key) + ".", baseline_, flat_);
+    Writer child(inner, indent_ + 2, prefix_ + std::string(key) + ".", baseline_, flat_, draws_);
     body(child);
     if (inner.empty()) {
       if (!baseline_) out_ += pad_ + std::string(key) + ": {}\n";
@@ -52,8 +57,11 @@ class Writer final : public ConfigVisitor {
   }
 
  private:
-  void leaf(std::string_view key, const std::string& text, std::string_view unit) {
+  void leaf(std::string_view key, std::string text, std::string_view unit) {
     const std::string path = prefix_ + std::string(key);
+    if (draws_) {  // a value drawn per trial: its distribution stands for the value
+      if (const auto it = draws_->find(path); it != draws_->end()) text = format_draw(it->second);
+    }
     if (flat_) (*flat_)[path] = text;
     if (baseline_) {
       const auto it = baseline_->find(path);
@@ -70,13 +78,14 @@ class Writer final : public ConfigVisitor {
   std::string prefix_;
   const FlatValues* baseline_;
   FlatValues* flat_;
+  const ParameterDraws* draws_;
 };
 
 }  // namespace
 
 std::string write_yaml(const VisitBody& body, int indent, const FlatValues* baseline, FlatValues* flat) {
   std::string out;
-  Writer w(out, indent, "", baseline, flat);
+  Writer w(out, indent, "", baseline, flat, nullptr);
   body(w);
   return out;
 }

@@ -180,6 +180,30 @@ struct OutputConfig {
   }
 };
 
+/// `guard:` the out-of-distribution guard written into the model (nn/input_guard.hpp), fitted on
+/// the training split's standardized inputs, its threshold on the validation split's.
+struct GuardTrainingConfig {
+  bool calibrate = true;
+  double quantile = 0.999;
+  double margin = 1.5;
+  double ridge = 1e-6;
+
+  void visit_fields(ConfigVisitor& v) {
+    v.flag("calibrate", calibrate,
+           {"write a guard into the model file (format version 2; controller.guard uses it); false: none (version 1, "
+            "which older programs read). Skipped, with a message, when the training split has no more rows than "
+            "inputs"});
+    v.quantity("quantile", quantile, Dimension::kDimensionless, Bounds{0.0, 1.0, true, false},
+               {"the share of validation rows whose distance stays under the threshold's base", "chosen: 0.999"});
+    v.quantity("margin", margin, Dimension::kDimensionless, Bounds::positive(),
+               {"threshold = margin x that quantile's distance: score 1 is that far", "chosen: 1.5"});
+    v.quantity("ridge", ridge, Dimension::kDimensionless, Bounds::positive(),
+               {"added to the training inputs' covariance (standardized units): an input the training data never "
+                "varied is scored against this variance",
+                "chosen: 1e-6"});
+  }
+};
+
 /// The training file: its sections in file order.
 struct TrainingConfig {
   void visit_fields(ConfigVisitor& v) {
@@ -189,6 +213,7 @@ struct TrainingConfig {
     visit_section(v, "network", network, {"the architecture (schema/model_format.md)"});
     visit_section(v, "optimizer", optimizer, {"Adam, mini-batches, early stopping, the learning-rate schedule"});
     visit_section(v, "output", output, {"the model file and the database of the run"});
+    visit_section(v, "guard", guard, {"the out-of-distribution guard written with the model (controller.guard)"});
   }
 
   TrainSettings train;
@@ -196,6 +221,7 @@ struct TrainingConfig {
   NetworkConfig network;
   OptimizerConfig optimizer;
   OutputConfig output;
+  GuardTrainingConfig guard;
 };
 
 }  // namespace needlesteer::learn

@@ -33,10 +33,25 @@ struct Context {
   nn::Architecture arch;
   Dataset dataset;
   PreparedData data;
+  std::optional<nn::InputGuard> guard;  // guard.calibrate: fitted before the parts go to the trainer
 };
 
 void say(const RunOptions& o, const std::string& line) {
   if (o.log) *o.log << line << "\n" << std::flush;
+}
+
+void calibrate(Context& c) {
+  if (!c.spec.config.guard.calibrate) return;
+  const std::int64_t n = c.arch.input_size, rows = c.data.samples(Part::kTrain);
+  if (rows <= n || c.data.samples(Part::kValidation) < 1) {
+    say(c.options, "guard: not fitted (" + std::to_string(rows) + " training rows for " + std::to_string(n) +
+                       " inputs): the model is written without one");
+    return;
+  }
+  c.guard = fit_guard(c.data, c.spec.config.guard);
+  say(c.options, "guard: Mahalanobis threshold " + std::to_string(c.guard->threshold) + " (" +
+                     std::to_string(c.spec.config.guard.margin) + " x the validation rows' " +
+                     std::to_string(c.spec.config.guard.quantile) + " quantile)");
 }
 
 RunStart run_start(const Context& c, const RunOutcome& o, std::optional<double> initial_loss) {
@@ -101,6 +116,7 @@ void finish(Context& c, TrainingRecorder& rec, RunOutcome& o, const nn::Weights&
   m.input_scaler = c.data.input_scaler;
   m.output_scaler = c.data.output_scaler;
   m.weights = weights;
+  m.guard = c.guard;
   m.provenance_json =
       provenance_json(provenance_commands(c.dataset.databases, c.options.command_line), training_value(c, o, rmse));
   if (o.model_path.has_parent_path()) std::filesystem::create_directories(o.model_path.parent_path());
@@ -126,6 +142,7 @@ void import_module(Context& c, TrainingRecorder& rec, RunOutcome& o, const Stopw
   for (Eigen::Index i = 0; i < probe.size(); ++i) probe.data()[i] = static_cast<float>(rng.normal());
   const ImportedModule mod = import_torchscript(c.options.import_module, c.arch, probe);
   c.data = prepare_data(c.dataset, c.spec.config.data.split, c.spec.config.train.seed, mod.scalers);
+  calibrate(c);
   say(c.options, std::string("scalers: ") + (mod.scalers ? "the module's buffers" : "fitted on the training split"));
 
   TrainerOptions topt;
@@ -161,6 +178,7 @@ void train(Context& c, TrainingRecorder& rec, RunOutcome& o, const Stopwatch& wa
   const TrainingConfig& cfg = c.spec.config;
   const OptimizerConfig& opt = cfg.optimizer;
   c.data = prepare_data(c.dataset, cfg.data.split, cfg.train.seed);
+  calibrate(c);
   c.dataset.inputs.resize(0, 0);  // the standardized copies are all that training needs
   c.dataset.outputs.resize(0, 0);
   const TensorSet train_set(c.data.part(Part::kTrain));
@@ -250,6 +268,41 @@ void train(Context& c, TrainingRecorder& rec, RunOutcome& o, const Stopwatch& wa
 }
 
 }  // namespace
+
+nn::InputGuard fit_guard(const PreparedData& data, const GuardTrainingConfig& guard) {
+  nn::GuardCalibration cal;
+  cal.quantile = guard.quantile;
+  cal.margin = guard.margin;
+  cal.ridge = guard.ridge;
+  return nn::calibrate_guard(data.part(Part::kTrain).inputs, data.part(Part::kValidation).inputs, cal);
+}
+
+nn::ModelFile add_guard(const TrainingSpec& spec, const std::filesystem::path& model_path, const RunOptions& options) {
+  nn::ModelFile model = nn::read_model_file(model_path);
+  const nn::InputLayout layout = nn::model_layout(model);
+  if (layout != network_layout(spec.config.network))
+    throw InputError(model_path.string(), "holds a " + std::string(nn::layout_name(layout)) +
+                                              " network; the training file's network.layout is " +
+                                              spec.config.network.layout);
+  const Dataset dataset = load_dataset(spec.config.data, spec.database_paths(), spec.config.train.seed, layout);
+  say(options, "data: " + std::to_string(dataset.rows()) + " samples from " +
+                   std::to_string(dataset.insertions.size()) + " insertions");
+  // The model's own scalers: the guard scores the inputs the network standardizes.
+  const PreparedData data = prepare_data(dataset, spec.config.data.split, spec.config.train.seed,
+                                         Scalers{model.input_scaler, model.output_scaler});
+  model.guard = fit_guard(data, spec.config.guard);
+  io::Json provenance = io::parse_json(model.provenance_json).value;
+  provenance["guard"] = {{"command", options.command_line},
+                         {"datasets", datasets_value(dataset.databases)},
+                         {"program_version", kVersion},
+                         {"git_revision", kGitRevision}};
+  model.provenance_json = io::json_text(provenance, io::JsonLayout::kCompact);
+  nn::write_model_file(model_path, model);
+  say(options, "guard: threshold " + std::to_string(model.guard->threshold) + " on " +
+                   std::to_string(model.guard->validation_rows) + " validation rows; model " + model_path.string() +
+                   " (" + model.payload_hash + ")");
+  return model;
+}
 
 nn::InputLayout network_layout(const NetworkConfig& n) {
   const auto layout = nn::layout_from_name(n.layout);

@@ -41,6 +41,15 @@ struct RunOutcome {
 /// is not ours, a bad module); StoreError / other exceptions for runtime failures.
 RunOutcome run_training(const TrainingSpec& spec, const RunOptions& options);
 
+/// Adds (or replaces) the guard of the model file `model`: fitted as `needlesteer train` fits it
+/// (the training file's data, split and seed; `guard:`), in the model's own standardized inputs,
+/// and written back with the same weights and a provenance that records `command_line`. For a
+/// model trained before guards existed (`needlesteer train FILE --guard-for MODEL`).
+nn::ModelFile add_guard(const TrainingSpec& spec, const std::filesystem::path& model, const RunOptions& options);
+
+/// The guard fitted on a prepared split (training and validation parts; `guard:`).
+nn::InputGuard fit_guard(const PreparedData& data, const GuardTrainingConfig& guard);
+
 /// The architecture `network:` describes.
 nn::Architecture architecture_of(const NetworkConfig& network);
 /// network.layout as the nn layer's enum (InputError for a name it does not know).

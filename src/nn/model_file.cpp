@@ -109,6 +109,22 @@ std::vector<std::pair<std::string, std::vector<int>>> scaler_tensors(const Archi
           {"output_scale", {a.output_size}}};
 }
 
+// The guard's tensors, after the scalers (format version 2).
+std::vector<std::pair<std::string, std::vector<int>>> guard_tensors(const Architecture& a) {
+  return {{"guard_mean", {a.input_size}}, {"guard_whitening", {a.input_size, a.input_size}}};
+}
+
+void check_guard(const InputGuard& g, int n, const std::string& where) {
+  if (g.mean.size() != n || g.whitening.rows() != n || g.whitening.cols() != n)
+    throw InputError(where, "the guard is for " + std::to_string(g.mean.size()) + " inputs (whitening " +
+                                std::to_string(g.whitening.rows()) + " x " + std::to_string(g.whitening.cols()) +
+                                "), the network has " + std::to_string(n));
+  if (!g.mean.allFinite() || !g.whitening.allFinite())
+    throw InputError(where, "the guard holds a value that is not finite");
+  if (!(g.threshold > 0.0 && std::isfinite(g.threshold)))
+    throw InputError(where, "the guard's threshold is " + number_text(g.threshold) + ", expected > 0");
+}
+
 void check_scaler(const StandardScaler& s, int n, const std::string& name, const std::string& where) {
   if (s.mean.size() != n || s.scale.size() != n)
     throw InputError(where, name + " has " + std::to_string(s.mean.size()) + " means and " +
@@ -152,6 +168,8 @@ class Header {
     return *it;
   }
 
+  bool has(const char* name) const { return doc_.value.find(name) != doc_.value.end(); }
+
   std::string_view text(const char* name) const {
     for (const auto& [k, v] : doc_.members)
       if (k == name) return v;
@@ -192,6 +210,13 @@ class Field {
     if (!n_.is_string()) fail("is not a string");
     return n_.get<std::string>();
   }
+  double number() const {
+    if (!n_.is_number()) fail("is not a number");
+    const double v = n_.get<double>();
+    if (!std::isfinite(v)) fail("is not finite");
+    return v;
+  }
+  bool has(const char* key) const { return n_.is_object() && n_.find(key) != n_.end(); }
   Field list() const {
     if (!n_.is_array()) fail("is not a list");
     return *this;
@@ -484,12 +509,38 @@ ModelFile read_model_file(const fs::path& path) {
     scaler_dst[i]->resize(shape[0]);
     std::memcpy(scaler_dst[i]->data(), payload + e.offset, e.bytes);
   }
+  const bool has_guard = header.has("guard");
+  if (has_guard && version < 2)
+    throw InputError(where, "a guard in a format version " + std::to_string(version) + " file (guards are version 2)");
+  if (!has_guard && version >= 2) throw InputError(where, "format version 2 without a guard");
+  const auto guards = has_guard ? guard_tensors(m.arch) : std::vector<std::pair<std::string, std::vector<int>>>{};
+  if (has_guard) {
+    const Field f(header.node("guard"), "guard", where);
+    if (f["kind"].string() != "mahalanobis")
+      f["kind"].fail("is " + json_quote(f["kind"].string()) + ", expected \"mahalanobis\"");
+    InputGuard g;
+    g.threshold = f["threshold"].number();
+    g.quantile = f["quantile"].number();
+    g.margin = f["margin"].number();
+    g.ridge = f["ridge"].number();
+    g.train_rows = f["train_rows"].integer();
+    g.validation_rows = f["validation_rows"].integer();
+    const TensorEntry& em = expected_entry(table, guards[0].first, guards[0].second, "float64", where);
+    g.mean.resize(m.arch.input_size);
+    std::memcpy(g.mean.data(), payload + em.offset, em.bytes);
+    const TensorEntry& ew = expected_entry(table, guards[1].first, guards[1].second, "float64", where);
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> w(m.arch.input_size, m.arch.input_size);
+    std::memcpy(w.data(), payload + ew.offset, ew.bytes);
+    g.whitening = w;
+    check_guard(g, m.arch.input_size, where);
+    m.guard = std::move(g);
+  }
   for (const auto& [name, e] : table) {
     const std::string& tensor = name;  // (a lambda may not capture a structured binding before clang 16)
     const auto known = [&](const auto& list) {
       return std::any_of(list.begin(), list.end(), [&](const auto& t) { return t.first == tensor; });
     };
-    if (!known(wanted) && !known(scalers)) throw InputError(where, "unexpected tensor " + name);
+    if (!known(wanted) && !known(scalers) && !known(guards)) throw InputError(where, "unexpected tensor " + name);
   }
   check_scaler(m.input_scaler, m.arch.input_size, "input_scaler", where);
   check_scaler(m.output_scaler, m.arch.output_size, "output_scaler", where);
@@ -513,6 +564,7 @@ void write_model_file(const fs::path& path, ModelFile& model) {
   check_layout(model, where);
   check_scaler(model.input_scaler, a.input_size, "input_scaler", where);
   check_scaler(model.output_scaler, a.output_size, "output_scaler", where);
+  if (model.guard) check_guard(*model.guard, a.input_size, where);
   const auto wanted = expected_tensors(a);
   for (const auto& [name, shape] : wanted) {
     const auto it = model.weights.find(name);
@@ -551,6 +603,22 @@ void write_model_file(const fs::path& path, ModelFile& model) {
   for (std::size_t i = 0; i < scalers.size(); ++i)
     add(scalers[i].first, "float64", scalers[i].second, scaler_src[i]->data(),
         sizeof(double) * static_cast<std::size_t>(scaler_src[i]->size()));
+  const std::uint32_t version = model.guard ? 2 : 1;
+  Json guard;
+  if (model.guard) {
+    const InputGuard& g = *model.guard;
+    const auto gt = guard_tensors(a);
+    add(gt[0].first, "float64", gt[0].second, g.mean.data(), sizeof(double) * static_cast<std::size_t>(g.mean.size()));
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> w = g.whitening;
+    add(gt[1].first, "float64", gt[1].second, w.data(), sizeof(double) * static_cast<std::size_t>(w.size()));
+    guard = {{"kind", "mahalanobis"},
+             {"threshold", g.threshold},
+             {"quantile", g.quantile},
+             {"margin", g.margin},
+             {"ridge", g.ridge},
+             {"train_rows", g.train_rows},
+             {"validation_rows", g.validation_rows}};
+  }
   const std::string hash = content_hash_hex(payload);
 
   Json arch = {{"kind", network_kind_name(a.kind)}, {"input_size", a.input_size}, {"output_size", a.output_size}};
@@ -560,17 +628,17 @@ void write_model_file(const fs::path& path, ModelFile& model) {
     arch["width"] = a.width;
     arch["blocks"] = a.blocks;
   }
-  const Json h = {{"format", kFormatName},           {"format_version", kModelFormatVersion},
-                  {"architecture", std::move(arch)}, {"inputs", model.inputs},
-                  {"outputs", model.outputs},        {"tensors", std::move(tensors)},
-                  {"payload_bytes", payload.size()}, {"payload_fnv1a64", hash}};
+  Json h = {{"format", kFormatName},           {"format_version", version}, {"architecture", std::move(arch)},
+            {"inputs", model.inputs},          {"outputs", model.outputs},  {"tensors", std::move(tensors)},
+            {"payload_bytes", payload.size()}, {"payload_fnv1a64", hash}};
+  if (model.guard) h["guard"] = std::move(guard);
   // The provenance goes in as the last member, verbatim: it round-trips byte for byte.
   std::string header = json_text(h, JsonLayout::kCompact);
   header.pop_back();
   header.append(",\"provenance\":").append(provenance).append("}");
 
   std::string file(kMagic, sizeof kMagic);
-  append_le_u32(file, kModelFormatVersion);
+  append_le_u32(file, version);
   append_le_u32(file, static_cast<std::uint32_t>(header.size()));
   file += header;
   file += payload;

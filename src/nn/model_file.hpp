@@ -6,17 +6,21 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "nn/input_guard.hpp"
 #include "nn/input_layout.hpp"
 
 namespace needlesteer::nn {
 
-inline constexpr std::uint32_t kModelFormatVersion = 1;
+/// The newest format this program reads and writes: 2 adds the input guard. A file without a
+/// guard is written as version 1, so every program that reads models reads it.
+inline constexpr std::uint32_t kModelFormatVersion = 2;
 inline constexpr int kModelInputs = kPaperInputs;  // the paper's layout: EEF pose (6) + T (8), eq. 11-12
 inline constexpr int kModelOutputs = 6;            // Delta X, eq. 13
 
@@ -55,6 +59,7 @@ struct ModelFile {
   std::vector<std::string> outputs;  // names: the same layout's
   StandardScaler input_scaler, output_scaler;
   Weights weights;                     // biases are (n x 1) matrices
+  std::optional<InputGuard> guard;     // controller.guard's score (format version 2); none: version 1
   std::string provenance_json = "{}";  // a JSON object (commands, training run, datasets, revision)
   std::string payload_hash;            // FNV-1a 64 of the payload as 16 hex digits (set by read/write)
 };
@@ -69,8 +74,8 @@ std::vector<std::pair<std::string, std::vector<int>>> expected_tensors(const Arc
 
 /// Reads and checks a model file. Throws InputError(path, what is wrong): missing, truncated,
 /// not a model file, newer format, hash mismatch, unknown architecture, input size not a
-/// layout's (14 or 21), output size != 6, names that are no layout, a missing tensor or one of
-/// the wrong shape.
+/// layout's (14, 21 or 24), output size != 6, names that are no layout, a missing tensor or one of
+/// the wrong shape, a guard of another size than the input or one in a version-1 file.
 ModelFile read_model_file(const std::filesystem::path& path);
 /// Writes atomically (a temporary file renamed); sets model.payload_hash. Checks the tensors
 /// against the architecture first (InputError).

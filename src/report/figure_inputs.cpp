@@ -59,8 +59,23 @@ constexpr std::string_view kMatchedSuffix = " (model = world)";
 
 std::string matched_series(const std::string& controller) { return controller + std::string(kMatchedSuffix); }
 
+std::string guarded_series(const std::string& controller) { return controller + "-guarded"; }
+
+bool split_generalization_name(const std::string& name, std::string& cell, std::string& controller) {
+  const auto plus = name.rfind('+');
+  if (plus == std::string::npos || plus == 0 || plus + 1 == name.size()) return false;
+  cell = name.substr(0, plus);
+  controller = name.substr(plus + 1);
+  return true;
+}
+
 SweepKind sweep_kind(const RunDatabase& db) {
-  // In this order: an internal model that is not the world; arcs of several fixed curvatures or
+  std::string cell, controller;
+  if (!db.variants().empty() && std::all_of(db.variants().begin(), db.variants().end(), [&](const VariantRow& v) {
+        return split_generalization_name(v.name, cell, controller);
+      }))
+    return SweepKind::kGeneralization;
+  // Then in this order: an internal model that is not the world; arcs of several fixed curvatures or
   // stiffnesses (whose learned variants also meet other worlds); a learned controller elsewhere.
   std::set<double> curvatures, stiffnesses;
   int arcs = 0;
@@ -84,6 +99,7 @@ SweepKind sweep_kind(const RunDatabase& db) {
 std::string controller_label(const std::string& c) {
   if (c.ends_with(kMatchedSuffix))
     return controller_label(c.substr(0, c.size() - kMatchedSuffix.size())) + ", model = world";
+  if (c.ends_with("-guarded")) return controller_label(c.substr(0, c.size() - 8)) + ", guarded";
   if (c == "fcn") return "FCN (MLP)";
   if (c == "rfcn") return "RFCN";
   if (c == "iso-constraint") return "Iso-constraint";
@@ -155,11 +171,12 @@ FigureInputs::FigureInputs(const std::vector<std::filesystem::path>& files, std:
     for (const auto& v : db->variants()) {
       if (v.scenario.dataset) continue;  // a dataset study's expert runs are not a comparison (its training runs are)
       const ScenarioKind kind = has_rfcn ? ScenarioKind::kLiver : v.scenario.kind;
-      const auto key = std::make_pair(scenario_order(kind), v.controller);
+      const std::string series = v.scenario.guarded ? guarded_series(v.controller) : v.controller;
+      const auto key = std::make_pair(scenario_order(kind), series);
       auto it = index.find(key);
       if (it == index.end()) {
         it = index.emplace(key, groups_.size()).first;
-        groups_.push_back({kind, v.controller, {}});
+        groups_.push_back({kind, series, {}});
       }
       for (const auto& t : v.trials)
         if (t.status == "done") groups_[it->second].trials.push_back({db.get(), &t});

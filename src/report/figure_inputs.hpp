@@ -14,12 +14,16 @@
 
 namespace needlesteer::report {
 
-/// Swept studies (report/fig_sweeps.hpp), drawn on their own and left out of the pooled groups.
-/// kMismatch: a model-based variant's controller.internal_model differs from the world;
+/// Swept studies (report/fig_sweeps.hpp, report/fig_generalization.hpp), drawn on their own and
+/// left out of the pooled groups. kGeneralization: every variant is named <cell>+<controller>
+/// (studies/generalization_gel.yaml); else kMismatch: a model-based variant's
+/// controller.internal_model differs from the world;
 /// else kSteerability: fixed-curvature arc variants at two or more curvatures or stiffnesses;
 /// else kMismatch when a learned controller runs on a world other than the study's base.
 /// Dataset variants do not count.
-enum class SweepKind { kNone, kMismatch, kSteerability };
+enum class SweepKind { kNone, kMismatch, kSteerability, kGeneralization };
+/// A generalization study's variant name, <cell>+<controller> (split at the last '+'): false for another name.
+bool split_generalization_name(const std::string& name, std::string& cell, std::string& controller);
 SweepKind sweep_kind(const RunDatabase& db);
 /// The controller's model over the world, (Young's modulus, friction coefficient): a model-based
 /// controller's internal_model scales; a learned one's model is the study's base world.
@@ -32,6 +36,9 @@ std::pair<double, double> world_ratios(const RunDatabase& db, const VariantRow& 
 bool matched_reference(const RunDatabase& db, const VariantRow& v);
 /// The series name of matched references: "<kind> (model = world)".
 std::string matched_series(const std::string& controller);
+/// The series name of a guarded learned controller (controller.guard.enabled): "<kind>-guarded",
+/// a series of its own beside the unguarded one.
+std::string guarded_series(const std::string& controller);
 /// An arc of one curvature (trajectory.min_curvature = max_curvature > 0).
 bool fixed_arc(const ScenarioInfo& s);
 /// Equal within 1e-9 relative.

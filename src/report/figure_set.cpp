@@ -7,6 +7,7 @@
 #include "report/fig_convergence.hpp"
 #include "report/fig_end_errors.hpp"
 #include "report/fig_error_time.hpp"
+#include "report/fig_generalization.hpp"
 #include "report/fig_sweeps.hpp"
 #include "report/figure_inputs.hpp"
 #include "report/tables.hpp"
@@ -21,8 +22,8 @@ std::string title_for(const char* figure, const FigureInputs& in, const std::vec
 }  // namespace
 
 const std::vector<std::string>& figure_names() {
-  static const std::vector<std::string> k{"fig8",   "fig9",     "fig11",        "table1",
-                                          "table2", "mismatch", "steerability", "convergence"};
+  static const std::vector<std::string> k{"fig8",     "fig9",         "fig11",       "table1",        "table2",
+                                          "mismatch", "steerability", "convergence", "generalization"};
   return k;
 }
 
@@ -31,7 +32,8 @@ FigureReport make_figures(const std::vector<std::filesystem::path>& databases, c
     if (std::find(figure_names().begin(), figure_names().end(), name) == figure_names().end())
       throw InputError("--only",
                        "unknown figure '" + name +
-                           "' (expected fig8, fig9, fig11, table1, table2, mismatch, steerability, convergence)");
+                           "' (expected fig8, fig9, fig11, table1, table2, mismatch, steerability, convergence, "
+                           "generalization)");
   auto wanted = [&](const char* n) { return options.only.empty() || options.only.count(n) > 0; };
   FigureReport rep;
   const FigureInputs in(databases, rep.messages);
@@ -132,6 +134,28 @@ FigureReport make_figures(const std::vector<std::filesystem::path>& databases, c
                       out((file + ".png").c_str()));
     write_text_file(out((file + ".csv").c_str()), to_csv(sweep_table(fig)));
     ++rep.drawn;
+  }
+  if (wanted("generalization")) {
+    const GeneralizationFigure fig = generalization_figure(in);
+    int finished = 0;
+    std::string studies;
+    for (const auto& b : fig.boxes) {
+      finished += b.done;
+      if (!b.study.empty() && studies.find(b.study) == std::string::npos)
+        studies += (studies.empty() ? "" : ", ") + b.study;
+    }
+    if (finished == 0) {
+      rep.messages.push_back(
+          "generalization: absent: no study whose variants are named <cell>+<controller> "
+          "(studies/generalization_gel.yaml)");
+    } else {
+      draw_generalization_figure(fig,
+                                 "Generalization: mean end error per condition - " + studies + " (" +
+                                     std::to_string(finished) + " finished trials)",
+                                 out("generalization.png"));
+      write_text_file(out("generalization.csv"), to_csv(generalization_table(fig)));
+      ++rep.drawn;
+    }
   }
   if (wanted("convergence")) {
     const ConvergenceFigure fig = convergence_figure(in);

@@ -52,9 +52,12 @@ RunDatabase::RunDatabase(const std::filesystem::path& file) : db_(std::make_uniq
     v.scenario = classify_scenario(vs.text_at(4), study_name_);
     variants_.push_back(std::move(v));
   }
-  auto ts = db_->prepare(
-      "SELECT id, trial_index, status, target_x, target_y, target_z, end_tip_error, end_theta1, "
-      "end_mm_ms, end_inv_ms, end_fe_ms FROM trial WHERE variant_id = ?1 ORDER BY trial_index");
+  // Schema 7 added trial.handed_over_steps (controller.guard); older files have none (-1).
+  const bool guard_column = version >= 7;
+  auto ts = db_->prepare(std::string("SELECT id, trial_index, status, target_x, target_y, target_z, end_tip_error, "
+                                     "end_theta1, end_mm_ms, end_inv_ms, end_fe_ms, n_steps, ") +
+                         (guard_column ? "handed_over_steps" : "NULL") +
+                         " FROM trial WHERE variant_id = ?1 ORDER BY trial_index");
   for (auto& v : variants_) {
     ts.reset();
     ts.bind(1, v.id);
@@ -69,6 +72,8 @@ RunDatabase::RunDatabase(const std::filesystem::path& file) : db_(std::make_uniq
       t.end_mm_ms = ts.real_at(8);
       t.end_inv_ms = ts.real_at(9);
       t.end_fe_ms = ts.real_at(10);
+      t.n_steps = ts.is_null(11) ? 0 : static_cast<int>(ts.int_at(11));
+      t.handed_over_steps = ts.is_null(12) ? -1 : ts.int_at(12);
       v.trials.push_back(std::move(t));
     }
   }

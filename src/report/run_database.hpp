@@ -22,6 +22,8 @@ struct TrialRow {
   double end_tip_error = 0.0;  // m (NaN when NULL)
   double end_theta1 = 0.0;     // rad
   double end_mm_ms = 0.0, end_inv_ms = 0.0, end_fe_ms = 0.0;  // ms (NaN when NULL)
+  int n_steps = 0;                                            // control steps simulated (0 when NULL)
+  long long handed_over_steps = -1;                           // controller.guard's fallback steps; -1: no guard
 };
 
 struct VariantRow {
@@ -86,6 +88,6 @@ class RunDatabase {
 /// The schema's application_id ('NSTK') and the newest schema version this code reads (the
 /// store's, store/results_db.hpp: run_database.cpp checks they agree).
 inline constexpr long long kResultsApplicationId = 1314018379;
-inline constexpr long long kResultsSchemaVersion = 6;
+inline constexpr long long kResultsSchemaVersion = 7;
 
 }  // namespace needlesteer::report

@@ -106,6 +106,7 @@ ScenarioInfo classify_scenario(std::string_view variant_yaml, std::string_view s
   info.box_size = vec3_or(child(root, {"tissue", "mesh", "size"}), mesh_defaults.size);
 
   info.dataset = text_or(child(root, {"dataset", "record"}), "false") == "true";
+  info.guarded = text_or(child(root, {"controller", "guard", "enabled"}), "false") == "true";
   const auto number_or = [&](std::initializer_list<const char*> path, Dimension dim, double fallback) {
     const YAML::Node n = child(root, path);
     if (!n || !n.IsScalar()) return fallback;

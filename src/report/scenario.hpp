@@ -22,6 +22,7 @@ struct ScenarioInfo {
   Vec3 box_origin = Vec3::Zero();  // smallest corner (m)
   Vec3 box_size = Vec3::Zero();    // edge lengths (m)
   bool dataset = false;            // dataset.record: learning samples from an expert, not an evaluation
+  bool guarded = false;            // controller.guard.enabled: a learned controller with its fallback
   // The swept quantities of the mismatch and steerability studies (report/fig_sweeps.hpp).
   double young_modulus = 15e3;                      // Pa: the world's tissue.material.young_modulus
   double friction_coefficient = 0.3;                // the world's insertion.friction_coefficient

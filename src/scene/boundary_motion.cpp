@@ -1,6 +1,7 @@
 #include "scene/boundary_motion.hpp"
 #include "core/layers.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -25,6 +26,31 @@ BoundaryMotion::BoundaryMotion(const MotionConfig& c) {
   period_ = c.period;
   phase_ = c.phase;
   n_ = c.lujan_exponent;
+  if (!(c.max_speed >= 0.0)) throw InputError("tissue.motion.max_speed", "must be non-negative");
+  if (c.max_speed > 0.0) {
+    const double peak = peak_speed();  // before the cap
+    if (peak > c.max_speed) amplitude_ *= c.max_speed / peak;
+  }
+}
+
+double BoundaryMotion::peak_speed() const {
+  if (kind_ == Kind::kNone) return 0.0;
+  if (kind_ == Kind::kSine) return 2.0 * std::numbers::pi / period_ * amplitude_.norm();
+  // Lujan's waveform: the velocity's largest norm over one period, sampled, then refined by
+  // golden-section search about the best sample (smooth and unimodal there).
+  constexpr int kSamples = 400;
+  const auto speed = [&](double t) { return velocity(t).norm(); };
+  int best = 0;
+  for (int i = 1; i < kSamples; ++i)
+    if (speed(period_ * i / kSamples) > speed(period_ * best / kSamples)) best = i;
+  double a = period_ * (best - 1) / kSamples, b = period_ * (best + 1) / kSamples;
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int k = 0; k < 60; ++k) {
+    const double c = b - g * (b - a), d = a + g * (b - a);
+    if (speed(c) > speed(d)) b = d;
+    else a = c;
+  }
+  return std::max(speed(0.5 * (a + b)), speed(period_ * best / kSamples));
 }
 
 Vec3 BoundaryMotion::displacement(double t) const {

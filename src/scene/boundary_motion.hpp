@@ -23,6 +23,8 @@ class BoundaryMotion {
   Vec3 displacement(double t) const;
   /// Its time derivative (m/s).
   Vec3 velocity(double t) const;
+  /// The largest |velocity| over one period (m/s), after tissue.motion.max_speed's cap.
+  double peak_speed() const;
   bool moving() const { return kind_ != Kind::kNone && amplitude_.norm() > 0.0; }
 
  private:

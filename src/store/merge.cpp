@@ -74,6 +74,7 @@ MergeReport merge_databases(const std::filesystem::path& out, const std::vector<
       const std::string step_src = columns(db, "step", {"trial_id"}, "x.");
       const std::string shape_src = columns(db, "shape", {"trial_id"}, "x.");
       const std::string sample_src = columns(db, "sample", {"trial_id"}, "x.");
+      const std::string parameter_src = columns(db, "trial_parameter", {"trial_id"}, "x.");
       // Shard rows map onto merged rows by (variant idx, trial index).
       const std::string map_trial =
           " JOIN s.trial t ON x.trial_id = t.id JOIN s.variant sv ON t.variant_id = sv.id"
@@ -96,6 +97,8 @@ MergeReport merge_databases(const std::filesystem::path& out, const std::vector<
           db.exec("INSERT INTO main.step SELECT mt.id, " + step_src + " FROM s.step x" + map_trial);
           db.exec("INSERT INTO main.shape SELECT mt.id, " + shape_src + " FROM s.shape x" + map_trial);
           db.exec("INSERT INTO main.sample SELECT mt.id, " + sample_src + " FROM s.sample x" + map_trial);
+          db.exec("INSERT INTO main.trial_parameter SELECT mt.id, " + parameter_src + " FROM s.trial_parameter x" +
+                  map_trial);
           tx.commit();
         } catch (...) {
           db.exec("DETACH DATABASE s");

@@ -120,10 +120,18 @@ ResultsDb::ResultsDb(const std::filesystem::path& path, Open mode) : db_(path, d
       // 4 -> 5: the needle-frame geometry of samples (NULL in older rows: not recorded).
       for (const char* c : kSampleGeometryColumns)
         db_.exec(std::string("ALTER TABLE sample ADD COLUMN ") + c + " REAL");
-    } else {
+    } else if (version == 5) {
       // 5 -> 6: the virtual target's motion over the step (NULL in older rows: not recorded).
       for (const char* c : kSampleReferenceColumns)
         db_.exec(std::string("ALTER TABLE sample ADD COLUMN ") + c + " REAL");
+    } else {
+      // 6 -> 7: drawn values (older trials drew none) and the guard (NULL: unguarded).
+      db_.exec(
+          "CREATE TABLE trial_parameter (trial_id INTEGER NOT NULL REFERENCES trial(id) ON DELETE CASCADE,"
+          " key TEXT NOT NULL, value REAL NOT NULL, PRIMARY KEY (trial_id, key)) STRICT, WITHOUT ROWID");
+      db_.exec("ALTER TABLE trial ADD COLUMN handed_over_steps INTEGER");
+      db_.exec("ALTER TABLE step ADD COLUMN guard_score REAL");
+      db_.exec("ALTER TABLE step ADD COLUMN handed_over INTEGER");
     }
     db_.exec("PRAGMA user_version = " + std::to_string(version + 1));
     tx.commit();

@@ -19,7 +19,7 @@ namespace needlesteer::store {
 
 /// PRAGMA application_id of our files (0x4E52544B) and the schema version this program writes.
 inline constexpr std::int64_t kResultsApplicationId = 0x4E52544B;
-inline constexpr int kResultsSchemaVersion = 6;
+inline constexpr int kResultsSchemaVersion = 7;
 /// The sample columns schema 5 added (the needle-frame layout's geometry), in table order.
 inline constexpr const char* kSampleGeometryColumns[] = {"tip_x", "tip_y",   "tip_z",   "aim_x",  "aim_y",
                                                          "aim_z", "entry_x", "entry_y", "entry_z"};

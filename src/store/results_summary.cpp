@@ -42,7 +42,7 @@ std::vector<VariantStats> variant_stats(Database& db) {
   }
   Statement trials(db,
                    "SELECT status, end_tip_error, end_theta1, end_theta2, end_mm_ms, end_inv_ms, end_fe_ms,"
-                   " mean_step_ms FROM trial WHERE variant_id = ?1");
+                   " mean_step_ms, handed_over_steps, n_steps FROM trial WHERE variant_id = ?1");
   for (size_t i = 0; i < out.size(); ++i) {
     VariantStats& v = out[i];
     std::vector<double> err, th1, th2, mm, inv, fe, step;
@@ -52,6 +52,11 @@ std::vector<VariantStats> variant_stats(Database& db) {
       NS_CHECK(status.has_value(), "unknown trial status in the database");
       ++v.by_status[static_cast<size_t>(*status)];
       ++v.total;
+      if (!trials.is_null(8) && !trials.is_null(9)) {
+        ++v.guarded_trials;
+        v.handed_over_steps += trials.column_int(8);
+        v.guarded_steps += trials.column_int(9);
+      }
       if (*status != TrialStatus::kDone) continue;
       ++v.n_done;
       if (!trials.is_null(1)) err.push_back(trials.column_double(1));

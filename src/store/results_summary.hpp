@@ -31,6 +31,14 @@ struct VariantStats {
   long long samples = 0, relabelled = 0;
   double off_label_share = kNaN, mean_relative_difference = kNaN;
 
+  // controller.guard, over the trials that recorded it (trial.handed_over_steps not NULL): the
+  // control steps the fallback commanded, of all their steps; guarded_trials 0: no guard.
+  int guarded_trials = 0;
+  long long handed_over_steps = 0, guarded_steps = 0;
+  double handed_over_share() const {
+    return guarded_steps > 0 ? static_cast<double>(handed_over_steps) / static_cast<double>(guarded_steps) : kNaN;
+  }
+
   int count(TrialStatus s) const { return by_status[static_cast<size_t>(s)]; }
 };
 

@@ -21,8 +21,8 @@ struct TrialRecorder::Statements {
               "INSERT INTO trial (variant_id, trial_index, seed, status, reason, target_x, target_y, target_z,"
               " n_steps, end_tip_error, end_theta1, end_theta2, end_rcm_error, mean_tip_error, max_tip_error,"
               " mean_theta1, mean_theta2, mean_rcm_error, end_depth, end_mm_ms, end_inv_ms, end_fe_ms,"
-              " mean_step_ms, wall_s, finished_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12,"
-              " ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25)"
+              " mean_step_ms, wall_s, finished_at, handed_over_steps) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9,"
+              " ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?27)"
               " ON CONFLICT (variant_id, trial_index) DO UPDATE SET seed = excluded.seed, status = excluded.status,"
               " reason = excluded.reason, target_x = excluded.target_x, target_y = excluded.target_y,"
               " target_z = excluded.target_z, n_steps = excluded.n_steps, end_tip_error = excluded.end_tip_error,"
@@ -32,7 +32,8 @@ struct TrialRecorder::Statements {
               " mean_theta2 = excluded.mean_theta2, mean_rcm_error = excluded.mean_rcm_error,"
               " end_depth = excluded.end_depth, end_mm_ms = excluded.end_mm_ms, end_inv_ms = excluded.end_inv_ms,"
               " end_fe_ms = excluded.end_fe_ms, mean_step_ms = excluded.mean_step_ms, wall_s = excluded.wall_s,"
-              " finished_at = excluded.finished_at, owner = NULL, heartbeat = NULL"
+              " finished_at = excluded.finished_at, handed_over_steps = excluded.handed_over_steps, owner = NULL,"
+              " heartbeat = NULL"
               " WHERE trial.status NOT IN ('done', 'failed', 'diverged') AND"
               " (excluded.status IN ('done', 'failed', 'diverged') OR trial.owner IS NULL OR trial.owner = ?26)"
               " RETURNING id"),
@@ -41,15 +42,17 @@ struct TrialRecorder::Statements {
         step(db,
              "INSERT INTO step VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16,"
              " ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34, ?35,"
-             " ?36, ?37, ?38, ?39, ?40, ?41, ?42, ?43, ?44, ?45, ?46, ?47)"),
+             " ?36, ?37, ?38, ?39, ?40, ?41, ?42, ?43, ?44, ?45, ?46, ?47, ?48, ?49)"),
         shape(db, "INSERT INTO shape (trial_id, step, t, n_nodes, nodes) VALUES (?1, ?2, ?3, ?4, ?5)"),
         clear_samples(db, "DELETE FROM sample WHERE trial_id = ?1"),
+        clear_parameters(db, "DELETE FROM trial_parameter WHERE trial_id = ?1"),
+        parameter(db, "INSERT INTO trial_parameter (trial_id, key, value) VALUES (?1, ?2, ?3)"),
         sample(db,
                "INSERT INTO sample VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16,"
                " ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29, ?30, ?31, ?32, ?33, ?34, ?35,"
                " ?36, ?37, ?38, ?39, ?40)") {}
   Statement running, claim_read, claim_write, beat, trial, clear_steps, clear_shapes, step, shape, clear_samples,
-      sample;
+      clear_parameters, parameter, sample;
 };
 
 TrialRecorder::TrialRecorder(Database& db, std::string owner, ClaimTiming timing)
@@ -107,6 +110,8 @@ bool TrialRecorder::record(const TrialKey& key, std::uint64_t seed, const TrialR
   t.bind(22, s.end_fe_ms).bind(23, s.mean_step_ms).bind(24, r.wall_s).bind(25, utc_now_iso8601());
   if (owner_.empty()) t.bind_null(26);
   else t.bind(26, owner_);
+  if (r.handed_over_steps < 0) t.bind_null(27);
+  else t.bind(27, r.handed_over_steps);
   if (!t.step()) {  // the row holds a result, or another run's claim: leave it
     t.reset();
     return false;
@@ -119,6 +124,12 @@ bool TrialRecorder::record(const TrialKey& key, std::uint64_t seed, const TrialR
   st_->clear_shapes.run();
   st_->clear_samples.bind(1, trial_id);
   st_->clear_samples.run();
+  st_->clear_parameters.bind(1, trial_id);
+  st_->clear_parameters.run();
+  for (const DrawnValue& d : r.parameters) {
+    st_->parameter.bind(1, trial_id).bind(2, d.key).bind(3, d.value);
+    st_->parameter.run();
+  }
 
   Statement& p = st_->step;
   for (const StepSample& x : r.steps) {
@@ -142,6 +153,13 @@ bool TrialRecorder::record(const TrialKey& key, std::uint64_t seed, const TrialR
     put(x.n_constraints);
     put(x.solver_iterations);
     put(x.solver_residual);
+    if (x.handed_over < 0) {
+      p.bind_null(c++);
+      p.bind_null(c++);
+    } else {
+      put(x.guard_score);
+      put(x.handed_over);
+    }
     p.run();
   }
   for (const NeedleShape& sh : r.shapes) {

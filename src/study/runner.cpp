@@ -147,6 +147,7 @@ std::vector<std::unique_ptr<TrialProgram>> build_programs(const Study& study, co
   for (const VariantSpec& v : study.variants) {
     programs.push_back(make_program(v));
     NS_CHECK(programs.back() != nullptr, "the program factory returned null for variant " + v.name);
+    if (!v.config.draws.empty()) programs.back() = std::make_unique<DrawnParameterProgram>(v, make_program);
   }
   return programs;
 }
@@ -170,6 +171,15 @@ RunReport run_study(const Study& study, const std::vector<std::unique_ptr<TrialP
     std::erase_if(all,
                   [&](const TrialTask& t) { return std::find(keep.begin(), keep.end(), t.variant_idx) == keep.end(); });
   }
+  for (const int i : options.trial_indices)
+    if (i < 0 || i >= study.trials)
+      throw InputError("--trial", std::to_string(i) + " is not a trial of this study; expected 0 to " +
+                                      std::to_string(study.trials - 1));
+  if (!options.trial_indices.empty())
+    std::erase_if(all, [&](const TrialTask& t) {
+      return std::find(options.trial_indices.begin(), options.trial_indices.end(), t.trial_index) ==
+             options.trial_indices.end();
+    });
   // Trials to run: not final, those held by another live run last (claim_is_live).
   const std::map<TrialKey, TrialState> stored = db.trial_states();
   const double now = unix_now();

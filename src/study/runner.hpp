@@ -29,6 +29,7 @@
 
 #include "core/trial.hpp"
 #include "store/trial_claim.hpp"
+#include "study/drawn_program.hpp"
 #include "study/study.hpp"
 
 namespace needlesteer::study {
@@ -42,9 +43,6 @@ struct Shard {
   std::string to_string() const { return std::to_string(index) + "/" + std::to_string(count); }
   bool holds(int trial_index) const { return trial_index % count == index; }
 };
-
-/// Builds the trial program of one variant (the CLI passes make_trial_program; tests, doubles).
-using ProgramFactory = std::function<std::unique_ptr<TrialProgram>(const VariantSpec&)>;
 
 /// Receives progress events on the writer thread (see study/progress.hpp).
 class RunObserver {
@@ -66,6 +64,7 @@ struct RunOptions {
   int threads = 0;  // worker threads; 0: all cores
   std::optional<Shard> shard;
   std::vector<std::string> variants;  // run only these variants (by name; empty: all)
+  std::vector<int> trial_indices;     // run only these trial indices (`--trial`; empty: all)
   const StopFlag* stop = nullptr;     // set by the signal handler: start no more trials
   RunObserver* observer = nullptr;
   ClaimTiming claims;  // heartbeat period and stale limit (tests shorten them)
@@ -102,7 +101,9 @@ void prepare_database(const std::filesystem::path& db_path, const Study& study, 
                       int threads);
 
 /// One program per variant (in study order), built before any database is touched so that a
-/// bad mesh or model file fails before --fresh deletes anything.
+/// bad mesh or model file fails before --fresh deletes anything. A variant with drawn keys gets
+/// a DrawnParameterProgram, which builds each trial's program from its drawn values (its
+/// placeholder program is built here once, as that check).
 std::vector<std::unique_ptr<TrialProgram>> build_programs(const Study& study, const ProgramFactory& make_program);
 
 /// Runs the trials of `study` not yet final in `db_path` (prepares the database first).

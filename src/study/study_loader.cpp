@@ -1,5 +1,6 @@
 // load_study: file -> YAML tree -> base TrialConfig (+ --set) -> variants (+ variant --set)
 // -> cross-field checks -> resolved YAML and content hash.
+#include "control/guarded_controller.hpp"
 #include "core/error.hpp"
 #include "core/layers.hpp"
 #include "core/rng.hpp"
@@ -173,6 +174,9 @@ Study resolve_study(const std::vector<StudyLayer>& chain, const std::filesystem:
     if (nn::network_kind_name(m.arch.kind) != v.controller)
       throw InputError(model.string(), "holds an " + std::string(nn::network_kind_name(m.arch.kind)) +
                                            " network; variant '" + v.name + "' has controller.kind " + v.controller);
+    if (v.config.controller.guard.enabled && !m.guard)
+      throw InputError(model.string(), "variant '" + v.name + "' sets controller.guard.enabled, but the model " +
+                                           control::guard_missing_text());
     study.resolved_yaml += "# model of variant " + v.name + ": " + v.config.controller.model + ", payload fnv1a64 " +
                            m.payload_hash + "\n";
   }

@@ -39,6 +39,10 @@ variants:              # optional: configurations compared on identical trials
   and any of the trial sections below, applied on top of the base, or is a `sweep` (below) that
   generates several. Without `variants` the study has one variant named after `controller.kind`.
 - Trial `i` of every variant uses the seed `trial_seed(study.seed, i)`.
+- Where a number, integer or vector stands, a trial key may be drawn per trial instead:
+  `{uniform: [a, b]}`, `{log_uniform: [a, b]}`, `{choice: [a, b, ...]}`, or for a vector
+  `{unit_vector: any}` (docs/cli.md, "Drawn values"); each trial's values are stored in the
+  database's `trial_parameter` table.
 
 ## Inheritance: `base`
 

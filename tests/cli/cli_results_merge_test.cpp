@@ -75,7 +75,7 @@ TEST(CliResults, PrintsTablesAndJson) {
   const io::Json& open = j["variants"][0];
   EXPECT_EQ(keys(open),
             (std::vector<std::string>{"name", "controller", "trials", "status", "end_tip_error_m",
-                                      "end_theta1_mean_rad", "end_theta2_mean_rad", "timings_ms", "samples"}));
+                                      "end_theta1_mean_rad", "end_theta2_mean_rad", "timings_ms", "guard", "samples"}));
   EXPECT_EQ(keys(open["status"]),
             (std::vector<std::string>{"pending", "running", "done", "failed", "diverged", "interrupted"}));
   EXPECT_EQ(keys(open["end_tip_error_m"]), (std::vector<std::string>{"mean", "std", "median", "max"}));

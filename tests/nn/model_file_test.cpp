@@ -120,6 +120,73 @@ class NnModelFile : public testing::ScratchDir {
 
 // ---- round trips -----------------------------------------------------------------------------
 
+// A guard of n inputs with a lower-triangular whitening (values, not a calibration).
+InputGuard some_guard(int n, std::uint64_t seed) {
+  Rng r(seed);
+  InputGuard g;
+  g.mean = Eigen::VectorXd::NullaryExpr(n, [&] { return r.normal(); });
+  g.whitening = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j <= i; ++j) g.whitening(i, j) = r.normal() + (i == j ? 3.0 : 0.0);
+  g.threshold = 7.25;
+  g.train_rows = 1000;
+  g.validation_rows = 100;
+  return g;
+}
+
+TEST_F(NnModelFile, AGuardIsWrittenAsFormatVersion2AndReadBackBitExact) {
+  ModelFile m = random_model(fcn({8, 8}), 11, InputLayout::kNeedleFrameRef);
+  const fs::path plain = dir_ / "plain.nsmodel", guarded = dir_ / "guarded.nsmodel";
+  write_model_file(plain, m);
+  EXPECT_EQ(u32_at(read_all(plain), 8), 1u);  // no guard: every program reads it
+  EXPECT_FALSE(read_model_file(plain).guard.has_value());
+  m.guard = some_guard(24, 3);
+  write_model_file(guarded, m);
+  EXPECT_EQ(u32_at(read_all(guarded), 8), 2u);
+  const ModelFile back = read_model_file(guarded);
+  expect_same(m, back);
+  ASSERT_TRUE(back.guard.has_value());
+  EXPECT_EQ(back.guard->mean, m.guard->mean);
+  EXPECT_EQ(back.guard->whitening, m.guard->whitening);
+  EXPECT_EQ(back.guard->threshold, 7.25);
+  EXPECT_EQ(back.guard->validation_rows, 100);
+  EXPECT_NE(back.payload_hash, read_model_file(plain).payload_hash);  // the guard is in the payload
+}
+
+TEST_F(NnModelFile, RefusesAGuardOfAnotherSizeThanTheNetwork) {
+  ModelFile m = random_model(fcn({8, 8}), 12);
+  m.guard = some_guard(13, 4);
+  try {
+    write_model_file(dir_ / "bad.nsmodel", m);
+    ADD_FAILURE() << "wrote a guard of 13 inputs for a network of 14";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("the guard is for 13 inputs"));
+  }
+  m.guard = some_guard(14, 4);
+  const fs::path p = dir_ / "g.nsmodel";
+  write_model_file(p, m);
+  edit_header(p, R"("shape":[14,14])", R"("shape":[13,13])");
+  expect_refused(p, "tensor guard_whitening has shape [13, 13], expected [14, 14]");
+}
+
+TEST_F(NnModelFile, RefusesAGuardInAVersion1FileAndAVersion2FileWithoutOne) {
+  ModelFile m = random_model(fcn({8, 8}), 13);
+  m.guard = some_guard(14, 5);
+  const fs::path p = dir_ / "g.nsmodel";
+  write_model_file(p, m);
+  edit_header(p, R"("format_version":2)", R"("format_version":1)");
+  std::string b = read_all(p);
+  b[8] = 1;
+  write_all(p, b);
+  expect_refused(p, "a guard in a format version 1 file");
+  const fs::path q = good_file();
+  edit_header(q, R"("format_version":1)", R"("format_version":2)");
+  b = read_all(q);
+  b[8] = 2;
+  write_all(q, b);
+  expect_refused(q, "format version 2 without a guard");
+}
+
 TEST_F(NnModelFile, SmallFcnRoundTripIsBitExact) {
   ModelFile m = random_model(fcn({8, 8}), 1);
   const fs::path p = dir_ / "fcn.nsmodel";
@@ -329,9 +396,9 @@ TEST_F(NnModelFile, RefusesATextFile) {
 TEST_F(NnModelFile, RefusesANewerFormatVersion) {
   const fs::path p = good_file();
   std::string b = read_all(p);
-  b[8] = 2;
+  b[8] = 3;
   write_all(p, b);
-  expect_refused(p, "format version 2 is newer than this program reads (1)");
+  expect_refused(p, "format version 3 is newer than this program reads (2)");
 }
 
 TEST_F(NnModelFile, RefusesAFlippedPayloadByte) {

@@ -86,6 +86,47 @@ TEST(BoundaryMotion, LujanWithAxisAmplitudesAndPhaseFollowsTheFormula) {
   EXPECT_NEAR(((hi - lo) - c.axis_amplitudes.cwiseAbs()).norm(), 0.0, 1e-8);  // sampled every 1 ms
 }
 
+// max_speed caps the amplitude so the peak speed is the cap (sine: 2 pi a / T), and leaves a
+// slower motion alone.
+TEST(BoundaryMotion, MaxSpeedScalesAFasterMotionDownToIt) {
+  MotionConfig c = motion("sine");
+  c.amplitude = 4e-3;
+  c.period = 3.0;
+  c.phase = 0.4;
+  const double free_peak = 2 * 3.141592653589793 * 4e-3 / 3.0;  // 8.4 mm/s
+  EXPECT_NEAR(BoundaryMotion(c).peak_speed(), free_peak, 1e-6 * free_peak);
+  c.max_speed = 4e-3;
+  const BoundaryMotion capped(c);
+  EXPECT_NEAR(capped.peak_speed(), 4e-3, 1e-8);
+  // The amplitude is scaled by 4 / 8.4: d(t) = (sin(2 pi t / T + phi) - sin(phi)) a, so d(t) +
+  // sin(phi) a peaks at |a|.
+  const double a = 4e-3 * 4e-3 / free_peak;
+  const Vec3 offset = std::sin(0.4) * a * c.direction.normalized();
+  double largest = 0.0;
+  for (int i = 0; i < 30000; ++i) largest = std::max(largest, (capped.displacement(i * 1e-4) + offset).norm());
+  EXPECT_NEAR(largest, a, 1e-9);
+  c.max_speed = 9e-3;  // above the motion's peak: unchanged
+  EXPECT_EQ(BoundaryMotion(c).displacement(0.7), BoundaryMotion([&] {
+                                                   MotionConfig u = c;
+                                                   u.max_speed = 0.0;
+                                                   return u;
+                                                 }())
+                                                     .displacement(0.7));
+}
+
+TEST(BoundaryMotion, LujansPeakSpeedIsTheVelocitysLargestNorm) {
+  for (const int n : {1, 2, 3}) {
+    MotionConfig c = motion("lujan");
+    c.lujan_exponent = n;
+    c.phase = 0.3;
+    const BoundaryMotion b(c);
+    double dense = 0.0;
+    for (int i = 0; i < 400000; ++i) dense = std::max(dense, b.velocity(c.period * i / 400000.0).norm());
+    EXPECT_NEAR(b.peak_speed(), dense, 1e-9 * dense) << n;
+    EXPECT_GE(b.peak_speed(), dense) << n;  // the search finds the peak, the samples come near it
+  }
+}
+
 TEST(BoundaryMotion, RejectsAZeroDirection) {
   MotionConfig c = motion("sine");
   c.direction = Vec3::Zero();

@@ -65,6 +65,10 @@ void drop_sample_columns(Database& raw, const char* const (&columns)[N]) {
 void make_old_schema_file(const std::filesystem::path& p, int version) {
   { ResultsDb db(p, ResultsDb::Open::kCreate); }
   Database raw(p, Database::Mode::kReadWrite);
+  if (version < 7)
+    raw.exec(
+        "DROP TABLE trial_parameter; ALTER TABLE trial DROP COLUMN handed_over_steps;"
+        " ALTER TABLE step DROP COLUMN guard_score; ALTER TABLE step DROP COLUMN handed_over");
   if (version < 6) drop_sample_columns(raw, kSampleReferenceColumns);
   if (version < 5) drop_sample_columns(raw, kSampleGeometryColumns);
   if (version < 4) raw.exec("ALTER TABLE trial DROP COLUMN owner; ALTER TABLE trial DROP COLUMN heartbeat");
@@ -320,6 +324,31 @@ TEST(ResultsDb, UpgradesASchema5FileToTheSampleReferenceColumns) {
                              "7, 0, 1,2,3,4,5,6, 7,8,9,10,11,12,13,14, 15,16,17,18,19,20, 21,22,23,24,25,26,"
                              " 27,28,29,30,31,32,33,34,35",
                              "entry_z = 35 AND ref_dx IS NULL AND ref_dz IS NULL");
+}
+
+// 6 -> 7 adds the drawn values' table and the guard's columns (NULL in the rows already there),
+// the step table's in the fresh one's column order (the recorder inserts steps by position).
+TEST(ResultsDb, UpgradesASchema6FileToDrawnValuesAndTheGuardColumns) {
+  ScratchDir dir("store");
+  const std::string fresh_step = fresh_columns(dir, "step");
+  const std::string fresh_trial = fresh_columns(dir, "trial");
+  EXPECT_NE(fresh_step.find("solver_residual REAL,guard_score REAL,handed_over INTEGER"), std::string::npos)
+      << fresh_step;
+  make_old_schema_file(dir / "r.sqlite", 6);
+  {
+    Database raw(dir / "r.sqlite", Database::Mode::kReadWrite);
+    EXPECT_NE(table_columns(raw, "step"), fresh_step);  // guard: the columns are gone
+    raw.exec("PRAGMA foreign_keys = OFF");
+    raw.exec("INSERT INTO trial (id, variant_id, trial_index, seed, status) VALUES (5, 1, 0, 9, 'done')");
+    raw.exec("INSERT INTO step (trial_id, step, t) VALUES (5, 0, 0.0)");
+  }
+  ResultsDb db(dir / "r.sqlite", ResultsDb::Open::kExisting);
+  EXPECT_EQ(db.db().query_int("PRAGMA user_version"), kResultsSchemaVersion);
+  EXPECT_EQ(table_columns(db.db(), "step"), fresh_step);
+  EXPECT_EQ(table_columns(db.db(), "trial"), fresh_trial);
+  EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM step WHERE guard_score IS NULL AND handed_over IS NULL"), 1);
+  EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM trial WHERE handed_over_steps IS NULL"), 1);
+  EXPECT_EQ(db.db().query_int("SELECT COUNT(*) FROM trial_parameter"), 0);
 }
 
 // Several processes creating one new database at once: one creates it, the others use it, and
