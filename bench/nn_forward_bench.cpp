@@ -1,8 +1,10 @@
 // The inverse model's forward pass at batch 1 (what the fcn / rfcn controllers call each step):
 // InverseModel::predict (scale, float32 network, unscale) with random weights, for the paper's
-// FCN 14-512-512-512-6 and an RFCN of width 256 with 3 residual blocks; and the FCN's layers
-// through Eigen's product alone (the fallback where the CPU has no AVX2 + FMA). Run it on one
-// core, with repetitions for a median:
+// FCN 14-512-512-512-6 and an RFCN of width 256 with 3 residual blocks; the FCN's layers
+// through Eigen's product alone (the fallback where the CPU has no AVX2 + FMA); and the input
+// guard's score of a 24-input layout (controller.guard: standardize, whiten, norm), which a
+// guarded step adds to the network's (issue 29: at most 0.01 ms). Run it on one core, with
+// repetitions for a median:
 //
 //   taskset -c 0 build/release/bench/nn_forward_bench --benchmark_repetitions=10
 //     --benchmark_report_aggregates_only=true
@@ -14,6 +16,7 @@
 
 #include "core/rng.hpp"
 #include "nn/dense_kernel.hpp"
+#include "nn/input_guard.hpp"
 #include "nn/mlp.hpp"
 
 namespace needlesteer::nn {
@@ -90,6 +93,31 @@ void BM_FcnLayersEigenOnly(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_FcnLayersEigenOnly)->Unit(benchmark::kMicrosecond);
+
+
+// What LearnedController::guard_score does per step after building the input: standardize with
+// the input scaler, then the guard's triangular product and norm (24 inputs: needle-frame-ref).
+void BM_GuardScore(benchmark::State& st) {
+  constexpr int n = 24;
+  Rng r(7);
+  InputGuard g;
+  g.mean = Eigen::VectorXd::NullaryExpr(n, [&] { return r.normal(); });
+  g.whitening = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j <= i; ++j) g.whitening(i, j) = r.normal();
+  g.threshold = 38.0;
+  const Eigen::VectorXd mean = Eigen::VectorXd::NullaryExpr(n, [&] { return r.normal(); });
+  const Eigen::VectorXd scale = Eigen::VectorXd::NullaryExpr(n, [&] { return r.uniform(0.5, 2.0); });
+  Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0), z(n);
+  for (auto _ : st) {
+    z = (x - mean).cwiseQuotient(scale);
+    double s = g.score(z);
+    benchmark::DoNotOptimize(s);
+    x[0] += 1e-9;
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(BM_GuardScore)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace needlesteer::nn

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <map>
 
+#include <opencv2/imgproc.hpp>
+
+#include "core/trial.hpp"
 #include "report/plot_axes.hpp"
 #include "report/plot_figure.hpp"
 
@@ -13,7 +16,16 @@ namespace {
 
 struct LoadedTrial {
   std::vector<double> t, distance_mm, angle_rad;
+  std::vector<int> handed_over;  // per stored step; -1: no guard
 };
+
+// The stored step's hand-over at time `at` (the last stored step at or before it); -1 past the
+// trial's end or without a guard.
+int handed_over_at(const LoadedTrial& lt, double at) {
+  if (lt.t.empty() || at < lt.t.front() || at > lt.t.back()) return -1;
+  const auto it = std::upper_bound(lt.t.begin(), lt.t.end(), at);
+  return lt.handed_over[static_cast<std::size_t>(it - lt.t.begin()) - 1];
+}
 
 double median_spacing(const std::vector<double>& t) {
   std::vector<double> d;
@@ -54,6 +66,7 @@ std::vector<ErrorTimeCurve> error_time_curves(const std::vector<const SeriesGrou
         lt.t.push_back(s.t);
         lt.distance_mm.push_back(s.tip_error * 1e3);
         lt.angle_rad.push_back(s.theta1);
+        lt.handed_over.push_back(s.handed_over);
       }
       if (lt.t.size() < 2) {
         messages.push_back(ref.db->path().string() + ": trial " + std::to_string(ref.trial->trial_index) + " of " +
@@ -75,15 +88,20 @@ std::vector<ErrorTimeCurve> error_time_curves(const std::vector<const SeriesGrou
       }
     const std::vector<double> grid = time_grid(t_end, spacing);
     for (const auto& [g, trials] : entries) {
-      ErrorTimeCurve c{g->scenario, g->controller, grid, {}, {}};
+      ErrorTimeCurve c{g->scenario, g->controller, grid, {}, {}, {}};
       std::vector<double> dist(trials.size()), ang(trials.size());
       for (double at : grid) {
+        int guarded = 0, handed = 0;
         for (size_t k = 0; k < trials.size(); ++k) {
           dist[k] = interpolate(trials[k].t, trials[k].distance_mm, at);
           ang[k] = interpolate(trials[k].t, trials[k].angle_rad, at);
+          const int h = handed_over_at(trials[k], at);
+          guarded += h >= 0;
+          handed += h == 1;
         }
         c.distance.push_back(mean_spread(dist));
         c.angle.push_back(mean_spread(ang));
+        c.handed_over.push_back(guarded > 0 ? static_cast<double>(handed) / guarded : kNaN);
       }
       curves.push_back(std::move(c));
     }
@@ -93,14 +111,15 @@ std::vector<ErrorTimeCurve> error_time_curves(const std::vector<const SeriesGrou
 
 TextTable error_time_table(const std::vector<ErrorTimeCurve>& curves) {
   TextTable t;
-  t.header = {"scenario",       "controller",     "t_s",         "n", "distance_mean_mm",
-              "distance_sd_mm", "angle_mean_rad", "angle_sd_rad"};
+  t.header = {"scenario",       "controller",     "t_s",          "n",
+              "distance_mean_mm", "distance_sd_mm", "angle_mean_rad", "angle_sd_rad",
+              "handed_over_share"};
   for (const auto& c : curves)
     for (size_t i = 0; i < c.t.size(); ++i) {
       if (c.distance[i].n == 0) continue;  // nothing plotted there
       t.rows.push_back({std::string(scenario_label(c.scenario)), c.controller, csv_number(c.t[i]),
                         std::to_string(c.distance[i].n), csv_number(c.distance[i].mean), csv_number(c.distance[i].sd),
-                        csv_number(c.angle[i].mean), csv_number(c.angle[i].sd)});
+                        csv_number(c.angle[i].mean), csv_number(c.angle[i].sd), csv_number(c.handed_over[i])});
     }
   return t;
 }
@@ -115,9 +134,13 @@ void draw_error_time_figure(const FigureInputs& inputs, const std::vector<ErrorT
   const bool single = n == 1;
   const int width = single ? 1600 : std::max(1600, 560 * n);
   const int height = single ? 800 : 1100;
+  const bool any_guard = std::any_of(curves.begin(), curves.end(), [](const ErrorTimeCurve& c) {
+    return std::any_of(c.handed_over.begin(), c.handed_over.end(), [](double h) { return std::isfinite(h); });
+  });
   Figure fig(width, height, title,
-             "line: mean over trials; band: +/- 1 standard deviation; each trial's stored series "
-             "linearly interpolated onto a common time axis");
+             std::string("line: mean over trials; band: +/- 1 standard deviation; each trial's stored series "
+                         "linearly interpolated onto a common time axis") +
+                 (any_guard ? "; dots: at least 5% of a guarded controller's trials commanded by its fallback" : ""));
   std::vector<LegendEntry> legend;
   for (const auto& c : inputs.controllers())
     for (const auto& cv : curves)
@@ -176,8 +199,14 @@ void draw_error_time_figure(const FigureInputs& inputs, const std::vector<ErrorT
             hi[i] = ms[i].mean + ms[i].sd;
           }
           const cv::Scalar color = series_color(inputs.controller_index(c.controller));
-          if (pass == 0) ax.band(c.t, lo, hi, color);
-          else ax.line(c.t, mean, color);
+          if (pass == 0) {
+            ax.band(c.t, lo, hi, color);
+            continue;
+          }
+          ax.line(c.t, mean, color);
+          for (size_t i = 0; i < ms.size(); ++i)  // where the guard handed steps over
+            if (c.handed_over[i] >= kHandOverMark && ms[i].n > 0)
+              cv::circle(fig.canvas(), ax.to_px(c.t[i], ms[i].mean), 5, color, cv::FILLED, cv::LINE_AA);
         }
       ax.spine();
     }

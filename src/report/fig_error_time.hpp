@@ -5,7 +5,9 @@
 // panel column per scenario. Each trial's stored series is resampled by linear interpolation
 // onto a time axis common to all controllers of a scenario; at a time past a trial's end that
 // trial no longer counts (the CSV's n says how many trials each point averages). A panel whose
-// controllers differ by over an order of magnitude gets a logarithmic y axis.
+// controllers differ by over an order of magnitude gets a logarithmic y axis. A guarded learned
+// controller's line carries a dot wherever at least 5% of its trials were commanded by the
+// guard's fallback (controller.guard; the CSV has the share at every time).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -22,7 +24,11 @@ struct ErrorTimeCurve {
   std::vector<double> t;             // s, the scenario's common axis
   std::vector<MeanSpread> distance;  // mm, per t
   std::vector<MeanSpread> angle;     // rad (theta_1), per t
+  std::vector<double> handed_over;   // per t: the share of the trials there whose fallback commanded (NaN: no guard)
 };
+
+/// The share of a curve's trials handed over at which its line is marked.
+inline constexpr double kHandOverMark = 0.05;
 
 /// Curves of `groups`; trials without stored steps are reported in `messages` and left out.
 std::vector<ErrorTimeCurve> error_time_curves(const std::vector<const SeriesGroup*>& groups,

@@ -24,6 +24,7 @@ int VariantRow::done_count() const {
 RunDatabase::RunDatabase(const std::filesystem::path& file) : db_(std::make_unique<SqliteReader>(file)) {
   const long long app = db_->scalar_int("PRAGMA application_id");
   const long long version = db_->scalar_int("PRAGMA user_version");
+  schema_version_ = version;
   const bool has_study = db_->has_table("study");
   if (app == 0 && !has_study && db_->scalar_int("SELECT count(*) FROM sqlite_master") == 0)
     return;  // a zero-byte or fresh SQLite file: empty
@@ -87,9 +88,9 @@ int RunDatabase::done_count() const {
 
 std::vector<StepRow> RunDatabase::steps(long long trial_id) const {
   std::vector<StepRow> out;
-  auto st = db_->prepare(
-      "SELECT step, t, tip_error, theta1, tip_x, tip_y, tip_z, target_x, target_y, target_z "
-      "FROM step WHERE trial_id = ?1 ORDER BY step");
+  auto st = db_->prepare(std::string("SELECT step, t, tip_error, theta1, tip_x, tip_y, tip_z, target_x, target_y, "
+                                     "target_z, ") +
+                         (schema_version_ >= 7 ? "handed_over" : "NULL") + " FROM step WHERE trial_id = ?1 ORDER BY step");
   st.bind(1, trial_id);
   while (st.step()) {
     StepRow r;
@@ -99,6 +100,7 @@ std::vector<StepRow> RunDatabase::steps(long long trial_id) const {
     r.theta1 = st.real_at(3);
     r.tip = Vec3(st.real_at(4), st.real_at(5), st.real_at(6));
     r.target = Vec3(st.real_at(7), st.real_at(8), st.real_at(9));
+    r.handed_over = st.is_null(10) ? -1 : static_cast<int>(st.int_at(10));
     out.push_back(r);
   }
   return out;

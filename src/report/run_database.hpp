@@ -44,6 +44,7 @@ struct StepRow {
   double theta1 = 0.0;         // rad
   Vec3 tip = Vec3::Zero();     // m
   Vec3 target = Vec3::Zero();  // m
+  int handed_over = -1;        // controller.guard: 1 the fallback commanded the step, 0 the network; -1 no guard
 };
 
 struct ShapeRow {
@@ -81,6 +82,7 @@ class RunDatabase {
  private:
   std::unique_ptr<SqliteReader> db_;
   std::string study_name_, study_source_path_;
+  long long schema_version_ = 0;
   ScenarioInfo base_;
   std::vector<VariantRow> variants_;
 };

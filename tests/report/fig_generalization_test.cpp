@@ -70,5 +70,49 @@ TEST(GeneralizationFigure, BoxesPerCellAndControllerWithTheGuardsShare) {
   EXPECT_EQ(row("E8", "fcn-guarded").at("end_error_mean_mm"), "");
 }
 
+// A guarded fcn (controller.guard.enabled in its resolved study) is its own series in Fig. 8,
+// beside the unguarded fcn, with the share of its trials handed over at each time in the CSV and
+// dots on its line there.
+TEST(GuardedSeries, Fig8KeepsTheGuardedFcnApartAndCarriesItsHandOverShare) {
+  const fs::path dir = test::scratch_dir("ns_generalization", "fig8");
+  FixtureStudy s;
+  s.name = "gel_straight";
+  s.short_every = 0;
+  const std::string gel = test::box_yaml("none", "straight");
+  s.variants = {{"fcn", "fcn", gel}, {"fcn-guarded", "fcn", gel + "  guard:\n    enabled: true\n"}};
+  const fs::path db = dir / "gel_straight.sqlite";
+  test::make_study_db(db, s);
+  {
+    test::Sqlite raw(db);  // the guarded trials: the fallback from t = 5 s on (stored steps every 0.1 s)
+    raw.exec("UPDATE step SET handed_over = (t >= 5.0) WHERE trial_id IN (SELECT id FROM trial WHERE variant_id = 2)");
+  }
+  FigureOptions o;
+  o.out_dir = dir / "out";
+  o.only = {"fig8"};
+  make_figures({db}, o);
+  const auto rows = test::read_csv(dir / "out" / "fig8_error_vs_time.csv");
+  int early = 0, late = 0, plain = 0;
+  for (const auto& r : rows) {
+    const double t = std::stod(r.at("t_s"));
+    if (r.at("controller") == "fcn") {
+      EXPECT_EQ(r.at("handed_over_share"), "");  // no guard
+      ++plain;
+    } else {
+      ASSERT_EQ(r.at("controller"), "fcn-guarded");
+      const double share = std::stod(r.at("handed_over_share"));
+      if (t < 4.95) {
+        EXPECT_EQ(share, 0.0) << t;
+        ++early;
+      } else if (t > 5.05) {
+        EXPECT_EQ(share, 1.0) << t;
+        ++late;
+      }
+    }
+  }
+  EXPECT_GT(early, 40);
+  EXPECT_GT(late, 40);
+  EXPECT_GT(plain, 90);
+}
+
 }  // namespace
 }  // namespace needlesteer::report
