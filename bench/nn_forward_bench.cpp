@@ -94,7 +94,6 @@ void BM_FcnLayersEigenOnly(benchmark::State& st) {
 }
 BENCHMARK(BM_FcnLayersEigenOnly)->Unit(benchmark::kMicrosecond);
 
-
 // What LearnedController::guard_score does per step after building the input: standardize with
 // the input scaler, then the guard's triangular product and norm (24 inputs: needle-frame-ref).
 void BM_GuardScore(benchmark::State& st) {

@@ -23,7 +23,8 @@ InputGuard calibrate_guard(const StandardizedRows& train, const StandardizedRows
                            const GuardCalibration& c) {
   const Eigen::Index n = train.cols();
   if (n < 1 || n > 32) throw InputError("guard", "a guard takes 1 to 32 inputs, got " + std::to_string(n));
-  if (validation.cols() != n) throw InputError("guard", "the validation rows have another width than the training rows");
+  if (validation.cols() != n)
+    throw InputError("guard", "the validation rows have another width than the training rows");
   if (train.rows() <= n || validation.rows() < 1)
     throw InputError("guard", "calibrating a guard of " + std::to_string(n) + " inputs needs more than " +
                                   std::to_string(n) + " training rows and one validation row (got " +

@@ -111,9 +111,8 @@ std::vector<ErrorTimeCurve> error_time_curves(const std::vector<const SeriesGrou
 
 TextTable error_time_table(const std::vector<ErrorTimeCurve>& curves) {
   TextTable t;
-  t.header = {"scenario",       "controller",     "t_s",          "n",
-              "distance_mean_mm", "distance_sd_mm", "angle_mean_rad", "angle_sd_rad",
-              "handed_over_share"};
+  t.header = {"scenario",     "controller",       "t_s", "n", "distance_mean_mm", "distance_sd_mm", "angle_mean_rad",
+              "angle_sd_rad", "handed_over_share"};
   for (const auto& c : curves)
     for (size_t i = 0; i < c.t.size(); ++i) {
       if (c.distance[i].n == 0) continue;  // nothing plotted there

@@ -91,8 +91,8 @@ GeneralizationFigure generalization_figure(const FigureInputs& inputs) {
 
 TextTable generalization_table(const GeneralizationFigure& fig) {
   TextTable t;
-  t.header = {"cell", "controller", "study", "done", "not_done", "end_error_mean_mm", "end_error_max_mm",
-              "handed_over_share"};
+  t.header = {
+      "cell", "controller", "study", "done", "not_done", "end_error_mean_mm", "end_error_max_mm", "handed_over_share"};
   for (const GeneralizationBox& b : fig.boxes)
     t.rows.push_back({b.cell, b.series, b.study, std::to_string(b.done), std::to_string(b.not_done),
                       csv_number(b.mean_mm), csv_number(b.max_mm), csv_number(b.handed_over_share)});
@@ -135,8 +135,12 @@ void draw_generalization_figure(const GeneralizationFigure& fig, const std::stri
   }
   for (int k = 0; k <= 3; ++k) {
     const int x = bx + k * (bw - 1) / 3;
-    draw_text(grid, k == 0 ? "0.01 mm" : k == 1 ? "0.1" : k == 2 ? "1" : "10 mm", {x, by + 44}, cell_text,
-              HAlign::kCenter);
+    draw_text(grid,
+              k == 0   ? "0.01 mm"
+              : k == 1 ? "0.1"
+              : k == 2 ? "1"
+                       : "10 mm",
+              {x, by + 44}, cell_text, HAlign::kCenter);
   }
   // Under the figure's header (title and caption: under 140 px), then cropped to the grid's end.
   Figure f(width, 140 + grid.rows, title,

@@ -17,15 +17,17 @@ namespace needlesteer::report {
 
 struct GeneralizationBox {
   std::string cell, series, study;
-  int done = 0, not_done = 0;               // finished trials; the others (failed, diverged, ...)
-  double mean_mm = kNaN, max_mm = kNaN;     // end error over finished trials
-  double handed_over_share = kNaN;          // controller.guard: fallback steps / all steps (NaN: no guard)
+  int done = 0, not_done = 0;            // finished trials; the others (failed, diverged, ...)
+  double mean_mm = kNaN, max_mm = kNaN;  // end error over finished trials
+  double handed_over_share = kNaN;       // controller.guard: fallback steps / all steps (NaN: no guard)
 };
 
 struct GeneralizationFigure {
   std::vector<std::string> cells, series;  // rows and columns, in the study's order
   std::vector<GeneralizationBox> boxes;    // row-major: cells x series (a missing pair: done = 0)
-  const GeneralizationBox& at(std::size_t cell, std::size_t series) const { return boxes[cell * this->series.size() + series]; }
+  const GeneralizationBox& at(std::size_t cell, std::size_t series) const {
+    return boxes[cell * this->series.size() + series];
+  }
 };
 
 GeneralizationFigure generalization_figure(const FigureInputs& inputs);

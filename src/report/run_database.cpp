@@ -88,9 +88,10 @@ int RunDatabase::done_count() const {
 
 std::vector<StepRow> RunDatabase::steps(long long trial_id) const {
   std::vector<StepRow> out;
-  auto st = db_->prepare(std::string("SELECT step, t, tip_error, theta1, tip_x, tip_y, tip_z, target_x, target_y, "
-                                     "target_z, ") +
-                         (schema_version_ >= 7 ? "handed_over" : "NULL") + " FROM step WHERE trial_id = ?1 ORDER BY step");
+  auto st =
+      db_->prepare(std::string("SELECT step, t, tip_error, theta1, tip_x, tip_y, tip_z, target_x, target_y, "
+                               "target_z, ") +
+                   (schema_version_ >= 7 ? "handed_over" : "NULL") + " FROM step WHERE trial_id = ?1 ORDER BY step");
   st.bind(1, trial_id);
   while (st.step()) {
     StepRow r;

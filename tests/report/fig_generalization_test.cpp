@@ -62,11 +62,12 @@ TEST(GeneralizationFigure, BoxesPerCellAndControllerWithTheGuardsShare) {
     EXPECT_NEAR(std::stod(row(cell, ctl).at("end_error_mean_mm")), sql, 1e-9 * sql) << v;
     EXPECT_EQ(row(cell, ctl).at("not_done"), "1") << v;  // the diverged trial
   }
-  const double share = test::sql_double(db, "SELECT 1.0 * sum(handed_over_steps) / sum(n_steps) FROM trial WHERE variant_id = 3");
+  const double share =
+      test::sql_double(db, "SELECT 1.0 * sum(handed_over_steps) / sum(n_steps) FROM trial WHERE variant_id = 3");
   EXPECT_NEAR(std::stod(row("x1", "fcn-guarded").at("handed_over_share")), share, 1e-9);
   EXPECT_GT(share, 0.05);
-  EXPECT_EQ(row("x1", "fcn").at("handed_over_share"), "");   // unguarded: no share
-  EXPECT_EQ(row("E8", "fcn-guarded").at("done"), "0");        // the missing pair
+  EXPECT_EQ(row("x1", "fcn").at("handed_over_share"), "");  // unguarded: no share
+  EXPECT_EQ(row("E8", "fcn-guarded").at("done"), "0");      // the missing pair
   EXPECT_EQ(row("E8", "fcn-guarded").at("end_error_mean_mm"), "");
 }
 

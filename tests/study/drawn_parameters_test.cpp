@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 #include "core/layers.hpp"
 
-#include "runner_test_util.hpp"
 #include "nn/model_file.hpp"
+#include "runner_test_util.hpp"
 #include "study/drawn_program.hpp"
 #include "study/study_test_util.hpp"
 
@@ -185,8 +185,9 @@ TEST(GuardedVariants, AModelWithoutAGuardIsRefusedAtLoad) {
   ASSERT_FALSE(nn::read_model_file(model).guard.has_value());  // the test's premise
   const std::string base = "variants:\n  - {name: fcn, controller: {kind: fcn, model: " + model + "}}\n";
   EXPECT_NO_THROW(load_text(base));  // it runs unguarded
-  EXPECT_HAS(load_error(base + "  - {name: g, controller: {kind: fcn, model: " + model + ", guard: {enabled: true}}}\n"),
-             "gel_fcn_rigid.nsmodel: variant 'g' sets controller.guard.enabled, but the model holds no guard");
+  EXPECT_HAS(
+      load_error(base + "  - {name: g, controller: {kind: fcn, model: " + model + ", guard: {enabled: true}}}\n"),
+      "gel_fcn_rigid.nsmodel: variant 'g' sets controller.guard.enabled, but the model holds no guard");
 }
 
 }  // namespace
