@@ -95,15 +95,17 @@ void BM_FcnLayersEigenOnly(benchmark::State& st) {
 BENCHMARK(BM_FcnLayersEigenOnly)->Unit(benchmark::kMicrosecond);
 
 // What LearnedController::guard_score does per step after building the input: standardize with
-// the input scaler, then the guard's triangular product and norm (24 inputs: needle-frame-ref).
+// the input scaler, then per cluster the triangular product and norm (24 inputs: needle-frame-ref;
+// 16 clusters: the training file's default).
 void BM_GuardScore(benchmark::State& st) {
-  constexpr int n = 24;
+  constexpr int n = 24, k = 16;
   Rng r(7);
   InputGuard g;
-  g.mean = Eigen::VectorXd::NullaryExpr(n, [&] { return r.normal(); });
-  g.whitening = Eigen::MatrixXd::Zero(n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j <= i; ++j) g.whitening(i, j) = r.normal();
+  g.means = Eigen::MatrixXd::NullaryExpr(k, n, [&] { return r.normal(); });
+  g.whitening = Eigen::MatrixXd::Zero(k * n, n);
+  for (int c = 0; c < k; ++c)
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j <= i; ++j) g.whitening(c * n + i, j) = r.normal();
   g.threshold = 38.0;
   const Eigen::VectorXd mean = Eigen::VectorXd::NullaryExpr(n, [&] { return r.normal(); });
   const Eigen::VectorXd scale = Eigen::VectorXd::NullaryExpr(n, [&] { return r.uniform(0.5, 2.0); });

@@ -187,6 +187,7 @@ struct GuardTrainingConfig {
   double quantile = 0.999;
   double margin = 1.5;
   double ridge = 1e-6;
+  int components = 16;
 
   void visit_fields(ConfigVisitor& v) {
     v.flag("calibrate", calibrate,
@@ -198,9 +199,14 @@ struct GuardTrainingConfig {
     v.quantity("margin", margin, Dimension::kDimensionless, Bounds::positive(),
                {"threshold = margin x that quantile's distance: score 1 is that far", "chosen: 1.5"});
     v.quantity("ridge", ridge, Dimension::kDimensionless, Bounds::positive(),
-               {"added to the training inputs' covariance (standardized units): an input the training data never "
-                "varied is scored against this variance",
+               {"added to each cluster's covariance (standardized units): an input the training data never varied is "
+                "scored against this variance",
                 "chosen: 1e-6"});
+    v.integer("components", components, Bounds::at_least(1),
+              {"clusters of the training inputs (k-means, seeded by train.seed), each with its own mean and "
+               "covariance; the distance is the smallest of theirs (a cluster with fewer rows than inputs is dropped)",
+               "chosen: 16 (one Gaussian over the dataset's start poses, speeds and motions takes a millimetre error "
+               "for normal: docs/results/2026-12-24-drawn-parameters.md)"});
   }
 };
 

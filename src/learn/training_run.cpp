@@ -48,10 +48,10 @@ void calibrate(Context& c) {
                        " inputs): the model is written without one");
     return;
   }
-  c.guard = fit_guard(c.data, c.spec.config.guard);
-  say(c.options, "guard: Mahalanobis threshold " + std::to_string(c.guard->threshold) + " (" +
-                     std::to_string(c.spec.config.guard.margin) + " x the validation rows' " +
-                     std::to_string(c.spec.config.guard.quantile) + " quantile)");
+  c.guard = fit_guard(c.data, c.spec.config.guard, c.spec.config.train.seed);
+  say(c.options, "guard: " + std::to_string(c.guard->components()) + " clusters, threshold " +
+                     std::to_string(c.guard->threshold) + " (" + std::to_string(c.spec.config.guard.margin) +
+                     " x the validation rows' " + std::to_string(c.spec.config.guard.quantile) + " quantile)");
 }
 
 RunStart run_start(const Context& c, const RunOutcome& o, std::optional<double> initial_loss) {
@@ -269,11 +269,13 @@ void train(Context& c, TrainingRecorder& rec, RunOutcome& o, const Stopwatch& wa
 
 }  // namespace
 
-nn::InputGuard fit_guard(const PreparedData& data, const GuardTrainingConfig& guard) {
+nn::InputGuard fit_guard(const PreparedData& data, const GuardTrainingConfig& guard, std::uint64_t seed) {
   nn::GuardCalibration cal;
   cal.quantile = guard.quantile;
   cal.margin = guard.margin;
   cal.ridge = guard.ridge;
+  cal.components = guard.components;
+  cal.seed = seed;
   return nn::calibrate_guard(data.part(Part::kTrain).inputs, data.part(Part::kValidation).inputs, cal);
 }
 
@@ -290,7 +292,7 @@ nn::ModelFile add_guard(const TrainingSpec& spec, const std::filesystem::path& m
   // The model's own scalers: the guard scores the inputs the network standardizes.
   const PreparedData data = prepare_data(dataset, spec.config.data.split, spec.config.train.seed,
                                          Scalers{model.input_scaler, model.output_scaler});
-  model.guard = fit_guard(data, spec.config.guard);
+  model.guard = fit_guard(data, spec.config.guard, spec.config.train.seed);
   io::Json provenance = io::parse_json(model.provenance_json).value;
   provenance["guard"] = {{"command", options.command_line},
                          {"datasets", datasets_value(dataset.databases)},
@@ -298,9 +300,9 @@ nn::ModelFile add_guard(const TrainingSpec& spec, const std::filesystem::path& m
                          {"git_revision", kGitRevision}};
   model.provenance_json = io::json_text(provenance, io::JsonLayout::kCompact);
   nn::write_model_file(model_path, model);
-  say(options, "guard: threshold " + std::to_string(model.guard->threshold) + " on " +
-                   std::to_string(model.guard->validation_rows) + " validation rows; model " + model_path.string() +
-                   " (" + model.payload_hash + ")");
+  say(options, "guard: " + std::to_string(model.guard->components()) + " clusters, threshold " +
+                   std::to_string(model.guard->threshold) + " on " + std::to_string(model.guard->validation_rows) +
+                   " validation rows; model " + model_path.string() + " (" + model.payload_hash + ")");
   return model;
 }
 

@@ -47,8 +47,8 @@ RunOutcome run_training(const TrainingSpec& spec, const RunOptions& options);
 /// model trained before guards existed (`needlesteer train FILE --guard-for MODEL`).
 nn::ModelFile add_guard(const TrainingSpec& spec, const std::filesystem::path& model, const RunOptions& options);
 
-/// The guard fitted on a prepared split (training and validation parts; `guard:`).
-nn::InputGuard fit_guard(const PreparedData& data, const GuardTrainingConfig& guard);
+/// The guard fitted on a prepared split (training and validation parts; `guard:`; `seed`: its k-means').
+nn::InputGuard fit_guard(const PreparedData& data, const GuardTrainingConfig& guard, std::uint64_t seed);
 
 /// The architecture `network:` describes.
 nn::Architecture architecture_of(const NetworkConfig& network);

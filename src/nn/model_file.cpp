@@ -109,17 +109,20 @@ std::vector<std::pair<std::string, std::vector<int>>> scaler_tensors(const Archi
           {"output_scale", {a.output_size}}};
 }
 
-// The guard's tensors, after the scalers (format version 2).
-std::vector<std::pair<std::string, std::vector<int>>> guard_tensors(const Architecture& a) {
-  return {{"guard_mean", {a.input_size}}, {"guard_whitening", {a.input_size, a.input_size}}};
+// The guard's tensors of K clusters, after the scalers (format version 2).
+std::vector<std::pair<std::string, std::vector<int>>> guard_tensors(const Architecture& a, int k) {
+  return {{"guard_mean", {k, a.input_size}}, {"guard_whitening", {k * a.input_size, a.input_size}}};
 }
 
 void check_guard(const InputGuard& g, int n, const std::string& where) {
-  if (g.mean.size() != n || g.whitening.rows() != n || g.whitening.cols() != n)
-    throw InputError(where, "the guard is for " + std::to_string(g.mean.size()) + " inputs (whitening " +
+  const Eigen::Index k = g.means.rows();
+  if (k < 1 || k > kMaxWidth)
+    throw InputError(where, "the guard has " + std::to_string(k) + " clusters, expected 1 or more");
+  if (g.means.cols() != n || g.whitening.rows() != k * n || g.whitening.cols() != n)
+    throw InputError(where, "the guard is for " + std::to_string(g.means.cols()) + " inputs (whitening " +
                                 std::to_string(g.whitening.rows()) + " x " + std::to_string(g.whitening.cols()) +
-                                "), the network has " + std::to_string(n));
-  if (!g.mean.allFinite() || !g.whitening.allFinite())
+                                " for " + std::to_string(k) + " clusters), the network has " + std::to_string(n));
+  if (!g.means.allFinite() || !g.whitening.allFinite())
     throw InputError(where, "the guard holds a value that is not finite");
   if (!(g.threshold > 0.0 && std::isfinite(g.threshold)))
     throw InputError(where, "the guard's threshold is " + number_text(g.threshold) + ", expected > 0");
@@ -513,11 +516,17 @@ ModelFile read_model_file(const fs::path& path) {
   if (has_guard && version < 2)
     throw InputError(where, "a guard in a format version " + std::to_string(version) + " file (guards are version 2)");
   if (!has_guard && version >= 2) throw InputError(where, "format version 2 without a guard");
-  const auto guards = has_guard ? guard_tensors(m.arch) : std::vector<std::pair<std::string, std::vector<int>>>{};
+  std::vector<std::pair<std::string, std::vector<int>>> guards;
   if (has_guard) {
     const Field f(header.node("guard"), "guard", where);
-    if (f["kind"].string() != "mahalanobis")
-      f["kind"].fail("is " + json_quote(f["kind"].string()) + ", expected \"mahalanobis\"");
+    // "mahalanobis": one Gaussian, guard_mean [n] and guard_whitening [n, n] (files of 7f8ba44).
+    const std::string kind = f["kind"].string();
+    if (kind != "mahalanobis-clusters" && kind != "mahalanobis")
+      f["kind"].fail("is " + json_quote(kind) + ", expected \"mahalanobis-clusters\"");
+    const bool single = kind == "mahalanobis";
+    const int k = single ? 1 : int_in(f["components"], 1, kMaxWidth);
+    guards = guard_tensors(m.arch, k);
+    if (single) guards[0].second = {m.arch.input_size};
     InputGuard g;
     g.threshold = f["threshold"].number();
     g.quantile = f["quantile"].number();
@@ -525,12 +534,14 @@ ModelFile read_model_file(const fs::path& path) {
     g.ridge = f["ridge"].number();
     g.train_rows = f["train_rows"].integer();
     g.validation_rows = f["validation_rows"].integer();
+    using RowMajorD = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     const TensorEntry& em = expected_entry(table, guards[0].first, guards[0].second, "float64", where);
-    g.mean.resize(m.arch.input_size);
-    std::memcpy(g.mean.data(), payload + em.offset, em.bytes);
+    RowMajorD mean(k, m.arch.input_size);
+    std::memcpy(mean.data(), payload + em.offset, em.bytes);
     const TensorEntry& ew = expected_entry(table, guards[1].first, guards[1].second, "float64", where);
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> w(m.arch.input_size, m.arch.input_size);
+    RowMajorD w(static_cast<Eigen::Index>(k) * m.arch.input_size, m.arch.input_size);
     std::memcpy(w.data(), payload + ew.offset, ew.bytes);
+    g.means = mean;
     g.whitening = w;
     check_guard(g, m.arch.input_size, where);
     m.guard = std::move(g);
@@ -607,11 +618,13 @@ void write_model_file(const fs::path& path, ModelFile& model) {
   Json guard;
   if (model.guard) {
     const InputGuard& g = *model.guard;
-    const auto gt = guard_tensors(a);
-    add(gt[0].first, "float64", gt[0].second, g.mean.data(), sizeof(double) * static_cast<std::size_t>(g.mean.size()));
-    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> w = g.whitening;
+    const auto gt = guard_tensors(a, g.components());
+    using RowMajorD = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    const RowMajorD mean = g.means, w = g.whitening;
+    add(gt[0].first, "float64", gt[0].second, mean.data(), sizeof(double) * static_cast<std::size_t>(mean.size()));
     add(gt[1].first, "float64", gt[1].second, w.data(), sizeof(double) * static_cast<std::size_t>(w.size()));
-    guard = {{"kind", "mahalanobis"},
+    guard = {{"kind", "mahalanobis-clusters"},
+             {"components", g.components()},
              {"threshold", g.threshold},
              {"quantile", g.quantile},
              {"margin", g.margin},

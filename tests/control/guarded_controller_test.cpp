@@ -64,7 +64,7 @@ TEST_F(GuardedInsertion, TheFallbackCommandsOnceTheInputLeavesTheGuardsRange) {
   m.input_scaler.mean[0] = x0;
   m.input_scaler.scale[0] = 1.0;
   nn::InputGuard g;
-  g.mean = Eigen::VectorXd::Zero(14);
+  g.means = Eigen::MatrixXd::Zero(1, 14);
   g.whitening = Eigen::MatrixXd::Zero(14, 14);
   g.whitening(0, 0) = 1.0;
   g.threshold = 0.5 * (x1 - x0);

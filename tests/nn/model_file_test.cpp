@@ -120,14 +120,15 @@ class NnModelFile : public testing::ScratchDir {
 
 // ---- round trips -----------------------------------------------------------------------------
 
-// A guard of n inputs with a lower-triangular whitening (values, not a calibration).
+// A guard of n inputs and 3 clusters with lower-triangular whitenings (values, not a calibration).
 InputGuard some_guard(int n, std::uint64_t seed) {
   Rng r(seed);
   InputGuard g;
-  g.mean = Eigen::VectorXd::NullaryExpr(n, [&] { return r.normal(); });
-  g.whitening = Eigen::MatrixXd::Zero(n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j <= i; ++j) g.whitening(i, j) = r.normal() + (i == j ? 3.0 : 0.0);
+  g.means = Eigen::MatrixXd::NullaryExpr(3, n, [&] { return r.normal(); });
+  g.whitening = Eigen::MatrixXd::Zero(3 * n, n);
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j <= i; ++j) g.whitening(k * n + i, j) = r.normal() + (i == j ? 3.0 : 0.0);
   g.threshold = 7.25;
   g.train_rows = 1000;
   g.validation_rows = 100;
@@ -146,7 +147,7 @@ TEST_F(NnModelFile, AGuardIsWrittenAsFormatVersion2AndReadBackBitExact) {
   const ModelFile back = read_model_file(guarded);
   expect_same(m, back);
   ASSERT_TRUE(back.guard.has_value());
-  EXPECT_EQ(back.guard->mean, m.guard->mean);
+  EXPECT_EQ(back.guard->means, m.guard->means);
   EXPECT_EQ(back.guard->whitening, m.guard->whitening);
   EXPECT_EQ(back.guard->threshold, 7.25);
   EXPECT_EQ(back.guard->validation_rows, 100);
@@ -165,8 +166,8 @@ TEST_F(NnModelFile, RefusesAGuardOfAnotherSizeThanTheNetwork) {
   m.guard = some_guard(14, 4);
   const fs::path p = dir_ / "g.nsmodel";
   write_model_file(p, m);
-  edit_header(p, R"("shape":[14,14])", R"("shape":[13,13])");
-  expect_refused(p, "tensor guard_whitening has shape [13, 13], expected [14, 14]");
+  edit_header(p, R"("shape":[42,14])", R"("shape":[39,13])");
+  expect_refused(p, "tensor guard_whitening has shape [39, 13], expected [42, 14]");
 }
 
 TEST_F(NnModelFile, RefusesAGuardInAVersion1FileAndAVersion2FileWithoutOne) {
