@@ -24,3 +24,6 @@ variants:                         # gel_straight's without the open-loop baselin
     controller: {kind: iso-constraint}
   - name: fcn                     # the paper's learned controller (III.B)
     controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}
+  - name: fcn-guarded             # the fcn with its out-of-distribution guard: obj-constraint commands
+    controller:                   # the steps whose input the network does not know (controller.guard)
+      {kind: fcn, model: ../models/gel_fcn.nsmodel, guard: {enabled: true}}

@@ -96,6 +96,9 @@ variants:                         # identical trials (targets, seeds) for every 
     controller: {kind: iso-constraint}
   - name: fcn                     # the paper's learned controller (III.B), trained on
     controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}   # studies/dataset_gel.yaml
+  - name: fcn-guarded             # the fcn with its out-of-distribution guard: obj-constraint commands
+    controller:                   # the steps whose input the network does not know (controller.guard)
+      {kind: fcn, model: ../models/gel_fcn.nsmodel, guard: {enabled: true}}
 
 record:
   every: 1                        # every 20 ms step of the time series

@@ -104,7 +104,7 @@ void draw_generalization_figure(const GeneralizationFigure& fig, const std::stri
   const PlotStyle& st = default_style();
   const int label_w = 220, box_w = 230, box_h = 64, top = 40, bar_h = 90;
   const int cols = static_cast<int>(fig.series.size()), rows = static_cast<int>(fig.cells.size());
-  const int width = std::max(1200, label_w + cols * box_w + 60);
+  const int width = std::max(1300, label_w + cols * box_w + 200);
   // The body below the header: the column titles, the grid, the colour bar.
   cv::Mat grid(top + rows * box_h + bar_h, width, CV_8UC3, st.white);
   const TextStyle head{st.font, st.label_scale, st.text_thickness, st.ink};
@@ -144,8 +144,7 @@ void draw_generalization_figure(const GeneralizationFigure& fig, const std::stri
   }
   // Under the figure's header (title and caption: under 140 px), then cropped to the grid's end.
   Figure f(width, 140 + grid.rows, title,
-           "mean end error (mm) of the finished trials; (x%): steps the guard handed to the fallback; "
-           "!n: n trials not finished");
+           "mean end error (mm) of finished trials; (x%): steps handed to the fallback; !n: n unfinished");
   const int y0 = f.panel(0, 0, 1, 1).y;
   grid.copyTo(f.canvas()(cv::Rect(0, y0, width, grid.rows)));
   f.canvas() = f.canvas()(cv::Rect(0, 0, width, y0 + grid.rows + 10)).clone();
