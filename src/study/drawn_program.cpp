@@ -19,15 +19,10 @@ VariantSpec DrawnParameterProgram::drawn_variant(std::uint64_t seed, std::vector
   return v;
 }
 
-TrialResult DrawnParameterProgram::run(int trial_index, std::uint64_t seed, const StopFlag& stop) const {
-  std::vector<DrawnValue> values;
+TrialResult result_or_outcome(const std::function<TrialResult()>& run, const std::string& failed_prefix) {
   TrialResult r;
   try {
-    const VariantSpec v = drawn_variant(seed, &values);
-    // A draw can break a rule between keys that the ranges' ends kept (a period too short for
-    // the drawn amplitude): the trial fails with the rule's message, the study goes on.
-    check_cross_fields(v.config, "trial " + std::to_string(trial_index), "variant '" + v.name + "'");
-    r = make_program_(v)->run(trial_index, seed, stop);
+    r = run();
   } catch (const NumericalError& e) {
     r = TrialResult{};
     r.status = TrialStatus::kDiverged;
@@ -35,8 +30,22 @@ TrialResult DrawnParameterProgram::run(int trial_index, std::uint64_t seed, cons
   } catch (const std::exception& e) {
     r = TrialResult{};
     r.status = TrialStatus::kFailed;
-    r.reason = std::string("with its drawn values: ") + e.what();
+    r.reason = failed_prefix + e.what();
   }
+  return r;
+}
+
+TrialResult DrawnParameterProgram::run(int trial_index, std::uint64_t seed, const StopFlag& stop) const {
+  std::vector<DrawnValue> values;
+  TrialResult r = result_or_outcome(
+      [&] {
+        const VariantSpec v = drawn_variant(seed, &values);
+        // A draw can break a rule between keys that the ranges' ends kept (a period too short for
+        // the drawn amplitude): the trial fails with the rule's message, the study goes on.
+        check_cross_fields(v.config, "trial " + std::to_string(trial_index), "variant '" + v.name + "'");
+        return make_program_(v)->run(trial_index, seed, stop);
+      },
+      "with its drawn values: ");
   r.parameters = std::move(values);
   return r;
 }

@@ -14,6 +14,10 @@
 
 namespace needlesteer::study {
 
+/// `run`'s result, or for an exception out of it the trial's outcome: a NumericalError is
+/// `diverged`, any other exception `failed`, with its message (after `failed_prefix`) as the reason.
+TrialResult result_or_outcome(const std::function<TrialResult()>& run, const std::string& failed_prefix = "");
+
 /// Builds the trial program of one variant (the CLI passes make_trial_program; tests, doubles).
 using ProgramFactory = std::function<std::unique_ptr<TrialProgram>(const VariantSpec&)>;
 

@@ -34,21 +34,10 @@ bool parse_int(std::string_view s, int& out) {
 // Runs one trial; never throws for trouble inside the trial (that is its recorded outcome).
 TrialResult run_guarded(const TrialProgram& program, const TrialTask& task, const StopFlag& stop) {
   Stopwatch clock;
-  TrialResult r;
-  try {
-    r = program.run(task.trial_index, task.seed, stop);
-    if (r.status == TrialStatus::kPending || r.status == TrialStatus::kRunning) {
-      r.reason = "the trial program returned status '" + std::string(to_string(r.status)) + "'";
-      r.status = TrialStatus::kFailed;
-    }
-  } catch (const NumericalError& e) {
-    r = TrialResult{};
-    r.status = TrialStatus::kDiverged;
-    r.reason = e.what();
-  } catch (const std::exception& e) {
-    r = TrialResult{};
+  TrialResult r = result_or_outcome([&] { return program.run(task.trial_index, task.seed, stop); });
+  if (r.status == TrialStatus::kPending || r.status == TrialStatus::kRunning) {
+    r.reason = "the trial program returned status '" + std::string(to_string(r.status)) + "'";
     r.status = TrialStatus::kFailed;
-    r.reason = e.what();
   }
   if (r.wall_s == 0.0) r.wall_s = clock.elapsed_ms() * 1e-3;
   return r;
