@@ -23,6 +23,8 @@ BoundaryMotion::BoundaryMotion(const MotionConfig& c) {
   if (c.lujan_exponent < 1) throw InputError("tissue.motion.lujan_exponent", "must be >= 1");
   if (per_axis) amplitude_ = c.axis_amplitudes;
   else if (c.direction.norm() > 0.0) amplitude_ = c.amplitude * c.direction.normalized();
+  if (!(c.amplitude_scale >= 0.0)) throw InputError("tissue.motion.amplitude_scale", "must be non-negative");
+  amplitude_ *= c.amplitude_scale;  // before the cap: max_speed bounds the scaled motion
   period_ = c.period;
   phase_ = c.phase;
   n_ = c.lujan_exponent;

@@ -21,6 +21,7 @@ struct MotionConfig {
   Vec3 axis_amplitudes{0.0, 0.0, 0.0};  // m per axis; non-zero: replaces amplitude * direction
   double phase = 0.0;                   // rad: Lujan's phi (sine: added to the argument)
   int lujan_exponent = 2;               // n of cos^{2n}
+  double amplitude_scale = 1.0;         // multiplies amplitude * direction or axis_amplitudes
   double max_speed = 0.0;               // m/s; > 0: the amplitude is capped so the peak speed stays at most this
 
   void visit_fields(ConfigVisitor& v) {
@@ -40,6 +41,10 @@ struct MotionConfig {
                 "chosen: 0 (end of exhale)"});
     v.integer("lujan_exponent", lujan_exponent, Bounds::closed(1, 3),
               {"n of Lujan's cos^2n model", "docs/references.md"});
+    v.quantity("amplitude_scale", amplitude_scale, Dimension::kDimensionless, Bounds::non_negative(),
+               {"factor on the motion's amplitude (amplitude or axis_amplitudes): drawn, it varies a breathing's "
+                "depth and keeps its shape (the direction and the axes' ratios)",
+                "chosen: 1; the randomized liver dataset: 0.5-2"});
     v.quantity("max_speed", max_speed, Dimension::kVelocity, Bounds::non_negative(),
                {"cap on the clamp's peak speed: a larger amplitude (or axis_amplitudes) is scaled down to reach it "
                 "(sine: peak speed 2 pi a / T); 0: no cap. With a drawn amplitude and period it keeps every trial's "

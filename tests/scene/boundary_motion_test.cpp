@@ -114,6 +114,22 @@ TEST(BoundaryMotion, MaxSpeedScalesAFasterMotionDownToIt) {
                                                      .displacement(0.7));
 }
 
+// amplitude_scale multiplies the per-axis breathing (its shape kept) before max_speed caps it.
+TEST(BoundaryMotion, AmplitudeScaleMultipliesTheMotionBeforeTheCap) {
+  MotionConfig c = motion("lujan");
+  c.axis_amplitudes = Vec3(1.3e-3, -11.9e-3, 3.8e-3);
+  const BoundaryMotion unit(c);
+  c.amplitude_scale = 1.7;
+  const BoundaryMotion scaled(c);
+  for (const double t : {0.3, 1.1, 2.9})
+    EXPECT_NEAR((scaled.displacement(t) - 1.7 * unit.displacement(t)).norm(), 0.0, 1e-15) << t;
+  EXPECT_NEAR(scaled.peak_speed(), 1.7 * unit.peak_speed(), 1e-9 * unit.peak_speed());
+  c.max_speed = 1.2 * unit.peak_speed();  // the scaled motion is faster than this: capped to it
+  EXPECT_NEAR(BoundaryMotion(c).peak_speed(), c.max_speed, 1e-9 * c.max_speed);
+  c.amplitude_scale = -0.5;
+  EXPECT_THROW(BoundaryMotion{c}, InputError);
+}
+
 TEST(BoundaryMotion, LujansPeakSpeedIsTheVelocitysLargestNorm) {
   for (const int n : {1, 2, 3}) {
     MotionConfig c = motion("lujan");
