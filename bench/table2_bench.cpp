@@ -106,6 +106,10 @@ void report(benchmark::State& st, const Gel& g, std::vector<double>& mm, std::ve
   st.counters["MM_ms"] = median(mm);
   st.counters["FE_ms"] = median(fe);
   st.counters["step_ms"] = median(total);
+  // The tail: a refactorization made in its step costs the whole factorization there.
+  std::sort(total.begin(), total.end());
+  st.counters["p99_ms"] = total[static_cast<std::size_t>(std::ceil(0.99 * total.size())) - 1];
+  st.counters["max_ms"] = total.back();
   if (!fact.empty()) st.counters["factor_ms"] = median(fact);
   if (!pgs.empty()) st.counters["pgs_it"] = median(pgs);
 }
@@ -184,28 +188,37 @@ void BM_StepVsMeshSize(benchmark::State& st) {
   if (st.range(1) > 0) sc.pcg_tolerance = std::pow(10.0, -static_cast<double>(st.range(1)));
   if (st.range(2) > 0) sc.refactor_every = static_cast<int>(st.range(2));
   if (st.range(3) > 0) sc.free_motion = st.range(3) == 1 ? FreeMotion::kPcg : FreeMotion::kFactorized;
+  if (st.range(4) > 0) sc.background_refactor = BackgroundRefactor::kOff;
   Gel g(cells[scale][0], cells[scale][1], cells[scale][2], true, false, sc);
   g.insert_to(0.01, 0.05);
   time_insertion_steps(st, g, 1);  // one factorization: the large meshes take seconds each
 }
 // Arg 3: simulation.free_motion 0 auto (today's default), 1 pcg (the scheme before issue 15 at
-// every size); before / after in one run.
+// every size); arg 4: simulation.background_refactor 0 auto (the default: on from 2000 free
+// nodes), 1 off (before issue 32). Before / after in one run; the large meshes run 200 and 100
+// steps, so that refactorizations (every 50 steps or 0.05 rad) are in the mean and the tail.
 BENCHMARK(BM_StepVsMeshSize)
     ->UseManualTime()
-    ->Args({0, 0, 0, 1})
-    ->Args({0, 0, 0, 0})
-    ->Args({1, 0, 0, 1})
-    ->Args({1, 0, 0, 0})
-    ->Args({1, 0, 0, 2})
-    ->Args({2, 0, 0, 1})
-    ->Args({2, 0, 0, 0})
+    ->Args({0, 0, 0, 1, 0})
+    ->Args({0, 0, 0, 0, 0})
+    ->Args({1, 0, 0, 1, 0})
+    ->Args({1, 0, 0, 0, 0})
+    ->Args({1, 0, 0, 2, 0})
     ->Iterations(60)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepVsMeshSize)
     ->UseManualTime()
-    ->Args({3, 0, 0, 1})
-    ->Args({3, 0, 0, 0})
-    ->Iterations(10)
+    ->Args({2, 0, 0, 1, 0})
+    ->Args({2, 0, 0, 0, 1})
+    ->Args({2, 0, 0, 0, 0})
+    ->Iterations(200)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepVsMeshSize)
+    ->UseManualTime()
+    ->Args({3, 0, 0, 1, 0})
+    ->Args({3, 0, 0, 0, 1})
+    ->Args({3, 0, 0, 0, 0})
+    ->Iterations(100)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -5,10 +5,30 @@
 #include <cmath>
 #include <string>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 #include "core/error.hpp"
 #include "fem/tissue_forces.hpp"
 
 namespace needlesteer::fem {
+namespace {
+
+// The background factorization yields to the steps where they share a core: at the default
+// priority it slowed the 14.4k-tet steps it overlapped 2.9 times, at nice 3 (a third of the core)
+// it still ends within refactor_lag (docs/results/2026-12-25-background-refactorization.md).
+// Linux sets nice per thread; elsewhere the thread keeps the default priority.
+void lower_this_thread_priority() {
+#ifdef __linux__
+  constexpr int kNice = 3;
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kNice);
+#endif
+}
+
+}  // namespace
 
 TissueSystem::TissueSystem(std::shared_ptr<const TissueModel> model, const TissueSolverOptions& options, double dt)
     : model_(std::move(model)),
@@ -20,6 +40,7 @@ TissueSystem::TissueSystem(std::shared_ptr<const TissueModel> model, const Tissu
   if (!(options.refactor_rotation_threshold > 0)) throw InputError("refactor_rotation_threshold", "must be positive");
   if (!(options.pcg_tolerance > 0)) throw InputError("pcg_tolerance", "must be positive");
   if (options.pcg_max_iterations < 1) throw InputError("pcg_max_iterations", "must be >= 1");
+  if (options.refactor_lag < 0) throw InputError("refactor_lag", "must be >= 0");
   factorized_free_motion_ = options.free_motion == FreeMotionSolve::kFactorized;
   const int nf = model_->num_free_dofs(), n = model_->num_dofs();
   for (int b = 0; b < model_->num_bodies(); ++b) {
@@ -28,6 +49,11 @@ TissueSystem::TissueSystem(std::shared_ptr<const TissueModel> model, const Tissu
   }
   A_ = model_->free_pattern().make_matrix();
   if (nf > 0) solver_.analyze(A_);
+  if (nf > 0 && options.refactor_lag > 0) {  // the symbolic analysis here, not in a step's time
+    background_ = std::make_unique<Background>(solver_.backend());
+    background_->A = A_;  // the pattern, assembled on the thread
+    background_->solver.analyze(A_);
+  }
   b_.setZero(nf);
   dv_free_.setZero(nf);
   r_.setZero(nf);
@@ -39,6 +65,9 @@ TissueSystem::TissueSystem(std::shared_ptr<const TissueModel> model, const Tissu
   w_.setZero(n);
   kw_.setZero(n);
 }
+
+TissueSystem::~TissueSystem() = default;
+TissueSystem::TissueSystem(TissueSystem&&) noexcept = default;
 
 bool TissueSystem::refactor_due(const TissueState& state) {
   stats_.max_rotation_change = 0;
@@ -84,19 +113,54 @@ void TissueSystem::assemble(TissueState& state, const Vec3& gravity, const Eigen
   if (!b_.allFinite()) throw NumericalError("tissue: non-finite right-hand side");
 
   stats_ = {};
-  const bool refactor = m.num_free_dofs() > 0 && refactor_due(state);
-  // The PCG needs the current A every step; the factorized free motion only to refactorize.
-  if (refactor || !factorized_free_motion_) assemble_free_system(m, state.rotations, scales_, A_);
-  if (refactor) {
-    solver_.factorize(A_);
-    factor_rotations_ = state.rotations;
-    ++factorization_count_;
-    steps_since_factorization_ = 0;
-    stats_.refactorized = true;
-    stats_.max_rotation_change = 0;  // measured against the factorization now in use
-  } else {
-    ++steps_since_factorization_;
-  }
+  factor_is_current_ = false;
+  if (m.num_free_dofs() == 0) return;
+  // A background factor is switched in at its fixed step, before anything uses the factor.
+  if (background_ && background_->done.valid() && --background_->steps_left == 0) switch_in_background();
+  const bool in_flight = background_ && background_->done.valid();
+  const bool due = refactor_due(state) && !in_flight;  // (measures the rotation change either way)
+  const bool in_step = due && (options_.refactor_lag == 0 || !solver_.factorized());
+  // The PCG needs the current A every step; the factorized free motion only to refactorize (in
+  // the step; a background refactorization assembles its own).
+  if (in_step || !factorized_free_motion_) assemble_free_system(m, state.rotations, scales_, A_);
+  if (in_step) refactorize_now(state);
+  else if (due) start_background(state);
+  ++steps_since_factorization_;
+}
+
+void TissueSystem::refactorize_now(const TissueState& state) {
+  solver_.factorize(A_);
+  factor_rotations_ = state.rotations;
+  ++factorization_count_;
+  steps_since_factorization_ = -1;  // this step's A: counted from the next step
+  factor_is_current_ = true;
+  stats_.refactorized = true;
+  stats_.max_rotation_change = 0;  // measured against the factorization now in use
+}
+
+void TissueSystem::start_background(const TissueState& state) {
+  // The step copies the rotations only: assembly and factorization are the thread's (the model
+  // outlives it: background_ is destroyed, waited for, first).
+  Background& bg = *background_;
+  bg.rotations = state.rotations;
+  bg.steps_left = options_.refactor_lag;
+  bg.done = std::async(std::launch::async, [&bg, model = model_.get(), scales = scales_] {
+    lower_this_thread_priority();
+    assemble_free_system(*model, bg.rotations, scales, bg.A);
+    bg.solver.factorize(bg.A);
+  });
+  steps_since_factorization_ = -1;  // the refactor_every count runs from the step being factorized
+  stats_.refactor_started = true;
+}
+
+void TissueSystem::switch_in_background() {
+  Background& bg = *background_;
+  bg.done.get();  // waits; a failed factorization throws here, at this fixed step
+  std::swap(solver_, bg.solver);
+  factor_rotations_.swap(bg.rotations);
+  if (factorized_free_motion_) A_.swap(bg.A);  // system_matrix(): the matrix of the factor in use
+  ++factorization_count_;
+  stats_.refactorized = true;
 }
 
 void TissueSystem::pcg(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
@@ -131,7 +195,7 @@ void TissueSystem::pcg(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
 
 const Eigen::VectorXd& TissueSystem::solve_free_motion() {
   if (model_->num_free_dofs() == 0) return dv_;
-  if (stats_.refactorized || factorized_free_motion_) {
+  if (factor_is_current_ || factorized_free_motion_) {
     solver_.solve(b_, dv_free_);  // A0 = A: exact; factorized: A0^-1 b by design
     stats_.pcg_iterations = 0;
     stats_.pcg_relative_residual = 0;

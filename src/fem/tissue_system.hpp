@@ -30,7 +30,15 @@
 // it is refactorized (a frozen-tangent implicit Euler step: b holds the exact co-rotational
 // forces of x_n, so equilibria are unchanged; only the implicit tangent is that of A0, whose
 // element rotations differ from the current ones by at most refactor_rotation_threshold).
+//
+// Background refactorization (refactor_lag > 0): a refactorization that falls due at step k
+// factorizes A_k on another thread and switches it in at step k + refactor_lag, waiting for it
+// there if it is not done. The switch step is fixed by the step count, never by the thread's
+// timing, and the factor is a function of A_k alone, so a trial is bit-identical from run to run
+// and whatever the number of cores: the factor in use is only refactor_lag steps staler. The first
+// factorization is made in the step (there is nothing to solve with before it).
 #include <Eigen/Core>
+#include <future>
 #include <memory>
 #include <string>
 
@@ -52,11 +60,13 @@ struct TissueSolverOptions {
   double pcg_tolerance = 1e-10;               // relative residual |b - A dv| / |b|
   int pcg_max_iterations = 100;
   FreeMotionSolve free_motion = FreeMotionSolve::kPcg;  // see above
+  int refactor_lag = 0;  // steps; > 0: refactorize in the background, switch in this many steps later
 };
 
 /// Diagnostics of the last assemble/solve, for the step record.
 struct TissueSolveStats {
-  bool refactorized = false;
+  bool refactorized = false;      // the factor in use changed in this step (made in it, or switched in)
+  bool refactor_started = false;  // a background refactorization of this step's A began
   int pcg_iterations = 0;
   double pcg_relative_residual = 0;
   double max_rotation_change = 0;  // rad, since the factorization in use
@@ -65,6 +75,9 @@ struct TissueSolveStats {
 class TissueSystem {
  public:
   TissueSystem(std::shared_ptr<const TissueModel> model, const TissueSolverOptions& options, double dt);
+  ~TissueSystem();  // waits for a background refactorization
+  TissueSystem(TissueSystem&&) noexcept;
+  TissueSystem& operator=(TissueSystem&&) = delete;
 
   const TissueModel& model() const { return *model_; }
   double dt() const { return h_; }
@@ -97,7 +110,23 @@ class TissueSystem {
   const Eigen::VectorXd& rhs() const { return b_; }
 
  private:
+  /// A factorization computed on another thread (refactor_lag > 0), switched in at a fixed step.
+  struct Background {
+    SparseMatrix A;               // the matrix it factorizes (the free system of its step)
+    std::vector<Mat3> rotations;  // that step's element rotations
+    SparseSolver solver;          // its own solver (and CHOLMOD workspace)
+    bool analyzed = false;        // the symbolic analysis, made once, on the thread
+    int steps_left = 0;           // until it is switched in
+    std::future<void> done;       // valid while it runs
+    explicit Background(SparseBackend backend) : solver(backend) {}
+  };
   bool refactor_due(const TissueState& state);
+  /// Factorizes A_ now (A_ holds this step's free system).
+  void refactorize_now(const TissueState& state);
+  /// Starts assembling and factorizing this step's free system on another thread.
+  void start_background(const TissueState& state);
+  /// Waits for the background factorization and makes it the factor in use.
+  void switch_in_background();
   bool factorized_free_motion_ = false;
   void pcg(const Eigen::VectorXd& b, Eigen::VectorXd& x);
 
@@ -112,8 +141,11 @@ class TissueSystem {
   mutable Eigen::MatrixXd rhs_free_, out_free_;  // apply_inverse scratch
   std::vector<Mat3> factor_rotations_;           // rotations at the last factorization
   long factorization_count_ = 0;
-  int steps_since_factorization_ = 0;
+  int steps_since_factorization_ = 0;  // steps since the step whose A the factor in use (or the
+                                       // one being made) factorizes
+  bool factor_is_current_ = false;     // the factor in use is this step's A (made in this step)
   TissueSolveStats stats_;
+  std::unique_ptr<Background> background_;  // last member: destroyed (waited for) first
 };
 
 }  // namespace needlesteer::fem

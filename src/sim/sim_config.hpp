@@ -10,6 +10,8 @@ namespace needlesteer::sim {
 
 /// simulation.free_motion (the order is its names): auto picks pcg or factorized by mesh size.
 enum class FreeMotion { kAuto, kPcg, kFactorized };
+/// simulation.background_refactor (the order is its names): auto turns it on by mesh size.
+enum class BackgroundRefactor { kAuto, kOn, kOff };
 
 struct SimConfig {
   double dt = 0.02;                    // s (50 Hz, paper IV.B; "0.02 ms" in the paper is a typo)
@@ -23,7 +25,9 @@ struct SimConfig {
   double refactor_rotation_threshold = 0.05;  // rad: refactor when an element rotated more since
   double pcg_tolerance = 1e-10;               // relative residual of the free-motion PCG
   int pcg_max_iterations = 100;
-  FreeMotion free_motion = FreeMotion::kAuto;  // fem/tissue_system.hpp
+  FreeMotion free_motion = FreeMotion::kAuto;                          // fem/tissue_system.hpp
+  BackgroundRefactor background_refactor = BackgroundRefactor::kAuto;  // fem/tissue_system.hpp
+  int refactor_lag = 40;  // steps from a background refactorization's start to its switch-in
 
   void visit_fields(ConfigVisitor& v) {
     v.quantity("dt", dt, Dimension::kTime, Bounds::positive(), {"time step = control period", "paper IV.B: 50 Hz"});
@@ -57,6 +61,18 @@ struct SimConfig {
                  "chosen: auto (the factorized solve keeps large meshes inside the period: "
                  "docs/results/2026-12-18-mesh-size.md; the shipped studies' meshes are below 2000 free nodes, so "
                  "their results are the pcg ones)"});
+    enum_choice(v, "background_refactor", background_refactor, {"auto", "on", "off"},
+                {"tissue refactorization on another thread: the factorization due at step k is made while the "
+                 "steps go on and is switched in at step k + refactor_lag (a fixed step: the results do not depend "
+                 "on the thread's timing); off: made in the step that needs it. auto: on from 2000 free tissue "
+                 "nodes (where one factorization costs several steps), and off with refactor_every 1",
+                 "chosen: auto (timings: docs/results/2026-12-25-background-refactorization.md; the shipped "
+                 "studies' meshes are below 2000 free nodes, so their results are unchanged)"});
+    v.integer("refactor_lag", refactor_lag, Bounds::at_least(1),
+              {"steps from the start of a background refactorization to the step that switches it in (the "
+               "step waits for it there if it is not done)",
+               "chosen: 40 (the background thread yields to the steps: a 14.4k-tet factorization then ends in "
+               "about 30 of their steps where they share one core)"});
   }
 };
 

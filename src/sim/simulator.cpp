@@ -22,12 +22,17 @@ constexpr int kFactorizedFromFreeNodes = 2000;
 TissueSolverOptions solver_options(const SimConfig& c, int free_nodes) {
   const bool factorized = c.free_motion == FreeMotion::kAuto ? free_nodes >= kFactorizedFromFreeNodes
                                                              : c.free_motion == FreeMotion::kFactorized;
+  // From the same size a factorization costs several steps (docs/results/2026-12-18-mesh-size.md).
+  const bool background = c.background_refactor == BackgroundRefactor::kAuto
+                              ? free_nodes >= kFactorizedFromFreeNodes && c.refactor_every > 1
+                              : c.background_refactor == BackgroundRefactor::kOn;
   return {.backend = c.linear_solver,
           .refactor_every = c.refactor_every,
           .refactor_rotation_threshold = c.refactor_rotation_threshold,
           .pcg_tolerance = c.pcg_tolerance,
           .pcg_max_iterations = c.pcg_max_iterations,
-          .free_motion = factorized ? FreeMotionSolve::kFactorized : FreeMotionSolve::kPcg};
+          .free_motion = factorized ? FreeMotionSolve::kFactorized : FreeMotionSolve::kPcg,
+          .refactor_lag = background ? c.refactor_lag : 0};
 }
 
 /// Two unit vectors completing t (unit) to a right-handed orthonormal frame (t, n1, n2).

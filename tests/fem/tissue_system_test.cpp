@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 #include "core/layers.hpp"
 
+#include <vector>
+
 #include "core/error.hpp"
 #include "fem/tissue_forces.hpp"
 #include "fem/tissue_system.hpp"
@@ -124,6 +126,69 @@ TEST(TissueSystem, RefactorsOnRotationThresholdAndCount) {
   sys2.assemble(s, Vec3::Zero());
   EXPECT_EQ(sys2.factorization_count(), 2);
   EXPECT_NEAR(sys2.stats().max_rotation_change, 0.0, 1e-12);  // measured against the new factorization
+}
+
+// The gel sagging under gravity: the states the background tests feed every system alike (a
+// system's results are then a function of its factor alone).
+std::vector<TissueState> sagging_states(const std::shared_ptr<const TissueModel>& m, int steps) {
+  TissueSystem sys(m, exact(), 0.02);
+  std::vector<TissueState> states{TissueState::at_rest(*m)};
+  for (int k = 0; k + 1 < steps; ++k) {
+    TissueState s = states.back();
+    sys.assemble(s, Vec3(0, -9.81, 0));
+    sys.integrate(s, sys.solve_free_motion());
+    states.push_back(std::move(s));
+  }
+  return states;
+}
+
+// A background refactorization due at step k is switched in at step k + lag exactly: from there
+// the free motion is bit-identical to that of a system that factorized A_k in step k, and in
+// between it is the older factor's.
+TEST(TissueSystem, BackgroundRefactorizationSwitchesInAtItsFixedStep) {
+  auto m = gel();
+  const std::vector<TissueState> states = sagging_states(m, 16);
+  TissueSolverOptions now;
+  now.free_motion = FreeMotionSolve::kFactorized;  // the factor's own solve: A0^-1 b
+  now.refactor_every = 5;
+  now.refactor_rotation_threshold = 10.0;  // by the count only
+  TissueSolverOptions later = now;
+  later.refactor_lag = 3;
+  TissueSystem a(m, now, 0.02), b(m, later, 0.02);
+  std::vector<int> switched, started;
+  for (int k = 0; k < 16; ++k) {
+    TissueState sa = states[k], sb = states[k];
+    a.assemble(sa, Vec3(0, -9.81, 0));
+    b.assemble(sb, Vec3(0, -9.81, 0));
+    const Eigen::VectorXd da = a.solve_free_motion(), db = b.solve_free_motion();
+    if (b.stats().refactorized) switched.push_back(k);
+    if (b.stats().refactor_started) started.push_back(k);
+    // Steps 0-4 share A_0's factor, 8-9 A_5's, 13-14 A_10's; 5-7, 10-12 and 15 wait for theirs.
+    const bool same_factor = k < 5 || (k >= 8 && k < 10) || (k >= 13 && k < 15);
+    EXPECT_EQ(da == db, same_factor) << k;
+  }
+  EXPECT_EQ(switched, (std::vector<int>{0, 8, 13}));  // the first one in its step
+  EXPECT_EQ(started, (std::vector<int>{5, 10, 15}));
+  EXPECT_EQ(b.factorization_count(), 3);
+  EXPECT_EQ(a.factorization_count(), 4);  // 0, 5, 10, 15
+}
+
+// With the PCG free motion the staler preconditioner changes the iterations, not the solution.
+TEST(TissueSystem, BackgroundRefactorizationKeepsThePcgSolution) {
+  auto m = gel();
+  TissueSolverOptions o;
+  o.refactor_every = 4;
+  o.refactor_lag = 2;
+  o.pcg_tolerance = 1e-12;
+  TissueSystem exact_sys(m, exact(), 0.02), bg(m, o, 0.02);
+  const Vec3 g(0, -9.81, 0);
+  const TissueState a = run(exact_sys, 20, g), b = run(bg, 20, g);
+  EXPECT_GE(bg.factorization_count(), 5);
+  const Eigen::VectorXd ua = a.x - m->rest_positions();
+  ASSERT_GT(ua.norm(), 1e-5);
+  EXPECT_LT((a.x - b.x).norm(), 1e-8 * ua.norm());
+  TissueSystem again(m, o, 0.02);
+  EXPECT_EQ(run(again, 20, g).x, b.x);  // run to run: bit-identical
 }
 
 TEST(TissueSystem, FixedNodesFollowPrescribedMotion) {

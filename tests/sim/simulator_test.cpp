@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "core/error.hpp"
 #include "fem/beam_forces.hpp"
@@ -88,6 +89,39 @@ TEST(Simulator, AutoFreeMotionIsPcgOnSmallMeshesFactorizedOnLarge) {
     if (large) EXPECT_EQ(pcg, 0);
     else EXPECT_GT(pcg, 0);
   }
+}
+
+// simulation.background_refactor: the factorization is switched in at a fixed step, so an
+// insertion is bit-identical alone and beside another one on a second thread (the background
+// threads then compete for the cores), and it is not the in-step scheme's (the test can fail).
+TEST(Simulator, BackgroundRefactorizationIsTheSameAloneAndBesideAnotherTrial) {
+  SmallInsertion s;
+  s.sim.refactor_every = 6;
+  s.sim.refactor_lag = 4;
+  s.sim.background_refactor = BackgroundRefactor::kOn;
+  const auto insert = [](const SmallInsertion& setup, int& switched) {
+    Insertion ins(setup);
+    switched = 0;
+    for (int k = 0; k < 120; ++k) switched += ins.advance().refactorized;
+    return ins.state;
+  };
+  int alone_switched = 0;
+  const SimState alone = insert(s, alone_switched);
+  ASSERT_TRUE(alone.punctured);
+  EXPECT_EQ(alone_switched, 20);  // step 0 (in the step: nothing to solve with before), then 10, 16, ..., 118
+  SimState a, b;
+  int sa = 0, sb = 0;
+  std::thread other([&] { b = insert(s, sb); });
+  a = insert(s, sa);
+  other.join();
+  EXPECT_TRUE(same_state(a, alone));
+  EXPECT_TRUE(same_state(b, alone));
+  SmallInsertion in_step = s;
+  in_step.sim.background_refactor = BackgroundRefactor::kOff;
+  int switched_off = 0;
+  const SimState off = insert(in_step, switched_off);
+  EXPECT_FALSE(same_state(off, alone));
+  EXPECT_LT((off.needle.tip() - alone.needle.tip()).norm(), 1e-8);  // m: the PCG solves the same steps
 }
 
 TEST(Simulator, PunctureNeedsTheThresholdForce) {
