@@ -324,7 +324,8 @@ nn::Architecture architecture_of(const NetworkConfig& n) {
 
 RunOutcome run_training(const TrainingSpec& spec, const RunOptions& options) {
   const Stopwatch wall;
-  Context c{spec, options, resolve_threads(spec.config.train.threads), architecture_of(spec.config.network), {}, {}};
+  Context c{spec, options, resolve_threads(spec.config.train.threads), architecture_of(spec.config.network), {},
+            {},   {}};
   RunOutcome o;
   o.database = spec.output_database();
   o.model_path = spec.model_path();

@@ -83,7 +83,9 @@ TEST_F(GuardedInsertion, TheFallbackCommandsOnceTheInputLeavesTheGuardsRange) {
     // The network commands while the score is at most 1; once over it, the fallback keeps the
     // steps (the EEF only moves on, the score never falls under the release).
     EXPECT_EQ(s.handed_over == 1, first >= 0) << s.step;
-    if (first < 0) EXPECT_LE(s.guard_score, 1.0) << s.step;
+    if (first < 0) {
+      EXPECT_LE(s.guard_score, 1.0) << s.step;
+    }
   }
   ASSERT_GT(first, 0);
   EXPECT_GT(r.steps[static_cast<std::size_t>(first)].guard_score, 1.0);

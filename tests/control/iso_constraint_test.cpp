@@ -140,7 +140,9 @@ TEST(IsoConstraint, HeldProbesSolveOnceAtTheOperatingPointThenHoldItsSet) {
     const bool held = set == ProbeSet::kHeld;
     EXPECT_EQ(probe.asked.size(), held ? 13u : 12u);
     EXPECT_EQ(probe.held, held ? 12 : 0);
-    if (held) EXPECT_LT((probe.asked.front().p - Vec3(4e-5, 0, 0)).norm(), 1e-18);  // solved at the operating point
+    if (held) {  // solved at the operating point
+      EXPECT_LT((probe.asked.front().p - Vec3(4e-5, 0, 0)).norm(), 1e-18);
+    }
   }
 }
 

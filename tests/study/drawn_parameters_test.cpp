@@ -171,7 +171,9 @@ TEST(DrawnParameters, ACrossFieldRuleBrokenByADrawFailsThatTrialOnly) {
     ASSERT_EQ(r.parameters.size(), 1u);
     const bool too_wide = r.parameters[0].value >= 0.5e-3;
     EXPECT_EQ(r.status, too_wide ? TrialStatus::kFailed : TrialStatus::kDone) << r.parameters[0].value;
-    if (too_wide) EXPECT_HAS(r.reason, "needle.inner_radius (") << r.reason;
+    if (too_wide) {
+      EXPECT_HAS(r.reason, "needle.inner_radius (") << r.reason;
+    }
     failed += too_wide;
   }
   EXPECT_GT(failed, 5);  // half the range is too wide
