@@ -1,7 +1,8 @@
 # Gel behind a skin layer (paper IV.D's two bodies on the gel phantom): the needle punctures a
 # 10 mm skin (E 20 kPa, nu 0.3, held at its rim), crosses a 5 mm gap unconstrained, then contacts
-# and punctures the gel. Open loop vs iso-constraint on the same few trials; everything else is
-# gel_straight.yaml's.
+# and punctures the gel. Open loop vs iso-constraint and the learned fcn (trained without a skin:
+# 0.019 mm over 10 trials against iso-constraint's 0.015, its guard never handing over) on the same
+# few trials; everything else is gel_straight.yaml's.
 #
 #   needlesteer study studies/gel_skin.yaml --db /tmp/gel_skin.sqlite     # about a minute
 #   needlesteer results /tmp/gel_skin.sqlite
@@ -34,6 +35,11 @@ variants:
     controller: {kind: open-loop}
   - name: iso-constraint
     controller: {kind: iso-constraint}
+  - name: fcn                     # the gel's model (studies/dataset_gel.yaml has no skin)
+    controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}
+  - name: fcn-guarded             # with its out-of-distribution guard (controller.guard)
+    controller:
+      {kind: fcn, model: ../models/gel_fcn.nsmodel, guard: {enabled: true}}
 
 record:
   every: 5                        # every 100 ms
