@@ -3,7 +3,7 @@
 # roll out, relabel, retrain, evaluate.
 #
 #   studies/dagger.sh gel   [ROUNDS] [TRIALS]   # defaults: 2 rounds (the shipped model's), 100 trials per variant
-#   studies/dagger.sh liver [ROUNDS] [TRIALS]   # defaults: 1 round (the shipped model's), 100 trials
+#   studies/dagger.sh liver [ROUNDS] [TRIALS]   # defaults: 0 rounds (the shipped model's: behaviour cloning), 100 trials
 #
 #   scenario  dataset (run first)       round 0 training          roll-outs             evaluation
 #   gel       studies/dataset_gel.yaml  train_gel_fcn.yaml        dagger_gel.yaml       gel_straight.yaml, variant fcn
@@ -34,7 +34,7 @@ scenario=${1:?usage: studies/dagger.sh gel|liver [ROUNDS] [TRIALS]}
 trials=${3:-100}
 case "$scenario" in
   gel) net=fcn; eval_study=gel_straight; seed=101; rounds=${2:-2} ;;
-  liver) net=rfcn; eval_study=liver_respiration; seed=201; rounds=${2:-1} ;;
+  liver) net=rfcn; eval_study=liver_respiration; seed=201; rounds=${2:-0} ;;
   *) echo "dagger.sh: scenario '$scenario' is not gel or liver" >&2; exit 2 ;;
 esac
 dataset=results/dataset_$scenario.sqlite

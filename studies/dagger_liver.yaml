@@ -8,11 +8,10 @@
 #   needlesteer study studies/dagger_liver.yaml --db results/dagger_liver_1.sqlite \
 #       --set controller.model=../results/liver_rfcn_bc.nsmodel --set study.seed=201
 #
-# The base is liver_respiration.yaml (anatomy, respiration, robot, weights); the ball, the
-# recording and the samples are dataset_liver.yaml's, whose lattice of targets this study does
-# not use.
+# The base is dataset_liver.yaml: its drawn breathing and stiffness (each roll-out draws its own,
+# as the dataset's insertions do), its ball, recording and samples; not its lattice of targets.
 
-base: liver_respiration.yaml
+base: dataset_liver.yaml
 
 study:
   description: "Expert relabelling: liver rfcn insertions labelled by obj-constraint (respiration, UR3e)"
@@ -20,8 +19,7 @@ study:
   trials: 100
 
 targets:
-  sampling: region                # random in the ball, the round's own seed (study.seed)
-  radius: 20 mm                   # the dataset's ball: a little wider than the evaluation's 15 mm
+  sampling: region                # random in the dataset's 20 mm ball, the round's own seed (study.seed)
 
 controller:
   kind: rfcn                      # the learner drives (the model of the previous round)
@@ -30,11 +28,5 @@ controller:
 variants:
   - name: relabelled              # the rfcn drives, obj-constraint labels
 
-record:
-  every: 25                       # the time series every 0.5 s (the samples hold every step)
-  shape_every: 0
-
 dataset:
-  record: true                    # one learning sample per control step (table sample)
-  every: 1
   label_with: obj-constraint      # the expert of studies/dataset_liver.yaml labels, the rfcn drives

@@ -11,6 +11,13 @@
 # Everything else is liver_respiration.yaml's (its base: anatomy, respiration, robot,
 # controller weights), so the network is trained in the setting it is evaluated in.
 #
+# Domain randomization: each insertion draws its breathing (depth 0.5-2x the study's, period
+# 3-6 s, capped so the liver never outruns 60% of the robot's speed) and the stiffness of the
+# liver and of the wall (+-50%), from the ranges below (docs/cli.md#drawn-values; each trial's
+# values are in table trial_parameter): a network trained on one breathing knows only that one
+# (the gel's numbers: docs/results/2026-12-24-drawn-parameters.md). liver_respiration.yaml's
+# settings (1x, 4 s, 8 and 20 kPa) are inside.
+#
 # The expert is obj-constraint, as for the gel (studies/dataset_gel.yaml), not the paper's
 # iso-constraint (`--set controller.kind=iso-constraint` gives the paper's dataset):
 # iso-constraint's lateral commands flip sign from one period to the next, so its Delta X is not
@@ -20,9 +27,23 @@
 base: liver_respiration.yaml
 
 study:
-  description: "Learning dataset: obj-constraint insertions to 500 pseudo-tumours in the breathing liver phantom (paper III.A.2)"
+  description: "Learning dataset: obj-constraint insertions to 500 pseudo-tumours in the breathing liver phantom (paper III.A.2), each with its own breathing and stiffness"
   seed: 11
   trials: 500
+
+tissue:
+  material:
+    young_modulus: {uniform: [4 kPa, 12 kPa]}        # liver_respiration: 8 kPa
+  motion:
+    amplitude_scale: {uniform: [0.5, 2]}              # times axis_amplitudes (1.3, -11.9, 3.8 mm)
+    period: {uniform: [3 s, 6 s]}                     # liver_respiration: 4 s
+    max_speed: 15 mm/s                                # 60% of robot.max_linear_speed (the study's breath:
+                                                      # 12.8 mm/s): a deeper, faster one is scaled down to
+                                                      # it; at 18-20 mm/s 9 of 22 insertions stalled as the
+                                                      # tip left the wall, none of 33 below 18
+  skin:
+    material:
+      young_modulus: {uniform: [10 kPa, 30 kPa]}     # the wall; liver_respiration: 20 kPa
 
 targets:
   sampling: region_grid           # 500 pseudo-tumours on a lattice around the intended tumour

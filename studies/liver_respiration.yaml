@@ -1,8 +1,9 @@
 # Needle insertion into a breathing liver through the abdominal wall, the needle held by a UR3e
-# (paper IV.D, Fig. 10-11): rfcn (the learned controller) vs iso-constraint (+ obj-constraint).
+# (paper IV.D, Fig. 10-11): rfcn (the learned controller; rfcn-guarded with its out-of-distribution
+# guard) vs iso-constraint (+ obj-constraint).
 #
 #   needlesteer study studies/dataset_liver.yaml          # expert (obj-constraint) insertions -> samples
-#   studies/dagger.sh liver 1                             # cloning + 1 relabelling round -> models/liver_rfcn.nsmodel
+#   studies/dagger.sh liver                               # behaviour cloning -> models/liver_rfcn.nsmodel
 #   needlesteer study studies/liver_respiration.yaml      # this study -> results/liver_respiration.sqlite
 #   needlesteer figures results/liver_respiration.sqlite  # Fig. 11
 #   needlesteer render results/liver_respiration.sqlite --trial 0   # the scene, as Fig. 10
@@ -105,8 +106,11 @@ controller:
   look_ahead: 20 mm
 
 variants:
-  - name: rfcn
-    controller: {kind: rfcn, model: ../models/liver_rfcn.nsmodel}
+  - name: rfcn                    # trained on insertions that draw their breathing and stiffness
+    controller: {kind: rfcn, model: ../models/liver_rfcn.nsmodel}   # (studies/dataset_liver.yaml)
+  - name: rfcn-guarded            # the rfcn with its out-of-distribution guard: obj-constraint commands
+    controller:                   # the steps whose input the network does not know (controller.guard)
+      {kind: rfcn, model: ../models/liver_rfcn.nsmodel, guard: {enabled: true}}
   - name: iso-constraint
     controller: {kind: iso-constraint}
   - name: obj-constraint

@@ -1,11 +1,12 @@
 # The liver's learned inverse model by behaviour cloning (paper III.B-C, IV.A, Table I's "Human
 # liver" row): a residual FCN of 3 residual blocks of 2 fully connected layers of 256 (ReLU),
 # trained on the expert (obj-constraint) insertions of studies/dataset_liver.yaml. It is round 0
-# of the expert relabelling that makes the shipped model (studies/dagger.sh liver):
+# of the expert relabelling, and the shipped model (studies/dagger.sh liver; its round 1 ended
+# further off: docs/results/2026-12-25-liver-randomized.md):
 #
 #   needlesteer study studies/dataset_liver.yaml          # the samples -> results/dataset_liver.sqlite
 #   OMP_WAIT_POLICY=passive needlesteer train studies/train_liver_rfcn.yaml   # -> results/liver_rfcn_bc.nsmodel
-#   studies/dagger.sh liver                               # rounds 1-3 -> models/liver_rfcn.nsmodel
+#   studies/dagger.sh liver                               # this round ships -> models/liver_rfcn.nsmodel
 #   needlesteer study studies/liver_respiration.yaml      # the rfcn variant beside iso- and obj-constraint
 #
 # Keys: schema/train.md. Paths are relative to this file.
@@ -40,5 +41,5 @@ optimizer:
   schedule: {kind: plateau, factor: 0.5, plateau_patience: 2}
 
 output:
-  model: ../results/liver_rfcn_bc.nsmodel   # round 0 of studies/dagger.sh liver; the shipped model is its last round
+  model: ../results/liver_rfcn_bc.nsmodel   # round 0 of studies/dagger.sh liver, copied to models/ (the shipped round)
   database: ../results/dataset_liver.sqlite

@@ -77,8 +77,8 @@ TEST(ShippedModel, SteersTheLiverStudyThroughTheWallIntoTheBreathingLiver) {
   }
   EXPECT_GT(last.depth, 0.044);
   EXPECT_GT(last.n_constraints, 1);  // the tissue holds the shaft (measured: 18 rows at 45 mm)
-  // Measured 1.79 mm (at 8.3 s, 19 mm deep, crossing the gap), where its expert obj-constraint is
-  // 1.78 mm off (at 8.4 s); on viscous friction 0.85 mm. The former paper-layout rfcn was 0.2 rad
+  // Measured 1.80 mm (at 8.5 s, 19.7 mm deep, crossing the gap), where its expert obj-constraint
+  // is 1.78 mm off (at 8.4 s); the one-breath model 1.79 mm; on viscous friction 0.85 mm. The former paper-layout rfcn was 0.2 rad
   // off at 8 s, still in the wall, and 86 mm off at its end.
   EXPECT_LT(worst, 2.5e-3);
 }
