@@ -39,8 +39,9 @@ tissue:
     period: {uniform: [3 s, 6 s]}                     # liver_respiration: 4 s
     max_speed: 15 mm/s                                # 60% of robot.max_linear_speed (the study's breath:
                                                       # 12.8 mm/s): a deeper, faster one is scaled down to
-                                                      # it; at 18-20 mm/s 9 of 22 insertions stalled as the
-                                                      # tip left the wall, none of 33 below 18
+                                                      # it; capped at 20 mm/s, 9 of 24 insertions at 17-20
+                                                      # mm/s stalled, none of 28 below (numbers:
+                                                      # docs/results/2026-12-25-liver-randomized.md)
   skin:
     material:
       young_modulus: {uniform: [10 kPa, 30 kPa]}     # the wall; liver_respiration: 20 kPa
