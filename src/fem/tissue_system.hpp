@@ -117,7 +117,7 @@ class TissueSystem {
     SparseSolver solver;          // its own solver (and CHOLMOD workspace)
     bool analyzed = false;        // the symbolic analysis, made once, on the thread
     int steps_left = 0;           // until it is switched in
-    std::future<void> done;       // valid while it runs
+    std::future<void> done;       // valid from its start until it is switched in
     explicit Background(SparseBackend backend) : solver(backend) {}
   };
   bool refactor_due(const TissueState& state);
