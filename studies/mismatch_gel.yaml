@@ -8,27 +8,25 @@
 # modulus is 15 kPa / r for r = 0.5, 0.75, 1, 1.5, 2, its friction the base's / r for r = 0.5, 2.
 # iso- and obj-constraint hold the base as their controller.internal_model (the world's values
 # times r; state synchronized from the world at every step); the fcn's model is its training
-# data, the base gel (studies/dataset_gel.yaml). The sweeps below set the belief (r) and the
+# data (studies/dataset_gel.yaml, drawn around the base gel), so it sits at the world's ratio.
+# The sweeps below set the belief (r) and the
 # world (base / r) from one number, so the two agree by construction. The *-matched variants
 # run iso and obj in the six other worlds with a model that is that world: the figure draws them
 # beside the mismatched boxes ("model = world").
 #
-#   needlesteer study studies/mismatch_gel.yaml          # 33 variants x 20 trials -> results/mismatch_gel.sqlite
+#   needlesteer study studies/mismatch_gel.yaml          # 40 variants x 20 trials -> results/mismatch_gel.sqlite
 #   needlesteer figures results/mismatch_gel.sqlite --only mismatch   # -> mismatch.png + .csv
 #
-# The shaft points are every 10 mm (spacing_elements 0) with rigid lateral rows, as when this
-# study's results were made (docs/results/2026-12-18-mismatch-gel.md), so the fcn variants use the model
-# trained that way, models/gel_fcn_rigid.nsmodel. That coupling can lock the Coulomb friction
-# (docs/results/2026-12-22-coulomb-lock.md): these are the older physics, not gel_straight's.
+# The coupling is gel_straight's (Coulomb friction on points one element apart, rigid lateral
+# rows) and the fcn is its shipped model, trained on drawn gels (E 5-50 kPa, mu 0.1-0.5), so
+# E ratios 0.5-2 and mu 0.15 lie inside what it saw and mu 0.6 just outside. fcn-guarded is the
+# fcn with its out-of-distribution guard (controller.guard), obj-constraint as the fallback.
 
 base: gel_straight.yaml
 
 study:
   description: "Straight gel insertions where the controller's model is not the world: E and friction ratios 0.5-2 (issue 13)"
-  trials: 20                      # per variant: 33 variants
-
-insertion:
-  spacing_elements: 0             # the coupling these results were made with (see the top)
+  trials: 20                      # per variant: 40 variants
 
 variants:                         # identical trials (targets, seeds) for every variant; name: controller-<E or mu><ratio>
   - sweep:
@@ -64,10 +62,17 @@ variants:                         # identical trials (targets, seeds) for every 
   - sweep: {name: "iso-E{r}-matched", variant: {controller: {kind: iso-constraint}}, over: {r: [0.5, 0.75, 1.5, 2]}, set: *world-E}
   - sweep: {name: "iso-mu{r}-matched", variant: {controller: {kind: iso-constraint}}, over: {r: [0.5, 2]}, set: *world-mu}
 
-  # the fcn's model is its training data (the base gel): its worlds are the mismatched ones
+  # the fcn's model is its training data (the base gel's neighbourhood): its worlds are the
+  # mismatched ones
   - sweep:
       name: "fcn-E{r}"
-      variant: &fcn {controller: {kind: fcn, model: ../models/gel_fcn_rigid.nsmodel}}
+      variant: &fcn {controller: {kind: fcn, model: ../models/gel_fcn.nsmodel}}
       over: {r: [0.5, 0.75, 1, 1.5, 2]}
       set: *world-E
   - sweep: {name: "fcn-mu{r}", variant: *fcn, over: {r: [0.5, 2]}, set: *world-mu}
+  - sweep:
+      name: "fcn-guarded-E{r}"
+      variant: &fcn-guarded {controller: {kind: fcn, model: ../models/gel_fcn.nsmodel, guard: {enabled: true}}}
+      over: {r: [0.5, 0.75, 1, 1.5, 2]}
+      set: *world-E
+  - sweep: {name: "fcn-guarded-mu{r}", variant: *fcn-guarded, over: {r: [0.5, 2]}, set: *world-mu}

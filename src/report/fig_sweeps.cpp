@@ -76,7 +76,7 @@ SweepFigure sweep_figure(const FigureInputs& inputs, SweepKind kind) {
         // A matched reference sits at its world's ratio (what the others meet there).
         const bool matched = matched_reference(*db, v);
         const auto [e, mu] = matched ? world_ratios(*db, v) : mismatch_ratios(*db, v);
-        const std::string series = matched ? matched_series(v.controller) : v.controller;
+        const std::string series = sweep_series(*db, v, kind);
         const bool e_differs = !nearly_equal(e, 1.0), mu_differs = !nearly_equal(mu, 1.0);
         if (e_differs && mu_differs) {
           fig.skipped.push_back(db->study_name() + "/" + v.name + ": both the stiffness and the friction differ");
@@ -96,8 +96,8 @@ SweepFigure sweep_figure(const FigureInputs& inputs, SweepKind kind) {
           fig.panel_values.push_back(E);
           it = fig.panel_values.end() - 1;
         }
-        pool.add(static_cast<int>(it - fig.panel_values.begin()), v.scenario.max_curvature, v.controller, v,
-                 db->study_name());
+        pool.add(static_cast<int>(it - fig.panel_values.begin()), v.scenario.max_curvature, sweep_series(*db, v, kind),
+                 v, db->study_name());
       }
     }
   }
@@ -115,7 +115,7 @@ SweepFigure sweep_figure(const FigureInputs& inputs, SweepKind kind) {
       return std::tuple(a.panel, a.x, inputs.controller_index(a.controller)) <
              std::tuple(b.panel, b.x, inputs.controller_index(b.controller));
     });
-    for (double E : fig.panel_values) fig.panel_titles.push_back("Tissue E = " + number_label(E / 1e3) + " kPa");
+    for (double E : fig.panel_values) fig.panel_titles.push_back("E = " + number_label(E / 1e3) + " kPa");
   } else {
     fig.boxes = pool.boxes(inputs);
   }
@@ -147,11 +147,11 @@ void draw_sweep_figure(const FigureInputs& inputs, const SweepFigure& fig, const
       controllers.push_back(c);
   // The learned controllers' errors are mm where the inverse-FE ones are tenths: a second row
   // draws the model-based ones alone on their own scale.
-  const auto learned = [](const std::string& c) { return c == "fcn" || c == "rfcn"; };
+  const auto learned = [](const std::string& c) { return c.starts_with("fcn") || c.starts_with("rfcn"); };
   const bool both = std::any_of(controllers.begin(), controllers.end(), learned) &&
                     !std::all_of(controllers.begin(), controllers.end(), learned);
   const int rows = both ? 2 : 1;
-  Figure figure(std::max(1600, 600 * panels), rows == 2 ? 1350 : 900, title,
+  Figure figure(std::max(1600, 700 * panels), rows == 2 ? 1350 : 900, title,
                 "end distance error, finished trials; box: quartiles, bar: median, diamond: mean, whiskers 1.5 IQR" +
                     std::string(rows == 2 ? "; row 2: inverse-FE only" : ""));
   std::vector<LegendEntry> legend;

@@ -61,6 +61,11 @@ std::string matched_series(const std::string& controller) { return controller + 
 
 std::string guarded_series(const std::string& controller) { return controller + "-guarded"; }
 
+std::string sweep_series(const RunDatabase& db, const VariantRow& v, SweepKind kind) {
+  if (kind == SweepKind::kMismatch && matched_reference(db, v)) return matched_series(v.controller);
+  return v.scenario.guarded ? guarded_series(v.controller) : v.controller;
+}
+
 bool split_generalization_name(const std::string& name, std::string& cell, std::string& controller) {
   const auto plus = name.rfind('+');
   if (plus == std::string::npos || plus == 0 || plus + 1 == name.size()) return false;
@@ -159,8 +164,7 @@ FigureInputs::FigureInputs(const std::vector<std::filesystem::path>& files, std:
     if (const SweepKind kind = sweep_kind(*db); kind != SweepKind::kNone) {  // drawn on its own (report/fig_sweeps.hpp)
       for (const auto& v : db->variants()) {
         if (v.scenario.dataset) continue;
-        const std::string series =
-            kind == SweepKind::kMismatch && matched_reference(*db, v) ? matched_series(v.controller) : v.controller;
+        const std::string series = sweep_series(*db, v, kind);
         if (seen.insert(series).second) controllers_.push_back(series);
       }
       continue;

@@ -39,6 +39,9 @@ std::string matched_series(const std::string& controller);
 /// The series name of a guarded learned controller (controller.guard.enabled): "<kind>-guarded",
 /// a series of its own beside the unguarded one.
 std::string guarded_series(const std::string& controller);
+/// A swept study's series of the variant: a mismatch figure's matched reference, a guarded
+/// learned controller, or the controller's kind.
+std::string sweep_series(const RunDatabase& db, const VariantRow& v, SweepKind kind);
 /// An arc of one curvature (trajectory.min_curvature = max_curvature > 0).
 bool fixed_arc(const ScenarioInfo& s);
 /// Equal within 1e-9 relative.

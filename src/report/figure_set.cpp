@@ -119,6 +119,8 @@ FigureReport make_figures(const std::vector<std::filesystem::path>& databases, c
     int finished = 0;
     std::vector<std::string> studies;
     for (const auto& b : fig.boxes) {
+      // The mismatch figure draws its base variants (ratio 1) in both panels: counted once.
+      if (sw.kind == SweepKind::kMismatch && b.panel == 1 && nearly_equal(b.x, 1.0)) continue;
       finished += b.distance.n;
       if (std::find(studies.begin(), studies.end(), b.study) == studies.end()) studies.push_back(b.study);
     }

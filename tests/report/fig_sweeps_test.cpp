@@ -23,14 +23,15 @@ using test::num;
 fs::path scratch(const std::string& name) { return test::scratch_dir("ns_sweeps", name); }
 
 // A variant's resolved YAML: the world's E (Pa) and Coulomb mu, the controller's model scales,
-// and an arc of one curvature (k > 0) or a straight path.
-std::string world(double E, double mu, double e_scale = 1.0, double mu_scale = 1.0, double k = 0.0) {
+// an arc of one curvature (k > 0) or a straight path, and the learned controller's guard.
+std::string world(double E, double mu, double e_scale = 1.0, double mu_scale = 1.0, double k = 0.0,
+                  bool guarded = false) {
   std::string y =
       "tissue:\n  mesh:\n    source: box\n  material:\n    young_modulus: " + num(E) +
       "\ninsertion:\n  friction_coefficient: " + num(mu) + "\ntrajectory:\n  shape: " +
       (k > 0.0 ? "arc\n  min_curvature: " + num(k) + "\n  max_curvature: " + num(k) : std::string("straight")) +
       "\ncontroller:\n  kind: x\n  internal_model:\n    young_modulus_scale: " + num(e_scale) +
-      "\n    friction_scale: " + num(mu_scale) + "\n";
+      "\n    friction_scale: " + num(mu_scale) + "\n" + (guarded ? "  guard:\n    enabled: true\n" : "");
   return y;
 }
 
@@ -62,8 +63,9 @@ TEST(MismatchFigure, RatiosOfModelBasedAndLearnedControllersAndTheCsvIsSql) {
       {"iso friction 2", "iso-constraint", world(15e3, 0.15, 1.0, 2.0)},
       {"fcn E 0.5", "fcn", world(30e3, 0.3)},  // trained on the base: 15 / 30
       {"fcn E 1", "fcn", world(15e3, 0.3)},
-      {"iso both", "iso-constraint", world(30e3, 0.15, 0.5, 2.0)},  // left out, said why
-      {"iso E 0.5 matched", "iso-constraint", world(30e3, 0.3)},    // the 30 kPa world, model = world
+      {"fcn guarded E 0.5", "fcn", world(30e3, 0.3, 1.0, 1.0, 0.0, true)},  // its own series, not the fcn's box
+      {"iso both", "iso-constraint", world(30e3, 0.15, 0.5, 2.0)},          // left out, said why
+      {"iso E 0.5 matched", "iso-constraint", world(30e3, 0.3)},            // the 30 kPa world, model = world
   };
   const fs::path db = dir / "mismatch_gel.sqlite";
   test::make_study_db(db, s);
@@ -79,9 +81,14 @@ TEST(MismatchFigure, RatiosOfModelBasedAndLearnedControllersAndTheCsvIsSql) {
   }));
 
   const auto rows = test::read_csv(dir / "out" / "mismatch.csv");
-  ASSERT_EQ(rows.size(), 8u);  // E panel: iso 0.5, 1; fcn 0.5, 1; matched iso 0.5; friction: iso 1, 2; fcn 1
+  // E panel: iso 0.5, 1; fcn 0.5, 1; guarded fcn 0.5; matched iso 0.5; friction: iso 1, 2; fcn 1
+  ASSERT_EQ(rows.size(), 9u);
   const auto* iso_half = row_of(rows, "young_modulus", 0.5, "iso-constraint");
   const auto* fcn_half = row_of(rows, "young_modulus", 0.5, "fcn");
+  const auto* guarded_half = row_of(rows, "young_modulus", 0.5, "fcn-guarded");
+  ASSERT_TRUE(guarded_half);
+  EXPECT_NEAR(std::stod(guarded_half->at("mean_mm")), variant_mean_mm(db, "fcn guarded E 0.5"), 1e-7);
+  EXPECT_EQ(fcn_half->at("n"), std::to_string(s.trials - 1));  // the fcn's box holds its own trials only
   const auto* iso_mu2 = row_of(rows, "friction", 2.0, "iso-constraint");
   ASSERT_TRUE(iso_half && fcn_half && iso_mu2);
   EXPECT_NEAR(std::stod(iso_half->at("mean_mm")), variant_mean_mm(db, "iso E 0.5"), 1e-7);
@@ -109,6 +116,7 @@ TEST(SteerabilityFigure, PanelsPerStiffnessCategoriesPerCurvature) {
       {"iso k0.2 E50", "iso-constraint", world(50e3, 0.3, 1.0, 1.0, 0.2)},
       {"obj k2 E50", "obj-constraint", world(50e3, 0.3, 1.0, 1.0, 2.0)},
       {"fcn k2 E50", "fcn", world(50e3, 0.3, 1.0, 1.0, 2.0)},  // a learned one in another world too
+      {"fcn-guarded k2 E50", "fcn", world(50e3, 0.3, 1.0, 1.0, 2.0, true)},
   };
   const fs::path db = dir / "steerability_gel.sqlite";
   test::make_study_db(db, s);
@@ -119,7 +127,7 @@ TEST(SteerabilityFigure, PanelsPerStiffnessCategoriesPerCurvature) {
   ASSERT_TRUE(fs::exists(dir / "out" / "steerability.png"));
   EXPECT_FALSE(fs::exists(dir / "out" / "fig9_end_errors.png"));
   const auto rows = test::read_csv(dir / "out" / "steerability.csv");
-  ASSERT_EQ(rows.size(), 5u);
+  ASSERT_EQ(rows.size(), 6u);
   // Panels in increasing E, the CSV in panel then curvature then controller order (fcn first).
   EXPECT_EQ(std::stod(rows[0].at("young_modulus_pa")), 5e3);
   EXPECT_EQ(std::stod(rows[0].at("x")), 0.2);
@@ -128,6 +136,8 @@ TEST(SteerabilityFigure, PanelsPerStiffnessCategoriesPerCurvature) {
   EXPECT_NEAR(std::stod(rows[4].at("mean_mm")), variant_mean_mm(db, "obj k2 E50"), 1e-7);
   EXPECT_EQ(rows[4].at("controller"), "obj-constraint");
   EXPECT_EQ(rows[3].at("controller"), "fcn");
+  EXPECT_EQ(rows[5].at("controller"), "fcn-guarded");  // its own box, after the known kinds
+  EXPECT_NEAR(std::stod(rows[5].at("mean_mm")), variant_mean_mm(db, "fcn-guarded k2 E50"), 1e-7);
 }
 
 TEST(SweepKind, PlainStudiesAreNotSweeps) {

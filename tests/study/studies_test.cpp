@@ -50,10 +50,17 @@ TEST(Studies, GelStudiesInheritAndSweepsAgree) {
 
   const TrialConfig& gel = straight.variants.at(0).config;
   const Study mismatch = load_study(kSource / "studies" / "mismatch_gel.yaml");
-  EXPECT_EQ(mismatch.variants.size(), 33u);
-  int believing = 0;
+  EXPECT_EQ(mismatch.variants.size(), 40u);
+  int believing = 0, guarded = 0;
+  // The learned variants run the shipped model on the studies' coupling, each fcn cell also guarded.
+  const auto shipped_model = [](const VariantSpec& v) {
+    return v.controller != "fcn" || v.config.controller.model.ends_with("models/gel_fcn.nsmodel");
+  };
   for (const VariantSpec& v : mismatch.variants) {
     SCOPED_TRACE(v.name);
+    EXPECT_TRUE(shipped_model(v));
+    EXPECT_EQ(v.config.insertion.spacing_elements, gel.insertion.spacing_elements);
+    guarded += v.config.controller.guard.enabled;
     const InternalModelConfig& m = v.config.controller.internal_model;
     const TissueMaterial& world = v.config.tissue.material;
     if (v.name.ends_with("-matched") || v.controller == "fcn") {
@@ -66,15 +73,22 @@ TEST(Studies, GelStudiesInheritAndSweepsAgree) {
     ++believing;
   }
   EXPECT_EQ(believing, 14);
+  EXPECT_EQ(guarded, 7);
 
   const Study steer = load_study(kSource / "studies" / "steerability_gel.yaml");
-  EXPECT_EQ(steer.variants.size(), 45u);
+  EXPECT_EQ(steer.variants.size(), 60u);
+  guarded = 0;
   for (const VariantSpec& v : steer.variants) {
     EXPECT_EQ(v.config.trajectory.min_curvature, v.config.trajectory.max_curvature) << v.name;
     EXPECT_TRUE(v.config.controller.internal_model.matches_world()) << v.name;
+    EXPECT_TRUE(shipped_model(v)) << v.name;
+    EXPECT_EQ(v.config.insertion.spacing_elements, gel.insertion.spacing_elements) << v.name;
+    guarded += v.config.controller.guard.enabled;
   }
+  EXPECT_EQ(guarded, 15);
   EXPECT_EQ(steer.variants.at(0).name, "obj-k0_2-E5");
   EXPECT_EQ(steer.variants.at(44).name, "fcn-k5-E50");
+  EXPECT_EQ(steer.variants.at(59).name, "fcn-guarded-k5-E50");
 }
 
 TEST(Studies, GelStraightHas200Trials) { EXPECT_EQ(load_study(kSource / "studies" / "gel_straight.yaml").trials, 200); }
