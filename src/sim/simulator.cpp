@@ -154,7 +154,47 @@ int Simulator::tip_body_of(const SimState& state, int previous) const {
   return body == previous || has_entered(state, body) ? body : -1;
 }
 
-int Simulator::tissue_compliance(const TetLocation& at) {
+const Eigen::Matrix<double, Eigen::Dynamic, 3>& Simulator::node_compliance(int node) {
+  const long fc = tissue_.factorization_count();
+  std::size_t slot = node_cache_.size();
+  for (std::size_t i = 0; i < node_cache_.size(); ++i) {
+    if (node_cache_[i].factorization == fc && node_cache_[i].node == node) return node_cache_[i].columns;
+    if (node_cache_[i].factorization != fc && slot == node_cache_.size()) slot = i;
+  }
+  if (slot == node_cache_.size()) node_cache_.emplace_back();
+  NodeEntry& e = node_cache_[slot];
+  e.node = node;
+  e.factorization = fc;
+  const fem::TissueModel& tissue = model_->tissue();
+  e.columns.setZero(tissue.num_dofs(), 3);
+  if (!tissue.is_fixed(node)) {  // a fixed node's columns are zero (apply_inverse's fixed rows)
+    Eigen::Matrix<double, Eigen::Dynamic, 3> unit =
+        Eigen::Matrix<double, Eigen::Dynamic, 3>::Zero(tissue.num_dofs(), 3);
+    unit.middleRows<3>(3 * node).setIdentity();
+    tissue_.apply_inverse(unit, e.columns);
+    ++compliance_points_;
+  }
+  return e.columns;
+}
+
+bool Simulator::tet_nodes_ready(int tet) {
+  const fem::TissueModel& tissue = model_->tissue();
+  const long fc = tissue_.factorization_count();
+  // A step whose factor changed recomputes every point already: it solves no node.
+  bool solved_one = tissue_.stats().refactorized;
+  for (const int node : tissue.mesh().tets[tet]) {
+    const bool known = tissue.is_fixed(node) ||
+                       std::any_of(node_cache_.begin(), node_cache_.end(),
+                                   [&](const NodeEntry& e) { return e.node == node && e.factorization == fc; });
+    if (known) continue;
+    if (solved_one) return false;
+    node_compliance(node);
+    solved_one = true;
+  }
+  return true;
+}
+
+int Simulator::tissue_compliance(const TetLocation& at, bool from_nodes) {
   const long fc = tissue_.factorization_count();
   for (std::size_t i = 0; i < cache_.size(); ++i) {
     auto& e = cache_[i];
@@ -170,8 +210,15 @@ int Simulator::tissue_compliance(const TetLocation& at) {
   if (slot == cache_.size()) cache_.emplace_back();
   cache_[slot].at = at;
   cache_[slot].factorization = fc;
-  cache_[slot].columns = tissue_.point_compliance(at);
-  ++compliance_points_;
+  auto& columns = cache_[slot].columns;
+  if (from_nodes && tet_nodes_ready(at.tet)) {
+    const Tet& tet = model_->tissue().mesh().tets[at.tet];
+    columns.setZero(model_->tissue().num_dofs(), 3);
+    for (int k = 0; k < 4; ++k) columns.noalias() += at.bary[k] * node_compliance(tet[k]);
+  } else {
+    columns = tissue_.point_compliance(at);
+    ++compliance_points_;
+  }
   return static_cast<int>(slot);
 }
 
@@ -290,7 +337,7 @@ void Simulator::build_constraint_set(const SimState& state) {
   }
 
   // W = h^2 sum_bodies D_i^T H_i A^-1 H_j^T D_j, from 3 tissue and 3 needle columns per point.
-  for (auto& p : points_) p.cache = tissue_compliance(p.at);
+  for (auto& p : points_) p.cache = tissue_compliance(p.at, p.kind == ConstraintPointKind::kTip);
   const double h2 = h * h;
   for (std::size_t i = 0; i < points_.size(); ++i) {
     const Point& pi = points_[i];

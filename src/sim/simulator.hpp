@@ -52,7 +52,7 @@ struct StepReport {
   double fe_ms = 0.0;  // free motion, constraints and W, PGS, correction
   // Tissue solver work of the step (fem/tissue_system.hpp): a refactorization, the free motion's
   // PCG iterations (each one triangular solve pair), the compliance columns computed (3 solves per
-  // material point whose cached columns belong to an older factorization).
+  // material point or tip node whose cached columns belong to an older factorization).
   bool refactorized = false;
   int pcg_iterations = 0;
   int compliance_points = 0;
@@ -147,7 +147,9 @@ class Simulator {
     int cache = -1;                                     // tissue compliance entry
   };
   void build_constraint_set(const SimState& state);
-  int tissue_compliance(const TetLocation& at);
+  /// The cache entry of the material point `at`, computed if missing: by one solve of P^T, or
+  /// (from_nodes, once tet_nodes_ready) as the barycentric sum of its tet's node columns.
+  int tissue_compliance(const TetLocation& at, bool from_nodes = false);
   /// The tissue material point now at world point y (m), located through the rest mesh.
   TetLocation locate_material(const SimState& state, const Vec3& y) const;
   /// Whether the needle passes through `body` (it holds one of the state's shaft points).
@@ -184,6 +186,22 @@ class Simulator {
     Eigen::Matrix<double, Eigen::Dynamic, 3> columns;
   };
   std::vector<CacheEntry> cache_;
+  // A0^-1 E^T per node (E: its 3 rows of the identity), for the tip: its material point is new
+  // every step but its tet changes only when it crosses a face, so its columns are the
+  // barycentric sum of its tet's nodes' columns and a step solves only for the nodes it has not
+  // met since the last factorization.
+  struct NodeEntry {
+    int node = -1;
+    long factorization = -1;
+    Eigen::Matrix<double, Eigen::Dynamic, 3> columns;
+  };
+  std::vector<NodeEntry> node_cache_;
+  const Eigen::Matrix<double, Eigen::Dynamic, 3>& node_compliance(int node);
+  /// Whether every node of `tet` has its columns for the factor in use, after solving for at most
+  /// one missing node (none in a step whose factor changed): a new factor's node columns are
+  /// spread over the following steps, which solve the tip's point directly meanwhile, so no step
+  /// costs more than it did with the tip's point solved every step.
+  bool tet_nodes_ready(int tet);
 
   // finish() scratch.
   Eigen::VectorXd needle_dv_, tissue_dv_, full_dq_;

@@ -124,6 +124,40 @@ TEST(Simulator, BackgroundRefactorizationIsTheSameAloneAndBesideAnotherTrial) {
   EXPECT_LT((off.needle.tip() - alone.needle.tip()).norm(), 1e-8);  // m: the PCG solves the same steps
 }
 
+// The tip's material point is new every step; its compliance columns are the barycentric sum of
+// its tet's node columns, each solved once per factorization. So between refactorizations a step
+// solves only when the tip enters a tet with a node it has not met (the test fails if the tip's
+// point were solved for in every step, as before).
+TEST(Simulator, TipColumnsAreSolvedOnlyForTetNodesItHasNotMet) {
+  SmallInsertion s;
+  s.sim.refactor_every = 100000;  // one factorization for the whole insertion
+  s.sim.refactor_rotation_threshold = 1e9;
+  Insertion ins(s);
+  int inside = 0, solving = 0;
+  for (int k = 0; k < 150; ++k) {
+    const bool punctured = ins.state.punctured;
+    const StepReport r = ins.advance();
+    if (!punctured) continue;
+    ++inside;
+    solving += r.compliance_points > 0;
+    EXPECT_FALSE(r.refactorized) << "step " << k;
+  }
+  ASSERT_GE(inside, 80);  // guard: the tip is in the gel for most of the insertion
+  EXPECT_LT(solving, inside / 4) << solving << " of " << inside << " steps solved for columns";
+  // A step whose factor changed solves each point once and no node: the nodes follow one a step.
+  SmallInsertion often = s;
+  often.sim.refactor_every = 10;
+  Insertion again(often);
+  int refactorized = 0;
+  for (int k = 0; k < 150; ++k) {
+    const StepReport r = again.advance();
+    if (!r.refactorized || !again.state.punctured) continue;
+    ++refactorized;
+    EXPECT_LE(r.compliance_points, r.n_points) << "step " << k;
+  }
+  EXPECT_GE(refactorized, 8);  // guard
+}
+
 TEST(Simulator, PunctureNeedsTheThresholdForce) {
   Insertion ins;
   const double threshold = ins.setup.insertion.puncture_force;
