@@ -154,15 +154,23 @@ int Simulator::tip_body_of(const SimState& state, int previous) const {
   return body == previous || has_entered(state, body) ? body : -1;
 }
 
+namespace {
+/// The entry of `node` for factorization `fc` in a node cache, or nullptr.
+template <class Entries>
+auto* cached_node(Entries& cache, int node, long fc) {
+  const auto it =
+      std::find_if(cache.begin(), cache.end(), [&](const auto& e) { return e.node == node && e.factorization == fc; });
+  return it == cache.end() ? nullptr : &*it;
+}
+}  // namespace
+
 const Eigen::Matrix<double, Eigen::Dynamic, 3>& Simulator::node_compliance(int node) {
   const long fc = tissue_.factorization_count();
-  std::size_t slot = node_cache_.size();
-  for (std::size_t i = 0; i < node_cache_.size(); ++i) {
-    if (node_cache_[i].factorization == fc && node_cache_[i].node == node) return node_cache_[i].columns;
-    if (node_cache_[i].factorization != fc && slot == node_cache_.size()) slot = i;
-  }
-  if (slot == node_cache_.size()) node_cache_.emplace_back();
-  NodeEntry& e = node_cache_[slot];
+  if (const auto* known = cached_node(node_cache_, node, fc)) return known->columns;
+  // Reuse a stale entry's storage when there is one.
+  auto stale =
+      std::find_if(node_cache_.begin(), node_cache_.end(), [&](const NodeEntry& e) { return e.factorization != fc; });
+  NodeEntry& e = stale != node_cache_.end() ? *stale : node_cache_.emplace_back();
   e.node = node;
   e.factorization = fc;
   const fem::TissueModel& tissue = model_->tissue();
@@ -183,10 +191,7 @@ bool Simulator::tet_nodes_ready(int tet) {
   // A step whose factor changed recomputes every point already: it solves no node.
   bool solved_one = tissue_.stats().refactorized;
   for (const int node : tissue.mesh().tets[tet]) {
-    const bool known = tissue.is_fixed(node) ||
-                       std::any_of(node_cache_.begin(), node_cache_.end(),
-                                   [&](const NodeEntry& e) { return e.node == node && e.factorization == fc; });
-    if (known) continue;
+    if (tissue.is_fixed(node) || cached_node(node_cache_, node, fc)) continue;
     if (solved_one) return false;
     node_compliance(node);
     solved_one = true;
@@ -214,7 +219,8 @@ int Simulator::tissue_compliance(const TetLocation& at, bool from_nodes) {
   if (from_nodes && tet_nodes_ready(at.tet)) {
     const Tet& tet = model_->tissue().mesh().tets[at.tet];
     columns.setZero(model_->tissue().num_dofs(), 3);
-    for (int k = 0; k < 4; ++k) columns.noalias() += at.bary[k] * node_compliance(tet[k]);
+    for (int k = 0; k < 4; ++k)  // a fixed node's columns are zero
+      if (!model_->tissue().is_fixed(tet[k])) columns.noalias() += at.bary[k] * node_compliance(tet[k]);
   } else {
     columns = tissue_.point_compliance(at);
     ++compliance_points_;
