@@ -5,6 +5,10 @@ function(ns_add_test_exe name labels deps)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ${deps} GTest::gtest_main GTest::gmock)
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+  # The test files themselves at -O1 in Release: they are assertions around the -O3 libraries they
+  # test, and -O1 compiles them about a quarter faster (the test command's 12 minutes). Without
+  # -ffast-math the optimization level changes no floating-point result.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   target_compile_definitions(${name} PRIVATE
     NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NEEDLESTEER_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
