@@ -83,6 +83,32 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/.git/HEAD")
   endif()
 endif()
 
+# Precompiled headers: Eigen and the standard headers most files include cost about 1.4 s of
+# parsing per file (2 s with GoogleTest), over half of a small file's compile; compiled once per
+# kind of target (the layers' libraries, the test executables, the CLI) they are loaded instead
+# (the test command's 12 minutes). Off: every file parses its own includes, as without them.
+option(NEEDLESTEER_PCH "Precompile Eigen and the common standard headers" ON)
+if(NEEDLESTEER_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 does not suppress its middle-end warnings in system headers that come through a
+  # precompiled header, and libstdc++'s std::string inlines into known -Warray-bounds and
+  # -Wstringop-overflow false positives of GCC 12 in files that build strings.
+  target_compile_options(needlesteer_options INTERFACE -Wno-array-bounds -Wno-stringop-overflow)
+endif()
+set(NEEDLESTEER_PCH_HEADERS <Eigen/Core> <algorithm> <cmath> <filesystem> <functional> <map> <memory>
+                            <optional> <string> <string_view> <vector>)
+# ns_precompile(<target> <reuse-from or "">): gives the target the precompiled headers, its own
+# (extra headers after the first two arguments) or those of another target with the same flags.
+function(ns_precompile target reuse_from)
+  if(NOT NEEDLESTEER_PCH)
+    return()
+  endif()
+  if(reuse_from)
+    target_precompile_headers(${target} REUSE_FROM ${reuse_from})
+  else()
+    target_precompile_headers(${target} PRIVATE ${NEEDLESTEER_PCH_HEADERS} ${ARGN})
+  endif()
+endfunction()
+
 # ns_add_layer(<layer> DEPS <targets...>): one static library per folder of src/, named
 # needlesteer::<layer>; includes are rooted at src/ ("fem/tet_fem.hpp").
 function(ns_add_layer layer)
@@ -91,6 +117,11 @@ function(ns_add_layer layer)
   if(_sources)
     add_library(ns_${layer} STATIC ${_sources})
     set(_scope PUBLIC)
+    if(layer STREQUAL "core")
+      ns_precompile(ns_core "")
+    else()
+      ns_precompile(ns_${layer} ns_core)  # the same flags as core's: one precompiled header for all
+    endif()
   else()  # header-only so far
     add_library(ns_${layer} INTERFACE)
     set(_scope INTERFACE)

@@ -1,9 +1,10 @@
 # ns_add_tests(<layer> DEPS <targets...>): tests/<layer>/*_test.cpp -> <layer>_tests and
 # tests/<layer>/*_verification_test.cpp -> <layer>_verification_tests (analytic references,
 # ctest label "verification": `ctest --preset release -L verification`).
-function(ns_add_test_exe name labels deps)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE ${deps} GTest::gtest_main GTest::gmock)
+# The flags of every test file; ns_test_pch holds the test files' precompiled headers (GoogleTest
+# on top of the layers' set), built once with these flags and reused by every test executable.
+function(ns_test_flags name)
+  target_link_libraries(${name} PRIVATE needlesteer::core GTest::gtest GTest::gmock)
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
   # The test files themselves at -O1 in Release: they are assertions around the -O3 libraries they
   # test, and -O1 compiles them about a quarter faster (the test command's 12 minutes). Without
@@ -11,6 +12,19 @@ function(ns_add_test_exe name labels deps)
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   target_compile_definitions(${name} PRIVATE
     NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NEEDLESTEER_BINARY_DIR="${PROJECT_BINARY_DIR}")
+endfunction()
+# An executable (no tests), so that it is compiled position-independent as an executable (-fPIE)
+# like the ones that reuse its header (an object library's -fPIC would not match).
+add_executable(ns_test_pch "${CMAKE_CURRENT_SOURCE_DIR}/pch_holder.cpp")
+target_link_libraries(ns_test_pch PRIVATE GTest::gtest_main)
+ns_test_flags(ns_test_pch)
+ns_precompile(ns_test_pch "" <gmock/gmock.h> <gtest/gtest.h>)
+
+function(ns_add_test_exe name labels deps)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ${deps} GTest::gtest_main GTest::gmock)
+  ns_test_flags(${name})
+  ns_precompile(${name} ns_test_pch)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
 endfunction()
 
