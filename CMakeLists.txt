@@ -90,9 +90,11 @@ endif()
 option(NEEDLESTEER_PCH "Precompile Eigen and the common standard headers" ON)
 if(NEEDLESTEER_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 does not suppress its middle-end warnings in system headers that come through a
-  # precompiled header, and libstdc++'s std::string inlines into known -Warray-bounds and
-  # -Wstringop-overflow false positives of GCC 12 in files that build strings.
-  target_compile_options(needlesteer_options INTERFACE -Wno-array-bounds -Wno-stringop-overflow)
+  # precompiled header, and libstdc++'s std::string inlines into its known memcpy false positives
+  # (-Warray-bounds, -Wrestrict, -Wstringop-overflow, -Wstringop-overread) in files that build
+  # strings. With NEEDLESTEER_PCH=OFF they stay on.
+  target_compile_options(needlesteer_options INTERFACE -Wno-array-bounds -Wno-restrict -Wno-stringop-overflow
+                                                       -Wno-stringop-overread)
 endif()
 set(NEEDLESTEER_PCH_HEADERS <Eigen/Core> <algorithm> <cmath> <filesystem> <functional> <map> <memory>
                             <optional> <string> <string_view> <vector>)
