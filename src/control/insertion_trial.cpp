@@ -204,7 +204,9 @@ bool InsertionRun::finished(std::string* why) const {
 }
 
 bool InsertionRun::stalled(std::string* why) const {
-  if (step_ <= stall_window_ || !state_.punctured) return false;
+  // Once the virtual target stopped at the path's end the insertion is over: a base that still
+  // nudges the tip toward it while the tip holds its depth is settling, not stalling.
+  if (step_ <= stall_window_ || !state_.punctured || end_reached_at_ >= 0.0) return false;
   const Advance& now = advances_[static_cast<std::size_t>(step_ % (stall_window_ + 1))];
   const Advance& then = advances_[static_cast<std::size_t>((step_ - stall_window_) % (stall_window_ + 1))];
   if (!std::isfinite(then.depth)) return false;  // not punctured a second ago

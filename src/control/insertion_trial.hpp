@@ -84,7 +84,8 @@ class InsertionRun {
   bool finished(std::string* why = nullptr) const;
   /// True when the needle stalls: over the last second of insertion the tip advanced less than
   /// 20% of the base's advance (both along the base axis, relative to the entry point, the base
-  /// having advanced at least 0.5 mm); `why` says by how much and where. The trial program
+  /// having advanced at least 0.5 mm); `why` says by how much and where. Never once the virtual
+  /// target reached the path's end (the settle time is not insertion). The trial program
   /// stores such a trial as failed (docs/model.md#coupling).
   bool stalled(std::string* why = nullptr) const;
 

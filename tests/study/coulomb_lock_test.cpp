@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "control/insertion_trial.hpp"
 #include "study/study.hpp"
@@ -59,6 +60,42 @@ TEST(CoulombLock, PointsDenserThanTheMeshLockAndOneElementApartDoNot) {
   EXPECT_LT(spaced.end_error, 1e-4);   // measured 0.026 mm
   EXPECT_EQ(spaced.capped_steps, 0);
   EXPECT_FALSE(spaced.stalled);
+}
+
+// steerability_gel's iso-constraint at 2 1/m in 15 kPa, trial 10: the virtual target stops at the
+// arc's end at 50 s with the tip 99.7 mm deep beside it; in the settle second the controller still
+// moves the base 0.53 mm toward it while the tip advances 0.09 mm. The stall detector counted that
+// second as insertion and stored the trial as stalled at 50.96 s
+// (docs/results/2026-12-25-mismatch-steerability.md); the settle time is not insertion.
+TEST(StallDetector, TheSettleSecondAfterTheTargetStoppedIsNotAStall) {
+  const Study s = load_study(kSource / "studies" / "steerability_gel.yaml");
+  const auto v =
+      std::find_if(s.variants.begin(), s.variants.end(), [](const VariantSpec& x) { return x.name == "iso-k2-E15"; });
+  ASSERT_NE(v, s.variants.end());
+  const control::InsertionModel model(v->config, (kSource / "studies").string());
+  control::InsertionRun run(model, 10, trial_seed(s.seed, 10));
+  // The base's position along its axis relative to the puncture point, as the detector sees it.
+  const auto base_from_entry = [&] {
+    const auto& tets = model.sim_model()->tissue().mesh().tets;
+    const Pose base = run.robot().actual_pose();
+    return (base.p - run.state().shaft_points.front().at.point(tets, run.state().tissue.x)).dot(base.R.col(0));
+  };
+  std::vector<double> base;     // per step
+  double settle_advance = 0.0;  // the base's largest advance over a second that ends settling
+  std::string stall;
+  while (!run.finished()) {
+    run.step();
+    if (stall.empty()) run.stalled(&stall);
+    if (!run.state().punctured) continue;
+    base.push_back(base_from_entry());
+    if (run.time() > 50.0 + 1e-9 && base.size() > 50)  // the arc's 100 mm end at 2 mm/s; 1 s = 50 steps
+      settle_advance = std::max(settle_advance, base.back() - base[base.size() - 51]);
+  }
+  std::string why;
+  ASSERT_TRUE(run.finished(&why));
+  EXPECT_EQ(why, "virtual target at the end for the settle time");
+  EXPECT_GT(settle_advance, 3e-4);  // 0.52 mm: the old detector's stall
+  EXPECT_EQ(stall, "") << "the settle second was counted as insertion";
 }
 
 }  // namespace
