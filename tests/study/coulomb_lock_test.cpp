@@ -98,5 +98,21 @@ TEST(StallDetector, TheSettleSecondAfterTheTargetStoppedIsNotAStall) {
   EXPECT_EQ(stall, "") << "the settle second was counted as insertion";
 }
 
+// The detector's true case: liver_respiration's iso-constraint trial 10 tents the abdominal wall
+// (the base advances 0.81 mm over the second to 1.96 s, the tip 0.15 mm, 3.7 mm deep), which the
+// study stores as stalled (docs/results/2026-12-25-liver-stalls-run-through.md).
+TEST(StallDetector, TheWallThatTentsUnderIsoConstraintIsAStall) {
+  const Study s = load_study(kSource / "studies" / "liver_respiration.yaml");
+  const auto v = std::find_if(s.variants.begin(), s.variants.end(),
+                              [](const VariantSpec& x) { return x.name == "iso-constraint"; });
+  ASSERT_NE(v, s.variants.end());
+  const control::InsertionModel model(v->config, (kSource / "studies").string());
+  control::InsertionRun run(model, 10, trial_seed(s.seed, 10));
+  std::string why;
+  while (!run.finished() && run.time() < 3.0 && !run.stalled(&why)) run.step();
+  EXPECT_NE(why.find("stalled: over 1.00 s"), std::string::npos) << "no stall by t = " << run.time() << " s";
+  EXPECT_NEAR(run.time(), 1.96, 0.2);
+}
+
 }  // namespace
 }  // namespace needlesteer::study
