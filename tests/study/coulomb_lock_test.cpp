@@ -4,7 +4,8 @@
 // old coupling, spacing_elements 0) the newest points' lateral forces alternate in sign and
 // grow to newtons, their Coulomb bounds hold the shaft, the needle drags the gel and ends
 // millimetres off; with the points one element size apart (the default) the forces stay at
-// the tissue's tenths of a newton and the trial ends on target.
+// the tissue's tenths of a newton and the trial ends on target. Also the stall detector on real
+// trials: a true stall (the liver's wall) and the settle second that is none.
 #include <gtest/gtest.h>
 #include "core/layers.hpp"
 
