@@ -24,6 +24,8 @@ TetRest make_tet_rest(const std::array<Vec3, 4>& X, double young_modulus, double
   r.grad[0] = -(r.grad[1] + r.grad[2] + r.grad[3]);
   // K0_ab = V (lambda g_a g_b^T + mu g_b g_a^T + mu (g_a . g_b) I): small-strain isotropic stiffness.
   const double lambda = lame_lambda(young_modulus, poisson_ratio), mu = lame_mu(young_modulus, poisson_ratio);
+  r.lambda = lambda;
+  r.mu = mu;
   for (int a = 0; a < 4; ++a)
     for (int b = 0; b < 4; ++b)
       r.K0.block<3, 3>(3 * a, 3 * b) =
@@ -42,8 +44,8 @@ Mat3 polar_rotation(const Mat3& F) {
   const double det = F.determinant();
   if (!(det > 0)) throw NumericalError("inverted or degenerate element (det F = " + std::to_string(det) + ")");
   // Higham's Newton iteration X <- (g X + X^-T / g) / 2, scaled while far from converged;
-  // quadratic convergence; one extra unscaled step after the update falls below 1e-9 brings
-  // it to machine precision.
+  // quadratic convergence: once an update falls below 1e-6, X is within about 1e-12 of R, and
+  // one extra unscaled step brings it to machine precision.
   Mat3 X = F;
   for (int it = 0; it < 40; ++it) {
     const Mat3 Xinv = X.inverse();
@@ -56,7 +58,7 @@ Mat3 polar_rotation(const Mat3& F) {
     const Mat3 Xn = 0.5 * (g * X + Xinv.transpose() / g);
     const double d = (Xn - X).norm();
     X = Xn;
-    if (d < 1e-9) {
+    if (d < 1e-6) {
       X = 0.5 * (X + X.inverse().transpose());
       return X;
     }

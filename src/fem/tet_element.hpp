@@ -12,6 +12,11 @@
 // with K0 = V B^T C B the 12x12 small-strain rest stiffness (N/m). Tangent used everywhere:
 // K_e = R K0 R^T (the usual co-rotational approximation, symmetric positive semi-definite;
 // it neglects dR/dx).
+//
+// The hot loops (tissue_forces.cpp) never multiply by K0: for a displacement gradient
+// H = sum_b u_b g_b^T, (K0 u)_a = V sigma(H) g_a with sigma = lambda tr(H) I + mu (H + H^T), and
+// R K0_ab R^T = V (lambda r_a r_b^T + mu r_b r_a^T + mu (g_a . g_b) I) with r = R g. The same
+// numbers up to round-off at a third of the work (docs/results/2026-12-25-stress-form-step.md).
 #include <Eigen/Core>
 #include <array>
 
@@ -24,10 +29,11 @@ using Mat12 = Eigen::Matrix<double, 12, 12>;
 using Vec12 = Eigen::Matrix<double, 12, 1>;
 
 struct TetRest {
-  Mat3 Dm_inv;               // inverse rest edge matrix (1/m)
-  std::array<Vec3, 4> grad;  // shape function gradients dN_i/dX (1/m), sum zero
-  double volume = 0;         // m^3
-  Mat12 K0;                  // rest stiffness (N/m), node-major dofs
+  Mat3 Dm_inv;                // inverse rest edge matrix (1/m)
+  std::array<Vec3, 4> grad;   // shape function gradients dN_i/dX (1/m), sum zero
+  double volume = 0;          // m^3
+  double lambda = 0, mu = 0;  // Lame parameters (Pa)
+  Mat12 K0;                   // rest stiffness (N/m), node-major dofs
 };
 
 /// Lame parameters (Pa) of E (Pa), nu.

@@ -12,6 +12,32 @@ inline std::array<Vec3, 4> element_positions(const Eigen::VectorXd& x, const Tet
   return {x.segment<3>(3 * t[0]), x.segment<3>(3 * t[1]), x.segment<3>(3 * t[2]), x.segment<3>(3 * t[3])};
 }
 
+// sum_b w_b g_b^T for the element's node vectors w: the gradient of the field w over the tet
+// (the rows of Dm^-1 are g_1..g_3, and g_0 = -(g_1 + g_2 + g_3)).
+inline Mat3 field_gradient(const TetRest& rest, const Eigen::VectorXd& w, const Tet& t) {
+  const Vec3 w0 = w.segment<3>(3 * t[0]);
+  Mat3 D;
+  D << w.segment<3>(3 * t[1]) - w0, w.segment<3>(3 * t[2]) - w0, w.segment<3>(3 * t[3]) - w0;
+  return D * rest.Dm_inv;
+}
+
+// V sigma(H) = V (lambda tr(H) I + mu (H + H^T)): (K0 u)_a = V sigma(H) g_a for H = sum_b u_b g_b^T.
+inline Mat3 volume_stress(const TetRest& rest, const Mat3& H) {
+  const double vmu = rest.volume * rest.mu;
+  Mat3 s = vmu * (H + H.transpose());
+  s.diagonal().array() += rest.volume * rest.lambda * H.trace();
+  return s;
+}
+
+// y_a += P g_a for the element's four nodes.
+inline void add_nodal(const TetRest& rest, const Mat3& P, const Tet& t, Eigen::VectorXd& y) {
+  const Mat3 PG = P * rest.Dm_inv.transpose();  // columns P g_1, P g_2, P g_3
+  y.segment<3>(3 * t[1]) += PG.col(0);
+  y.segment<3>(3 * t[2]) += PG.col(1);
+  y.segment<3>(3 * t[3]) += PG.col(2);
+  y.segment<3>(3 * t[0]) -= PG.rowwise().sum();
+}
+
 }  // namespace
 
 void update_rotations(const TissueModel& model, const Eigen::VectorXd& x, std::vector<Mat3>& R) {
@@ -31,16 +57,14 @@ void update_rotations(const TissueModel& model, const Eigen::VectorXd& x, std::v
 
 void internal_force(const TissueModel& model, const Eigen::VectorXd& x, const std::vector<Mat3>& R,
                     Eigen::VectorXd& f) {
+  // f_e = -R K0 (R^T x_e - X_e): the rotated-frame displacement gradient is R^T F - I.
   f.setZero(model.num_dofs());
   const auto& tets = model.mesh().tets;
-  const Eigen::VectorXd& X0 = model.rest_positions();
-  Vec12 u;
   for (int e = 0; e < model.num_tets(); ++e) {
-    const Tet& t = tets[e];
-    const Mat3 Rt = R[e].transpose();
-    for (int a = 0; a < 4; ++a) u.segment<3>(3 * a) = Rt * x.segment<3>(3 * t[a]) - X0.segment<3>(3 * t[a]);
-    const Vec12 fe = model.elements()[e].K0 * u;
-    for (int a = 0; a < 4; ++a) f.segment<3>(3 * t[a]) -= R[e] * fe.segment<3>(3 * a);
+    const TetRest& rest = model.elements()[e];
+    Mat3 H = R[e].transpose() * field_gradient(rest, x, tets[e]);
+    H.diagonal().array() -= 1.0;
+    add_nodal(rest, -(R[e] * volume_stress(rest, H)), tets[e], f);
   }
 }
 
@@ -48,29 +72,32 @@ void stiffness_multiply(const TissueModel& model, const std::vector<Mat3>& R, co
                         Eigen::VectorXd& y) {
   y.setZero(model.num_dofs());
   const auto& tets = model.mesh().tets;
-  Vec12 u;
   for (int e = 0; e < model.num_tets(); ++e) {
-    const Tet& t = tets[e];
-    const Mat3 Rt = R[e].transpose();
-    for (int a = 0; a < 4; ++a) u.segment<3>(3 * a) = Rt * w.segment<3>(3 * t[a]);
-    const Vec12 ke = model.elements()[e].K0 * u;
-    for (int a = 0; a < 4; ++a) y.segment<3>(3 * t[a]) += R[e] * ke.segment<3>(3 * a);
+    const TetRest& rest = model.elements()[e];
+    const Mat3 H = R[e].transpose() * field_gradient(rest, w, tets[e]);
+    add_nodal(rest, R[e] * volume_stress(rest, H), tets[e], y);
   }
 }
 
 namespace {
 
-// scale_of(e): the factor of element e's stiffness.
+// scale_of(e): the factor of element e's stiffness. Block (a, b) of R K0 R^T is
+// V (lambda r_a r_b^T + mu r_b r_a^T + mu (g_a . g_b) I) with r = R g, and block (b, a) its transpose.
 template <class ScaleOf>
 void add_rotated_stiffness(const TissueModel& model, const SparseBlockPattern& pattern, const std::vector<Mat3>& R,
                            const ScaleOf& scale_of, SparseMatrix& M) {
   for (int e = 0; e < model.num_tets(); ++e) {
-    const Mat12& K0 = model.elements()[e].K0;
-    const Mat3 Rs = scale_of(e) * R[e];
+    const TetRest& rest = model.elements()[e];
+    const double s = scale_of(e) * rest.volume;
+    const double sl = s * rest.lambda, sm = s * rest.mu;
+    std::array<Vec3, 4> r;
+    for (int a = 0; a < 4; ++a) r[a] = R[e] * rest.grad[a];
     for (int a = 0; a < 4; ++a)
-      for (int b = 0; b < 4; ++b) {
-        const Mat3 B = Rs * K0.block<3, 3>(3 * a, 3 * b) * R[e].transpose();
+      for (int b = a; b < 4; ++b) {
+        Mat3 B = sl * r[a] * r[b].transpose() + sm * r[b] * r[a].transpose();
+        B.diagonal().array() += sm * rest.grad[a].dot(rest.grad[b]);
         pattern.add_block(M, e, a, b, B);
+        if (b != a) pattern.add_block(M, e, b, a, B.transpose());
       }
   }
 }

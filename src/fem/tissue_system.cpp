@@ -164,13 +164,20 @@ void TissueSystem::switch_in_background() {
 }
 
 void TissueSystem::pcg(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
-  // Conjugate gradients on the current A, preconditioned by the stale factorization A0^-1.
+  // Conjugate gradients on the current A, preconditioned by the stale factorization A0^-1,
+  // started from x as it comes: the last step's free motion, since dv changes little from step
+  // to step (docs/results/2026-12-25-stress-form-step.md). It takes at least one iteration from
+  // there: accepting a start that already met the tolerance let the settling gel's energy creep
+  // (Simulator.TenThousandStepsWithoutEnergyBlowUp).
   const double bnorm = b.norm();
-  x.setZero();
   stats_.pcg_iterations = 0;
   stats_.pcg_relative_residual = 0;
-  if (bnorm == 0) return;
+  if (bnorm == 0) {
+    x.setZero();
+    return;
+  }
   r_ = b;
+  r_.noalias() -= A_ * x;
   solver_.solve(r_, z_);
   p_ = z_;
   double rz = r_.dot(z_);

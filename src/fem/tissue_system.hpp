@@ -20,7 +20,8 @@
 // Factorization reuse: refactorizing every step costs more than the step budget (docs/performance.md#targets),
 // so A0 (the last factorized A) is kept until `refactor_every` steps have passed or an element
 // has rotated by more than `refactor_rotation_threshold` since; free motion then solves the
-// CURRENT A by PCG preconditioned with A0^-1 (Zeng 2022), while apply_inverse() uses A0^-1:
+// CURRENT A by PCG preconditioned with A0^-1 (Zeng 2022), started from the last step's free
+// motion, while apply_inverse() uses A0^-1:
 // one consistent compliance operator for the Delassus W = H A0^-1 H^T and the correction within
 // a step. factorization_count() changes exactly when A0 changes (so cached A0^-1 H^T columns can
 // be reused until it does). refactor_every = 1 is the exact path (A0 = A every step).

@@ -22,6 +22,19 @@ TEST(TetElement, PolarRotationOfRotatedStretch) {
   EXPECT_LT((polar_rotation(Q) - Q).norm(), 1e-15);
 }
 
+// The tissue's strains: the iteration stops one step after an update below 1e-6 and must still
+// land on R to machine precision (the step's results must not move with the stopping rule).
+TEST(TetElement, PolarRotationIsExactAtTissueStrains) {
+  Mat3 D;
+  D << 0.6, 0.3, -0.2, 0.3, -0.9, 0.4, -0.2, 0.4, 0.5;  // symmetric strain direction
+  const Mat3 Q = so3_exp(Vec3(-1.1, 0.4, 0.7));
+  for (double strain : {0.3, 0.1, 1e-2, 1e-3, 1e-4, 1e-6, 1e-9}) {
+    const Mat3 R = polar_rotation(Q * (Mat3::Identity() + strain * D));
+    EXPECT_LT((R - Q).norm(), 2e-15) << strain;
+    EXPECT_LT((R.transpose() * R - Mat3::Identity()).norm(), 2e-15) << strain;
+  }
+}
+
 TEST(TetElement, InvertedDeformationIsNumericalError) {
   Mat3 F = Mat3::Identity();
   F(2, 2) = -0.5;

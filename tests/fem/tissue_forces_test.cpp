@@ -2,6 +2,7 @@
 #include "core/layers.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
@@ -88,6 +89,47 @@ TEST(TissueForces, AssembledStiffnessMatchesMatrixFreeAndIsPsd) {
   assemble_stiffness(m, R, K);
   EXPECT_EQ(inner, K.innerIndexPtr());
   EXPECT_LT((K * w - y).norm(), 1e-12 * y.norm());
+}
+
+// The element loops use the stress form (tet_element.hpp); the reference here is the 12x12 rest
+// stiffness K0 itself: f_e = -R K0 (R^T x_e - X_e) and K_e = R K0 R^T, under a large rotation.
+TEST(TissueForces, StressFormEqualsTheRotatedRestStiffness) {
+  const TissueModel m = small_model();
+  const Mat3 Q = Eigen::AngleAxisd(0.9, Vec3(1, 2, -1).normalized()).toRotationMatrix();
+  const Eigen::VectorXd strained = deformed(m, 1e-3);
+  Eigen::VectorXd x(m.num_dofs());
+  for (int i = 0; i < m.num_nodes(); ++i) x.segment<3>(3 * i) = Q * strained.segment<3>(3 * i) + Vec3(0.1, -0.2, 0.3);
+  std::vector<Mat3> R;
+  update_rotations(m, x, R);
+  Eigen::VectorXd f_ref = Eigen::VectorXd::Zero(m.num_dofs());
+  Eigen::MatrixXd K_ref = Eigen::MatrixXd::Zero(m.num_dofs(), m.num_dofs());
+  for (int e = 0; e < m.num_tets(); ++e) {
+    const Tet& t = m.mesh().tets[e];
+    Eigen::Matrix<double, 12, 12> Rb = Eigen::Matrix<double, 12, 12>::Zero();
+    Vec12 xe, Xe;
+    for (int a = 0; a < 4; ++a) {
+      Rb.block<3, 3>(3 * a, 3 * a) = R[e];
+      xe.segment<3>(3 * a) = x.segment<3>(3 * t[a]);
+      Xe.segment<3>(3 * a) = m.rest_positions().segment<3>(3 * t[a]);
+    }
+    const Vec12 fe = -Rb * m.elements()[e].K0 * (Rb.transpose() * xe - Xe);
+    const Mat12 Ke = Rb * m.elements()[e].K0 * Rb.transpose();
+    for (int a = 0; a < 4; ++a) {
+      f_ref.segment<3>(3 * t[a]) += fe.segment<3>(3 * a);
+      for (int b = 0; b < 4; ++b) K_ref.block<3, 3>(3 * t[a], 3 * t[b]) += Ke.block<3, 3>(3 * a, 3 * b);
+    }
+  }
+  Eigen::VectorXd f;
+  internal_force(m, x, R, f);
+  ASSERT_GT(f_ref.norm(), 0);
+  EXPECT_LT((f - f_ref).norm(), 1e-10 * f_ref.norm());
+  SparseMatrix K = m.full_pattern().make_matrix();
+  assemble_stiffness(m, R, K);
+  EXPECT_LT((Eigen::MatrixXd(K) - K_ref).norm(), 1e-12 * K_ref.norm());
+  const Eigen::VectorXd w = deformed(m, 1.0) - m.rest_positions();
+  Eigen::VectorXd y;
+  stiffness_multiply(m, R, w, y);
+  EXPECT_LT((y - K_ref * w).norm(), 1e-12 * y.norm());
 }
 
 TEST(TissueForces, InvertedElementIsNumericalError) {
