@@ -35,8 +35,29 @@ Vec3 local_position(const ElementFrame& f, double xi, const Shape& h) {
           -l * (h.n2 * f.theta_a.y() + h.n4 * f.theta_b.y())};
 }
 
+// The centreline point at s and its first two s-derivatives (m, -, 1/m).
+struct CentrelinePoint {
+  Vec3 p, dp, ddp;
+};
+CentrelinePoint centreline_point(const BeamModel& model, const BeamState& state, double s) {
+  const Local loc = locate(model, s);
+  const ElementFrame& f = state.frames[loc.e];
+  const Shape h = shape(loc.xi);
+  const double l = f.chord, ds = 1.0 / model.element_length();  // d xi / d s
+  const double d2n2 = 6 * loc.xi - 4, d2n4 = 6 * loc.xi - 2;
+  CentrelinePoint c;
+  c.p = state.x[loc.e] + f.R * local_position(f, loc.xi, h);
+  c.dp = (ds * l) * (f.R * Vec3(1, h.dn2 * f.theta_a.z() + h.dn4 * f.theta_b.z(),
+                                -(h.dn2 * f.theta_a.y() + h.dn4 * f.theta_b.y())));
+  c.ddp = (ds * ds * l) *
+          (f.R * Vec3(0, d2n2 * f.theta_a.z() + d2n4 * f.theta_b.z(), -(d2n2 * f.theta_a.y() + d2n4 * f.theta_b.y())));
+  return c;
+}
+
 double distance2(const BeamModel& model, const BeamState& state, double s, const Vec3& y) {
-  return (beam_point(model, state, s).position - y).squaredNorm();
+  const Local loc = locate(model, s);
+  const ElementFrame& f = state.frames[loc.e];
+  return (state.x[loc.e] + f.R * local_position(f, loc.xi, shape(loc.xi)) - y).squaredNorm();
 }
 
 }  // namespace
@@ -96,9 +117,13 @@ Eigen::Matrix<double, 3, Eigen::Dynamic> beam_point_jacobian_free(const BeamMode
 }
 
 double project_onto_beam(const BeamModel& model, const BeamState& state, const Vec3& y) {
-  // Coarse search over samples of every element, then golden-section refinement on the
-  // bracket around the best sample (the bracket may straddle an element end).
+  // Coarse search over samples of every element, then Newton on d/ds |p(s) - y|^2 / 2 =
+  // (p - y) . p' inside the bracket around the best sample, bisecting where a Newton step would
+  // leave it (the bracket may straddle an element end, where p' is only continuous up to the
+  // discretization). Newton replaced a golden-section search: the same point to round-off in
+  // 4-6 evaluations instead of about 55 (docs/results/2026-12-25-stress-form-step.md).
   constexpr int kSamples = 8;
+  const double L = model.length();
   const double ds = model.element_length() / kSamples;
   const int n = model.elements() * kSamples;
   double best_s = 0, best_d = distance2(model, state, 0.0, y);
@@ -107,25 +132,24 @@ double project_onto_beam(const BeamModel& model, const BeamState& state, const V
     const double d = distance2(model, state, s, y);
     if (d < best_d) best_d = d, best_s = s;
   }
-  double a = std::max(0.0, best_s - ds), b = std::min(model.length(), best_s + ds);
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double c = b - g * (b - a), d = a + g * (b - a);
-  double fc = distance2(model, state, c, y), fd = distance2(model, state, d, y);
-  while (b - a > 1e-13 * model.length()) {
-    if (fc <= fd) {
-      b = d, d = c, fd = fc;
-      c = b - g * (b - a);
-      fc = distance2(model, state, c, y);
-    } else {
-      a = c, c = d, fc = fd;
-      d = a + g * (b - a);
-      fd = distance2(model, state, d, y);
-    }
+  double a = std::max(0.0, best_s - ds), b = std::min(L, best_s + ds);
+  double s = best_s;
+  for (int it = 0; it < 60 && b - a > 1e-13 * L; ++it) {
+    const CentrelinePoint c = centreline_point(model, state, s);
+    const Vec3 r = c.p - y;
+    const double slope = r.dot(c.dp);
+    if (slope == 0) break;
+    (slope > 0 ? b : a) = s;  // the minimum lies on the downhill side of s
+    const double curvature = c.dp.squaredNorm() + r.dot(c.ddp);
+    double next = curvature > 0 ? s - slope / curvature : 0.5 * (a + b);
+    if (!(next > a && next < b)) next = 0.5 * (a + b);
+    const double step = std::abs(next - s);
+    s = next;
+    if (step <= 1e-15 * L) break;
   }
-  const double s = 0.5 * (a + b);
-  // The ends are candidates too (the golden section never evaluates them exactly).
+  // The ends are candidates too (a bracket at an end converges to it only approximately).
   double out = s, dout = distance2(model, state, s, y);
-  for (double end : {0.0, model.length()})
+  for (double end : {0.0, L})
     if (distance2(model, state, end, y) < dout) out = end, dout = distance2(model, state, end, y);
   return out;
 }

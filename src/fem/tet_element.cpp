@@ -44,7 +44,7 @@ Mat3 polar_rotation(const Mat3& F) {
   const double det = F.determinant();
   if (!(det > 0)) throw NumericalError("inverted or degenerate element (det F = " + std::to_string(det) + ")");
   // Higham's Newton iteration X <- (g X + X^-T / g) / 2, scaled while far from converged;
-  // quadratic convergence: once an update falls below 1e-6, X is within about 1e-12 of R, and
+  // quadratic convergence: once an update falls below 1e-4, X is within about 1e-8 of R, and
   // one extra unscaled step brings it to machine precision.
   Mat3 X = F;
   for (int it = 0; it < 40; ++it) {
@@ -58,7 +58,7 @@ Mat3 polar_rotation(const Mat3& F) {
     const Mat3 Xn = 0.5 * (g * X + Xinv.transpose() / g);
     const double d = (Xn - X).norm();
     X = Xn;
-    if (d < 1e-6) {
+    if (d < 1e-4) {
       X = 0.5 * (X + X.inverse().transpose());
       return X;
     }

@@ -22,7 +22,7 @@ TEST(TetElement, PolarRotationOfRotatedStretch) {
   EXPECT_LT((polar_rotation(Q) - Q).norm(), 1e-15);
 }
 
-// The tissue's strains: the iteration stops one step after an update below 1e-6 and must still
+// The tissue's strains: the iteration stops one step after an update below 1e-4 and must still
 // land on R to machine precision (the step's results must not move with the stopping rule).
 TEST(TetElement, PolarRotationIsExactAtTissueStrains) {
   Mat3 D;

@@ -81,7 +81,7 @@ TEST(GmshImport, GarbageFileIsAnInputError) {
 // names the file, never a crash or undefined behaviour (the asan preset runs this).
 TEST(GmshImport, EmptyAndOneByteFilesAreInputErrorsNamingTheFile) {
   int n = 0;
-  for (const std::string content : {std::string(), std::string("$"), std::string(1, '\0')}) {
+  for (const std::string& content : {std::string(), std::string("$"), std::string(1, '\0')}) {
     const auto path = temp_dir() / ("short" + std::to_string(n++) + ".msh");
     { std::ofstream(path, std::ios::binary) << content; }
     try {

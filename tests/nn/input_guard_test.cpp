@@ -47,7 +47,7 @@ TEST(InputGuard, ScoresTheMahalanobisDistanceOverTheThreshold) {
   EXPECT_LT((mean - c.m).norm(), 0.03);
   // The exact distance for the exact covariance: d^2 = u^T (A A^T)^-1 u.
   const Eigen::MatrixXd cov = c.a * c.a.transpose();
-  for (const Eigen::Vector3d u : {Eigen::Vector3d(1, 1, 0), Eigen::Vector3d(1, -1, 0), Eigen::Vector3d(0, 0, 1)}) {
+  for (const Eigen::Vector3d& u : {Eigen::Vector3d(1, 1, 0), Eigen::Vector3d(1, -1, 0), Eigen::Vector3d(0, 0, 1)}) {
     const double exact = std::sqrt(u.dot(cov.ldlt().solve(u)));
     EXPECT_NEAR(g.score(mean + u) * g.threshold, exact, 0.03 * exact) << u.transpose();
   }
