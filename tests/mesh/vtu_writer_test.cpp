@@ -77,7 +77,9 @@ TEST(VtuWriter, WholeStateInOneFile) {
   ASSERT_EQ(static_cast<int>(u.size()), 3 * grid.num_points());
   EXPECT_NEAR(u[1], 1e-3, 1e-12);  // written with 10 significant digits
   for (std::size_t i = 0; i < u.size(); ++i) {
-    if (i != 1) EXPECT_EQ(u[i], 0.0) << i;
+    if (i != 1) {
+      EXPECT_EQ(u[i], 0.0) << i;
+    }
   }
   // The points: the tissue's moved node 0, then the needle polyline and the two constraint points.
   const auto points_at = text.find("<Points>");
