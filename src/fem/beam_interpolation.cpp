@@ -35,6 +35,12 @@ Vec3 local_position(const ElementFrame& f, double xi, const Shape& h) {
           -l * (h.n2 * f.theta_a.y() + h.n4 * f.theta_b.y())};
 }
 
+// The centreline point in element loc.e (m).
+Vec3 centreline_position(const BeamState& state, const Local& loc, const Shape& h) {
+  const ElementFrame& f = state.frames[loc.e];
+  return state.x[loc.e] + f.R * local_position(f, loc.xi, h);
+}
+
 // The centreline point at s and its first two s-derivatives (m, -, 1/m).
 struct CentrelinePoint {
   Vec3 p, dp, ddp;
@@ -46,7 +52,7 @@ CentrelinePoint centreline_point(const BeamModel& model, const BeamState& state,
   const double l = f.chord, ds = 1.0 / model.element_length();  // d xi / d s
   const double d2n2 = 6 * loc.xi - 4, d2n4 = 6 * loc.xi - 2;
   CentrelinePoint c;
-  c.p = state.x[loc.e] + f.R * local_position(f, loc.xi, h);
+  c.p = centreline_position(state, loc, h);
   c.dp = (ds * l) * (f.R * Vec3(1, h.dn2 * f.theta_a.z() + h.dn4 * f.theta_b.z(),
                                 -(h.dn2 * f.theta_a.y() + h.dn4 * f.theta_b.y())));
   c.ddp = (ds * ds * l) *
@@ -56,8 +62,7 @@ CentrelinePoint centreline_point(const BeamModel& model, const BeamState& state,
 
 double distance2(const BeamModel& model, const BeamState& state, double s, const Vec3& y) {
   const Local loc = locate(model, s);
-  const ElementFrame& f = state.frames[loc.e];
-  return (state.x[loc.e] + f.R * local_position(f, loc.xi, shape(loc.xi)) - y).squaredNorm();
+  return (centreline_position(state, loc, shape(loc.xi)) - y).squaredNorm();
 }
 
 }  // namespace
@@ -69,7 +74,7 @@ BeamPoint beam_point(const BeamModel& model, const BeamState& state, double s) {
   BeamPoint p;
   p.element = loc.e;
   p.xi = loc.xi;
-  p.position = state.x[loc.e] + f.R * local_position(f, loc.xi, h);
+  p.position = centreline_position(state, loc, h);
   const double l = f.chord;
   const Vec3 dt(l, l * (h.dn2 * f.theta_a.z() + h.dn4 * f.theta_b.z()),
                 -l * (h.dn2 * f.theta_a.y() + h.dn4 * f.theta_b.y()));

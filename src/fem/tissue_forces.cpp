@@ -12,15 +12,6 @@ inline std::array<Vec3, 4> element_positions(const Eigen::VectorXd& x, const Tet
   return {x.segment<3>(3 * t[0]), x.segment<3>(3 * t[1]), x.segment<3>(3 * t[2]), x.segment<3>(3 * t[3])};
 }
 
-// sum_b w_b g_b^T for the element's node vectors w: the gradient of the field w over the tet
-// (the rows of Dm^-1 are g_1..g_3, and g_0 = -(g_1 + g_2 + g_3)).
-inline Mat3 field_gradient(const TetRest& rest, const Eigen::VectorXd& w, const Tet& t) {
-  const Vec3 w0 = w.segment<3>(3 * t[0]);
-  Mat3 D;
-  D << w.segment<3>(3 * t[1]) - w0, w.segment<3>(3 * t[2]) - w0, w.segment<3>(3 * t[3]) - w0;
-  return D * rest.Dm_inv;
-}
-
 // V sigma(H) = V (lambda tr(H) I + mu (H + H^T)): (K0 u)_a = V sigma(H) g_a for H = sum_b u_b g_b^T.
 inline Mat3 volume_stress(const TetRest& rest, const Mat3& H) {
   const double vmu = rest.volume * rest.mu;
@@ -62,7 +53,7 @@ void internal_force(const TissueModel& model, const Eigen::VectorXd& x, const st
   const auto& tets = model.mesh().tets;
   for (int e = 0; e < model.num_tets(); ++e) {
     const TetRest& rest = model.elements()[e];
-    Mat3 H = R[e].transpose() * field_gradient(rest, x, tets[e]);
+    Mat3 H = R[e].transpose() * deformation_gradient(rest, element_positions(x, tets[e]));
     H.diagonal().array() -= 1.0;
     add_nodal(rest, -(R[e] * volume_stress(rest, H)), tets[e], f);
   }
@@ -74,7 +65,8 @@ void stiffness_multiply(const TissueModel& model, const std::vector<Mat3>& R, co
   const auto& tets = model.mesh().tets;
   for (int e = 0; e < model.num_tets(); ++e) {
     const TetRest& rest = model.elements()[e];
-    const Mat3 H = R[e].transpose() * field_gradient(rest, w, tets[e]);
+    // The gradient of the field w over the tet, as F is that of x.
+    const Mat3 H = R[e].transpose() * deformation_gradient(rest, element_positions(w, tets[e]));
     add_nodal(rest, R[e] * volume_stress(rest, H), tets[e], y);
   }
 }
