@@ -16,7 +16,8 @@
 // The hot loops (tissue_forces.cpp) never multiply by K0: for a displacement gradient
 // H = sum_b u_b g_b^T, (K0 u)_a = V sigma(H) g_a with sigma = lambda tr(H) I + mu (H + H^T), and
 // R K0_ab R^T = V (lambda r_a r_b^T + mu r_b r_a^T + mu (g_a . g_b) I) with r = R g. The same
-// numbers up to round-off at a third of the work (docs/results/2026-12-25-stress-form-step.md).
+// numbers up to round-off; the 960-tet MM phase fell from 0.274 to 0.224 ms
+// (docs/results/2026-12-25-stress-form-step.md).
 #include <Eigen/Core>
 #include <array>
 
