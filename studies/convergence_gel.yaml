@@ -2,9 +2,9 @@
 # insertion to a fixed target (trial 0), open-loop and iso-constraint, on five resolutions of
 # gel_straight's gel box, 960 to 25920 tets (elements of 18.9 to 6.3 mm). What it measures, per
 # run: the tip position when the depth first reaches 5 cm and 10 cm, the base force there (mean
-# |F| over the 0.5 s ending at that step), and the tip at the end. Rigid lateral rows, Coulomb
-# friction, and shaft points 19 mm apart on every mesh (one element of the coarsest), so that
-# only the tissue mesh changes.
+# |F| over the 5 s ending at that step, the last 10 mm of insertion), and the tip at the end.
+# Rigid lateral rows, Coulomb friction, and shaft points 19 mm apart on every mesh (one element
+# of the coarsest), so that only the tissue mesh changes.
 #
 #   needlesteer study studies/convergence_gel.yaml --threads 1  # -> results/convergence_gel.sqlite (minutes)
 #   needlesteer figures results/convergence_gel.sqlite --only convergence   # error against element size
@@ -14,7 +14,8 @@
 # keys that differ from the defaults are written (`needlesteer validate` prints every one): the
 # gel is the default box, gel_straight's (12 x 8 x 8 cm, 15 kPa, mirrored tets, clamped below),
 # Coulomb shaft friction mu 0.3; the cells per variant below.
-# Numbers, the observed orders and the tip's 1/h axial finding: docs/results/2026-12-22-mesh-convergence.md.
+# Numbers, the observed orders and the tip's 1/h axial finding: docs/results/2026-12-22-mesh-convergence.md;
+# the force's window and today's numbers: docs/results/2026-12-25-convergence-force-window.md.
 
 study:
   name: convergence_gel
@@ -40,7 +41,7 @@ controller:
   kind: iso-constraint
 
 record:
-  every: 1                        # every step: the force is averaged over the 25 steps before a depth
+  every: 1                        # every step: the force is averaged over the 250 steps before a depth
   shape_every: 0
 
 variants:

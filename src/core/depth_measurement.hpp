@@ -9,8 +9,12 @@
 
 namespace needlesteer {
 
-/// The base force's averaging window (s): iso-constraint's stick/slip decisions flip from step to step.
-inline constexpr double kDepthForceWindow = 0.5;
+/// The base force's averaging window (s): the last 10 mm of insertion at the 2 mm/s target speed.
+/// iso-constraint's stick/slip decisions flip from step to step and its closed loop carries
+/// round-off into its lateral push, so that over 0.5 s its force moved by 3% with the code's
+/// round-off and its two finest meshes differed by 7%; over 5 s, 0.2% and 3.3%
+/// (docs/results/2026-12-25-convergence-force-window.md).
+inline constexpr double kDepthForceWindow = 5.0;
 
 struct DepthMeasurement {
   int step = -1;                    // -1: the depth was never reached

@@ -281,7 +281,7 @@ void draw_convergence_figure(const FigureInputs& inputs, const ConvergenceFigure
   const PlotStyle& style = default_style();
   Figure figure(1950, 1250, title,
                 "trial 0 on each mesh; h: edge of the regular tet of the mean element volume; force: mean |F| over "
-                "the 0.5 s before the depth");
+                "the 5 s (10 mm of insertion) before the depth");
   std::vector<LegendEntry> legend;
   const bool several_studies =
       std::any_of(fig.series.begin(), fig.series.end(), [&](const auto& s) { return s.study != fig.series[0].study; });

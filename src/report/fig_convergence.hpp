@@ -8,7 +8,7 @@
 // meshes); and the tip's axial and lateral position against 1/h, where a position that grows like
 // 1/h (a point load on the mesh) is a straight line. Measured as `needlesteer verify --only
 // convergence` measures (study/verification_convergence.hpp): the first stored step whose depth
-// reaches 5 or 10 cm, the mean |base force| over the 0.5 s ending there.
+// reaches 5 or 10 cm, the mean |base force| over the 5 s (10 mm of insertion) ending there.
 //
 // A mesh series is the variants of a database whose resolved configurations differ only in
 // tissue.mesh.cells_x/y/z of a generated box, at least three meshes with trial 0 stored.

@@ -16,17 +16,17 @@
 namespace needlesteer::study {
 namespace {
 
-// The finest mesh's values, recorded on 2026-12-22 by `needlesteer verify --only convergence`
-// and `needlesteer study studies/convergence_gel.yaml` (the same runs, equal to the last digit)
-// on AMD EPYC (docs/results/2026-12-22-mesh-convergence.md, its table's 25920-tet rows).
+// The finest mesh's values, recorded on 2026-12-25 (commit 736a37f) by `needlesteer study
+// studies/convergence_gel.yaml` and `needlesteer verify --only convergence` (the same runs) on
+// AMD EPYC (docs/results/2026-12-25-convergence-force-window.md, its 25920-tet rows).
 struct Recorded {
   const char* controller;
   double tip_y_10cm_mm;  // lateral tip position at 10 cm depth (mm)
-  double force_n[2];     // mean |base force| over 0.5 s at 5 and 10 cm (N)
+  double force_n[2];     // mean |base force| over the 5 s before 5 and 10 cm (N)
 };
 constexpr Recorded kRecorded[] = {
-    {"open-loop", 6.976882, {0.3608511, 0.4348743}},
-    {"iso-constraint", 7.312107, {0.3807656, 0.4801042}},
+    {"open-loop", 6.976974, {0.3618990, 0.4243921}},
+    {"iso-constraint", 7.362294, {0.3787848, 0.4501854}},
 };
 // Relative tolerances of the recorded rows: well above what round-off could move (a trial is
 // deterministic; another compiler or BLAS may move the last digits, a flipped stick/slip decision

@@ -6,16 +6,16 @@
 // (needlesteer/convergence_study_text.hpp): one insertion, open-loop and iso-constraint, on five
 // meshes of one gel box; the same trials `needlesteer study studies/convergence_gel.yaml` stores.
 // Per run: the tip when the depth first reaches 5 and 10 cm, the base force there (the mean |F|
-// over the 0.5 s ending at that step: iso-constraint's stick/slip decisions flip from step to
-// step), the tip at the end. Rows per controller (the two finest meshes against each other, and
-// the finest against the values recorded on the results page):
+// over the 5 s ending at that step, the last 10 mm of insertion: iso-constraint's stick/slip
+// decisions flip from step to step), the tip at the end. Rows per controller (the two finest meshes against each other,
+// and the finest against the values recorded on the results page):
 //   tip (y, z) at 10 cm, finest two apart (mm)                 reference 0, absolute 0.1 mm
 //   base force at 5 and 10 cm, finest two |F1 - F2| / F_finest reference 0, absolute 0.05
 //   finest mesh: tip y at 10 cm (mm), base force at 5 and 10 cm (N) against recorded values,
 //   relative 0.3% (y) and 0.5% (force): a 1% change of a reference fails them.
 // The tip's axial position does not converge (it grows like 1/h: the cutting force is one point
 // load on the tissue mesh), so it has no row; the figure (report/fig_convergence.hpp) shows it.
-// Minutes: ten insertions, the finest on 25920 tets (417 s on 2 shared cores, 274 s of CPU).
+// Minutes: ten insertions, the finest on 25920 tets (97 s on 2 cores, 159 s of CPU).
 #include <string>
 #include <vector>
 

@@ -137,7 +137,7 @@ TEST(ConvergenceFigure, MeasuresAsVerifyDoesAndPlotsTheDifferencesToTheFinestMes
       expect_csv(row, "d_force_10cm_rel", std::abs(at[1].force - f10.force) / f10.force);
     }
   }
-  // The mean of 25 steps of a jitter of period 3 is not one step's value.
+  // The mean over the window of a jitter of period 3 is not one step's value.
   const auto steps = synthetic_steps(element_size(kMeshes[0]), 0);
   EXPECT_NE(measure_at_depth(steps, 0.10).force, steps[500].base_force.norm());
   const auto orders = test::read_csv(opt.out_dir / "convergence_orders.csv");

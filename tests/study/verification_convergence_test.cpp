@@ -1,5 +1,5 @@
 // The mesh-convergence verify group (issue 28) without its ten insertions: its rows from the
-// measurements recorded on docs/results/2026-12-22-mesh-convergence.md pass, and each row with a
+// measurements recorded on docs/results/2026-12-25-convergence-force-window.md pass, and each row with a
 // recorded reference fails when that reference moves by 1% either way (so a loosened tolerance
 // fails here); the measurement of a step series; the compiled-in study is the file, and a text
 // study cannot inherit.
@@ -19,7 +19,7 @@ namespace {
 const std::filesystem::path kSource = NEEDLESTEER_SOURCE_DIR;
 
 // The two finest meshes of each controller as `needlesteer study studies/convergence_gel.yaml`
-// stored them (docs/results/2026-12-22-mesh-convergence.md; mm and N): tip at 10 cm (x, y, z),
+// stored them on 2026-12-25 (docs/results/2026-12-25-convergence-force-window.md; mm and N): tip at 10 cm (x, y, z),
 // base force at 5 and 10 cm.
 struct Measured {
   const char* controller;
@@ -28,10 +28,10 @@ struct Measured {
   double force[2];
 };
 constexpr Measured kMeasured[] = {
-    {"open-loop", 15000, {101.0350796, 7.040343529, -0.06436709495}, {0.3628858435, 0.4301963486}},
-    {"open-loop", 25920, {101.2400589, 6.976882473, -0.06243121682}, {0.3608511138, 0.4348742908}},
-    {"iso-constraint", 15000, {101.1099849, 7.25784268, -0.052677483}, {0.3631751309, 0.4895175456}},
-    {"iso-constraint", 25920, {101.2173738, 7.312107216, -0.1398451966}, {0.3807655671, 0.4801041815}},
+    {"open-loop", 15000, {101.0350773, 7.040375649, -0.06436708427}, {0.3617814342, 0.4202179597}},
+    {"open-loop", 25920, {101.2400525, 6.976973851, -0.06243238237}, {0.3618990165, 0.4243920887}},
+    {"iso-constraint", 15000, {101.1045216, 7.264651568, -0.07478622655}, {0.3662778069, 0.4560962398}},
+    {"iso-constraint", 25920, {101.2235495, 7.36229429, -0.06050803328}, {0.3787847785, 0.4501853614}},
 };
 
 std::vector<ConvergenceRun> recorded_runs() {
@@ -60,14 +60,14 @@ std::string failing(const VerificationTable& rows) {
   return out;
 }
 
-// Every row passes on the recorded measurements. iso-constraint's tip at 10 cm is 0.103 mm apart
-// on the two finest meshes (0.054 mm in y, 0.087 mm in z): over the physics' 0.1 mm, under its
+// Every row passes on the recorded measurements. iso-constraint's tip at 10 cm is 0.099 mm apart
+// on the two finest meshes (0.098 mm in y, 0.014 mm in z): under the physics' 0.1 mm and its
 // round-off floor of 0.25 mm (the results page); 0.26 mm would fail.
 TEST(ConvergenceRows, RecordedMeasurementsPass) {
   const VerificationTable rows = rows_from(recorded_runs());
   ASSERT_EQ(rows.size(), 12u);  // per controller: tip apart, force 5 and 10 cm apart, 3 recorded
   EXPECT_EQ(failing(rows), "");
-  EXPECT_NEAR(rows[6].computed, 0.1027, 1e-4);
+  EXPECT_NEAR(rows[6].computed, 0.0987, 1e-4);
   EXPECT_DOUBLE_EQ(rows[0].tolerance, 0.1);   // open-loop: the physics' bound
   EXPECT_DOUBLE_EQ(rows[6].tolerance, 0.25);  // iso-constraint: its round-off floor
   for (const auto& r : rows) EXPECT_TRUE(r.name.starts_with("convergence: ")) << r.name;
@@ -124,9 +124,9 @@ TEST(ConvergenceRows, TheFinestTwoMeshesMustAgreeWithinTheIssuesBounds) {
   EXPECT_FALSE(rows_from(runs)[0].pass());
 }
 
-TEST(ConvergenceRows, MeasureAtDepthTakesTheFirstStepThereAndTheMeanForceOverHalfASecond) {
+TEST(ConvergenceRows, MeasureAtDepthTakesTheFirstStepThereAndTheMeanForceOverItsWindow) {
   std::vector<StepSample> steps;
-  for (int i = 0; i < 100; ++i) {
+  for (int i = 0; i < 400; ++i) {
     StepSample s;
     s.step = i;
     s.t = 0.02 * i;
@@ -135,15 +135,20 @@ TEST(ConvergenceRows, MeasureAtDepthTakesTheFirstStepThereAndTheMeanForceOverHal
     s.base_force = Vec3(0, 3.0, 4.0) * (i % 2 == 0 ? 1.0 : 2.0);  // |F| 5 and 10 N, alternating
     steps.push_back(s);
   }
-  const DepthMeasurement m = measure_at_depth(steps, 0.0505);
+  const DepthMeasurement m = measure_at_depth(steps, 0.0505, 0.5);
   EXPECT_EQ(m.step, 51);
   EXPECT_DOUBLE_EQ(m.tip.y(), 51e-4);
   // Steps 27..51 (25 steps, 0.5 s): 13 odd ones at 10 N, 12 even ones at 5 N.
   EXPECT_NEAR(m.force, (13 * 10.0 + 12 * 5.0) / 25.0, 1e-12);
   // Early on the window holds what there is.
   EXPECT_NEAR(measure_at_depth(steps, 0.0).force, 5.0, 1e-12);
-  EXPECT_EQ(measure_at_depth(steps, 0.2).step, -1);
-  EXPECT_TRUE(std::isnan(measure_at_depth(steps, 0.2).force));
+  EXPECT_EQ(measure_at_depth(steps, 0.5).step, -1);
+  EXPECT_TRUE(std::isnan(measure_at_depth(steps, 0.5).force));
+  // The default window is 5 s, 250 steps at 50 Hz: a force that grows with the step averages
+  // over steps 52..301 ending at the depth's step 301.
+  EXPECT_DOUBLE_EQ(kDepthForceWindow, 5.0);
+  for (auto& s : steps) s.base_force = Vec3(0, 3.0, 4.0) * s.step;  // |F| = 5 i
+  EXPECT_NEAR(measure_at_depth(steps, 0.3005).force, 5.0 * (52 + 301) / 2.0, 1e-9);
 }
 
 TEST(ConvergenceStudy, TheCompiledInTextIsTheFileAndResolvesTheSame) {
