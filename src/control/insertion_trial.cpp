@@ -82,8 +82,7 @@ InsertionRun::InsertionRun(const InsertionModel& model, int trial_index, std::ui
   robot_ = make_robot(c.robot);
   robot_->reset(start, seed);
   stall_window_ = std::max(1, static_cast<int>(std::lround(1.0 / c.simulation.dt)));
-  advances_.assign(static_cast<std::size_t>(stall_window_ + 1),
-                   {std::numeric_limits<double>::quiet_NaN(), Vec3::Zero()});
+  advances_.assign(static_cast<std::size_t>(stall_window_ + 1), {std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0});
   ControllerSetup setup;
   setup.start = start;
   setup.insertion_axis = start.R.col(0);
@@ -205,19 +204,23 @@ bool InsertionRun::finished(std::string* why) const {
 
 bool InsertionRun::stalled(std::string* why) const {
   // Once the virtual target stopped at the path's end the insertion is over: a base that still
-  // nudges the tip toward it while the tip holds its depth is settling, not stalling.
-  if (step_ <= stall_window_ || !state_.punctured || end_reached_at_ >= 0.0) return false;
+  // nudges the tip toward it while the tip holds its depth is settling, not stalling. A tip at or
+  // ahead of its target is waiting for it, whatever the tissue's motion does to the base's
+  // distance: only a second throughout which the tip was behind its target is insertion.
+  if (step_ <= stall_window_ || !state_.punctured || end_reached_at_ >= 0.0 || behind_steps_ <= stall_window_)
+    return false;
   const Advance& now = advances_[static_cast<std::size_t>(step_ % (stall_window_ + 1))];
   const Advance& then = advances_[static_cast<std::size_t>((step_ - stall_window_) % (stall_window_ + 1))];
-  if (!std::isfinite(then.depth)) return false;  // not punctured a second ago
-  const Vec3 axis = robot_->actual_pose().R.col(0);
-  const double base = (now.base_from_entry - then.base_from_entry).dot(axis), tip = now.depth - then.depth;
+  if (!std::isfinite(then.cut_depth)) return false;  // not punctured a second ago
+  const double base = now.base_reach - then.base_reach, tip = now.cut_depth - then.cut_depth;
   if (base < 5e-4 || tip >= 0.2 * base) return false;
   if (why) {
-    char text[200];
-    std::snprintf(text, sizeof text,
-                  "stalled: over %.2f s to t = %.2f s the base advanced %.2f mm and the tip %.2f mm (depth %.1f mm)",
-                  stall_window_ * model_->config().simulation.dt, t_, base * 1e3, tip * 1e3, now.depth * 1e3);
+    char text[240];
+    std::snprintf(
+        text, sizeof text,
+        "stalled: over %.2f s to t = %.2f s the base advanced %.2f mm beyond its reach into the tissue and the "
+        "tip cut %.2f mm (depth %.1f mm, %.1f mm behind its target)",
+        stall_window_ * model_->config().simulation.dt, t_, base * 1e3, tip * 1e3, now.cut_depth * 1e3, now.lag * 1e3);
     *why = text;
   }
   return true;
@@ -318,12 +321,16 @@ StepSample InsertionRun::step(const Vec6* external_delta_x) {
   ++step_;
   t_ = step_ * dt;
   if (end_reached_at_ < 0.0 && c.trajectory.target_speed * t_ >= path_.length() - 1e-12) end_reached_at_ = t_;
+  const double tip_depth = depth();
   Advance& adv = advances_[static_cast<std::size_t>(step_ % (stall_window_ + 1))];
   if (state_.punctured) {
-    const auto& tets = model_->sim_model()->tissue().mesh().tets;
-    adv = {state_.depth, actual.p - state_.shaft_points.front().at.point(tets, state_.tissue.x)};
+    base_reach_ = std::max(base_reach_, (actual.p - entry_reference(t_)).dot(actual.R.col(0)));
+    adv = {tip_depth, base_reach_, virtual_target_abscissa(t_, c.trajectory.target_speed, path_.length()) - tip_depth};
+    behind_steps_ = adv.lag > 0.0 ? behind_steps_ + 1 : 0;
   } else {
-    adv = {std::numeric_limits<double>::quiet_NaN(), Vec3::Zero()};
+    adv = {std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0};
+    base_reach_ = -std::numeric_limits<double>::infinity();
+    behind_steps_ = 0;
   }
 
   StepSample s;
@@ -338,7 +345,7 @@ StepSample InsertionRun::step(const Vec6* external_delta_x) {
   s.theta1 = o.theta1;
   s.theta2 = o.theta2;
   s.rcm_error = o.e_rcm.norm();
-  s.depth = depth();
+  s.depth = tip_depth;
   s.cmd_pose = robot_->commanded_pose().to_vector();
   s.eef_pose = actual.to_vector();
   s.delta_x = delta;

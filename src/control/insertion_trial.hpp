@@ -17,6 +17,7 @@
 // lagging controller still ends), or at the step cap. NumericalError -> kDiverged with the reason; the stop flag is
 // checked between steps -> kInterrupted.
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -82,11 +83,16 @@ class InsertionRun {
   StepSample step(const Vec6* external_delta_x = nullptr);
   /// True once an end criterion holds (see the file comment); `why` names it.
   bool finished(std::string* why = nullptr) const;
-  /// True when the needle stalls: over the last second of insertion the tip advanced less than
-  /// 20% of the base's advance (both along the base axis, relative to the entry point, the base
-  /// having advanced at least 0.5 mm); `why` says by how much and where. Never once the virtual
-  /// target reached the path's end (the settle time is not insertion). The trial program
-  /// stores such a trial as failed (docs/model.md#coupling).
+  /// True when the needle stalls: over the last second of insertion the tip cut less than 20% of
+  /// the base's advance into the tissue, the base having advanced at least 0.5 mm. The tip's cut
+  /// is the growth of its abscissa on the embedded path (the material it reached). The base's
+  /// advance is the growth of its reach: the farthest it has been along its axis beyond the entry
+  /// point as the tissue's own motion carries it, so that a needle that drags the tissue along
+  /// stalls, while a base that comes back over ground it had covered (after pulling back, or in an
+  /// oscillating command) advances nothing. A second of insertion is one throughout which the tip
+  /// was behind its virtual target, before the target reached the path's end (a tip ahead of its
+  /// target waits; the settle time is not insertion). `why` says by how much and where. The trial
+  /// program stores such a trial as failed (docs/model.md#coupling).
   bool stalled(std::string* why = nullptr) const;
 
   int steps_done() const { return step_; }
@@ -151,14 +157,20 @@ class InsertionRun {
   int handed_over_steps_ = -1;
   double t_ = 0.0;                // s: time of the current state (step_ * dt)
   double end_reached_at_ = -1.0;  // s: when the virtual target reached the end (-1: not yet)
-  // The stall window: per step of the last second, the inserted depth and the base's position
-  // relative to the entry point (m); NaN before the puncture. Ring buffer of stall_window_ entries.
+  // The stall window: per step of the last second, the tip's cut depth (its abscissa on the
+  // embedded path, NaN before the puncture), the base's reach (base_reach_ then), and how far the
+  // tip is behind its virtual target (m). Ring buffer of stall_window_ + 1 entries.
   struct Advance {
-    double depth = 0.0;
-    Vec3 base_from_entry = Vec3::Zero();
+    double cut_depth = 0.0;
+    double base_reach = 0.0;
+    double lag = 0.0;
   };
   std::vector<Advance> advances_;
   int stall_window_ = 1;
+  int behind_steps_ = 0;  // consecutive punctured steps with the tip behind its virtual target
+  // m: the farthest the base has been along its axis beyond the entry point as the tissue's own
+  // motion carries it, since the puncture (-inf before it).
+  double base_reach_ = -std::numeric_limits<double>::infinity();
 };
 
 /// The TrialProgram of a TrialConfig (core/trial.hpp): builds the InsertionModel once; run()
