@@ -11,8 +11,8 @@ namespace needlesteer {
 
 /// The base force's averaging window (s): the last 10 mm of insertion at the 2 mm/s target speed.
 /// iso-constraint's stick/slip decisions flip from step to step and its closed loop carries
-/// round-off into its lateral push, so that over 0.5 s its force moved by 3% with the code's
-/// round-off and its two finest meshes differed by 7%; over 5 s, 0.2% and 3.3%
+/// round-off into its lateral push: over 0.5 s a change of round-off moved its force by up to 3%
+/// and its two finest meshes differed by 7% at 10 cm; over 5 s, by 0.2% and at most 4.1%
 /// (docs/results/2026-12-25-convergence-force-window.md).
 inline constexpr double kDepthForceWindow = 5.0;
 

@@ -7,8 +7,8 @@
 // meshes of one gel box; the same trials `needlesteer study studies/convergence_gel.yaml` stores.
 // Per run: the tip when the depth first reaches 5 and 10 cm, the base force there (the mean |F|
 // over the 5 s ending at that step, the last 10 mm of insertion: iso-constraint's stick/slip
-// decisions flip from step to step), the tip at the end. Rows per controller (the two finest meshes against each other,
-// and the finest against the values recorded on the results page):
+// decisions flip from step to step), the tip at the end. Rows per controller (the two finest
+// meshes against each other, and the finest against the values recorded on the results page):
 //   tip (y, z) at 10 cm, finest two apart (mm)                 reference 0, absolute 0.1 mm
 //   base force at 5 and 10 cm, finest two |F1 - F2| / F_finest reference 0, absolute 0.05
 //   finest mesh: tip y at 10 cm (mm), base force at 5 and 10 cm (N) against recorded values,
