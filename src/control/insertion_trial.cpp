@@ -206,12 +206,11 @@ bool InsertionRun::stalled(std::string* why) const {
   // Once the virtual target stopped at the path's end the insertion is over: a base that still
   // nudges the tip toward it while the tip holds its depth is settling, not stalling. A tip at or
   // ahead of its target is waiting for it, whatever the tissue's motion does to the base's
-  // distance: only a second throughout which the tip was behind its target is insertion.
-  if (step_ <= stall_window_ || !state_.punctured || end_reached_at_ >= 0.0 || behind_steps_ <= stall_window_)
-    return false;
+  // distance: only a second throughout which the tip was behind its target is insertion. Those
+  // steps are all punctured (behind_steps_ counts punctured steps), so the window is filled.
+  if (end_reached_at_ >= 0.0 || behind_steps_ <= stall_window_) return false;
   const Advance& now = advances_[static_cast<std::size_t>(step_ % (stall_window_ + 1))];
   const Advance& then = advances_[static_cast<std::size_t>((step_ - stall_window_) % (stall_window_ + 1))];
-  if (!std::isfinite(then.cut_depth)) return false;  // not punctured a second ago
   const double base = now.base_reach - then.base_reach, tip = now.cut_depth - then.cut_depth;
   if (base < 5e-4 || tip >= 0.2 * base) return false;
   if (why) {
